@@ -2,6 +2,7 @@
 # commands, writers), which the CLI tests link.
 add_library(quadtune_cli
   bench_command.cc
+  reference_tuning.cc
   checkpoint.cc
   compare_command.cc
   config_tree.cc

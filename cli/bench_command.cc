@@ -6,9 +6,9 @@
 //   generations, 10 s at 1 kHz) in a child process: wall time, peak RSS and
 //   the fraction of it spent outside cost evaluation (PSO bookkeeping);
 //   RK4 against CVODE at equal accuracy on one scenario;
-//   pagmo2's ratio (null: pagmo2 is an optional, benchmark-only dependency
-//   and this command does not link it; bench/ builds the comparison when
-//   find_package(Pagmo) succeeds).
+//   pagmo2's pso_gen on the same cost and evaluations, from
+//   bench/pagmo_bench run as a child (pagmo2 is an optional, benchmark-only
+//   dependency this command does not link: null where it was not built).
 // --quick shortens every horizon and the tuning so that it runs in seconds.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -28,6 +28,7 @@
 
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "cli/reference_tuning.h"
 #include "core/simd.h"
 #include "optim/minimize.h"
 #include "optim/transform.h"
@@ -111,49 +112,9 @@ StepTimes TimeSteps(const RunConfig& rc, int lanes, double budget_s) {
   return t;
 }
 
-// Forwards everything to `inner` and adds up the time spent evaluating.
-class TimedProblem : public optim::ForwardingProblem {
- public:
-  explicit TimedProblem(const optim::Problem& inner) : ForwardingProblem(inner) {}
-  void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<optim::Evaluation> out,
-                     const optim::EvaluateOptions& options) const override {
-    const auto start = Clock::now();
-    inner_.EvaluateBatch(xs, out, options);
-    seconds_ += Seconds(start);
-  }
-  double seconds() const { return seconds_; }
-
- private:
-  mutable double seconds_ = 0.0;
+struct TuningFigures : ReferenceTuningFigures {
+  double peak_rss_mib = 0.0;
 };
-
-struct TuningFigures {
-  double wall_s = 0.0, evaluation_s = 0.0, best_J = 0.0, peak_rss_mib = 0.0;
-  long evaluations = 0;
-  int threads = 0;
-};
-
-// The reference tuning as `quadtune tune` runs it (all cores), timed.
-TuningFigures RunReferenceTuning(const RunConfig& rc, int lanes) {
-  CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
-  evaluator.set_lanes(lanes);
-  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
-  std::vector<optim::Scale> scales;
-  for (const TunedGain& g : rc.tuning.gains) scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
-  const optim::TransformedProblem search(problem, scales);
-  const TimedProblem timed(search);
-  optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
-  const optim::Result result = optim::Minimize(timed, options);
-  TuningFigures f;
-  f.wall_s = result.wall_time_seconds;
-  f.evaluation_s = timed.seconds();
-  f.best_J = result.best_cost;
-  f.evaluations = result.evaluations;
-  f.threads = options.threads;
-  return f;
-}
 
 // In a child process, so that its peak RSS is the tuning's own.
 TuningFigures ReferenceTuningInChild(const RunConfig& rc, int lanes) {
@@ -166,7 +127,7 @@ TuningFigures ReferenceTuningInChild(const RunConfig& rc, int lanes) {
     close(fd[0]);
     int code = 0;
     try {
-      const TuningFigures f = RunReferenceTuning(rc, lanes);
+      const ReferenceTuningFigures f = RunReferenceTuning(rc, lanes);
       std::ostringstream os;
       os << std::setprecision(17) << f.wall_s << " " << f.evaluation_s << " " << f.best_J << " " << f.evaluations
          << " " << f.threads;
@@ -234,6 +195,53 @@ CvodeFigures CompareCvode(const RunConfig& rc, double budget_s) {
   return f;
 }
 
+// pagmo2's comparison (bench/pagmo_bench.cc), run as a child: null when it
+// was not built (libpagmo-dev missing) or failed, with the reason.
+nlohmann::ordered_json RunPagmoBench(const std::string& given, const std::string& config,
+                                     const std::vector<std::string>& overrides, std::string* why) {
+  std::string path = given;
+  if (path.empty()) {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) path = (self.parent_path() / "bench" / "pagmo_bench").string();
+  }
+  if (path.empty() || !std::filesystem::exists(path)) {
+    *why = "pagmo_bench not built (install libpagmo-dev and rebuild)";
+    return nullptr;
+  }
+  std::vector<std::string> words = {path, config};
+  words.insert(words.end(), overrides.begin(), overrides.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  std::string text;
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("bench: pipe() failed");
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("bench: fork() failed");
+  if (pid == 0) {  // no shell: the paths need no quoting
+    close(fd[0]);
+    dup2(fd[1], STDOUT_FILENO);
+    close(fd[1]);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(fd[1]);
+  char buffer[512];
+  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) text.clear();
+  try {
+    if (!text.empty()) return nlohmann::ordered_json::parse(text);
+  } catch (const std::exception&) {
+  }
+  *why = path + " failed";
+  return nullptr;
+}
+
 }  // namespace
 
 int RunBench(const BenchArgs& args) {
@@ -266,15 +274,21 @@ int RunBench(const BenchArgs& args) {
   CostEvaluator evaluator = CostEvaluator::FromSampling(roac.scenario, roac.sampling, roac.cost, roac.aggregation);
   evaluator.set_lanes(lanes);
   const std::vector<ControllerSpec> swarm = Swarm(roac, 30, 0.7, 1.4, 5);
+  // The machines are shared: 1 and 2 threads take turns, and each keeps
+  // its fastest repetition (what the hardware does when nothing else runs),
+  // so that a neighbour's burst does not land on one side of the ratio.
   std::vector<AggregatedCost> costs(swarm.size());
-  double evals_per_s[2];
-  for (int threads : {1, 2}) {
-    optim::ThreadPool pool(threads);
-    evals_per_s[threads - 1] = 1.0 / SecondsPerUnit(budget * 2, [&] {
-                                 evaluator.Evaluate(swarm, costs, &pool);
-                                 return static_cast<double>(swarm.size());
-                               });
+  double best_s[2] = {INFINITY, INFINITY};
+  optim::ThreadPool pools[2] = {optim::ThreadPool(1), optim::ThreadPool(2)};
+  const auto scaling_start = Clock::now();
+  for (int rep = 0; rep < 3 || (rep < 20 && Seconds(scaling_start) < budget * 4); ++rep) {
+    for (int threads : {1, 2}) {
+      const auto start = Clock::now();
+      evaluator.Evaluate(swarm, costs, &pools[threads - 1]);
+      best_s[threads - 1] = std::min(best_s[threads - 1], Seconds(start));
+    }
   }
+  const double evals_per_s[2] = {swarm.size() / best_s[0], swarm.size() / best_s[1]};
 
   // 4. RK4 against CVODE on a smooth loop (the baseline's set point).
   const RunConfig smooth = LoadRunConfig(dir + "/baseline_tune.yaml", {quick ? "simulation.horizon=1.0" : "simulation.horizon=5.0"});
@@ -304,7 +318,10 @@ int RunBench(const BenchArgs& args) {
                        {"cvode_final_state_error", cvode.cvode_error},
                        {"cvode_relative_tolerance", cvode.relative_tolerance},
                        {"equal_accuracy_reached", cvode.matched}};
-  j["pagmo_ratio"] = nullptr;
+  std::string pagmo_why;
+  const nlohmann::ordered_json pagmo = RunPagmoBench(args.pagmo, dir + "/roac_setpoint.yaml", tune_overrides, &pagmo_why);
+  j["pagmo_ratio"] = pagmo.is_null() ? nlohmann::ordered_json() : pagmo["pagmo_ratio"];
+  j["pagmo"] = pagmo;
 
   std::cout << std::setprecision(4) << "quadtune bench" << (quick ? " --quick" : "") << " on " << CpuModel() << " ("
             << std::thread::hardware_concurrency() << " cores, " << InstructionSetName() << ", " << lanes
@@ -320,7 +337,15 @@ int RunBench(const BenchArgs& args) {
             << 100.0 * j["pso_overhead_fraction"].get<double>() << " %\n"
             << "  CVODE/RK4 time at equal accuracy " << cvode.cvode_s / cvode.rk4_s << " (rtol "
             << cvode.relative_tolerance << (cvode.matched ? "" : ", RK4's accuracy not reached") << ")\n"
-            << "  pagmo2    not linked (pagmo_ratio: null)\n";
+            << "  pagmo2    ";
+  if (pagmo.is_null()) {
+    std::cout << pagmo_why << " (pagmo_ratio: null)\n";
+  } else {
+    std::cout << "pso_gen + thread_bfe " << pagmo["pagmo_s"].get<double>() << " s, + member_bfe on quadtune's batches "
+              << pagmo["pagmo_batch_s"].get<double>() << " s, quadtune " << pagmo["quadtune_s"].get<double>()
+              << " s for " << pagmo["quadtune_evaluations"].get<long>() << " evaluations each (pagmo/quadtune x"
+              << pagmo["pagmo_ratio"].get<double>() << ", batched x" << pagmo["pagmo_batch_ratio"].get<double>() << ")\n";
+  }
   if (!args.json.empty()) {
     WriteFileAtomic(args.json, j.dump(2) + "\n");
     std::cout << "wrote " << args.json << "\n";

@@ -60,6 +60,7 @@ struct BenchArgs {
   std::string json;          // write the figures here too
   std::optional<int> lanes;  // SIMD lanes (default: the widest)
   std::string config_dir;    // where roac_setpoint.yaml etc. live (default: ./configs or the source tree's)
+  std::string pagmo;         // bench/pagmo_bench (default: next to this executable's build tree)
 };
 int RunBench(const BenchArgs& args);
 

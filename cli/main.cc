@@ -95,6 +95,7 @@ int Main(int argc, char** argv) {
   ben->add_option("--json", bench.json, "Write the figures to this JSON file");
   ben->add_option("--lanes", bench.lanes, "SIMD lanes (default: the widest)");
   ben->add_option("--configs", bench.config_dir, "Folder with roac_setpoint.yaml, gac_tune.yaml, baseline_tune.yaml");
+  ben->add_option("--pagmo", bench.pagmo, "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)");
 
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");

@@ -7,7 +7,8 @@
 // reference implementation):
 //   kStateSize; SetInitialState(initial, T* x); MassPropertiesAt(t);
 //   Actuation<T> Actuate(const Wrench<T>& command)   // allocation, saturation
-//   Derivative(t, x, actuation, mass_properties, xdot); Project(x);
+//   Derivative(t, x, actuation, mass_properties, disturbance_value, xdot);
+//   Project(x);
 //   Measurement<T> Measure(x, psi_previous, held_rotor_speeds);
 //   ActuatorCostConstants ActuatorCost(); double TrimThrust(mass_properties);
 //   double InitialRotorSpeed(); bool has_motor_lag(); disturbance(); params().
@@ -27,6 +28,7 @@
 #include "core/parameter_schedule.h"
 #include "core/running_cost.h"
 #include "core/signal.h"
+#include "core/time_memo.h"
 
 namespace quadtune {
 
@@ -91,27 +93,31 @@ class ClosedLoop {
     d->psi_previous = T(ic.euler.z);
   }
 
-  // X' = f(t, X). `hold` is set in sampled-data mode.
+  // X' = f(t, X). `hold` is set in sampled-data mode. The stage is written
+  // in place (a batch's Stage is kilobytes: no temporaries copied into it),
+  // and the reference and disturbance are evaluated once per distinct t.
   void Derivative(double t, const State& x, const DiscreteState& d, const MassProperties& mp,
                   State* xdot, Stage* stage, const Hold* hold = nullptr) const {
     Stage& s = *stage;
-    s.truth = plant_.Measure(x.data(), d.psi_previous, d.held_rotor_speeds);
+    MeasureInto(x.data(), d, &s.truth);
     s.offset = d.measurement_offset.active;
     if (s.offset) s.offset_measurement = ApplyOffset(s.truth, d.measurement_offset);
     const Measurement<T>& y = s.measurement();
-    s.reference = SampleReference(t);
+    s.reference = reference_memo_.Get(t, [this](double ts) { return SampleReference(ts); });
     const T* xc = x.data() + kControllerOffset;
     T* xc_dot = xdot->data() + kControllerOffset;
     if (hold == nullptr) {
-      s.evaluation = controller_.Evaluate(t, y, s.reference, xc);
-      s.actuation = plant_.Actuate(s.evaluation.command);
+      EvaluateInto(t, y, s.reference, xc, &s.evaluation);
+      ActuateInto(s.evaluation.command, &s.actuation);
       controller_.Derivative(t, y, s.reference, xc, s.evaluation, s.actuation, xc_dot);
     } else {
       s.evaluation = hold->evaluation;
-      s.actuation = plant_.Actuate(s.evaluation.command);
+      ActuateInto(s.evaluation.command, &s.actuation);
       for (int i = 0; i < kControllerSize; ++i) xc_dot[i] = hold->controller_rate[i];
     }
-    plant_.Derivative(t, x.data(), s.actuation, mp, xdot->data());
+    const std::array<double, 4>& disturbance =
+        disturbance_memo_.Get(t, [this](double ts) { return plant_.disturbance().Evaluate(ts); });
+    plant_.Derivative(t, x.data(), s.actuation, mp, disturbance, xdot->data());
     // The cost measures the true response, not what the sensors reported.
     const auto outputs = controller_.Outputs(s.truth);
     const auto refs = controller_.OutputReferences(s.reference);
@@ -134,9 +140,34 @@ class ClosedLoop {
   }
 
  private:
+  // The in-place forms where the plant or controller has them, else a copy.
+  void MeasureInto(const T* x, const DiscreteState& d, Measurement<T>* out) const {
+    if constexpr (requires { plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out); })
+      plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out);
+    else
+      *out = plant_.Measure(x, d.psi_previous, d.held_rotor_speeds);
+  }
+  void ActuateInto(const Wrench<T>& command, Actuation<T>* out) const {
+    if constexpr (requires { plant_.Actuate(command, out); })
+      plant_.Actuate(command, out);
+    else
+      *out = plant_.Actuate(command);
+  }
+  void EvaluateInto(double t, const Measurement<T>& y, const ReferenceSample& r, const T* xc,
+                    Evaluation* out) const {
+    if constexpr (requires { controller_.Evaluate(t, y, r, xc, out); })
+      controller_.Evaluate(t, y, r, xc, out);
+    else
+      *out = controller_.Evaluate(t, y, r, xc);
+  }
+
   const Plant& plant_;
   const Controller& controller_;
   std::array<Signal, 4> references_;
+  // Per run (a ClosedLoop is not shared between threads): the signals at
+  // the last two distinct stage times.
+  mutable TimeMemo<ReferenceSample> reference_memo_;
+  mutable TimeMemo<std::array<double, 4>> disturbance_memo_;
 };
 
 }  // namespace quadtune

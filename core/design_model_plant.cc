@@ -10,9 +10,8 @@ DesignModelPlant::DesignModelPlant(const VehicleParams& true_params,
   schedule_.Validate();
 }
 
-std::array<double, 4> DesignModelPlant::AccelerationDisturbance(double t,
-                                                                const MassProperties& mass) const {
-  std::array<double, 4> d = disturbance_.Evaluate(t);
+std::array<double, 4> DesignModelPlant::AsAcceleration(std::array<double, 4> d,
+                                                       const MassProperties& mass) const {
   if (disturbance_.kind == DisturbanceKind::kForceTorque) {
     d[0] /= mass.mass;
     for (int k = 0; k < 3; ++k) d[k + 1] /= mass.inertia[k];

@@ -77,7 +77,13 @@ class DesignModelPlant {
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   T* xdot) const {
-    const std::array<double, 4> d = AccelerationDisturbance(t, mass);
+    Derivative(t, x, actuation, mass, disturbance_.Evaluate(t), xdot);
+  }
+  // The same with disturbance().Evaluate(t) given (see QuadrotorPlant).
+  template <typename T>
+  void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
+                  const std::array<double, 4>& disturbance_value, T* xdot) const {
+    const std::array<double, 4> d = AsAcceleration(disturbance_value, mass);
     Wrench<T> u;
     T omega_r = T(0);
     if (has_motor_lag()) {
@@ -149,7 +155,11 @@ class DesignModelPlant {
 
   // The disturbance at t as accelerations (m/s^2, rad/s^2), whatever kind
   // the scenario gave it in.
-  std::array<double, 4> AccelerationDisturbance(double t, const MassProperties& mass) const;
+  std::array<double, 4> AccelerationDisturbance(double t, const MassProperties& mass) const {
+    return AsAcceleration(disturbance_.Evaluate(t), mass);
+  }
+  // A value of the disturbance, converted to accelerations.
+  std::array<double, 4> AsAcceleration(std::array<double, 4> d, const MassProperties& mass) const;
 
  private:
   VehicleParams params_;

@@ -104,17 +104,24 @@ T Tan(const T& x) {
   return Ops<T>::Select(odd, -c / s, s / c);
 }
 
-// atan(t) for t in [0, 1] (Cephes atan.c, without its t > tan(3 pi/8) case).
+// atan(num / den) for 0 <= num <= den (Cephes atan.c without its
+// t > tan(3 pi/8) case, t = num/den). Above t = 0.66 the argument is
+// reduced by atan(t) = pi/4 + atan((t - 1)/(t + 1)), formed as
+// (num - den)/(num + den): one division for the reduction and one for the
+// rational, the costliest instructions here.
 template <typename T>
-inline T AtanUnit(const T& t) {
+inline T AtanRatio(const T& num, const T& den) {
   static constexpr double kP[] = {-8.750608600031904122785E-1, -1.615753718733365076637E1,
                                   -7.500855792314704667340E1, -1.228866684490136173410E2,
                                   -6.485021904942025371773E1};
   static constexpr double kQ[] = {2.485846490142306297962E1, 1.650270098316988542046E2,
                                   4.328810604912902668951E2, 4.853903996359136964868E2,
                                   1.945506571482613964425E2};
-  const auto big = t > T(0.66);
-  const T u = Ops<T>::Select(big, (t - 1.0) / (t + 1.0), t);
+  // inf/inf is pi/4 (the quadrant's diagonal); 0/0 is 0.
+  const auto both_infinite = num == T(INFINITY);
+  const auto big = num > 0.66 * den || both_infinite;
+  T u = Ops<T>::Select(big, num - den, num) / Ops<T>::Select(big, num + den, den);
+  u = Ops<T>::Select(den == T(0) || both_infinite, T(0), u);
   const T z = u * u;
   const T p = z * Polynomial(z, kP) / MonicPolynomial(z, kQ);
   const T w = u * p + u;
@@ -125,12 +132,7 @@ template <typename T>
 T Atan2(const T& y, const T& x) {
   const T ax = Ops<T>::Abs(x), ay = Ops<T>::Abs(y);
   const auto swap = ay > ax;
-  const T num = Ops<T>::Select(swap, ax, ay), den = Ops<T>::Select(swap, ay, ax);
-  // 0/0 -> 0 (the angle of a zero vector is 0 or pi by the signs);
-  // inf/inf -> 1 (pi/4 of the quadrant).
-  T t = Ops<T>::Select(den == T(0), T(0), num / den);
-  t = Ops<T>::Select(ax == ay && !(ax == T(0)), T(1), t);
-  const T a = AtanUnit(t);
+  const T a = AtanRatio(Ops<T>::Select(swap, ax, ay), Ops<T>::Select(swap, ay, ax));
   T r = Ops<T>::Select(swap, (T(kPiOver2) - a) + kMoreBits, a);
   r = Ops<T>::Select(SignBit(x), (T(kPi) - r) + 2.0 * kMoreBits, r);
   r = Ops<T>::Select(y != y || x != x, x + y, r);  // NaN in, NaN out
@@ -156,15 +158,19 @@ T Asin(const T& x) {
   static constexpr double kS[] = {-2.194779531642920639778E1, 1.470656354026814941758E2,
                                   -3.838770957603691357202E2, 3.424398657913078477438E2};
   const T a = Ops<T>::Abs(x);
+  const auto outer = a > T(0.625);
+  // Both branches' rationals share one division (selected operands divide
+  // to exactly what dividing each and selecting would give).
   // |x| > 0.625: asin(a) = pi/2 - 2 asin(sqrt((1 - a)/2)), by a rational in 1 - a.
   const T zz = T(1) - a;
-  const T p = zz * Polynomial(zz, kR) / MonicPolynomial(zz, kS);
-  const T s = Ops<T>::Sqrt(zz + zz);
-  const T high = ((T(kPiOver4) - s) - (s * p - kMoreBits)) + kPiOver4;
   // |x| <= 0.625: asin(a) = a + a z P(z)/Q(z), z = a^2.
   const T z = a * a;
-  const T low = a * (z * Polynomial(z, kP) / MonicPolynomial(z, kQ)) + a;
-  T r = Ops<T>::Select(a > T(0.625), high, low);
+  const T ratio = Ops<T>::Select(outer, zz * Polynomial(zz, kR), z * Polynomial(z, kP)) /
+                  Ops<T>::Select(outer, MonicPolynomial(zz, kS), MonicPolynomial(z, kQ));
+  const T s = Ops<T>::Sqrt(zz + zz);
+  const T high = ((T(kPiOver4) - s) - (s * ratio - kMoreBits)) + kPiOver4;
+  const T low = a * ratio + a;
+  T r = Ops<T>::Select(outer, high, low);
   r = Ops<T>::Select(a > T(1), T(NAN), r);
   return CopySign(r, x);
 }

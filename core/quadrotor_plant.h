@@ -81,10 +81,16 @@ class QuadrotorPlant {
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   T* xdot) const {
+    Derivative(t, x, actuation, mass, disturbance_.Evaluate(t), xdot);
+  }
+  // The same with the disturbance's value at t, disturbance().Evaluate(t),
+  // given (the closed loop evaluates it once for the stages that share t).
+  template <typename T>
+  void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
+                  const std::array<double, 4>& d, T* xdot) const {
     const Mat3<T> r = Rotation(x);
     const Vec3<T> omega{x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     const Vec3<T> inertia{T(mass.inertia[0]), T(mass.inertia[1]), T(mass.inertia[2])};
-    const std::array<double, 4> d = disturbance_.Evaluate(t);
 
     // Thrust, torques and net rotor speed from the applied speeds (ideal) or
     // from the motor state (lag).
@@ -152,6 +158,14 @@ class QuadrotorPlant {
   Measurement<T> Measure(const T* x, const T& psi_previous,
                          const std::array<T, 4>& held_rotor_speeds) const {
     Measurement<T> y;
+    Measure(x, psi_previous, held_rotor_speeds, &y);
+    return y;
+  }
+  // The same, written into *out (every field): no temporary to copy.
+  template <typename T>
+  void Measure(const T* x, const T& psi_previous, const std::array<T, 4>& held_rotor_speeds,
+               Measurement<T>* out) const {
+    Measurement<T>& y = *out;
     y.position = {x[kPosition], x[kPosition + 1], x[kPosition + 2]};
     y.velocity = {x[kVelocity], x[kVelocity + 1], x[kVelocity + 2]};
     y.rotation = Rotation(x);
@@ -164,7 +178,6 @@ class QuadrotorPlant {
       y.rotor_speeds[i] = has_motor_lag() ? x[kRotors + i] : held_rotor_speeds[i];
       y.net_rotor_speed += params_.spin[i] * y.rotor_speeds[i];
     }
-    return y;
   }
 
   const RotorModel& rotors() const { return rotors_; }
@@ -174,6 +187,10 @@ class QuadrotorPlant {
   template <typename T>
   Actuation<T> Actuate(const Wrench<T>& command) const {
     return rotors_.Apply(command);
+  }
+  template <typename T>
+  void Actuate(const Wrench<T>& command, Actuation<T>* out) const {
+    rotors_.Apply(command, out);
   }
   ActuatorCostConstants ActuatorCost() const {
     return {params_.thrust_coeff, rotors_.w2_min(), rotors_.w2_max()};

@@ -29,17 +29,26 @@ class BasicResponseTracker {
       initial_ = y;
       step_ = final_reference_ - y;
       direction_ = Select(step_ >= T(0), T(1), T(-1));
+      f_prev_ = (y - initial_) / step_;
     } else {
       // Fraction of the step covered; interpolate the 10 % and 90 % crossings.
+      // Once every running lane has risen (or has no step) nothing here can
+      // change again, so the divisions stop; an interpolation is formed only
+      // in a step where some lane crosses. Either way the values are those
+      // of the full computation, bit for bit.
       const auto go = active && HasStepMask();
-      const T f = (y - initial_) / step_;
-      const T f_prev = (y_prev_ - initial_) / step_;
-      const auto start_now = go && !rise_start_found_ && (f >= T(0.1));
-      rise_start_ = Select(start_now, Interpolate(t_prev_, f_prev, T(t), f, 0.1), rise_start_);
-      rise_start_found_ = rise_start_found_ || start_now;
-      const auto end_now = go && !rise_end_found_ && (f >= T(0.9));
-      rise_end_ = Select(end_now, Interpolate(t_prev_, f_prev, T(t), f, 0.9), rise_end_);
-      rise_end_found_ = rise_end_found_ || end_now;
+      if (AnyTrue(go && !rise_end_found_)) {
+        const T f = (y - initial_) / step_;
+        const auto start_now = go && !rise_start_found_ && (f >= T(0.1));
+        if (AnyTrue(start_now))
+          rise_start_ = Select(start_now, Interpolate(t_prev_, f_prev_, T(t), f, 0.1), rise_start_);
+        rise_start_found_ = rise_start_found_ || start_now;
+        const auto end_now = go && !rise_end_found_ && (f >= T(0.9));
+        if (AnyTrue(end_now))
+          rise_end_ = Select(end_now, Interpolate(t_prev_, f_prev_, T(t), f, 0.9), rise_end_);
+        rise_end_found_ = rise_end_found_ || end_now;
+        f_prev_ = Select(active, f, f_prev_);  // = (y_prev_ - initial_) / step_ next time
+      }
     }
     max_overshoot_ = Select(active, FMax(max_overshoot_, direction_ * (y - final_reference_)), max_overshoot_);
     peak_abs_error_ = Select(active, FMax(peak_abs_error_, Abs(y - final_reference_)), peak_abs_error_);
@@ -79,6 +88,7 @@ class BasicResponseTracker {
     r.peak_abs_error_ = LaneValue(peak_abs_error_, i);
     r.t_prev_ = LaneValue(t_prev_, i);
     r.y_prev_ = LaneValue(y_prev_, i);
+    r.f_prev_ = LaneValue(f_prev_, i);
     return r;
   }
 
@@ -98,6 +108,7 @@ class BasicResponseTracker {
   T rise_start_ = T(0), rise_end_ = T(0);
   T max_overshoot_ = T(0), peak_abs_error_ = T(0);
   T t_prev_ = T(0), y_prev_ = T(0);
+  T f_prev_ = T(0);  // (y_prev_ - initial_) / step_, kept while a lane may still rise
 };
 
 using ResponseTracker = BasicResponseTracker<double>;

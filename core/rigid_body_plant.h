@@ -85,10 +85,15 @@ class RigidBodyPlant {
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   T* xdot) const {
+    Derivative(t, x, actuation, mass, disturbance_.Evaluate(t), xdot);
+  }
+  // The same with disturbance().Evaluate(t) given (see QuadrotorPlant).
+  template <typename T>
+  void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
+                  const std::array<double, 4>& d, T* xdot) const {
     const Mat3<T> r = Rotation(x);
     const Vec3<T> omega{x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     const Vec3<T> inertia{T(mass.inertia[0]), T(mass.inertia[1]), T(mass.inertia[2])};
-    const std::array<double, 4> d = disturbance_.Evaluate(t);
     const Mat3<T> r_dot = r * Hat(omega);  // (3.47)
     for (int k = 0; k < 9; ++k) xdot[kRotation + k] = r_dot.m[k];
     Vec3<T> torque{actuation.applied[1], actuation.applied[2], actuation.applied[3]};

@@ -296,9 +296,17 @@ class RoacController {
     }
   }
 
-  Evaluation Evaluate(double, const Measurement<T>& y, const ReferenceSample& r,
+  Evaluation Evaluate(double t, const Measurement<T>& y, const ReferenceSample& r,
                       const T* xc) const {
     Evaluation ev;
+    Evaluate(t, y, r, xc, &ev);
+    return ev;
+  }
+  // The same, written into *out (every field): the closed loop's form, with
+  // no temporary to copy.
+  void Evaluate(double, const Measurement<T>& y, const ReferenceSample& r, const T* xc,
+                Evaluation* out) const {
+    Evaluation& ev = *out;
     const Vec4<T> eta = Outputs(y);
     const Vec4<T> eta_dot = Rates(y);
     Vec4<T> eta_r_dot, eta_r_ddot;
@@ -334,7 +342,6 @@ class RoacController {
     // c_phi c_theta = R22 (no trigonometry).
     ev.tilt = Max(y.rotation(2, 2), T(options_.min_tilt_cosine));
     ev.command = {u[0] / ev.tilt, u[1], u[2], u[3]};
-    return ev;
   }
 
   // a_hat' = Proj(AW(-Gamma1 Y^T s)), D_hat' = Proj(AW(Gamma2 s)) and the
@@ -348,7 +355,15 @@ class RoacController {
     const RoacBounds& b = options_.bounds;
     const bool observer = options_.observer.enabled;
     RotorSquares<T> excess;
-    for (int k = 0; k < 4; ++k) excess[k] = act.w2_commanded[k] - act.w2_applied[k];
+    bool clipped = false;
+    for (int k = 0; k < 4; ++k) {
+      excess[k] = act.w2_commanded[k] - act.w2_applied[k];
+      clipped = clipped || AnyTrue(excess[k] != T(0));
+    }
+    // With no rotor clipped in any lane every excess is 0, so every dot
+    // product below is 0 (or NaN) and stops nothing: skipping the eight
+    // allocations then changes no bit.
+    const bool anti_windup = options_.anti_windup && clipped;
     auto deepens = [&](const Wrench<T>& du) {
       // du is dU (in v1 units for the first entry); u1 = v1 / tilt.
       const Wrench<T> dcmd = {du[0] / ev.tilt, du[1], du[2], du[3]};
@@ -362,7 +377,7 @@ class RoacController {
       for (int j = 0; j < 4; ++j) rate_a += ev.regressor[4 * j + i] * ev.s[j];
       rate_a = -gains_.gamma1[i] * rate_a;
       T rate_d = gains_.gamma2[i] * ev.s[i];
-      if (options_.anti_windup) {
+      if (anti_windup) {
         Wrench<T> du_a;
         for (int j = 0; j < 4; ++j) du_a[j] = ev.regressor[4 * j + i];
         if (observer && options_.observer.use_estimates) du_a[i] -= ev.d_hat[i];

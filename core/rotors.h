@@ -61,11 +61,17 @@ class RotorModel {
   template <typename T>
   Actuation<T> Apply(const Wrench<T>& commanded) const {
     Actuation<T> a;
+    Apply(commanded, &a);
+    return a;
+  }
+  // The same, written into *out (every field).
+  template <typename T>
+  void Apply(const Wrench<T>& commanded, Actuation<T>* out) const {
+    Actuation<T>& a = *out;
     a.commanded = commanded;
     a.w2_commanded = Allocate(commanded);
     for (int i = 0; i < 4; ++i) a.w2_applied[i] = Clamp(a.w2_commanded[i], T(w2_min_), T(w2_max_));
     a.applied = Mix(a.w2_applied);
-    return a;
   }
 
   double w2_min() const { return w2_min_; }

@@ -47,10 +47,14 @@ class BasicSettlingTracker {
     } else {
       const auto inside = abs_e <= half_width_;
       // Entered the band between (t_prev, e_prev) and (t, e): interpolate
-      // the crossing of the edge the previous sample was beyond.
-      const T edge = Select(e_prev_ > T(0), half_width_, -half_width_);
-      const T s = (e_prev_ - edge) / (e_prev_ - e);
-      const T entered = t_prev_ + s * (T(t) - t_prev_);
+      // the crossing of the edge the previous sample was beyond (only in a
+      // step where some lane enters: elsewhere the value is not selected).
+      T entered = settled_time_;
+      if (AnyTrue(inside && !inside_)) {
+        const T edge = Select(e_prev_ > T(0), half_width_, -half_width_);
+        const T s = (e_prev_ - edge) / (e_prev_ - e);
+        entered = t_prev_ + s * (T(t) - t_prev_);
+      }
       const T settled = Select(!inside, T(t), Select(!inside_, entered, settled_time_));
       settled_time_ = Select(active, settled, settled_time_);
       inside_ = (active && inside) || (!active && inside_);

@@ -4,7 +4,7 @@
 
 namespace quadtune {
 
-SignalSample Signal::Evaluate(double t) const {
+SignalSample Signal::EvaluateGeneral(double t) const {
   SignalSample s;
   s.value = constant;
   for (const Step& step : steps) {

@@ -33,10 +33,15 @@ struct Signal {
   std::vector<Step> steps;
   std::vector<Sinusoid> sinusoids;
 
-  SignalSample Evaluate(double t) const;
+  SignalSample Evaluate(double t) const {
+    if (steps.empty() && sinusoids.empty()) return {constant, 0.0, 0.0};  // the common set point
+    return EvaluateGeneral(t);
+  }
   double Value(double t) const { return Evaluate(t).value; }
   bool IsZero() const { return constant == 0.0 && steps.empty() && sinusoids.empty(); }
   static Signal Constant(double c) { return Signal{c, {}, {}}; }
+
+  SignalSample EvaluateGeneral(double t) const;  // what Evaluate does, for any signal
 };
 
 }  // namespace quadtune

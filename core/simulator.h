@@ -256,9 +256,12 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
     const typename Loop::Hold* hold_ptr = hold ? &*hold : nullptr;
 
     if (!cvode) {
-      Rk4Step(t, dt, &x, [&](double ts, const State& xs, State* xd, int stage) {
-        loop.Derivative(ts, xs, disc, mass, xd, stage == 0 ? &stage0 : &scratch, hold_ptr);
-      });
+      Rk4Step(
+          t, dt, &x,
+          [&](double ts, const State& xs, State* xd, int stage) {
+            loop.Derivative(ts, xs, disc, mass, xd, stage == 0 ? &stage0 : &scratch, hold_ptr);
+          },
+          (k + 1) * dt);  // the next step's t exactly: its signals are then memoised
       plant.Project(x.data());
     } else if constexpr (kScalar) {
       State xd;

@@ -33,9 +33,30 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
   EXPECT_GT(j["default_tune_peak_rss_mib"].get<double>(), 0.0);
   EXPECT_EQ(j["default_tune"]["evaluations"].get<long>(), 150);  // --quick: 30 particles x 5 generations
   EXPECT_GT(j["cvode_vs_rk4_time_ratio"].get<double>(), 0.0);
+  // pagmo2's comparison where bench/pagmo_bench was built: the same
+  // evaluations on both sides; null (never missing) elsewhere.
+  ASSERT_TRUE(j.contains("pagmo_ratio"));
+  if (!j["pagmo_ratio"].is_null()) {
+    EXPECT_GT(j["pagmo_ratio"].get<double>(), 0.0);
+    EXPECT_EQ(j["pagmo"]["quadtune_evaluations"].get<long>(), 150);
+    EXPECT_EQ(j["pagmo"]["pagmo_evaluations"].get<long>(), 150);
+    EXPECT_EQ(j["pagmo"]["pagmo_batch_evaluations"].get<long>(), 150);
+  }
+  for (const char* k : {"cpu", "cores", "instruction_set", "lanes"}) EXPECT_TRUE(j["machine"].contains(k)) << k;
+  fs::remove(json);
+}
+
+TEST(BenchCommand, WithoutThePagmoProgramTheRatioIsNull) {
+  const fs::path json = fs::temp_directory_path() / ("quadtune_bench_nopagmo_" + std::to_string(::getpid()) + ".json");
+  fs::remove(json);
+  const std::string command = std::string(QUADTUNE_BINARY_DIR) + "/quadtune bench --quick --configs " +
+                              QUADTUNE_SOURCE_DIR + "/configs --pagmo /nonexistent/pagmo_bench --json " +
+                              json.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_TRUE(j.contains("pagmo_ratio"));
   EXPECT_TRUE(j["pagmo_ratio"].is_null());
-  for (const char* k : {"cpu", "cores", "instruction_set", "lanes"}) EXPECT_TRUE(j["machine"].contains(k)) << k;
   fs::remove(json);
 }
 
