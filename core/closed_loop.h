@@ -75,6 +75,20 @@ class ClosedLoop {
              const std::array<Signal, 4>& references)
       : plant_(plant), controller_(controller), references_(references) {}
 
+  // Whether the controller reads Measurement::euler and euler_rates: an
+  // optional trait, true where a controller does not say
+  // (kReadsEulerAngles = false in GAC, which works on R itself).
+  static constexpr bool kControllerReadsEuler = [] {
+    if constexpr (requires { Controller::kReadsEulerAngles; })
+      return Controller::kReadsEulerAngles;
+    else
+      return true;
+  }();
+  // With false, the stages' measurements carry no Euler angles (left at 0):
+  // for a run where neither the controller nor a recorder reads them.
+  void set_measure_euler(bool on) { measure_euler_ = on; }
+  bool measure_euler() const { return measure_euler_; }
+
   const Plant& plant() const { return plant_; }
   const Controller& controller() const { return controller_; }
 
@@ -142,7 +156,9 @@ class ClosedLoop {
  private:
   // The in-place forms where the plant or controller has them, else a copy.
   void MeasureInto(const T* x, const DiscreteState& d, Measurement<T>* out) const {
-    if constexpr (requires { plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out); })
+    if constexpr (requires { plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out, true); })
+      plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out, measure_euler_);
+    else if constexpr (requires { plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out); })
       plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out);
     else
       *out = plant_.Measure(x, d.psi_previous, d.held_rotor_speeds);
@@ -166,6 +182,7 @@ class ClosedLoop {
   std::array<Signal, 4> references_;
   // Per run (a ClosedLoop is not shared between threads): the signals at
   // the last two distinct stage times.
+  bool measure_euler_ = true;
   mutable TimeMemo<ReferenceSample> reference_memo_;
   mutable TimeMemo<std::array<double, 4>> disturbance_memo_;
 };

@@ -10,6 +10,8 @@
 //   static constexpr int kStateSize;         // continuous controller states
 //   static constexpr int kNumOutputs;        // outputs that enter the cost
 //   static constexpr bool kUsesRotorSpeeds;  // reads Measurement::rotor_speeds
+//   static constexpr bool kReadsEulerAngles; // optional (true if absent): reads
+//                                            // Measurement::euler, euler_rates
 //   struct Evaluation { Wrench<T> command; ... };   // cached for Derivative
 //
 //   void SetInitialState(T* xc) const;

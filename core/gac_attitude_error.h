@@ -120,18 +120,26 @@ GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const Mat3<T>
 
   const Vec3<T> r{T(g.sensor.x), T(g.sensor.y), T(g.sensor.z)};
   const Mat3<T> rt = R.Transpose();
-  e.B = T(1);
+  // (3.59) B_i - 1 = -(1/alpha) ln((cos theta_i - x_i) / (1 + cos theta_i)),
+  // summed as one logarithm of the product of the arguments (each in
+  // (0, 1] on the feasible set, so the product neither overflows nor, short
+  // of the boundary, underflows): one Log a stage instead of one a cone.
+  T product = T(1);
+  Mask<T> outside = Mask<T>(false);  // some argument negative: B is not a number there
   for (int i = 0; i < g.num_cones; ++i) {
     const GacCone& cone = g.cones[i];
     const double cos_theta = std::cos(cone.theta);
     const Vec3<T> u = rt * Vec3<T>{T(cone.v.x), T(cone.v.y), T(cone.v.z)};  // R^T v_i
     const T x = Dot(r, u);
     e.cos_to_cone[i] = x;
-    // (3.59) B_i - 1 = -(1/alpha) ln((cos theta - x) / (1 + cos theta)).
-    e.B += (-1.0 / g.alpha) * Log((cos_theta - x) * (1.0 / (1.0 + cos_theta)));
+    const T argument = (cos_theta - x) * (1.0 / (1.0 + cos_theta));
+    outside = outside || !(argument >= T(0));
+    product = product * argument;
     // (3.61) e_RB_i = (R^T v)^ r / (alpha (x - cos theta)).
     e.e_RB += (T(1) / (g.alpha * (x - cos_theta))) * Cross(u, r);
   }
+  e.B = g.num_cones > 0 ? T(1) + (-1.0 / g.alpha) * Log(product) : T(1);
+  e.B = Select(outside, T(NAN), e.B);  // two violated cones must not cancel in the product
   e.Psi = e.A * e.B;
   e.e_R = e.B * e.e_RA + e.A * e.e_RB;  // (3.56)
   return e;

@@ -101,6 +101,7 @@ class GacController {
   static constexpr int kStateSize = 3;  // Delta_bar
   static constexpr int kNumOutputs = 1;
   static constexpr bool kUsesRotorSpeeds = false;
+  static constexpr bool kReadsEulerAngles = false;  // R and Omega only
   struct Evaluation {
     Wrench<T> command{};
     Vec3<T> e_R{};  // cached for the adaptation law

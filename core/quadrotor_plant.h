@@ -162,17 +162,24 @@ class QuadrotorPlant {
     return y;
   }
   // The same, written into *out (every field): no temporary to copy.
+  // with_euler = false leaves the Euler angles and their rates at 0, for a
+  // controller that never reads them (their trigonometry is most of this).
   template <typename T>
   void Measure(const T* x, const T& psi_previous, const std::array<T, 4>& held_rotor_speeds,
-               Measurement<T>* out) const {
+               Measurement<T>* out, bool with_euler = true) const {
     Measurement<T>& y = *out;
     y.position = {x[kPosition], x[kPosition + 1], x[kPosition + 2]};
     y.velocity = {x[kVelocity], x[kVelocity + 1], x[kVelocity + 2]};
     y.rotation = Rotation(x);
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
-    y.euler = EulerFromRotation(y.rotation);
-    y.euler.z = psi_previous + WrapToPi(y.euler.z - psi_previous);
-    y.euler_rates = EulerRatesFromRotation(y.rotation, y.body_rates);
+    if (with_euler) {
+      y.euler = EulerFromRotation(y.rotation);
+      y.euler.z = psi_previous + WrapToPi(y.euler.z - psi_previous);
+      y.euler_rates = EulerRatesFromRotation(y.rotation, y.body_rates);
+    } else {
+      y.euler = {T(0), T(0), T(0)};
+      y.euler_rates = {T(0), T(0), T(0)};
+    }
     y.net_rotor_speed = T(0);
     for (int i = 0; i < 4; ++i) {
       y.rotor_speeds[i] = has_motor_lag() ? x[kRotors + i] : held_rotor_speeds[i];

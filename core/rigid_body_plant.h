@@ -113,14 +113,31 @@ class RigidBodyPlant {
   }
 
   template <typename T>
-  Measurement<T> Measure(const T* x, const T& psi_previous, const std::array<T, 4>&) const {
+  Measurement<T> Measure(const T* x, const T& psi_previous, const std::array<T, 4>& held) const {
     Measurement<T> y;
+    Measure(x, psi_previous, held, &y);
+    return y;
+  }
+  // The same, written into *out; with_euler = false leaves the Euler angles
+  // and rates at 0 (GAC never reads them).
+  template <typename T>
+  void Measure(const T* x, const T& psi_previous, const std::array<T, 4>&, Measurement<T>* out,
+               bool with_euler = true) const {
+    Measurement<T>& y = *out;
+    y.position = {T(0), T(0), T(0)};
+    y.velocity = {T(0), T(0), T(0)};
     y.rotation = Rotation(x);
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
-    y.euler = EulerFromRotation(y.rotation);
-    y.euler.z = psi_previous + WrapToPi(y.euler.z - psi_previous);
-    y.euler_rates = EulerRatesFromRotation(y.rotation, y.body_rates);
-    return y;
+    if (with_euler) {
+      y.euler = EulerFromRotation(y.rotation);
+      y.euler.z = psi_previous + WrapToPi(y.euler.z - psi_previous);
+      y.euler_rates = EulerRatesFromRotation(y.rotation, y.body_rates);
+    } else {
+      y.euler = {T(0), T(0), T(0)};
+      y.euler_rates = {T(0), T(0), T(0)};
+    }
+    y.rotor_speeds = {T(0), T(0), T(0), T(0)};
+    y.net_rotor_speed = T(0);
   }
 
   ActuatorCostConstants ActuatorCost() const { return {0.0, 0.0, 0.0}; }

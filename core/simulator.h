@@ -141,7 +141,12 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   constexpr int kOut = Controller::kNumOutputs;
   const auto wall_start = std::chrono::steady_clock::now();
 
-  const Loop loop(plant, controller, references);
+  Loop loop(plant, controller, references);
+  // Euler angles only where something reads them: the controller, or the
+  // recorded trajectory (GAC's tuning runs skip their trigonometry).
+  const bool record = options.record_every > 0;
+  const bool euler = Loop::kControllerReadsEuler || record;
+  loop.set_measure_euler(euler);
   State x;
   typename Loop::DiscreteState disc;
   loop.SetInitialState(initial, &x, &disc);
@@ -160,7 +165,6 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
     r.output_names = controller.OutputNames();
     r.integral_names = Loop::CostLayout::Names(r.output_names);
   }
-  const bool record = options.record_every > 0;
   if constexpr (kScalar) {
     if (record) results[0].trajectory.columns = TrajectoryColumns(loop);
   }
@@ -190,7 +194,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   auto after_step = [&](const State& state, const typename Loop::Stage& s0) {
     // Held quantities for the next step: the unwrapped yaw and the rotor
     // speeds applied over this step (ideal motor).
-    disc.psi_previous = plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
+    if (euler) disc.psi_previous = plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
     for (int i = 0; i < 4; ++i) disc.held_rotor_speeds[i] = Sqrt(s0.actuation.w2_applied[i]);
   };
 

@@ -129,6 +129,52 @@ TEST(GacAttitudeError, BarrierGrowsWithoutBoundAtAConeEdge) {
   EXPECT_GT(previous, 2.55);
 }
 
+// B is computed as one logarithm of the product of the cones' arguments;
+// the truth is (3.59) summed cone by cone with std::log.
+TEST(GacAttitudeError, BarrierEqualsTheSumOfThePerConeTerms) {
+  const GacGeometry g = PublishedGeometry();
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Mat3<double> r = FeasibleAttitude(g, &rng);
+    const auto e = EvaluateGacAttitudeError(g, r);
+    double b = 1.0;
+    for (int i = 0; i < g.num_cones; ++i) {
+      const double c = std::cos(g.cones[i].theta);
+      b -= std::log((c - e.cos_to_cone[i]) / (1.0 + c)) / g.alpha;
+    }
+    EXPECT_NEAR(e.B, b, 1e-14 * b) << "trial " << trial;
+  }
+}
+
+// Outside the feasible set B is not a number, also where two violated cones'
+// negative arguments would make a positive product.
+TEST(GacAttitudeError, BarrierIsNotANumberWhereAnyConeIsViolated) {
+  // Two overlapping 40 deg cones 20 deg apart (the published cones are
+  // disjoint, so no attitude violates two of them), and a third far away.
+  GacGeometry g = PublishedGeometry();
+  const double d = 20.0 * M_PI / 180.0, th = 40.0 * M_PI / 180.0;
+  g.num_cones = 3;
+  g.cones[0] = {{1.0, 0.0, 0.0}, th};
+  g.cones[1] = {{std::cos(d), std::sin(d), 0.0}, th};
+  g.cones[2] = {{0.0, 0.0, -1.0}, th};
+  std::mt19937_64 rng(5);
+  int seen[5] = {0, 0, 0, 0, 0};
+  for (int trial = 0; trial < 20000 && (seen[1] == 0 || seen[2] == 0); ++trial) {
+    const Mat3<double> r = RandomRotation(&rng);
+    const auto e = EvaluateGacAttitudeError(g, r);
+    int violated = 0;
+    for (int i = 0; i < g.num_cones; ++i) violated += e.cos_to_cone[i] > std::cos(g.cones[i].theta);
+    ++seen[violated];
+    if (violated == 0) {
+      EXPECT_TRUE(std::isfinite(e.B));
+    } else {
+      EXPECT_TRUE(std::isnan(e.B)) << violated << " cones violated, B = " << e.B;
+    }
+  }
+  EXPECT_GT(seen[1], 0);
+  EXPECT_GT(seen[2], 0);  // the case a product could hide
+}
+
 TEST(GacAttitudeError, AttitudeAngleIsTheRotationAngleOfRdTransposeR) {
   GacGeometry g;
   g.R_d = Exp(Vec3<double>{0.0, 0.0, M_PI / 2});

@@ -208,6 +208,21 @@ TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) 
   ExpectLanesMatchScalar(full.scenario, Spread(full.controller, {"k_R", "k_Omega", "c"}, gains));
 }
 
+// A run that records computes the Euler angles for its trajectory; GAC's
+// tuning runs skip them (GAC never reads them). Neither may change a number.
+TEST(Lanes, RecordingATrajectoryChangesNoResultForGacOrRoac) {
+  for (const char* name : {"gac_tune.yaml", "roac_setpoint.yaml"}) {
+    const cli::RunConfig rc = Config(name, {"simulation.horizon=1.0"});
+    SimulationOptions quiet = rc.scenario.simulation, recording = quiet;
+    quiet.record_every = 0;
+    recording.record_every = 7;
+    const SimulationResult a = SimulateScenario(rc.scenario, rc.controller, recording);
+    const SimulationResult b = SimulateScenario(rc.scenario, rc.controller, quiet);
+    EXPECT_FALSE(a.trajectory.rows.empty()) << name;
+    ExpectSameResult(a, b, name);
+  }
+}
+
 TEST(Lanes, BaselineLanesEqualTheScalarPathInSampledModeIncludingDivergence) {
   const cli::RunConfig rc = Config("baseline_tune.yaml", {"simulation.horizon=1.0", "simulation.control.mode=sampled"});
   const int diverged = ExpectLanesMatchScalar(
