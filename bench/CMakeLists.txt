@@ -15,3 +15,9 @@ if(Pagmo_FOUND)
 else()
   message(STATUS "pagmo2 not found: no pagmo comparison (bench reports pagmo_ratio: null)")
 endif()
+
+# Flops per closed-loop step, counted on an instrumented scalar type (no
+# hardware counters needed); `quadtune bench` runs it as a child.
+add_executable(flop_count flop_count.cc)
+target_link_libraries(flop_count PRIVATE quadtune::cli)
+target_compile_definitions(flop_count PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,8 @@
 //   generations, 10 s at 1 kHz) in a child process: wall time, peak RSS and
 //   the fraction of it spent outside cost evaluation (PSO bookkeeping);
 //   RK4 against CVODE at equal accuracy on one scenario;
+//   flops per step, counted by bench/flop_count (a child), and the
+//   fraction of the FMA peak the measured ns per step reach;
 //   pagmo2's pso_gen on the same cost and evaluations, from
 //   bench/pagmo_bench run as a child (pagmo2 is an optional, benchmark-only
 //   dependency this command does not link: null where it was not built).
@@ -195,22 +197,24 @@ CvodeFigures CompareCvode(const RunConfig& rc, double budget_s) {
   return f;
 }
 
-// pagmo2's comparison (bench/pagmo_bench.cc), run as a child: null when it
-// was not built (libpagmo-dev missing) or failed, with the reason.
-nlohmann::ordered_json RunPagmoBench(const std::string& given, const std::string& config,
-                                     const std::vector<std::string>& overrides, std::string* why) {
+// A helper program of bench/ (pagmo_bench, flop_count) run as a child, its
+// one JSON object parsed: null when it was not built or failed, with why.
+// `given` overrides where it is looked for: bench/NAME beside this
+// executable (the build tree's layout).
+nlohmann::ordered_json RunHelperProgram(const std::string& name, const std::string& given,
+                                        std::vector<std::string> args, std::string* why) {
   std::string path = given;
   if (path.empty()) {
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) path = (self.parent_path() / "bench" / "pagmo_bench").string();
+    if (!ec) path = (self.parent_path() / "bench" / name).string();
   }
   if (path.empty() || !std::filesystem::exists(path)) {
-    *why = "pagmo_bench not built (install libpagmo-dev and rebuild)";
+    *why = name + " not built";
     return nullptr;
   }
-  std::vector<std::string> words = {path, config};
-  words.insert(words.end(), overrides.begin(), overrides.end());
+  std::vector<std::string> words = {path};
+  words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -242,6 +246,15 @@ nlohmann::ordered_json RunPagmoBench(const std::string& given, const std::string
   return nullptr;
 }
 
+// The clock /proc/cpuinfo reports (MHz), 0 if none.
+double CpuMegahertz() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("cpu MHz", 0) == 0) return std::atof(line.substr(line.find(':') + 1).c_str());
+  return 0.0;
+}
+
 }  // namespace
 
 int RunBench(const BenchArgs& args) {
@@ -257,7 +270,8 @@ int RunBench(const BenchArgs& args) {
   j["machine"] = {{"cpu", CpuModel()},
                   {"cores", std::thread::hardware_concurrency()},
                   {"instruction_set", InstructionSetName()},
-                  {"lanes", lanes}};
+                  {"lanes", lanes},
+                  {"cpu_mhz", CpuMegahertz()}};
 
   // 1. The reference tuning first, in a child, while this process is small.
   std::vector<std::string> tune_overrides = {horizon};
@@ -318,8 +332,30 @@ int RunBench(const BenchArgs& args) {
                        {"cvode_final_state_error", cvode.cvode_error},
                        {"cvode_relative_tolerance", cvode.relative_tolerance},
                        {"equal_accuracy_reached", cvode.matched}};
-  std::string pagmo_why;
-  const nlohmann::ordered_json pagmo = RunPagmoBench(args.pagmo, dir + "/roac_setpoint.yaml", tune_overrides, &pagmo_why);
+  std::string pagmo_why, flops_why;
+  std::vector<std::string> pagmo_args = {dir + "/roac_setpoint.yaml"};
+  pagmo_args.insert(pagmo_args.end(), tune_overrides.begin(), tune_overrides.end());
+  nlohmann::ordered_json pagmo = RunHelperProgram("pagmo_bench", args.pagmo, pagmo_args, &pagmo_why);
+  if (pagmo.is_null() && args.pagmo.empty()) pagmo_why += " (install libpagmo-dev and rebuild)";
+
+  // 5. Flops per step, counted (bench/flop_count), against the peak: the
+  // clock x lanes x 2 FMA pipes x 2 flops per FMA (the build contracts no
+  // FMA, so twice what the arithmetic here can reach).
+  const nlohmann::ordered_json flops = RunHelperProgram("flop_count", "", {dir}, &flops_why);
+  const double mhz = CpuMegahertz();
+  const double peak_gflops = mhz * 1e-3 * lanes * 4.0;
+  if (!flops.is_null()) {
+    const double roac_gflops = flops["roac"].get<double>() / roac_steps.lane_ns;
+    const double gac_gflops = flops["gac"].get<double>() / gac_steps.lane_ns;
+    j["flops_per_step"] = {{"roac", flops["roac"]}, {"gac", flops["gac"]}};
+    j["gflops_per_core"] = {{"roac", roac_gflops}, {"gac", gac_gflops}};
+    j["peak_gflops_per_core"] = peak_gflops > 0.0 ? nlohmann::ordered_json(peak_gflops) : nlohmann::ordered_json();
+    j["peak_fraction"] = peak_gflops > 0.0 ? nlohmann::ordered_json{{"roac", roac_gflops / peak_gflops},
+                                                                     {"gac", gac_gflops / peak_gflops}}
+                                           : nlohmann::ordered_json();
+  } else {
+    j["flops_per_step"] = nullptr;
+  }
   j["pagmo_ratio"] = pagmo.is_null() ? nlohmann::ordered_json() : pagmo["pagmo_ratio"];
   j["pagmo"] = pagmo;
 
@@ -337,7 +373,20 @@ int RunBench(const BenchArgs& args) {
             << 100.0 * j["pso_overhead_fraction"].get<double>() << " %\n"
             << "  CVODE/RK4 time at equal accuracy " << cvode.cvode_s / cvode.rk4_s << " (rtol "
             << cvode.relative_tolerance << (cvode.matched ? "" : ", RK4's accuracy not reached") << ")\n"
-            << "  pagmo2    ";
+            << "  flops     ";
+  if (flops.is_null()) {
+    std::cout << flops_why << "\n";
+  } else {
+    std::cout << "per step ROAC " << flops["roac"].get<double>() << ", GAC " << flops["gac"].get<double>() << ": "
+              << j["gflops_per_core"]["roac"].get<double>() << " and " << j["gflops_per_core"]["gac"].get<double>()
+              << " GFLOP/s per core";
+    if (peak_gflops > 0.0)
+      std::cout << ", " << 100.0 * j["peak_fraction"]["roac"].get<double>() << " % and "
+                << 100.0 * j["peak_fraction"]["gac"].get<double>() << " % of the " << peak_gflops
+                << " GFLOP/s FMA peak";
+    std::cout << "\n";
+  }
+  std::cout << "  pagmo2    ";
   if (pagmo.is_null()) {
     std::cout << pagmo_why << " (pagmo_ratio: null)\n";
   } else {

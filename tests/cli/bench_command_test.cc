@@ -43,6 +43,16 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
     EXPECT_EQ(j["pagmo"]["pagmo_batch_evaluations"].get<long>(), 150);
   }
   for (const char* k : {"cpu", "cores", "instruction_set", "lanes"}) EXPECT_TRUE(j["machine"].contains(k)) << k;
+  // Counted flops (where bench/flop_count is built): at least RK4's own
+  // arithmetic, 12 flops per state a step (three stage sums x + c k at 2
+  // each, and the final x + h/6 (k1 + 2 (k2 + k3) + k4) at 6), for the
+  // 59 states of ROAC on the full plant and the 27 of GAC on the rigid body.
+  ASSERT_TRUE(j.contains("flops_per_step"));
+  if (!j["flops_per_step"].is_null()) {
+    EXPECT_GT(j["flops_per_step"]["roac"].get<double>(), 12.0 * 59);
+    EXPECT_GT(j["flops_per_step"]["gac"].get<double>(), 12.0 * 27);
+    EXPECT_GT(j["gflops_per_core"]["roac"].get<double>(), 0.0);
+  }
   fs::remove(json);
 }
 
