@@ -6,6 +6,7 @@
 #include <array>
 
 #include "core/linalg.h"
+#include "core/so3.h"
 #include "core/signal.h"
 
 namespace quadtune {
@@ -25,6 +26,22 @@ struct Measurement {
   std::array<T, 4> rotor_speeds{};
   T net_rotor_speed{};  // Omega_r = sum_i s_i w_i
 };
+
+// Fills y's Euler angles (psi unwrapped against psi_previous) and their
+// rates from y.rotation and y.body_rates; with with_euler = false leaves
+// them at 0, for a run where nothing reads them (their trigonometry is most
+// of a measurement's cost).
+template <typename T>
+void SetEulerAngles(const T& psi_previous, bool with_euler, Measurement<T>* y) {
+  if (with_euler) {
+    y->euler = EulerFromRotation(y->rotation);
+    y->euler.z = psi_previous + WrapToPi(y->euler.z - psi_previous);
+    y->euler_rates = EulerRatesFromRotation(y->rotation, y->body_rates);
+  } else {
+    y->euler = {T(0), T(0), T(0)};
+    y->euler_rates = {T(0), T(0), T(0)};
+  }
+}
 
 // References for the four regulated outputs z, phi, theta, psi, sampled at
 // one time (shared by every lane).

@@ -161,6 +161,14 @@ class QuadrotorPlant {
     Measure(x, psi_previous, held_rotor_speeds, &y);
     return y;
   }
+  // Measure(x, psi_previous, ...).euler.z alone, bit for bit: the unwrapped
+  // yaw the simulator holds between steps, for one atan2 instead of a
+  // whole measurement.
+  template <typename T>
+  T UnwrappedYaw(const T* x, const T& psi_previous) const {
+    const T yaw = Atan2(x[kRotation + 3], x[kRotation + 0]);  // atan2(R10, R00), as EulerFromRotation
+    return psi_previous + WrapToPi(yaw - psi_previous);
+  }
   // The same, written into *out (every field): no temporary to copy.
   // with_euler = false leaves the Euler angles and their rates at 0, for a
   // controller that never reads them (their trigonometry is most of this).
@@ -172,14 +180,7 @@ class QuadrotorPlant {
     y.velocity = {x[kVelocity], x[kVelocity + 1], x[kVelocity + 2]};
     y.rotation = Rotation(x);
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
-    if (with_euler) {
-      y.euler = EulerFromRotation(y.rotation);
-      y.euler.z = psi_previous + WrapToPi(y.euler.z - psi_previous);
-      y.euler_rates = EulerRatesFromRotation(y.rotation, y.body_rates);
-    } else {
-      y.euler = {T(0), T(0), T(0)};
-      y.euler_rates = {T(0), T(0), T(0)};
-    }
+    SetEulerAngles(psi_previous, with_euler, &y);
     y.net_rotor_speed = T(0);
     for (int i = 0; i < 4; ++i) {
       y.rotor_speeds[i] = has_motor_lag() ? x[kRotors + i] : held_rotor_speeds[i];

@@ -118,6 +118,14 @@ class RigidBodyPlant {
     Measure(x, psi_previous, held, &y);
     return y;
   }
+  // Measure(x, psi_previous, ...).euler.z alone, bit for bit: the unwrapped
+  // yaw the simulator holds between steps, for one atan2 instead of a
+  // whole measurement.
+  template <typename T>
+  T UnwrappedYaw(const T* x, const T& psi_previous) const {
+    const T yaw = Atan2(x[kRotation + 3], x[kRotation + 0]);  // atan2(R10, R00), as EulerFromRotation
+    return psi_previous + WrapToPi(yaw - psi_previous);
+  }
   // The same, written into *out; with_euler = false leaves the Euler angles
   // and rates at 0 (GAC never reads them).
   template <typename T>
@@ -128,14 +136,7 @@ class RigidBodyPlant {
     y.velocity = {T(0), T(0), T(0)};
     y.rotation = Rotation(x);
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
-    if (with_euler) {
-      y.euler = EulerFromRotation(y.rotation);
-      y.euler.z = psi_previous + WrapToPi(y.euler.z - psi_previous);
-      y.euler_rates = EulerRatesFromRotation(y.rotation, y.body_rates);
-    } else {
-      y.euler = {T(0), T(0), T(0)};
-      y.euler_rates = {T(0), T(0), T(0)};
-    }
+    SetEulerAngles(psi_previous, with_euler, &y);
     y.rotor_speeds = {T(0), T(0), T(0), T(0)};
     y.net_rotor_speed = T(0);
   }

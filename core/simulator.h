@@ -194,7 +194,12 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   auto after_step = [&](const State& state, const typename Loop::Stage& s0) {
     // Held quantities for the next step: the unwrapped yaw and the rotor
     // speeds applied over this step (ideal motor).
-    if (euler) disc.psi_previous = plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
+    if (euler) {
+      if constexpr (requires { plant.UnwrappedYaw(state.data(), disc.psi_previous); })
+        disc.psi_previous = plant.UnwrappedYaw(state.data(), disc.psi_previous);
+      else
+        disc.psi_previous = plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
+    }
     for (int i = 0; i < 4; ++i) disc.held_rotor_speeds[i] = Sqrt(s0.actuation.w2_applied[i]);
   };
 

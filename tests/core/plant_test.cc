@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "core/baseline_controller.h"
 #include "core/simulator.h"
 #include "tests/core/test_controllers.h"
@@ -56,6 +58,25 @@ TEST(QuadrotorPlant, TorqueFreeRigidBodyConservesEnergyAndAngularMomentum) {
   // Orthogonality of R straight from the state (not through Euler angles).
   const Mat3<double> rot = QuadrotorPlant::Rotation(r.final_state.data());
   EXPECT_LE((ToEigen(rot).transpose() * ToEigen(rot) - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+}
+
+// The simulator holds the unwrapped yaw between steps through
+// UnwrappedYaw, which must be Measure's euler.z exactly (the next step's
+// measurements unwrap against it), whatever the attitude and the previous
+// yaw (several turns away included).
+TEST(QuadrotorPlant, UnwrappedYawIsTheMeasuredYawBitForBit) {
+  const QuadrotorPlant plant(VehicleParams{}, {}, {});
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), turns(-20.0, 20.0);
+  std::array<double, QuadrotorPlant::kStateSize> x{};
+  const std::array<double, 4> held = {250.0, 250.0, 250.0, 250.0};
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Mat3<double> r = RotationFromEuler(angle(rng), 0.5 * angle(rng), angle(rng));
+    for (int k = 0; k < 9; ++k) x[QuadrotorPlant::kRotation + k] = r.m[k];
+    const double psi_previous = turns(rng);
+    EXPECT_EQ(plant.UnwrappedYaw(x.data(), psi_previous), plant.Measure(x.data(), psi_previous, held).euler.z)
+        << "trial " << trial;
+  }
 }
 
 TEST(QuadrotorPlant, ZeroThrustFallsAsAParabola) {
