@@ -61,6 +61,7 @@ class ClosedLoop {
     ReferenceSample reference;
     Evaluation evaluation;
     Actuation<T> actuation;
+    std::array<T, Controller::kNumOutputs> outputs{};  // the regulated outputs of `truth`
   };
 
   // In sampled-data mode the controller's command and state derivative are
@@ -133,10 +134,10 @@ class ClosedLoop {
         disturbance_memo_.Get(t, [this](double ts) { return plant_.disturbance().Evaluate(ts); });
     plant_.Derivative(t, x.data(), s.actuation, mp, disturbance, xdot->data());
     // The cost measures the true response, not what the sensors reported.
-    const auto outputs = controller_.Outputs(s.truth);
+    s.outputs = controller_.Outputs(s.truth);
     const auto refs = controller_.OutputReferences(s.reference);
     RunningCostIntegrands<Controller::kNumOutputs>(
-        t, s.actuation, plant_.ActuatorCost(), plant_.TrimThrust(mp), outputs, refs,
+        t, s.actuation, plant_.ActuatorCost(), plant_.TrimThrust(mp), s.outputs, refs,
         xdot->data() + kCostOffset);
   }
 

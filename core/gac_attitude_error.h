@@ -100,9 +100,27 @@ struct GacAttitudeError {
   std::array<T, kMaxGacCones> cos_to_cone{};
 };
 
-// Evaluates (3.55)-(3.61) at R.
+// cos(theta_i) of every cone (0 beyond num_cones): configuration, so a
+// controller computes it once rather than at every evaluation.
+inline std::array<double, kMaxGacCones> GacConeCosines(const GacGeometry& g) {
+  std::array<double, kMaxGacCones> c{};
+  for (int i = 0; i < g.num_cones; ++i) c[i] = std::cos(g.cones[i].theta);
+  return c;
+}
+
+// Evaluates (3.55)-(3.61) at R; `cone_cosines` = GacConeCosines(g).
+template <typename T>
+GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const std::array<double, kMaxGacCones>& cone_cosines,
+                                             const Mat3<T>& R);
+
 template <typename T>
 GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const Mat3<T>& R) {
+  return EvaluateGacAttitudeError(g, GacConeCosines(g), R);
+}
+
+template <typename T>
+GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const std::array<double, kMaxGacCones>& cone_cosines,
+                                             const Mat3<T>& R) {
   GacAttitudeError<T> e;
   const Vec3<T> G{T(g.G.x), T(g.G.y), T(g.G.z)};
   const Mat3<T> rd_t = [&] {
@@ -128,7 +146,7 @@ GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const Mat3<T>
   Mask<T> outside = Mask<T>(false);  // some argument negative: B is not a number there
   for (int i = 0; i < g.num_cones; ++i) {
     const GacCone& cone = g.cones[i];
-    const double cos_theta = std::cos(cone.theta);
+    const double cos_theta = cone_cosines[i];
     const Vec3<T> u = rt * Vec3<T>{T(cone.v.x), T(cone.v.y), T(cone.v.z)};  // R^T v_i
     const T x = Dot(r, u);
     e.cos_to_cone[i] = x;

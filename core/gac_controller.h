@@ -126,7 +126,7 @@ class GacController {
 
   Evaluation Evaluate(double, const Measurement<T>& y, const ReferenceSample& r, const T* xc) const {
     Evaluation ev;
-    const GacAttitudeError<T> err = EvaluateGacAttitudeError(settings_.geometry, y.rotation);
+    const GacAttitudeError<T> err = EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
     ev.e_R = err.e_R;
     const Vec3<T>& omega = y.body_rates;  // e_Omega = Omega (Omega_d = 0)
     const Vec3<T> j_omega = CwiseProduct(Inertia(), omega);
@@ -169,7 +169,7 @@ class GacController {
   }
   void Columns(const Measurement<T>& y, const ReferenceSample&, const T* xc, const Evaluation&,
                std::vector<double>* out) const {
-    const GacAttitudeError<T> err = EvaluateGacAttitudeError(settings_.geometry, y.rotation);
+    const GacAttitudeError<T> err = EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
     out->push_back(err.Psi);
     out->push_back(err.A);
     out->push_back(err.B);
@@ -194,6 +194,7 @@ class GacController {
   VehicleParams model_;
   GacGains<T> gains_;
   GacSettings settings_;
+  std::array<double, kMaxGacCones> cone_cosines_ = GacConeCosines(settings_.geometry);
 };
 
 }  // namespace quadtune

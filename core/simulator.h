@@ -181,8 +181,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
 
   // Called after the first evaluation of each step (at the step's start).
   auto observe = [&](long k, double t, const State& state, const typename Loop::Stage& s, const M& on) {
-    const auto outputs = controller.Outputs(s.truth);
-    for (int j = 0; j < kOut; ++j) responses[j].Add(t, outputs[j], on);
+    for (int j = 0; j < kOut; ++j) responses[j].Add(t, s.outputs[j], on);  // Outputs(s.truth), computed once
     T peak = peak_rotor_speed;
     for (int i = 0; i < 4; ++i) peak = FMax(peak, Sqrt(Abs(s.actuation.w2_commanded[i])));
     peak_rotor_speed = Select(on, peak, peak_rotor_speed);
