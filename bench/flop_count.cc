@@ -71,6 +71,7 @@ struct LaneOps<counting::Counted> {
   static constexpr int kWidth = 1;
   static T Select(const M& m, const T& a, const T& b) { return m.b ? a : b; }
   static T Abs(const T& x) { return T(std::fabs(x.v)); }
+  static M SignBit(const T& x) { return M(std::signbit(x.v)); }
   static T Sqrt(const T& x) { return ++counting::g_flops, T(std::sqrt(x.v)); }
   static T Round(const T& x) { return T(std::nearbyint(x.v)); }
   static M IsFinite(const T& x) { return M(std::isfinite(x.v)); }

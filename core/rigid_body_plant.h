@@ -103,7 +103,10 @@ class RigidBodyPlant {
     } else {
       torque += Vec3<T>{T(d[1]), T(d[2]), T(d[3])};
     }
-    for (int i = 0; i < 3; ++i) xdot[kBodyRates + i] = torque[i] / inertia[i];  // (3.46)
+    // The inertia is this step's constant, shared by every lane: its
+    // reciprocal is formed once in double, and a multiply replaces a
+    // division (a SIMD division costs several multiplies' throughput).
+    for (int i = 0; i < 3; ++i) xdot[kBodyRates + i] = torque[i] * (1.0 / mass.inertia[i]);
   }
 
   template <typename T>

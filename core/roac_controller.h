@@ -476,11 +476,15 @@ class RoacController {
     const T jr = T(model_.Jr);
     const Wrench<T>& u = act.applied;
     // (f + g1 u) rows 2, 4, 6, 8: -g + c_phi c_theta u1 / m and -(J^-1 C eta') + J^-1 tau.
+    // 1/H: from the nominal model's constants (formed in double, so a
+    // multiply instead of a SIMD division) or from the estimates.
+    Vec4<T> inv_a;
+    for (int k = 0; k < 4; ++k) inv_a[k] = o.use_estimates ? T(1) / a[k] : T(1.0 / NominalParameters()[k]);
     const Vec4<T> f = {
-        y.rotation(2, 2) * u[0] / a[0] - model_.g,  // c_phi c_theta = R22
-        ((a[2] - a[3]) * q * r - jr * q * omega_r + u[1]) / a[1],
-        ((a[3] - a[1]) * r * p + jr * p * omega_r + u[2]) / a[2],
-        ((a[1] - a[2]) * p * q + u[3]) / a[3],
+        y.rotation(2, 2) * u[0] * inv_a[0] - model_.g,  // c_phi c_theta = R22
+        ((a[2] - a[3]) * q * r - jr * q * omega_r + u[1]) * inv_a[1],
+        ((a[3] - a[1]) * r * p + jr * p * omega_r + u[2]) * inv_a[2],
+        ((a[1] - a[2]) * p * q + u[3]) * inv_a[3],
     };
     for (int j = 0; j < 4; ++j) {
       const double l1 = o.l1[j], l2 = o.l2[j], w2 = o.frequency[j] * o.frequency[j];

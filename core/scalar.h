@@ -21,7 +21,7 @@
 namespace quadtune {
 
 // The per-type backend. Each specialisation provides, for its scalar T and
-// mask type M: Select(M, T, T), Abs, Sqrt, Round (to nearest, ties to
+// mask type M: Select(M, T, T), Abs, SignBit, Sqrt, Round (to nearest, ties to
 // even), IsFinite, Any(M), All(M), Frexp (mantissa in [0.5, 1) and the
 // exponent as a T, for positive normal numbers), Pow2 (2^k for integral k
 // in [-1022, 1023]), Get(T, lane), GetMask(M, lane) and kWidth.
@@ -33,6 +33,7 @@ struct LaneOps<double> {
   static constexpr int kWidth = 1;
   static double Select(bool mask, double a, double b) { return mask ? a : b; }
   static double Abs(double x) { return std::fabs(x); }
+  static bool SignBit(double x) { return std::signbit(x); }
   static double Sqrt(double x) { return std::sqrt(x); }
   static double Round(double x) { return std::nearbyint(x); }
   static bool IsFinite(double x) { return std::isfinite(x); }
@@ -92,10 +93,11 @@ inline T Max(const T& a, const T& b) { return Select(a > b, a, b); }
 // std::fmax's rule: a NaN argument loses to a number.
 template <typename T>
 inline T FMax(const T& a, const T& b) { return Select((b > a) || (a != a), b, a); }
-// True where x is negative, -0 included.
+// True where x's sign bit is set: negative numbers, -0 and negative NaNs
+// (a bit test: no arithmetic, in particular no division).
 template <typename T>
 inline Mask<T> SignBit(const T& x) {
-  return (x < T(0)) || ((x == T(0)) && (T(1) / x < T(0)));
+  return LaneOps<T>::SignBit(x);
 }
 // |magnitude| with the sign of `sign`.
 template <typename T>

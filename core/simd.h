@@ -126,6 +126,10 @@ struct LaneOps<xsimd::batch<double, A>> {
   static constexpr int kWidth = static_cast<int>(T::size);
   static T Select(const M& m, const T& a, const T& b) { return xsimd::select(m, a, b); }
   static T Abs(const T& x) { return xsimd::abs(x); }
+  static M SignBit(const T& x) {
+    using I = xsimd::batch<int64_t, A>;
+    return xsimd::bool_cast(xsimd::bitwise_cast<I>(x) < I(int64_t{0}));
+  }
   static T Sqrt(const T& x) { return xsimd::sqrt(x); }
   static T Round(const T& x) { return xsimd::nearbyint(x); }
   static M IsFinite(const T& x) { return xsimd::isfinite(x); }
