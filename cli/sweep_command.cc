@@ -232,6 +232,10 @@ int RunSweep(const SweepArgs& args) {
       LoadSweepConfig(load["config"].get<std::string>(), load["overrides"].get<std::vector<std::string>>());
   if (mpi.root() && args.resume.empty()) {
     dir = PrepareOutputDir(args.out, args.force, "sweep");
+    // A new sweep (not --resume) into a used folder (--force) starts over:
+    // points left there by another sweep were made with another config and
+    // must not be taken as this one's.
+    fs::remove_all(dir / "points");
     WriteFileAtomic(dir / "sweep.json",
                     nlohmann::ordered_json{{"config", fs::absolute(args.config).string()}, {"overrides", args.overrides}}
                             .dump(2) + "\n");

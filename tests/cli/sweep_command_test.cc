@@ -80,6 +80,27 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
   fs::remove_all(partial);
 }
 
+// --force writes a new sweep into a used folder: the points already there
+// came from another config and must be run again, not reused.
+TEST(SweepCommand, ANewSweepWithForceRunsEveryPointAgain) {
+  const fs::path dir = FreshDir("sweep_force");
+  SweepArgs first;
+  first.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/sweep_small.yaml";
+  first.out = dir.string();
+  first.quiet = true;
+  ASSERT_EQ(RunSweep(first), 0);
+  const nlohmann::json before = nlohmann::json::parse(ReadFile(dir / "table.json"));
+  SweepArgs second = first;
+  second.force = true;
+  const long evaluations = 2 * before["rows"][0]["evaluations"].get<long>();  // whole generations
+  second.overrides = {"tuning.max_evaluations=" + std::to_string(evaluations)};
+  ASSERT_EQ(RunSweep(second), 0);
+  const nlohmann::json after = nlohmann::json::parse(ReadFile(dir / "table.json"));
+  ASSERT_EQ(after["rows"].size(), before["rows"].size());
+  for (const auto& row : after["rows"]) EXPECT_EQ(row["evaluations"].get<long>(), evaluations);
+  fs::remove_all(dir);
+}
+
 TEST(SweepCommand, BadSweepConfigsAreLocatedErrors) {
   const fs::path dir = FreshDir("sweep_bad");
   fs::create_directories(dir);
