@@ -10,6 +10,9 @@
 //   Derivative(t, x, actuation, mass_properties, disturbance_value, xdot);
 //   Project(x);
 //   Measurement<T> Measure(x, psi_previous, held_rotor_speeds);
+//   optional, used where present: Measure(x, psi_previous, held, &out
+//   [, with_euler]) and Actuate(command, &out), which write in place, and
+//   UnwrappedYaw(x, psi_previous) (Measure's euler.z alone);
 //   ActuatorCostConstants ActuatorCost(); double TrimThrust(mass_properties);
 //   double InitialRotorSpeed(); bool has_motor_lag(); disturbance(); params().
 //
@@ -181,9 +184,9 @@ class ClosedLoop {
   const Plant& plant_;
   const Controller& controller_;
   std::array<Signal, 4> references_;
+  bool measure_euler_ = true;
   // Per run (a ClosedLoop is not shared between threads): the signals at
   // the last two distinct stage times.
-  bool measure_euler_ = true;
   mutable TimeMemo<ReferenceSample> reference_memo_;
   mutable TimeMemo<std::array<double, 4>> disturbance_memo_;
 };

@@ -17,6 +17,9 @@
 //   void SetInitialState(T* xc) const;
 //   Evaluation Evaluate(double t, const Measurement<T>&, const ReferenceSample&,
 //                       const T* xc) const;
+//   // optional: the same written into *out (ClosedLoop prefers it: no copy)
+//   void Evaluate(double t, const Measurement<T>&, const ReferenceSample&,
+//                 const T* xc, Evaluation* out) const;
 //   void Derivative(double t, const Measurement<T>&, const ReferenceSample&,
 //                   const T* xc, const Evaluation&, const Actuation<T>&,
 //                   T* xc_dot) const;       // sees the applied (clipped) inputs
