@@ -43,6 +43,15 @@ void SetEulerAngles(const T& psi_previous, bool with_euler, Measurement<T>* y) {
   }
 }
 
+// SetEulerAngles' yaw alone, from a row-major rotation matrix r[0..8]:
+// atan2(R10, R00) unwrapped against psi_previous, the same operations, so
+// the same bits.
+template <typename T>
+T UnwrappedYawOfRotation(const T* r, const T& psi_previous) {
+  const T yaw = Atan2(r[3], r[0]);  // as EulerFromRotation
+  return psi_previous + WrapToPi(yaw - psi_previous);
+}
+
 // References for the four regulated outputs z, phi, theta, psi, sampled at
 // one time (shared by every lane).
 struct ReferenceSample {

@@ -164,14 +164,6 @@ class QuadrotorPlant {
     Measure(x, psi_previous, held_rotor_speeds, &y);
     return y;
   }
-  // Measure(x, psi_previous, ...).euler.z alone, bit for bit: the unwrapped
-  // yaw the simulator holds between steps, for one atan2 instead of a
-  // whole measurement.
-  template <typename T>
-  T UnwrappedYaw(const T* x, const T& psi_previous) const {
-    const T yaw = Atan2(x[kRotation + 3], x[kRotation + 0]);  // atan2(R10, R00), as EulerFromRotation
-    return psi_previous + WrapToPi(yaw - psi_previous);
-  }
   // The same, written into *out (every field): no temporary to copy.
   // with_euler = false leaves the Euler angles and their rates at 0, for a
   // controller that never reads them (their trigonometry is most of this).
@@ -189,6 +181,13 @@ class QuadrotorPlant {
       y.rotor_speeds[i] = has_motor_lag() ? x[kRotors + i] : held_rotor_speeds[i];
       y.net_rotor_speed += params_.spin[i] * y.rotor_speeds[i];
     }
+  }
+
+  // Measure(x, psi_previous, ...).euler.z alone, bit for bit (the yaw the
+  // simulator holds between steps): one atan2, not a whole measurement.
+  template <typename T>
+  T UnwrappedYaw(const T* x, const T& psi_previous) const {
+    return UnwrappedYawOfRotation(x + kRotation, psi_previous);
   }
 
   const RotorModel& rotors() const { return rotors_; }

@@ -121,14 +121,6 @@ class RigidBodyPlant {
     Measure(x, psi_previous, held, &y);
     return y;
   }
-  // Measure(x, psi_previous, ...).euler.z alone, bit for bit: the unwrapped
-  // yaw the simulator holds between steps, for one atan2 instead of a
-  // whole measurement.
-  template <typename T>
-  T UnwrappedYaw(const T* x, const T& psi_previous) const {
-    const T yaw = Atan2(x[kRotation + 3], x[kRotation + 0]);  // atan2(R10, R00), as EulerFromRotation
-    return psi_previous + WrapToPi(yaw - psi_previous);
-  }
   // The same, written into *out; with_euler = false leaves the Euler angles
   // and rates at 0 (GAC never reads them).
   template <typename T>
@@ -142,6 +134,13 @@ class RigidBodyPlant {
     SetEulerAngles(psi_previous, with_euler, &y);
     y.rotor_speeds = {T(0), T(0), T(0), T(0)};
     y.net_rotor_speed = T(0);
+  }
+
+  // Measure(x, psi_previous, ...).euler.z alone, bit for bit (the yaw the
+  // simulator holds between steps): one atan2, not a whole measurement.
+  template <typename T>
+  T UnwrappedYaw(const T* x, const T& psi_previous) const {
+    return UnwrappedYawOfRotation(x + kRotation, psi_previous);
   }
 
   ActuatorCostConstants ActuatorCost() const { return {0.0, 0.0, 0.0}; }

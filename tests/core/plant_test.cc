@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/baseline_controller.h"
+#include "core/rigid_body_plant.h"
 #include "core/simulator.h"
 #include "tests/core/test_controllers.h"
 #include "tests/testing/matchers.h"
@@ -66,6 +67,7 @@ TEST(QuadrotorPlant, TorqueFreeRigidBodyConservesEnergyAndAngularMomentum) {
 // yaw (several turns away included).
 TEST(QuadrotorPlant, UnwrappedYawIsTheMeasuredYawBitForBit) {
   const QuadrotorPlant plant(VehicleParams{}, {}, {});
+  const RigidBodyPlant rigid(VehicleParams{}, {}, {}, {});
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), turns(-20.0, 20.0);
   std::array<double, QuadrotorPlant::kStateSize> x{};
@@ -75,6 +77,11 @@ TEST(QuadrotorPlant, UnwrappedYawIsTheMeasuredYawBitForBit) {
     for (int k = 0; k < 9; ++k) x[QuadrotorPlant::kRotation + k] = r.m[k];
     const double psi_previous = turns(rng);
     EXPECT_EQ(plant.UnwrappedYaw(x.data(), psi_previous), plant.Measure(x.data(), psi_previous, held).euler.z)
+        << "trial " << trial;
+    // The attitude-only plant (GAC's) holds R at another offset.
+    std::array<double, RigidBodyPlant::kStateSize> xr{};
+    for (int k = 0; k < 9; ++k) xr[RigidBodyPlant::kRotation + k] = r.m[k];
+    EXPECT_EQ(rigid.UnwrappedYaw(xr.data(), psi_previous), rigid.Measure(xr.data(), psi_previous, held).euler.z)
         << "trial " << trial;
   }
 }
