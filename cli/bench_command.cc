@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <random>
@@ -119,7 +120,10 @@ struct TuningFigures : ReferenceTuningFigures {
 };
 
 // In a child process, so that its peak RSS is the tuning's own.
-TuningFigures ReferenceTuningInChild(const RunConfig& rc, int lanes) {
+// Forks; the child runs child(fd), fd the write end of a pipe, and exits
+// with its return value. Returns what the child wrote, and whether it exited
+// with 0.
+bool CaptureChild(const std::function<int(int)>& child, std::string* text) {
   int fd[2];
   if (pipe(fd) != 0) throw std::runtime_error("bench: pipe() failed");
   std::cout.flush();
@@ -127,29 +131,38 @@ TuningFigures ReferenceTuningInChild(const RunConfig& rc, int lanes) {
   if (pid < 0) throw std::runtime_error("bench: fork() failed");
   if (pid == 0) {
     close(fd[0]);
-    int code = 0;
-    try {
-      const ReferenceTuningFigures f = RunReferenceTuning(rc, lanes);
-      std::ostringstream os;
-      os << std::setprecision(17) << f.wall_s << " " << f.evaluation_s << " " << f.best_J << " " << f.evaluations
-         << " " << f.threads;
-      const std::string s = os.str();
-      if (write(fd[1], s.data(), s.size()) != static_cast<ssize_t>(s.size())) code = 1;
-    } catch (const std::exception& e) {
-      std::cerr << "quadtune bench: reference tuning failed: " << e.what() << "\n";
-      code = 1;
-    }
+    const int code = child(fd[1]);
     close(fd[1]);
     _exit(code);
   }
   close(fd[1]);
-  std::string text;
-  char buffer[256];
-  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
+  text->clear();
+  char buffer[512];
+  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) text->append(buffer, static_cast<size_t>(n));
   close(fd[0]);
   int status = 0;
   waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("bench: the reference tuning failed");
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+TuningFigures ReferenceTuningInChild(const RunConfig& rc, int lanes) {
+  std::string text;
+  const bool ok = CaptureChild(
+      [&](int fd) {
+        try {
+          const ReferenceTuningFigures f = RunReferenceTuning(rc, lanes);
+          std::ostringstream os;
+          os << std::setprecision(17) << f.wall_s << " " << f.evaluation_s << " " << f.best_J << " "
+             << f.evaluations << " " << f.threads;
+          const std::string s = os.str();
+          return write(fd, s.data(), s.size()) == static_cast<ssize_t>(s.size()) ? 0 : 1;
+        } catch (const std::exception& e) {
+          std::cerr << "quadtune bench: reference tuning failed: " << e.what() << "\n";
+          return 1;
+        }
+      },
+      &text);
+  if (!ok) throw std::runtime_error("bench: the reference tuning failed");
   TuningFigures f;
   std::istringstream(text) >> f.wall_s >> f.evaluation_s >> f.best_J >> f.evaluations >> f.threads;
   rusage usage{};
@@ -219,25 +232,14 @@ nlohmann::ordered_json RunHelperProgram(const std::string& name, const std::stri
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
   std::string text;
-  int fd[2];
-  if (pipe(fd) != 0) throw std::runtime_error("bench: pipe() failed");
-  std::cout.flush();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("bench: fork() failed");
-  if (pid == 0) {  // no shell: the paths need no quoting
-    close(fd[0]);
-    dup2(fd[1], STDOUT_FILENO);
-    close(fd[1]);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  close(fd[1]);
-  char buffer[512];
-  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) text.clear();
+  const bool ok = CaptureChild(
+      [&](int fd) {  // no shell: the paths need no quoting
+        dup2(fd, STDOUT_FILENO);
+        execv(argv[0], argv.data());
+        return 127;
+      },
+      &text);
+  if (!ok) text.clear();
   try {
     if (!text.empty()) return nlohmann::ordered_json::parse(text);
   } catch (const std::exception&) {
