@@ -76,18 +76,18 @@ class Adapter : public Ipopt::TNLP {
 
   bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
     return Guard([&] {
-      const Evaluation& e = AtPoint(x, n);
-      if (e.status != EvaluationStatus::kOk) return false;
-      obj_value = e.cost;
+      const Evaluation* e = AtPoint(x, n);
+      if (e == nullptr || e->status != EvaluationStatus::kOk) return false;
+      obj_value = e->cost;
       return true;
     });
   }
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     return Guard([&] {
-      const Evaluation& e = AtPoint(x, n);
-      if (static_cast<Index>(e.constraints.size()) != m) return false;
-      std::copy(e.constraints.begin(), e.constraints.end(), g);
+      const Evaluation* e = AtPoint(x, n);
+      if (e == nullptr || static_cast<Index>(e->constraints.size()) != m) return false;
+      std::copy(e->constraints.begin(), e->constraints.end(), g);
       return true;
     });
   }
@@ -145,7 +145,9 @@ class Adapter : public Ipopt::TNLP {
  private:
   template <typename F>
   bool Guard(F&& body) {
-    if (error_) return false;
+    // Once stopped (an error, or the budget spent inside an iteration) every
+    // further callback fails at once, so Ipopt unwinds without evaluating.
+    if (error_ || stop_) return false;
     try {
       return body();
     } catch (...) {
@@ -161,16 +163,29 @@ class Adapter : public Ipopt::TNLP {
     return p.cwiseMax(lower_).cwiseMin(upper_);
   }
 
-  // The full evaluation at x, computed once per distinct x.
-  const Evaluation& AtPoint(const Number* x, Index n) {
+  // True when `count` more evaluations fit in this start's share. When they
+  // do not, the start stops here (kMaxEvaluations): one iteration's line
+  // search may try many points, so the budget is enforced on every
+  // evaluation, not only between iterations.
+  bool Affordable(int64_t count) {
+    if (tracker_.evaluations() + count <= evaluation_limit_) return true;
+    stop_ = Status::kMaxEvaluations;
+    run_wide_stop_ = tracker_.RemainingEvaluations() < count;
+    return false;
+  }
+
+  // The full evaluation at x, computed once per distinct x; null when the
+  // budget has no room for it.
+  const Evaluation* AtPoint(const Number* x, Index n) {
     const Eigen::VectorXd p = Clamped(x, n);
     if (!has_point_ || p != point_) {
+      if (!Affordable(1)) return nullptr;
       point_ = p;
       evaluation_ = problem_.Evaluate(p, evaluate_options_);
       tracker_.Record(p, evaluation_);
       has_point_ = true;
     }
-    return evaluation_;
+    return &evaluation_;
   }
 
   // Central differences of f and g at x, all 2n points in ONE batch, once
@@ -178,6 +193,7 @@ class Adapter : public Ipopt::TNLP {
   bool Differentiate(const Number* x, Index n) {
     const Eigen::VectorXd p = Clamped(x, n);
     if (has_gradient_ && p == gradient_point_) return gradient_ok_;
+    if (!Affordable(2 * static_cast<int64_t>(n))) return false;
     std::vector<Eigen::VectorXd> stencil(2 * n, p);
     Eigen::VectorXd width(n);
     for (Index i = 0; i < n; ++i) {
@@ -310,17 +326,36 @@ void IpoptOptions::Validate() const {
   }
 }
 
+void IpoptOptions::Validate(int64_t max_evaluations, int dimension) const {
+  Validate();
+  // One start needs one point and one central-difference gradient (2 n
+  // points) before it can take a step; fewer would run nothing at all.
+  const int64_t per_start = 2 * static_cast<int64_t>(dimension) + 1;
+  if (max_evaluations < per_start) {
+    throw std::invalid_argument("Invalid RunOptions::max_evaluations = " +
+                                std::to_string(max_evaluations) + ": Ipopt needs >= 2 n + 1 = " +
+                                std::to_string(per_start) + " for n = " +
+                                std::to_string(dimension) +
+                                " (one point and one finite-difference gradient)");
+  }
+  if (static_cast<int64_t>(starts) * per_start > max_evaluations) {
+    throw std::invalid_argument(
+        "Invalid IpoptOptions::starts = " + std::to_string(starts) + ": " +
+        std::to_string(starts) + " starts need at least starts * (2 n + 1) = " +
+        std::to_string(starts) + " * " + std::to_string(per_start) + " = " +
+        std::to_string(static_cast<int64_t>(starts) * per_start) +
+        " evaluations for n = " + std::to_string(dimension) +
+        ", more than max_evaluations = " + std::to_string(max_evaluations) +
+        "; lower starts to at most " + std::to_string(max_evaluations / per_start) +
+        " or raise max_evaluations");
+  }
+}
+
 Result MinimizeIpopt(const Problem& problem, const RunOptions& run, const IpoptOptions& options,
                      const std::string& optimizer_name) {
   run.Validate(problem);
-  options.Validate();
   const int n = problem.Dimension();
-  if (run.max_evaluations < 2 * n + 1) {
-    throw std::invalid_argument("Invalid RunOptions::max_evaluations = " +
-                                std::to_string(run.max_evaluations) +
-                                ": Ipopt needs >= 2 n + 1 = " + std::to_string(2 * n + 1) +
-                                " (one point and one finite-difference gradient)");
-  }
+  options.Validate(run.max_evaluations, n);
   ThreadPool pool(run.threads);
   EvaluateOptions evaluate_options;
   evaluate_options.constraint_tolerance = run.constraint_tolerance;
@@ -358,7 +393,12 @@ Result MinimizeIpopt(const Problem& problem, const RunOptions& run, const IpoptO
     if (adapter->error()) std::rethrow_exception(adapter->error());
     if (adapter->run_wide_stop()) run_wide = adapter->stop();
     last = adapter->stop() ? *adapter->stop() : MapStatus(status);
-    log << (k ? "; " : "") << "start " << k << ": " << StatusName(status);
+    log << (k ? "; " : "") << "start " << k << ": ";
+    if (adapter->stop() == Status::kMaxEvaluations) {
+      log << "its share of " << share << " evaluations spent";
+    } else {
+      log << StatusName(status);
+    }
   }
 
   std::string message;

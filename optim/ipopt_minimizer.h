@@ -7,6 +7,7 @@
 // parallel); the Hessian is Ipopt's limited-memory (L-BFGS) approximation.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <variant>
@@ -36,10 +37,20 @@ struct IpoptOptions {
 
   // Throws std::invalid_argument naming the first invalid field.
   void Validate() const;
+  // As Validate, and refuses a budget that cannot run every start: each
+  // start needs 2 n + 1 evaluations (one point and one gradient) before its
+  // first step, so starts * (2 n + 1) > max_evaluations is an error (the
+  // starts are not cut to fit: the run does what was asked or nothing).
+  void Validate(int64_t max_evaluations, int dimension) const;
 };
 
-// Runs Ipopt from each start. An exception thrown by the problem stops
-// Ipopt and is rethrown here.
+// Runs Ipopt from each start. The evaluation budget is hard: start k gets
+// remaining / (starts - k) evaluations, checked inside every evaluation
+// callback (a line search may try many points in one iteration), and a start
+// whose share is spent stops there with status kMaxEvaluations. Throws
+// std::invalid_argument for invalid options, Validate(max_evaluations, n)
+// included. An exception thrown by the problem stops Ipopt and is rethrown
+// here.
 Result MinimizeIpopt(const Problem& problem, const RunOptions& run, const IpoptOptions& options,
                      const std::string& optimizer_name = "ipopt");
 

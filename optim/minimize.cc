@@ -23,18 +23,32 @@ std::vector<std::string> OptimizerNames() {
   return names;
 }
 
-void OptimizerOptions::Validate() const {
+void OptimizerOptions::Validate() const { Validate(1); }
+
+void OptimizerOptions::Validate(int dimension) const {
   RunOptions::Validate();
+  if (dimension < 1) {
+    throw std::invalid_argument("Invalid problem dimension = " + std::to_string(dimension) +
+                                ": must be >= 1");
+  }
   if (optimizer == "pso") {
     pso.Validate();
+    if (max_evaluations < pso.swarm_size) {
+      throw std::invalid_argument("Invalid PsoOptions::swarm_size = " +
+                                  std::to_string(pso.swarm_size) +
+                                  ": larger than max_evaluations = " +
+                                  std::to_string(max_evaluations) +
+                                  " (the first generation alone would exceed the budget); lower "
+                                  "swarm_size or raise max_evaluations");
+    }
   } else if (optimizer == "random") {
     random.Validate();
   } else if (optimizer == "ipopt") {
-    ipopt.Validate();
+    ipopt.Validate(max_evaluations, dimension);
   } else if (IsNlopt(optimizer)) {
     NloptOptions copy = nlopt;
     copy.algorithm = optimizer.substr(sizeof(kNloptPrefix) - 1);
-    copy.Validate();
+    copy.Validate(max_evaluations);
   } else {
     throw std::invalid_argument("Invalid OptimizerOptions::optimizer = '" + optimizer +
                                 "': must be one of " + JoinNames());
@@ -42,7 +56,7 @@ void OptimizerOptions::Validate() const {
 }
 
 Result Minimize(const Problem& problem, const OptimizerOptions& options) {
-  options.Validate();
+  options.Validate(problem.Dimension());
   const RunOptions& run = options;
   if (options.optimizer == "pso") return MinimizePso(problem, run, options.pso, options.optimizer);
   if (options.optimizer == "random") {

@@ -32,8 +32,13 @@ struct OptimizerOptions : RunOptions {
   IpoptOptions ipopt;
 
   // Throws std::invalid_argument naming the first invalid field; an unknown
-  // optimizer name lists the valid ones.
+  // optimizer name lists the valid ones. Budget rules are checked too, so
+  // that a run never starts that could not do what was asked: PSO's
+  // swarm_size <= max_evaluations, NLopt's starts <= max_evaluations and
+  // Ipopt's starts * (2 n + 1) <= max_evaluations. Validate() assumes the
+  // smallest problem (n = 1); Validate(n) checks for the problem's dimension.
   void Validate() const;
+  void Validate(int dimension) const;
 };
 
 // The optimiser names Minimize accepts ("nlopt:<ALG>" expanded).

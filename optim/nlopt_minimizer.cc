@@ -206,10 +206,21 @@ void NloptOptions::Validate() const {
   }
 }
 
+void NloptOptions::Validate(int64_t max_evaluations) const {
+  Validate();
+  if (starts > max_evaluations) {
+    throw std::invalid_argument("Invalid NloptOptions::starts = " + std::to_string(starts) +
+                                ": more starts than max_evaluations = " +
+                                std::to_string(max_evaluations) +
+                                " (each start needs at least one evaluation); lower starts or "
+                                "raise max_evaluations");
+  }
+}
+
 Result MinimizeNlopt(const Problem& problem, const RunOptions& run, const NloptOptions& options,
                      const std::string& optimizer_name) {
   run.Validate(problem);
-  options.Validate();
+  options.Validate(run.max_evaluations);
   const std::string name = optimizer_name.empty() ? "nlopt:" + options.algorithm : optimizer_name;
   const nlopt_algorithm algorithm = *Lookup(options.algorithm);
   const nlopt_algorithm local_algorithm = *Lookup(options.local_algorithm);

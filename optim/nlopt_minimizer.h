@@ -6,6 +6,7 @@
 // for RunOptions::max_iterations and the progress callback.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,12 +45,18 @@ struct NloptOptions {
   // Throws std::invalid_argument naming the first invalid field; an unknown
   // algorithm name lists the valid ones.
   void Validate() const;
+  // As Validate, and refuses more starts than max_evaluations (a start with
+  // no evaluation would run nothing).
+  void Validate(int64_t max_evaluations) const;
 };
 
 // Every NLopt algorithm name this adapter accepts (derivative-free ones).
 std::vector<std::string> NloptAlgorithmNames();
 
-// Runs NLopt. Inequality constraints go to the algorithm when it supports
+// Runs NLopt. The evaluation budget is hard: start k gets remaining /
+// (starts - k) evaluations (NLopt's maxeval), and the run-wide budget is
+// checked after every evaluation, so no algorithm (population methods, MLSL's
+// local searches, AUGLAG's subproblems) can exceed it. Inequality constraints go to the algorithm when it supports
 // them (LN_COBYLA, GN_ISRES, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, GN_AGS),
 // otherwise through AUGLAG with the algorithm as its subsidiary optimiser;
 // MLSL cannot take constraints either way and throws std::invalid_argument.

@@ -2,6 +2,7 @@
 quadtune_add_test(quadtune_optim_test
   SOURCES
     benchmark_functions_test.cc
+    budget_test.cc
     ipopt_minimizer_test.cc
     minimize_test.cc
     nlopt_minimizer_test.cc
