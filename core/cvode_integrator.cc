@@ -7,7 +7,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <exception>
+#include <sstream>
 #include <stdexcept>
 
 namespace quadtune {
@@ -18,6 +20,32 @@ void Check(int flag, const char* call) {
     throw std::runtime_error(std::string("CVODE: ") + call + " failed with flag " +
                              std::to_string(flag));
   }
+}
+
+// CVODE's flags for "the integration itself failed" (see
+// CvodeConvergenceError); the rest are misuse or internal errors.
+bool IsConvergenceFailure(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK:
+    case CV_TOO_MUCH_ACC:
+    case CV_ERR_FAILURE:
+    case CV_CONV_FAILURE:
+    case CV_LSETUP_FAIL:
+    case CV_LSOLVE_FAIL:
+    case CV_FIRST_RHSFUNC_ERR:
+    case CV_REPTD_RHSFUNC_ERR:
+    case CV_NLS_SETUP_FAIL:
+    case CV_NLS_FAIL: return true;
+    default: return false;
+  }
+}
+
+// CVodeGetReturnFlagName's string is malloc'ed; this copies and frees it.
+std::string FlagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string copy = name ? name : "flag " + std::to_string(flag);
+  std::free(name);
+  return copy;
 }
 
 template <typename P>
@@ -126,6 +154,12 @@ void CvodeIntegrator::AdvanceTo(double t_out, double* x) {
     std::exception_ptr e = impl_->error;
     impl_->error = nullptr;
     std::rethrow_exception(e);
+  }
+  if (flag < 0 && IsConvergenceFailure(flag)) {
+    std::ostringstream os;
+    os << "CVODE could not integrate to t = " << t_out << " (stopped at t = " << t_reached
+       << "): " << FlagName(flag);
+    throw CvodeConvergenceError(os.str(), flag);
   }
   Check(flag, "CVode");
   for (int i = 0; i < impl_->size; ++i) x[i] = NV_Ith_S(impl_->y, i);

@@ -10,10 +10,24 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace quadtune {
+
+// CVODE gave up on the solution itself: CV_TOO_MUCH_WORK, CV_TOO_MUCH_ACC,
+// CV_ERR_FAILURE, CV_CONV_FAILURE, CV_LSETUP_FAIL, CV_LSOLVE_FAIL,
+// CV_FIRST_RHSFUNC_ERR, CV_REPTD_RHSFUNC_ERR (the right-hand side stayed
+// non-finite), CV_NLS_SETUP_FAIL or CV_NLS_FAIL. flag() is the CVODE flag.
+class CvodeConvergenceError : public std::runtime_error {
+ public:
+  CvodeConvergenceError(const std::string& what, int flag) : std::runtime_error(what), flag_(flag) {}
+  int flag() const { return flag_; }
+
+ private:
+  int flag_;
+};
 
 struct CvodeOptions {
   enum class Method { kBdf, kAdams };
@@ -39,6 +53,8 @@ class CvodeIntegrator {
   // Starts (or restarts, after a discontinuity) at (t0, x0).
   void Reset(double t0, const double* x0);
   // Integrates to t_out, never stepping past it, and writes x(t_out).
+  // Throws CvodeConvergenceError when CVODE cannot reach t_out, rethrows
+  // what the right-hand side threw, std::runtime_error for other failures.
   void AdvanceTo(double t_out, double* x);
   // Work done so far.
   long steps() const;

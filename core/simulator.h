@@ -28,6 +28,21 @@
 
 namespace quadtune {
 
+// Sees every sample the simulator takes, whatever record_every is: the
+// trajectory row (TrajectoryColumns: the columns of a recorded trajectory)
+// at the start t_k = k dt of every step k taken, a diverging one included
+// (its row is of the last good state, at t_k), and at the final time n dt
+// when the run reaches the horizon. Metrics that are properties of the run,
+// not of how it was recorded, accumulate here. Scalar runs only.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // Once, before the first row.
+  virtual void Begin(const std::vector<std::string>& columns, double time_step) = 0;
+  // The row of sample k (k = number of steps for the final sample).
+  virtual void Row(long k, const std::vector<double>& row) = 0;
+};
+
 namespace internal {
 
 template <class Loop>
@@ -42,8 +57,8 @@ std::vector<std::string> TrajectoryColumns(const Loop& loop) {
 }
 
 template <class Loop>
-void AppendRow(const Loop& loop, double t, const typename Loop::State& x,
-               const typename Loop::Stage& s, std::vector<std::vector<double>>* rows) {
+std::vector<double> TrajectoryRow(const Loop& loop, double t, const typename Loop::State& x,
+                                  const typename Loop::Stage& s) {
   const auto& plant = loop.plant();
   const auto& y = s.truth;
   std::vector<double> row = {t,
@@ -60,7 +75,7 @@ void AppendRow(const Loop& loop, double t, const typename Loop::State& x,
     for (double d : plant.disturbance().Evaluate(t)) row.push_back(d);
   }
   loop.controller().Columns(s.measurement(), s.reference, x.data() + Loop::kControllerOffset, s.evaluation, &row);
-  rows->push_back(std::move(row));
+  return row;
 }
 
 // Lane-wise divergence tests of one evaluation against the envelope, in
@@ -124,12 +139,13 @@ Mat3<T> Broadcast(const Mat3<double>& m) {
 template <class Plant, class Controller, class Initial>
 void SimulateLoop(const Plant& plant, const Controller& controller, const std::array<Signal, 4>& references,
                   const Initial& initial, const SimulationOptions& options, const MeasurementNoise& noise,
-                  SimulationResult* results) {
+                  SimulationResult* results, StepObserver* observer = nullptr) {
   using T = typename Controller::Scalar;
   constexpr bool kScalar = std::is_same_v<T, double>;
   constexpr int kLanes = kLaneWidth<T>;
   options.Validate();
   if constexpr (!kScalar) {
+    if (observer != nullptr) throw std::invalid_argument("SimulateLanes: SIMD lanes take no StepObserver");
     if (options.integrator != IntegratorKind::kRk4)
       throw std::invalid_argument("SimulateLanes: SIMD lanes integrate with RK4 only (CVODE runs one lane)");
     if (options.record_every > 0)
@@ -145,7 +161,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   // Euler angles only where something reads them: the controller, or the
   // recorded trajectory (GAC's tuning runs skip their trigonometry).
   const bool record = options.record_every > 0;
-  const bool euler = Loop::kControllerReadsEuler || record;
+  const bool euler = Loop::kControllerReadsEuler || record || observer != nullptr;
   loop.set_measure_euler(euler);
   State x;
   typename Loop::DiscreteState disc;
@@ -167,6 +183,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   }
   if constexpr (kScalar) {
     if (record) results[0].trajectory.columns = TrajectoryColumns(loop);
+    if (observer != nullptr) observer->Begin(TrajectoryColumns(loop), options.time_step);
   }
   const double cos_max_tilt = std::cos(options.envelope.max_tilt_deg * M_PI / 180.0);
 
@@ -178,6 +195,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   State last_good = x;
   M active = M(true);
   long cvode_rhs = 0;
+  bool cvode_failed = false;  // CVODE gave up on this step (CvodeConvergenceError)
 
   // Called after the first evaluation of each step (at the step's start).
   auto observe = [&](long k, double t, const State& state, const typename Loop::Stage& s, const M& on) {
@@ -186,8 +204,12 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
     for (int i = 0; i < 4; ++i) peak = FMax(peak, Sqrt(Abs(s.actuation.w2_commanded[i])));
     peak_rotor_speed = Select(on, peak, peak_rotor_speed);
     if constexpr (kScalar) {
-      if (record && (k % options.record_every == 0 || k == n_steps))
-        AppendRow(loop, t, state, s, &results[0].trajectory.rows);
+      const bool recorded = record && (k % options.record_every == 0 || k == n_steps);
+      if (recorded || observer != nullptr) {
+        std::vector<double> row = TrajectoryRow(loop, t, state, s);
+        if (observer != nullptr) observer->Row(k, row);
+        if (recorded) results[0].trajectory.rows.push_back(std::move(row));
+      }
     }
   };
   auto after_step = [&](const State& state, const typename Loop::Stage& s0) {
@@ -280,7 +302,10 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
       if (restart) cvode->Reset(t, x.data());
       try {
         cvode->AdvanceTo(t + dt, x.data());
-      } catch (const std::runtime_error& e) {
+      } catch (const CvodeConvergenceError&) {
+        // Only CVODE's own failure to integrate is divergence; what the plant
+        // or the controller threw inside the right-hand side propagates.
+        cvode_failed = true;
         x.fill(std::numeric_limits<double>::quiet_NaN());  // reported as divergence below
       }
     }
@@ -298,7 +323,9 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
         if (LaneMask<T>(outside, l)) {
           finish_diverged(l, k, t, EnvelopeReason(envelope, l));
         } else {
-          finish_diverged(l, k, t + dt, "non-finite state");
+          finish_diverged(l, k, t + dt,
+                          cvode_failed ? "CVODE could not integrate the step (convergence failure)"
+                                       : "non-finite state");
         }
       }
       active = active && !stopped;
@@ -354,14 +381,17 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
 // (z, phi, theta, psi) from `initial`. Throws std::invalid_argument for bad
 // options; never returns NaN in its indices (a run that goes non-finite is
 // reported as diverged, with the integrals as they were before).
+// `observer`, when given, sees every step's row (StepObserver); it changes
+// nothing in the result.
 template <class Plant, class Controller, class Initial>
 SimulationResult Simulate(const Plant& plant, const Controller& controller,
                           const std::array<Signal, 4>& references, const Initial& initial,
-                          const SimulationOptions& options, const MeasurementNoise& noise = {}) {
+                          const SimulationOptions& options, const MeasurementNoise& noise = {},
+                          StepObserver* observer = nullptr) {
   static_assert(std::is_same_v<typename Controller::Scalar, double>,
                 "Simulate runs one simulation; SIMD lanes go through SimulateLanes");
   SimulationResult result;
-  internal::SimulateLoop(plant, controller, references, initial, options, noise, &result);
+  internal::SimulateLoop(plant, controller, references, initial, options, noise, &result, observer);
   return result;
 }
 

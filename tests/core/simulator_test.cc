@@ -4,6 +4,7 @@
 
 #include "core/baseline_controller.h"
 #include "core/quadrotor_plant.h"
+#include "tests/core/test_controllers.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {
@@ -138,6 +139,40 @@ TEST(Simulator, StopsEarlyWhenLeavingTheEnvelope) {
   EXPECT_TRUE(r.diverged);
   EXPECT_EQ(r.divergence_time, 0.0);
   EXPECT_NE(r.divergence_reason.find("body rate"), std::string::npos);
+  for (double v : r.integrals) EXPECT_TRUE(std::isfinite(v));
+}
+
+// Issue 14 item 9: what the controller throws inside CVODE's right-hand side
+// is an error with its own message, not a divergence.
+TEST(Simulator, AnExceptionInsideCvodesRightHandSidePropagatesWithItsMessage) {
+  const SmoothScenario s;
+  const QuadrotorPlant plant(s.params, {}, {});
+  const testing::ThrowingController<BaselineController<double>> controller(
+      BaselineController<double>(s.params, BaselineGains{}), 0.05, "controller failed at its gain table");
+  SimulationOptions o;
+  o.horizon = 0.2;
+  for (const IntegratorKind kind : {IntegratorKind::kCvode, IntegratorKind::kRk4}) {
+    SCOPED_TRACE(ToString(kind));
+    o.integrator = kind;
+    EXPECT_THROW_MESSAGE(Simulate(plant, controller, s.refs, s.ic, o), "controller failed at its gain table");
+  }
+}
+
+// CVODE's own failure to integrate (here: too much work for one output
+// step) stays a divergence, reported as such.
+TEST(Simulator, CvodesOwnConvergenceFailureIsReportedAsDivergence) {
+  const SmoothScenario s;
+  const QuadrotorPlant plant(s.params, {}, {});
+  const BaselineController<double> controller(s.params, BaselineGains{});
+  SimulationOptions o;
+  o.horizon = 0.2;
+  o.integrator = IntegratorKind::kCvode;
+  o.cvode.relative_tolerance = 1e-12;
+  o.cvode.absolute_tolerance = 1e-14;
+  o.cvode.max_steps_per_call = 1;
+  const SimulationResult r = Simulate(plant, controller, s.refs, s.ic, o);
+  EXPECT_TRUE(r.diverged);
+  EXPECT_NE(r.divergence_reason.find("CVODE"), std::string::npos) << r.divergence_reason;
   for (double v : r.integrals) EXPECT_TRUE(std::isfinite(v));
 }
 

@@ -6,6 +6,9 @@
 #include "core/rotors.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace quadtune::testing {
 
@@ -75,6 +78,30 @@ class SinusoidalTorqueController {
 
  private:
   double thrust_, amplitude_, frequency_;
+};
+
+}  // namespace quadtune::testing
+
+namespace quadtune::testing {
+
+// The baseline controller's interface, wrapped so that Evaluate throws
+// std::runtime_error("<message>") from time `throw_after` on: a controller
+// whose failure must reach the caller, not be mistaken for divergence.
+template <class Inner>
+class ThrowingController : public Inner {
+ public:
+  ThrowingController(Inner inner, double throw_after, std::string message)
+      : Inner(std::move(inner)), throw_after_(throw_after), message_(std::move(message)) {}
+  template <typename... Args>
+  auto Evaluate(double t, Args&&... args) const
+      -> decltype(this->Inner::Evaluate(t, std::forward<Args>(args)...)) {
+    if (t >= throw_after_) throw std::runtime_error(message_);
+    return Inner::Evaluate(t, std::forward<Args>(args)...);
+  }
+
+ private:
+  double throw_after_;
+  std::string message_;
 };
 
 }  // namespace quadtune::testing
