@@ -193,32 +193,37 @@ nlohmann::ordered_json Finite(double v) {
 
 }  // namespace
 
-nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, const SimulationResult& r) {
+// Every value here is over the samples StepStatistics takes at each step
+// start and at the final time, whatever simulation.record_every is: Psi0 the
+// first, final_Psi and final_disturbance_estimate the last (the final time,
+// or a diverged run's last good state), max_Psi and the minimum constraint
+// angles over all of them.
+nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, const SimulationResult& r,
+                                  const StepStatistics& stats) {
   nlohmann::ordered_json j;
-  const Trajectory& tr = r.trajectory;
   const int n = spec.settings.geometry.num_cones;
-  const int psi_col = tr.Column("Psi");
-  const bool have = !tr.rows.empty() && psi_col >= 0;
+  StepStatistics::Summary psi;
+  const bool have = stats.Find("Psi", &psi);
 
   double psi0 = NAN, max_psi = NAN, final_psi = NAN;
   std::vector<double> min_angle(n, INFINITY);
   double min_margin_deg = INFINITY;
   nlohmann::ordered_json estimate = nullptr;
   if (have) {
-    psi0 = tr.rows.front()[psi_col];
-    final_psi = tr.rows.back()[psi_col];
-    max_psi = -INFINITY;
-    for (const auto& row : tr.rows) {
-      max_psi = std::fmax(max_psi, row[psi_col]);
-      for (int i = 0; i < n; ++i) {
-        const double angle = row[tr.Column("constraint_angle_deg_" + std::to_string(i + 1))];
-        min_angle[i] = std::fmin(min_angle[i], angle);
-      }
+    psi0 = psi.first;
+    final_psi = psi.last;
+    max_psi = psi.max;
+    for (int i = 0; i < n; ++i) {
+      StepStatistics::Summary angle;
+      if (stats.Find("constraint_angle_deg_" + std::to_string(i + 1), &angle)) min_angle[i] = angle.min;
     }
     for (int i = 0; i < n; ++i)
       min_margin_deg = std::fmin(min_margin_deg, min_angle[i] - spec.settings.geometry.cones[i].theta / kDeg);
     estimate = nlohmann::ordered_json::array();
-    for (int i = 1; i <= 3; ++i) estimate.push_back(Finite(tr.rows.back()[tr.Column("Delta_bar" + std::to_string(i))]));
+    for (int i = 1; i <= 3; ++i) {
+      StepStatistics::Summary d;
+      estimate.push_back(stats.Find("Delta_bar" + std::to_string(i), &d) ? Finite(d.last) : nlohmann::ordered_json(nullptr));
+    }
   }
   j["final_Psi"] = Finite(final_psi);
   nlohmann::ordered_json angles = nlohmann::ordered_json::array();
@@ -255,9 +260,9 @@ nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, cons
   ly["certificate"] = in_domain && b.Satisfied();
   ly["limits_included"] = b.limits_included;
   ly["note"] = in_domain
-                   ? (b.Satisfied() ? "the recorded trajectory stays in D and c < c_max: the margin certifies it"
-                                    : "the recorded trajectory stays in D but c >= c_max: not certified")
-                   : "the trajectory leaves D (or was not recorded): the margin is NOT a certificate";
+                   ? (b.Satisfied() ? "the trajectory (every step) stays in D and c < c_max: the margin certifies it"
+                                    : "the trajectory (every step) stays in D but c >= c_max: not certified")
+                   : "the trajectory leaves D: the margin is NOT a certificate";
   ly["c_max_M"] = Finite(b.c_max_M);
   ly["c_max_V"] = Finite(b.c_max_V);
   nlohmann::ordered_json k;

@@ -41,7 +41,9 @@ nlohmann::ordered_json ScenarioSetMetrics(const RunConfig& rc) {
 }
 
 int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
-  const SimulationResult result = SimulateScenario(rc.scenario, rc.controller);
+  // Metrics are sampled at every step, whatever simulation.record_every is.
+  StepStatistics stats = MetricsStatistics(rc);
+  const SimulationResult result = SimulateScenario(rc.scenario, rc.controller, rc.scenario.simulation, &stats);
   const std::filesystem::path dir = PrepareOutputDir(out, force, "simulate");
   WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
   nlohmann::ordered_json metrics;
@@ -54,8 +56,8 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
   const CostBreakdown cost = EvaluateCost(result, rc.cost);
   metrics.update(CostMetrics(cost));
   if (rc.sampling.samples > 0) metrics["scenario_set"] = ScenarioSetMetrics(rc);
-  if (const auto* roac = std::get_if<RoacSpec>(&rc.controller)) metrics.update(RoacMetrics(rc, *roac, result));
-  if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) metrics.update(GacMetrics(rc, *gac, result));
+  if (const auto* roac = std::get_if<RoacSpec>(&rc.controller)) metrics.update(RoacMetrics(rc, *roac, result, stats));
+  if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) metrics.update(GacMetrics(rc, *gac, result, stats));
   WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
   WriteFileAtomic(dir / "config.resolved.yaml", EmitYaml(rc.resolved));
 

@@ -164,7 +164,15 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec) {
   // `quadtune tune` never fails on its options after making its output folder.
   optim::OptimizerOptions resolved = o;
   if (resolved.threads == 0) resolved.threads = 1;  // 0 = every hardware thread, resolved at run time
-  ValidateAt(m, resolved);
+  try {
+    // With the dimension, so that budget rules (Ipopt's starts * (2 n + 1) <=
+    // max_evaluations) are refused here, located at the optimiser's section.
+    resolved.Validate(static_cast<int>(t.gains.size()));
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    auto is = [&](const char* type) { return what.rfind(type, 0) == 0; };
+    FailAt(is("Invalid IpoptOptions::") ? ip : is("Invalid NloptOptions::") ? n : is("Invalid PsoOptions::") ? p : m, e);
+  }
   return t;
 }
 

@@ -11,13 +11,17 @@
 
 namespace quadtune {
 
+class StepObserver;  // core/simulator.h
+
 // The closed-loop Jacobians at the scenario's initial state (core/linearize.h).
 Eigen::MatrixXd LinearizeRoac(const Scenario& scenario, const RoacSpec& spec);
 Eigen::MatrixXd LinearizeGac(const Scenario& scenario, const GacSpec& spec);
 
-SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec, const SimulationOptions& options);
+SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec, const SimulationOptions& options,
+                              StepObserver* observer = nullptr);
 // The controller's nominal inertia diag(Ixx, Iyy, Izz), as GAC's bound uses it.
 Mat3<double> DiagonalInertia(const VehicleParams& p);
-SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec, const SimulationOptions& options);
+SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec, const SimulationOptions& options,
+                             StepObserver* observer = nullptr);
 
 }  // namespace quadtune

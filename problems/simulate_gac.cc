@@ -117,9 +117,11 @@ auto WithGacLoop(const Scenario& scenario, const GacSpec& spec, F&& f) {
 
 }  // namespace
 
-SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec, const SimulationOptions& options) {
+SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec, const SimulationOptions& options,
+                             StepObserver* observer) {
   return WithGacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return Simulate(plant, controller, scenario.references, scenario.initial, options, scenario.measurement);
+    return Simulate(plant, controller, scenario.references, scenario.initial, options, scenario.measurement,
+                    observer);
   });
 }
 

@@ -129,9 +129,10 @@ auto WithRoacLoop(const Scenario& scenario, const RoacSpec& spec, F&& f) {
 }  // namespace
 
 SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec,
-                              const SimulationOptions& options) {
+                              const SimulationOptions& options, StepObserver* observer) {
   return WithRoacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return Simulate(plant, controller, scenario.references, scenario.initial, options, scenario.measurement);
+    return Simulate(plant, controller, scenario.references, scenario.initial, options, scenario.measurement,
+                    observer);
   });
 }
 

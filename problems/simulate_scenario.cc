@@ -100,16 +100,16 @@ Eigen::MatrixXd LinearizeAtHover(const Scenario& scenario_in, const ControllerSp
 }
 
 SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec& controller,
-                                  const SimulationOptions& options) {
-  if (const auto* s = std::get_if<RoacSpec>(&controller)) return SimulateRoac(scenario, *s, options);
-  if (const auto* s = std::get_if<GacSpec>(&controller)) return SimulateGac(scenario, *s, options);
+                                  const SimulationOptions& options, StepObserver* observer) {
+  if (const auto* s = std::get_if<RoacSpec>(&controller)) return SimulateRoac(scenario, *s, options, observer);
+  if (const auto* s = std::get_if<GacSpec>(&controller)) return SimulateGac(scenario, *s, options, observer);
   const auto& baseline = std::get<BaselineSpec>(controller);
   if (scenario.plant_model != PlantModel::kFull)
     throw std::invalid_argument("Scenario '" + scenario.name + "': the baseline controller runs on the full plant only (plant.model = " +
                                 ToString(scenario.plant_model) + ")");
   const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
   const BaselineController<double> c(scenario.model, baseline.gains);
-  return Simulate(plant, c, scenario.references, scenario.initial, options, scenario.measurement);
+  return Simulate(plant, c, scenario.references, scenario.initial, options, scenario.measurement, observer);
 }
 
 }  // namespace quadtune

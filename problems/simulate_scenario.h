@@ -10,10 +10,13 @@
 
 namespace quadtune {
 
+class StepObserver;  // core/simulator.h
+
 // `options` replaces scenario.simulation (so a caller can turn recording on
-// or shorten the horizon without copying the scenario).
+// or shorten the horizon without copying the scenario). `observer`, when
+// given, sees every step's trajectory row (core/simulator.h StepObserver).
 SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec& controller,
-                                  const SimulationOptions& options);
+                                  const SimulationOptions& options, StepObserver* observer = nullptr);
 // The closed-loop Jacobian (plant + controller states) at `at`, the
 // scenario with its initial condition replaced: hover at the z reference with
 // level attitude and no disturbance, for gain tables (core/linearize.h).

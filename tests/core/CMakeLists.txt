@@ -10,3 +10,7 @@ quadtune_add_test(roac_tests
 quadtune_add_test(lanes_tests
   SOURCES lanes_test.cc
   LIBS quadtune::cli)
+# metrics.json is a property of the run, whatever simulation.record_every is.
+quadtune_add_test(metrics_record_tests
+  SOURCES metrics_record_test.cc
+  LIBS quadtune::cli)

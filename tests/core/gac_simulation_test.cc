@@ -64,13 +64,16 @@ TEST(GacController, LyapunovFunctionDoesNotIncreaseWithoutDisturbanceOrAdaptatio
 struct ConfigRun {
   cli::RunConfig rc;
   SimulationResult result;
+  cli::StepStatistics stats;  // what GacMetrics reads, sampled at every step
 };
 
-ConfigRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  ConfigRun run{cli::LoadRunConfig(Config(name), overrides), {}};
+ConfigRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {},
+                        int record_every = 10) {
+  ConfigRun run{cli::LoadRunConfig(Config(name), overrides), {}, {}};
   SimulationOptions o = run.rc.scenario.simulation;
-  o.record_every = 10;
-  run.result = SimulateScenario(run.rc.scenario, run.rc.controller, o);
+  o.record_every = record_every;
+  run.stats = cli::MetricsStatistics(run.rc);
+  run.result = SimulateScenario(run.rc.scenario, run.rc.controller, o, &run.stats);
   return run;
 }
 
@@ -97,13 +100,26 @@ TEST(GacPublishedCase, AvoidsEveryConeConvergesAndEstimatesTheDisturbance) {
             << Column(tr, last, "Delta_bar2") << ", " << Column(tr, last, "Delta_bar3") << "]\n";
 
   // The report: the start is outside D (Psi0 = 2.25 > h1), so no certificate.
-  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), r);
+  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), r, run.stats);
   const auto& ly = metrics.at("lyapunov");
   EXPECT_NEAR(ly.at("Psi0").get<double>(), 2.25, 0.01);
   EXPECT_FALSE(ly.at("in_domain").get<bool>());
   EXPECT_FALSE(ly.at("certificate").get<bool>());
   EXPECT_EQ(metrics.at("min_constraint_angle_deg").size(), 4u);
-  EXPECT_NEAR(metrics.at("min_constraint_margin_deg").get<double>(), min_margin, 1e-12);
+  // The metric is over every step, the recomputation above over the rows
+  // recorded every 10 steps: a superset, so a margin as small or smaller,
+  // and (the path being smooth) by little.
+  const double every_step = metrics.at("min_constraint_margin_deg").get<double>();
+  EXPECT_LE(every_step, min_margin);
+  EXPECT_GT(every_step, min_margin - 1e-2);
+  // Recorded at every step, the rows give the metric exactly.
+  const ConfigRun fine = RunConfigFile("gac_published.yaml", {"simulation.record_every=1"}, 1);
+  double fine_margin = INFINITY;
+  for (const auto& row : fine.result.trajectory.rows)
+    for (int i = 0; i < 4; ++i)
+      fine_margin = std::min(fine_margin,
+                             Column(fine.result.trajectory, row, "constraint_angle_deg_" + std::to_string(i + 1)) - theta[i]);
+  EXPECT_NEAR(every_step, fine_margin, 1e-12);
 }
 
 TEST(GacPublishedCase, WithoutAdaptationTheErrorSettlesAtDeltaOverKR) {
@@ -133,7 +149,7 @@ TEST(GacPublishedCase, WithoutAdaptationTheErrorSettlesAtDeltaOverKR) {
 TEST(GacTuneCase, StartsAndStaysInsideTheBoundsDomain) {
   const ConfigRun run = RunConfigFile("gac_tune.yaml");
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
-  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result);
+  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   const auto& ly = metrics.at("lyapunov");
   EXPECT_LT(ly.at("Psi0").get<double>(), ly.at("psi_bar").get<double>());
   EXPECT_TRUE(ly.at("in_domain").get<bool>());
@@ -146,13 +162,14 @@ TEST(GacTuneCase, CertifiedGainsMakeTheAdaptiveLyapunovFunctionNonIncreasing) {
   // with c below c_max and the run inside D, V (3.96) = 1/2 Omega^T J Omega +
   // k_R Psi + c e_R^T J Omega + |Delta - Delta_bar|^2 / (2 k_Delta) does not
   // increase (V' <= -xi^T M xi <= 0).
-  ConfigRun run{cli::LoadRunConfig(Config("gac_tune.yaml"), {"controller.gac.c=0.5"}), {}};
+  ConfigRun run{cli::LoadRunConfig(Config("gac_tune.yaml"), {"controller.gac.c=0.5"}), {}, {}};
   SimulationOptions o = run.rc.scenario.simulation;
   o.record_every = 1;
-  run.result = SimulateScenario(run.rc.scenario, run.rc.controller, o);
+  run.stats = cli::MetricsStatistics(run.rc);
+  run.result = SimulateScenario(run.rc.scenario, run.rc.controller, o, &run.stats);
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
   const GacSpec& spec = std::get<GacSpec>(run.rc.controller);
-  const auto metrics = cli::GacMetrics(run.rc, spec, run.result);
+  const auto metrics = cli::GacMetrics(run.rc, spec, run.result, run.stats);
   ASSERT_TRUE(metrics.at("lyapunov").at("certificate").get<bool>()) << metrics.dump(1);
   const Trajectory& tr = run.result.trajectory;
   const VehicleParams& p = run.rc.scenario.model;
@@ -190,7 +207,7 @@ TEST(GacPublishedCase, TrajectoryAndMetricsCarryTheColumnsAndKeysOfTheIssue) {
                  z = row[run.result.trajectory.Column("sensor_z")];
     EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-9);  // R stays on SO(3) to ~1e-12
   }
-  const auto m = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result);
+  const auto m = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   for (const char* key : {"final_Psi", "min_constraint_angle_deg", "min_constraint_margin_deg",
                           "final_disturbance_estimate", "lyapunov"})
     EXPECT_TRUE(m.contains(key)) << key;
@@ -202,7 +219,7 @@ TEST(GacPublishedCase, TrajectoryAndMetricsCarryTheColumnsAndKeysOfTheIssue) {
 TEST(GacThesisCase, RunsInsideTheFullPlantWithoutEnteringACone) {
   const ConfigRun run = RunConfigFile("gac_thesis.yaml");
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
-  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result);
+  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   EXPECT_GT(metrics.at("min_constraint_margin_deg").get<double>(), 0.0);
   std::cout << "  thesis (full plant): min margin " << metrics.at("min_constraint_margin_deg") << " deg, final_Psi "
             << metrics.at("final_Psi") << "\n";

@@ -95,10 +95,11 @@ struct NdoRun {
   nlohmann::ordered_json metrics;
 };
 
-NdoRun RunConfigFile(const std::string& name) {
-  NdoRun run{LoadRunConfig(ConfigPath(name), {}), {}, {}};
-  run.result = SimulateScenario(run.rc.scenario, run.rc.controller);
-  run.metrics = cli::RoacMetrics(run.rc, std::get<RoacSpec>(run.rc.controller), run.result);
+NdoRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  NdoRun run{LoadRunConfig(ConfigPath(name), overrides), {}, {}};
+  cli::StepStatistics stats = cli::MetricsStatistics(run.rc);
+  run.result = SimulateScenario(run.rc.scenario, run.rc.controller, run.rc.scenario.simulation, &stats);
+  run.metrics = cli::RoacMetrics(run.rc, std::get<RoacSpec>(run.rc.controller), run.result, stats);
   return run;
 }
 
@@ -125,19 +126,22 @@ TEST(RoacNdoConfigs, ObserverAtLeastHalvesTheTrackingRmsOfEveryOutput) {
   EXPECT_FALSE(off.metrics.contains("rms_disturbance_estimate_error"));
 }
 
-// metrics.json's keys, recomputed independently from the trajectory.
+// metrics.json's keys, recomputed independently from a trajectory recorded
+// at every step: the windowed metrics are over the steps that start in the
+// half-open window [0, 7.5) s, each step's start value held over the step.
 TEST(RoacMetrics, ReportTrackingAndDisturbanceErrorsOverTheConfiguredWindow) {
-  const NdoRun run = RunConfigFile("roac_ndo.yaml");
+  const NdoRun run = RunConfigFile("roac_ndo.yaml", {"simulation.record_every=1"});
   const Trajectory& tr = run.result.trajectory;
   for (const char* c : {"m_hat", "Ixx_hat", "Iyy_hat", "Izz_hat", "s1", "s2", "s3", "s4", "d1",
                         "d4", "d1_hat", "d4_hat"})
     EXPECT_GE(tr.Column(c), 0) << c;
+  EXPECT_EQ(run.metrics["metrics_window_s"][0].get<double>(), 0.0);
   EXPECT_EQ(run.metrics["metrics_window_s"][1].get<double>(), 7.5);
   double sum_z = 0.0, sum_d1 = 0.0, max_z = 0.0;
   int n = 0;
   for (const auto& row : tr.rows) {
     const double t = Value(tr, row, "t");
-    if (t > 7.5 + 1e-9) continue;
+    if (t >= 7.5 - 1e-9) continue;  // half-open: the step starting at 7.5 s is outside
     const double e = Value(tr, row, "z") - Value(tr, row, "z_ref");
     sum_z += e * e;
     max_z = std::max(max_z, std::fabs(e));
@@ -146,7 +150,7 @@ TEST(RoacMetrics, ReportTrackingAndDisturbanceErrorsOverTheConfiguredWindow) {
     sum_d1 += ed * ed;
     ++n;
   }
-  EXPECT_EQ(n, 751);  // rows at 0, 10 ms, ..., 7.5 s
+  EXPECT_EQ(n, 7500);  // steps starting at 0, 1 ms, ..., 7.499 s
   EXPECT_NEAR(run.metrics["rms_tracking_error"]["z"].get<double>(), std::sqrt(sum_z / n), 1e-15);
   EXPECT_NEAR(run.metrics["max_abs_tracking_error"]["z"].get<double>(), max_z, 0.0);
   EXPECT_NEAR(run.metrics["rms_disturbance_estimate_error"]["d1"].get<double>(),
