@@ -3,10 +3,10 @@
 // 1, 10 and 0 (nothing recorded) must write the same metrics.json, apart
 // from the wall time.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -45,8 +45,8 @@ TEST_P(MetricsRecordTest, MetricsJsonIsTheSameAtRecordEvery1And10And0) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, MetricsRecordTest,
-                         ::testing::Values("roac_ndo.yaml", "roac_setpoint.yaml", "gac_published.yaml",
-                                           "hover.yaml"),
+                         ::testing::Values("roac_ndo.yaml", "roac_setpoint.yaml",
+                                           "gac_published.yaml", "hover.yaml"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <iostream>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -107,7 +107,8 @@ TEST(Budget, IpoptStopsInsideAnIterationWithStatusMaxEvaluations) {
     EXPECT_EQ(r.evaluations, problem.points());
     // The ripple keeps Ipopt from converging: the budget ends every run.
     EXPECT_EQ(r.status, Status::kMaxEvaluations) << r.message;
-    std::cout << "budget " << budget << ": " << r.evaluations << " evaluations, " << r.message << "\n";
+    std::cout << "budget " << budget << ": " << r.evaluations << " evaluations, " << r.message
+              << "\n";
   }
 }
 
@@ -136,12 +137,14 @@ TEST(Budget, NloptAndPsoRefuseBudgetsThatCannotRunOnce) {
   o.max_evaluations = 45;
   o.optimizer = "nlopt:LN_COBYLA";
   o.nlopt.starts = 46;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(problem, o), "Invalid NloptOptions::starts = 46: more starts "
-                                                   "than max_evaluations = 45");
+  OPTIM_EXPECT_THROW_MESSAGE(Minimize(problem, o),
+                             "Invalid NloptOptions::starts = 46: more starts "
+                             "than max_evaluations = 45");
   o.optimizer = "pso";
   o.pso.swarm_size = 46;
-  OPTIM_EXPECT_THROW_MESSAGE(o.Validate(), "Invalid PsoOptions::swarm_size = 46: larger than "
-                                           "max_evaluations = 45");
+  OPTIM_EXPECT_THROW_MESSAGE(o.Validate(),
+                             "Invalid PsoOptions::swarm_size = 46: larger than "
+                             "max_evaluations = 45");
 }
 
 }  // namespace
