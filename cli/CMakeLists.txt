@@ -3,6 +3,7 @@
 add_library(quadtune_cli
   bench_command.cc
   reference_tuning.cc
+  robustness.cc
   checkpoint.cc
   compare_command.cc
   config_tree.cc

@@ -1,3 +1,5 @@
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "cli/output.h"
 #include "cli/run_config.h"
 #include "problems/gains.h"
+#include "problems/tuning_problem.h"
 #include "problems/simulate_scenario.h"
 
 namespace quadtune::cli {
@@ -51,6 +54,7 @@ struct Run {
   double margin = NAN;  // smallest constraint margin (NaN without constraints)
   bool feasible = false;
   std::vector<std::pair<long, double>> history;  // (evaluations, best J)
+  std::vector<std::string> at_bound;             // gains at a bound of the box
 };
 
 int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args, const fs::path& dir) {
@@ -103,6 +107,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
         r.margin = std::isnan(r.margin) ? mg : std::min(r.margin, mg);
       }
       for (const auto& h : out.result.history) r.history.emplace_back(h.evaluations, h.best_cost);
+      for (const auto& [name, side] : out.json["best"]["at_bound"].items())
+        if (side.is_string()) r.at_bound.push_back(name + "=" + side.get<std::string>());
       runs.push_back(r);
     }
   }
@@ -119,23 +125,28 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
 
   std::ostringstream csv, md, profile;
   csv << "optimizer,runs,median_J,min_J,max_J,median_ci_low,median_ci_high,reached_target,median_evals_to_target,"
-         "median_wall_time_s,min_constraint_margin\n";
+         "median_wall_time_s,min_constraint_margin,runs_at_bound\n";
   md << "# Optimiser comparison: " << source << "\n\n"
      << "Budget " << budget << " evaluations per run, " << seeds.size() << " seeds, " << cost_kind
      << " cost. Target J = " << Short(target) << " (best J of any run " << Short(best_any) << " + "
      << target_relative * 100 << " %). NLopt evaluates one point at a time (serially), so its wall times are not"
      << " comparable with the batch-parallel PSO and Ipopt gradients.\n\n"
-     << "| optimizer | runs | median J [95 % CI] | min J | max J | reached target | median evals to target | median wall s | min margin |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "| optimizer | runs | median J [95 % CI] | min J | max J | reached target | median evals to target | median wall s | min margin | runs at a bound |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  bool any_at_bound = false;
   for (const std::string& optimizer : optimizers) {
     std::vector<double> bests, evals, walls, margins;
-    int reached = 0, count = 0;
+    int reached = 0, count = 0, bounded = 0;
+    std::vector<std::string> bound_names;
     for (const Run& r : runs) {
       if (r.optimizer != optimizer) continue;
       ++count;
       if (std::isfinite(r.best)) bests.push_back(r.best);
       walls.push_back(r.wall);
       if (!std::isnan(r.margin)) margins.push_back(r.margin);
+      if (!r.at_bound.empty()) ++bounded;
+      for (const std::string& b : r.at_bound)
+        if (std::find(bound_names.begin(), bound_names.end(), b) == bound_names.end()) bound_names.push_back(b);
       const double e = evals_to_target(r);
       if (!std::isnan(e)) ++reached, evals.push_back(e);
     }
@@ -146,11 +157,17 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
     const double margin = margins.empty() ? NAN : *std::min_element(margins.begin(), margins.end());
     csv << optimizer << "," << count << "," << CsvNumber(med) << "," << CsvNumber(mn) << "," << CsvNumber(mx) << ","
         << CsvNumber(lo) << "," << CsvNumber(hi) << "," << reached << "," << CsvNumber(Median(evals)) << ","
-        << CsvNumber(Median(walls)) << "," << CsvNumber(margin) << "\n";
+        << CsvNumber(Median(walls)) << "," << CsvNumber(margin) << "," << bounded << "\n";
+    std::string bounds = std::to_string(bounded) + "/" + std::to_string(count);
+    for (size_t b = 0; b < bound_names.size(); ++b) bounds += (b ? ", " : " (") + bound_names[b];
+    if (!bound_names.empty()) bounds += ")\\*", any_at_bound = true;
     md << "| " << optimizer << " | " << count << " | " << Short(med) << " [" << Short(lo) << ", " << Short(hi) << "] | "
        << Short(mn) << " | " << Short(mx) << " | " << reached << "/" << count << " | " << Short(Median(evals)) << " | "
-       << Short(Median(walls), 3) << " | " << Short(margin) << " |\n";
+       << Short(Median(walls), 3) << " | " << Short(margin) << " | " << bounds << " |\n";
   }
+  if (any_at_bound)
+    md << "\n\\* runs whose best has a gain within 1 % of a bound of its box (on its search scale): the box, "
+          "not the cost, chose it.\n";
   // Data profile: the share of each optimiser's runs that reached the target
   // within e evaluations.
   profile << "evaluations";
@@ -201,10 +218,163 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
+// Settling and overshoot measured on the recorded trajectory in the same
+// way for every controller (the controllers' own costs regulate different
+// outputs: ROAC phi, theta, psi and z; GAC the attitude error angle), with
+// the band of the thesis cost: relative * |step|, at least the floor.
+struct Band {
+  double relative = 0.02, floor_position = 0.01, floor_angle = 0.5 * M_PI / 180.0;
+};
+
+struct ControllerMetrics {
+  double att_settle = NAN, att_over = NAN, alt_settle = NAN, alt_over = NAN;
+  double J = NAN, SIVCL = NAN, SST = NAN, SLRS = NAN, run_ms = NAN;
+  bool diverged = false;
+};
+
+// Last time the column leaves ref +- band (NaN: never inside at the end),
+// and the overshoot past ref in % of the step.
+std::pair<double, double> SettleAndOvershoot(const Trajectory& tr, int col, int ref_col, double floor,
+                                             double relative) {
+  if (col < 0 || ref_col < 0 || tr.rows.empty()) return {NAN, NAN};
+  const double y0 = tr.rows.front()[col], ref = tr.rows.back()[ref_col];
+  const double step = ref - y0;
+  const double band = std::max(relative * std::fabs(step), floor);
+  double settle = tr.rows.front()[0];
+  bool inside = true;
+  double over = 0.0;
+  for (const auto& row : tr.rows) {
+    const double e = row[col] - row[ref_col];
+    if (std::fabs(e) > band) settle = row[0], inside = false;
+    else if (!inside) inside = true;
+    if (step != 0.0) over = std::max(over, (step > 0 ? e : -e) / std::fabs(step) * 100.0);
+  }
+  const double last = tr.rows.back()[col] - tr.rows.back()[ref_col];
+  if (std::fabs(last) > band) return {NAN, over};
+  return {settle, over};
+}
+
+// The attitude error angle (deg) between R(phi, theta, psi) and the
+// reference attitude, per trajectory row (ZYX Euler angles, core/so3.h).
+std::vector<double> AttitudeErrorDeg(const Trajectory& tr) {
+  std::vector<double> out;
+  const int c[3] = {tr.Column("phi"), tr.Column("theta"), tr.Column("psi")};
+  const int r[3] = {tr.Column("phi_ref"), tr.Column("theta_ref"), tr.Column("psi_ref")};
+  for (int k = 0; k < 3; ++k)
+    if (c[k] < 0 || r[k] < 0) return out;
+  auto rot = [](double phi, double theta, double psi) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()));
+  };
+  for (const auto& row : tr.rows) {
+    const Eigen::Matrix3d e = rot(row[r[0]], row[r[1]], row[r[2]]).transpose() * rot(row[c[0]], row[c[1]], row[c[2]]);
+    out.push_back(std::acos(std::clamp((e.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI);
+  }
+  return out;
+}
+
+ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const Band& band, Trajectory* trajectory) {
+  ControllerMetrics m;
+  const SimulationResult r = SimulateScenario(rc.scenario, rc.controller);
+  const CostBreakdown c = EvaluateCost(r, rc.cost);
+  m.J = c.J, m.SIVCL = c.SIVCL, m.SST = c.SST, m.SLRS = c.SLRS, m.diverged = c.diverged;
+  const Trajectory& tr = r.trajectory;
+  m.att_settle = 0.0, m.att_over = 0.0;
+  for (const char* a : {"phi", "theta", "psi"}) {
+    const auto [st, ov] = SettleAndOvershoot(tr, tr.Column(a), tr.Column(std::string(a) + "_ref"), band.floor_angle,
+                                             band.relative);
+    m.att_settle = std::isnan(st) || std::isnan(m.att_settle) ? NAN : std::max(m.att_settle, st);
+    m.att_over = std::max(m.att_over, std::isnan(ov) ? 0.0 : ov);
+  }
+  std::tie(m.alt_settle, m.alt_over) =
+      SettleAndOvershoot(tr, tr.Column("z"), tr.Column("z_ref"), band.floor_position, band.relative);
+  std::vector<double> times;
+  for (long k = 0; k < repetitions; ++k) {
+    SimulationOptions o = rc.scenario.simulation;
+    o.record_every = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    SimulateScenario(rc.scenario, rc.controller, o);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
+  }
+  m.run_ms = Median(times);
+  if (trajectory) *trajectory = tr;
+  return m;
+}
+
+// t, then <name>_z and <name>_attitude_error_deg per controller: the overlay
+// of the thesis's Fig. 4.18 (plot draws it).
+std::string OverlayCsv(const std::vector<std::string>& names, const std::vector<Trajectory>& trs) {
+  std::ostringstream os;
+  os << "t";
+  for (const auto& n : names) os << "," << n << "_z," << n << "_attitude_error_deg";
+  os << "\n";
+  size_t rows = 0;
+  const Trajectory* longest = nullptr;
+  std::vector<std::vector<double>> errors;
+  for (const Trajectory& t : trs) {
+    errors.push_back(AttitudeErrorDeg(t));
+    if (t.rows.size() > rows) rows = t.rows.size(), longest = &t;
+  }
+  for (size_t i = 0; i < rows; ++i) {
+    os << FormatDouble(longest->rows[i][0]);
+    for (size_t k = 0; k < trs.size(); ++k) {
+      const int z = trs[k].Column("z");
+      const bool have = i < trs[k].rows.size() && z >= 0;
+      os << "," << (have ? FormatDouble(trs[k].rows[i][z]) : "") << ","
+         << (i < errors[k].size() ? FormatDouble(errors[k][i]) : "");
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string Spread(const std::vector<double>& v, int precision) {
+  std::vector<double> finite;
+  for (double x : v)
+    if (std::isfinite(x)) finite.push_back(x);
+  if (finite.empty()) return "never";
+  std::string s = Short(Median(finite), precision) + " [" + Short(*std::min_element(finite.begin(), finite.end()), precision) +
+                  ", " + Short(*std::max_element(finite.begin(), finite.end()), precision) + "]";
+  if (finite.size() < v.size()) s += " (" + std::to_string(v.size() - finite.size()) + " never)";
+  return s;
+}
+
 int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args, const fs::path& dir) {
   const long repetitions = m.Integer("repetitions", 5, 1, 1000);
+  Band band;
+  {
+    ConfigMap b = m.Map("settling");
+    band.relative = b.Number("relative", 0.02, Range::Positive());
+    band.floor_position = b.Number("floor_position", 0.01, Range::NonNegative());
+    band.floor_angle = b.Number("floor_angle_deg", 0.5, Range::NonNegative()) * M_PI / 180.0;
+    b.Finish();
+  }
+  // Tuning first (the fair Table 4.4): every controller with the same
+  // optimiser, budget, seeds and cost kind; absent: only the configs' gains.
+  const bool tune = m.Has("tune");
+  std::vector<double> seeds;
+  std::vector<std::string> tune_set;
+  long budget = 0;
+  std::string optimizer, cost_kind;
+  long swarm = 0;
+  {
+    ConfigMap t = m.Map("tune");
+    seeds = t.Numbers("seeds", {1, 2, 3, 4, 5}, 0, Range::NonNegative());
+    if (tune && seeds.empty()) t.Fail("seeds", "must list at least one seed");
+    budget = t.Integer("max_evaluations", 600, 1);
+    optimizer = t.String("optimizer", "pso");
+    cost_kind = t.Choice("cost_kind", "thesis", {"thesis", "itae"});
+    swarm = t.Integer("swarm_size", 0, 0);
+    t.Finish();
+  }
+  std::vector<std::string> set;
+  if (const ConfigValue* v = m.Raw("set"); v != nullptr) {
+    for (const ConfigValue& o : v->sequence) set.push_back(o.scalar);
+  }
+  set.insert(set.end(), args.overrides.begin(), args.overrides.end());
   struct Entry {
-    std::string name;
+    std::string name, config;
     RunConfig rc;
   };
   std::vector<Entry> entries;
@@ -212,9 +382,11 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     Entry e;
     e.name = c.String("name", "");
     if (e.name.empty()) c.Fail("name", "is required");
-    const std::string config = (fs::path(source).parent_path() / c.String("config", "")).string();
-    if (!fs::exists(config)) c.Fail("config", "names a file that does not exist: " + config);
-    e.rc = LoadRunConfig(config, args.overrides);
+    e.config = (fs::path(source).parent_path() / c.String("config", "")).string();
+    if (!fs::exists(e.config)) c.Fail("config", "names a file that does not exist: " + e.config);
+    e.rc = LoadRunConfig(e.config, set);
+    if (tune && (!e.rc.tuning.present || e.rc.tuning.gains.empty()))
+      c.Fail("config", "has no tuning: section with gains, which compare's tune: needs: " + e.config);
     const std::string gains_from = c.String("gains_from", "");
     if (!gains_from.empty()) {
       std::ifstream in(gains_from);
@@ -229,47 +401,131 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   m.Finish();
 
   std::ostringstream csv, md;
-  csv << "controller,attitude_settling_time_s,altitude_settling_time_s,attitude_overshoot_pct,altitude_overshoot_pct,J,"
-         "diverged,run_time_ms\n";
+  csv << "block,controller,seed,attitude_settling_time_s,altitude_settling_time_s,attitude_overshoot_pct,"
+         "altitude_overshoot_pct,J,SIVCL,SST,SLRS,diverged,run_time_ms,gains,at_bound\n";
+  auto csv_row = [&](const std::string& block, const std::string& name, const std::string& seed,
+                     const ControllerMetrics& x, const std::string& gains, const std::string& at_bound) {
+    csv << block << "," << name << "," << seed << "," << CsvNumber(x.att_settle) << "," << CsvNumber(x.alt_settle)
+        << "," << CsvNumber(x.att_over) << "," << CsvNumber(x.alt_over) << "," << CsvNumber(x.J) << ","
+        << CsvNumber(x.SIVCL) << "," << CsvNumber(x.SST) << "," << CsvNumber(x.SLRS) << ","
+        << (x.diverged ? "true" : "false") << "," << CsvNumber(x.run_ms) << "," << gains << "," << at_bound << "\n";
+  };
+  auto gains_text = [](const nlohmann::ordered_json& gains, const nlohmann::ordered_json& at_bound, bool markdown) {
+    std::string s;
+    for (const auto& [name, v] : gains.items()) {
+      s += (s.empty() ? "" : markdown ? ", " : ";") + name + (markdown ? " " : "=") + Short(v.get<double>());
+      if (markdown && at_bound.contains(name) && at_bound[name].is_string()) s += "\\*";
+    }
+    return s;
+  };
+  auto bound_text = [](const nlohmann::ordered_json& at_bound) {
+    std::string s;
+    for (const auto& [name, v] : at_bound.items())
+      if (v.is_string()) s += (s.empty() ? "" : ";") + name + "=" + v.get<std::string>();
+    return s;
+  };
   md << "# Controller comparison: " << source << "\n\n"
-     << "Settling (response) time: 2 % band with the configured floors; attitude = the slowest angle output "
-        "(ROAC: phi, theta, psi; GAC: the attitude error angle). Run time: median wall time of one simulation over "
-     << repetitions << " repetitions (this machine, C++; the thesis reports MATLAB seconds).\n\n"
-     << "| controller | attitude settling s | altitude settling s | attitude overshoot % | altitude overshoot % | J | run time ms |\n"
-     << "|---|---|---|---|---|---|---|\n";
-  for (const Entry& e : entries) {
-    std::vector<double> times;
-    SimulationResult r;
-    for (long k = 0; k < repetitions; ++k) {
-      SimulationOptions o = e.rc.scenario.simulation;
-      o.record_every = 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      r = SimulateScenario(e.rc.scenario, e.rc.controller, o);
-      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
-    }
-    const CostBreakdown c = EvaluateCost(r, e.rc.cost);
-    double att_settle = 0.0, att_over = 0.0, alt_settle = NAN, alt_over = NAN;
-    for (size_t k = 0; k < c.output_names.size(); ++k) {
-      if (c.output_names[k] == "z") {
-        alt_settle = c.settling_time_s[k];
-        alt_over = c.overshoot_pct[k];
-      } else {
-        att_settle = std::max(att_settle, c.settling_time_s[k]);
-        att_over = std::max(att_over, c.overshoot_pct[k]);
-      }
-    }
-    if (std::isnan(alt_settle) && !r.trajectory.rows.empty()) alt_settle = NAN;
-    const double run_ms = Median(times);
-    csv << e.name << "," << CsvNumber(att_settle) << "," << CsvNumber(alt_settle) << "," << CsvNumber(att_over) << ","
-        << CsvNumber(alt_over) << "," << CsvNumber(c.J) << "," << (c.diverged ? "true" : "false") << ","
-        << CsvNumber(run_ms) << "\n";
-    md << "| " << e.name << " | " << Short(att_settle, 3) << " | " << Short(alt_settle, 3) << " | " << Short(att_over, 3)
-       << " | " << Short(alt_over, 3) << " | " << Short(c.J, 5) << " | " << Short(run_ms, 3) << " |\n";
+     << "Settling (response) time: the last exit from the 2 % band (relative " << band.relative << " of the step, "
+     << "at least " << band.floor_position << " m or " << band.floor_angle * 180.0 / M_PI
+     << " deg), measured on the recorded trajectory in the same way for every controller; attitude = the slowest of "
+        "phi, theta, psi; overshoot past the reference in % of the step (the largest of the three angles). "
+        "J, SIVCL, SST, SLRS: each controller's own cost (ROAC regulates z, phi, theta, psi; GAC its attitude error "
+        "angle), so J compares tunings of one controller, not the two controllers. Run time: median wall time of "
+        "one simulation over "
+     << repetitions << " repetitions (this machine, C++; the thesis reports MATLAB seconds).\n\n";
+  const std::string header =
+      "| controller | attitude settling s | attitude overshoot % | altitude settling s | altitude overshoot % | J | "
+      "SIVCL | SST | SLRS | run time ms | gains |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  bool any_at_bound = false;
+  std::vector<Trajectory> tuned_tr;
+  if (tune) {
+    md << "## Tuned: " << optimizer << ", " << budget << " evaluations, seeds";
+    for (double s : seeds) md << " " << static_cast<long>(s);
+    md << ", " << cost_kind << " cost\n\nMedian [min, max] over the seeds; gains of the seed with the lowest J.\n\n"
+       << header;
   }
+  for (const Entry& e : entries) {
+    if (!tune) break;
+    std::vector<ControllerMetrics> per_seed;
+    std::vector<nlohmann::ordered_json> results;
+    for (double seed : seeds) {
+      if (InterruptRequested()) break;
+      std::vector<std::string> o = set;
+      o.push_back("tuning.optimizer=" + optimizer);
+      o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
+      o.push_back("tuning.max_evaluations=" + std::to_string(budget));
+      o.push_back("tuning.cost_kind=" + cost_kind);
+      if (swarm > 0) o.push_back("tuning.pso.swarm_size=" + std::to_string(swarm));
+      if (args.threads) o.push_back("tuning.threads=" + std::to_string(*args.threads));
+      const RunConfig rc = LoadRunConfig(e.config, o);
+      TuneArgs targs;
+      targs.quiet = args.quiet;
+      targs.lanes = args.lanes;
+      if (!args.quiet) std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
+      const TuneOutcome out = RunTuning(rc, targs);
+      const fs::path run_dir = dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
+      fs::create_directories(run_dir);
+      WriteFileAtomic(run_dir / "result.json", out.json.dump(2) + "\n");
+      WriteFileAtomic(run_dir / "history.csv", out.history_csv);
+      WriteFileAtomic(run_dir / "gains.csv", out.gains_csv);
+      RunConfig tuned = rc;
+      for (int i = 0; i < out.best_natural.size(); ++i)
+        SetGain(&tuned.controller, rc.tuning.gains[i].name, out.best_natural[i]);
+      per_seed.push_back(MeasureController(tuned, repetitions, band, nullptr));
+      results.push_back(out.json);
+      const auto& best = out.json["best"];
+      csv_row("tuned", e.name, std::to_string(static_cast<long>(seed)), per_seed.back(),
+              gains_text(best["gains"], best["at_bound"], false), bound_text(best["at_bound"]));
+    }
+    if (per_seed.empty()) continue;
+    size_t best_seed = 0;
+    for (size_t k = 1; k < per_seed.size(); ++k)
+      if (results[k]["best"]["J"].get<double>() < results[best_seed]["best"]["J"].get<double>()) best_seed = k;
+    // The figure's trajectory: the best seed's gains, recorded once more.
+    RunConfig best_rc = e.rc;
+    for (const auto& [name, v] : results[best_seed]["best"]["gains"].items()) SetGain(&best_rc.controller, name, v.get<double>());
+    Trajectory tr;
+    MeasureController(best_rc, 0, band, &tr);
+    tuned_tr.push_back(tr);
+    auto col = [&](double ControllerMetrics::*f) {
+      std::vector<double> v;
+      for (const auto& x : per_seed) v.push_back(x.*f);
+      return v;
+    };
+    const auto& bb = results[best_seed]["best"];
+    for (const auto& [name, v] : bb["at_bound"].items()) any_at_bound = any_at_bound || v.is_string();
+    md << "| " << e.name << " | " << Spread(col(&ControllerMetrics::att_settle), 3) << " | "
+       << Spread(col(&ControllerMetrics::att_over), 3) << " | " << Spread(col(&ControllerMetrics::alt_settle), 3) << " | "
+       << Spread(col(&ControllerMetrics::alt_over), 3) << " | " << Spread(col(&ControllerMetrics::J), 5) << " | "
+       << Spread(col(&ControllerMetrics::SIVCL), 4) << " | " << Spread(col(&ControllerMetrics::SST), 4) << " | "
+       << Spread(col(&ControllerMetrics::SLRS), 4) << " | " << Spread(col(&ControllerMetrics::run_ms), 3) << " | "
+       << gains_text(bb["gains"], bb["at_bound"], true) << " |\n";
+  }
+  if (tune && any_at_bound)
+    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not the cost, chose it.\n";
+
+  md << (tune ? "\n## Published gains (each config's own)\n\n" : "") << header;
+  std::vector<Trajectory> published_tr;
+  for (const Entry& e : entries) {
+    Trajectory tr;
+    const ControllerMetrics x = MeasureController(e.rc, repetitions, band, &tr);
+    published_tr.push_back(tr);
+    nlohmann::ordered_json gains = nlohmann::ordered_json::object();
+    for (const TunedGain& g : e.rc.tuning.gains) gains[g.name] = GetGain(e.rc.controller, g.name);
+    csv_row("published", e.name, "", x, gains_text(gains, {}, false), "");
+    md << "| " << e.name << " | " << (std::isnan(x.att_settle) ? "never" : Short(x.att_settle, 3)) << " | "
+       << Short(x.att_over, 3) << " | " << (std::isnan(x.alt_settle) ? "never" : Short(x.alt_settle, 3)) << " | " << Short(x.alt_over, 3) << " | "
+       << Short(x.J, 5) << " | " << Short(x.SIVCL, 4) << " | " << Short(x.SST, 4) << " | " << Short(x.SLRS, 4) << " | "
+       << Short(x.run_ms, 3) << " | " << gains_text(gains, {}, true) << " |\n";
+  }
+  std::vector<std::string> names;
+  for (const Entry& e : entries) names.push_back(e.name);
   WriteFileAtomic(dir / "controllers.csv", csv.str());
   WriteFileAtomic(dir / "controllers.md", md.str());
+  WriteFileAtomic(dir / "overlay_published.csv", OverlayCsv(names, published_tr));
+  if (tune && tuned_tr.size() == entries.size()) WriteFileAtomic(dir / "overlay.csv", OverlayCsv(names, tuned_tr));
   std::cout << md.str() << "\nresults in " << dir.string() << "/\n";
-  return 0;
+  return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
 }  // namespace

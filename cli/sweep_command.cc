@@ -130,6 +130,14 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
       columns.push_back(c);
   for (const auto& g : gains) columns.push_back(g);
   for (const char* c : {"J", "SIVCL", "SST", "SLRS", "evaluations", "wall_time_s", "status"}) columns.push_back(c);
+  // A gain the box chose (result.json's best.at_bound): "*" after it in the
+  // Markdown, named in the CSV's at_bound column ("Gamma1=lower;K_D=upper").
+  auto at_bound = [](const nlohmann::ordered_json& r, const std::string& gain) -> std::string {
+    if (!r.contains("at_bound") || !r["at_bound"].is_object() || !r["at_bound"].contains(gain)) return "";
+    const auto& v = r["at_bound"][gain];
+    return v.is_string() ? v.get<std::string>() : "";
+  };
+  bool any_at_bound = false;
 
   auto cell = [&](const nlohmann::ordered_json& r, const std::string& col, bool full) -> std::string {
     if (col == "point") return std::to_string(r["point"].get<int>());
@@ -139,11 +147,20 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
     if (col == "seed" || col == "evaluations") return std::to_string(r[col].get<long>());
     const nlohmann::ordered_json& v = r["gains"].contains(col) ? r["gains"][col] : r[col];
     if (v.is_null()) return "";
-    return full ? FormatDouble(v.get<double>()) : Short(v.get<double>());
+    if (full) return FormatDouble(v.get<double>());
+    const bool flagged = r["gains"].contains(col) && !at_bound(r, col).empty();
+    any_at_bound = any_at_bound || flagged;
+    return Short(v.get<double>()) + (flagged ? "\\*" : "");
+  };
+  auto bound_cell = [&](const nlohmann::ordered_json& r) {
+    std::string out;
+    for (const auto& g : gains)
+      if (const std::string side = at_bound(r, g); !side.empty()) out += (out.empty() ? "" : ";") + g + "=" + side;
+    return out;
   };
   std::ostringstream csv, md;
   for (size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << CsvField(columns[c]);
-  csv << "\n";
+  csv << ",at_bound\n";
   md << "|";
   for (const auto& c : columns) md << " " << c << " |";
   md << "\n|";
@@ -151,11 +168,14 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
   md << "\n";
   for (const auto& r : rows) {
     for (size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << CsvField(cell(r, columns[c], true));
-    csv << "\n";
+    csv << "," << CsvField(bound_cell(r)) << "\n";
     md << "|";
     for (const auto& c : columns) md << " " << cell(r, c, false) << " |";
     md << "\n";
   }
+  if (any_at_bound)
+    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not the cost, chose "
+          "it; widen the box.\n";
 
   // Aggregates over the seed axis: group by every other axis value.
   int seed_axis = -1;
@@ -312,6 +332,7 @@ int RunSweep(const SweepArgs& args) {
     row["optimizer"] = result["optimizer"];
     row["seed"] = result["seed"];
     row["gains"] = result["best"]["gains"];
+    if (result["best"].contains("at_bound")) row["at_bound"] = result["best"]["at_bound"];
     for (const char* k : {"J", "SIVCL", "SST", "SLRS"}) row[k] = result["best"][k];
     row["evaluations"] = result["evaluations"];
     row["wall_time_s"] = result["wall_time_s"];

@@ -17,6 +17,7 @@
 #include "cli/mpi_context.h"
 #include "cli/output.h"
 #include "cli/progress.h"
+#include "cli/robustness.h"
 #include "cli/run_config.h"
 #include "cli/sha256.h"
 #include "core/simd.h"
@@ -87,7 +88,11 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
 
   TuneOutcome out;
   out.initial_cost = evaluator.Evaluate(problem.SpecFor(x0)).J;
-  out.result = optim::Minimize(distributed, options);
+  // The recorder keeps every evaluated point for the robustness check (its
+  // candidate optima); it changes nothing the optimiser sees.
+  RecordingProblem recorder(distributed);
+  recorder.set_constraint_tolerance(options.constraint_tolerance);
+  out.result = optim::Minimize(recorder, options);
   progress.Finish();
   out.best_natural = search.transform().ToNatural(out.result.best_x);
   out.initial_natural = x0;
@@ -111,6 +116,7 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   best["SIVCL"] = comp.size() == 3 ? comp[0] : 0.0;
   best["SST"] = comp.size() == 3 ? comp[1] : 0.0;
   best["SLRS"] = comp.size() == 3 ? comp[2] : 0.0;
+  best["at_bound"] = AtBoundJson(problem.gains(), out.best_natural);
   j["best"] = best;
   const std::vector<double> g0 = problem.EvaluateConstraints(x0);
   const bool initial_feasible = optim::TotalViolation(g0) <= options.constraint_tolerance;
@@ -146,6 +152,11 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   const std::string resolved = EmitYaml(rc.resolved);
   j["config_sha256"] = Sha256Hex(resolved);
   j["quadtune_version"] = kVersion;
+  Eigen::VectorXd robust_natural = out.best_natural;
+  if (out.result.feasible && std::isfinite(out.result.best_cost) && !out.interrupted) {
+    j["robustness"] = TuneRobustness(problem, search.transform(), recorder, options, out.best_natural,
+                                     out.result.best_cost, &robust_natural);
+  }
   out.json = j;
 
   std::ostringstream history;
@@ -156,11 +167,12 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   out.history_csv = history.str();
 
   std::ostringstream gains;
-  gains << "gain,value,initial,lower,upper,scale\n";
+  gains << "gain,value,initial,lower,upper,scale,at_bound,robust_value\n";
   for (int i = 0; i < problem.Dimension(); ++i) {
     const TunedGain& g = problem.gains()[i];
     gains << g.name << "," << FormatDouble(out.best_natural[i]) << "," << FormatDouble(x0[i]) << ","
-          << FormatDouble(g.lower) << "," << FormatDouble(g.upper) << "," << (g.log_scale ? "log" : "linear") << "\n";
+          << FormatDouble(g.lower) << "," << FormatDouble(g.upper) << "," << (g.log_scale ? "log" : "linear") << ","
+          << AtBound(g, out.best_natural[i]) << "," << FormatDouble(robust_natural[i]) << "\n";
   }
   out.gains_csv = gains.str();
   std::ostringstream md;
@@ -181,6 +193,7 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   for (size_t i = 0; i < details.size(); ++i)
     md << "\nConstraint " << names[i] << ": value " << FormatDouble(details[i].value) << ", limit "
        << FormatDouble(details[i].limit) << ", margin " << FormatDouble(details[i].limit - details[i].value) << ".\n";
+  md << TuneReportMarkdown(j);
   out.gains_md = md.str();
   out.resolved_yaml = resolved;
   return out;
@@ -250,6 +263,7 @@ int RunTune(const TuneArgs& args) {
   for (const auto& c : j["constraints"])
     std::cout << "  constraint " << c["name"].get<std::string>() << ": margin " << FormatDouble(c["margin"].get<double>())
               << "\n";
+  PrintTuneReport(j, std::cout);
   std::cout << std::right << "\nresults in " << dir.string() << "/\n";
   if (out.interrupted) {
     std::cout << "interrupted: the best so far is in result.json"

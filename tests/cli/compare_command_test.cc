@@ -4,6 +4,11 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "cli/commands.h"
 #include "cli/compare.h"
 
 #include "tests/testing/files.h"
@@ -41,21 +46,105 @@ TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   // final share is positive.
   EXPECT_NE(profile.back().find_first_of("123456789", profile.back().find(',')), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "runs" / "pso-seed1" / "result.json"));
+  // runs_at_bound counts the runs whose result.json flags a gain at a bound.
+  int bounded = 0;
+  for (int seed = 1; seed <= 2; ++seed) {
+    std::ifstream in(dir / "runs" / ("pso-seed" + std::to_string(seed)) / "result.json");
+    const auto r = nlohmann::json::parse(in);
+    bool any = false;
+    for (const auto& [name, side] : r["best"]["at_bound"].items()) any = any || side.is_string();
+    bounded += any;
+  }
+  EXPECT_EQ(csv[0].substr(csv[0].rfind(',') + 1), "runs_at_bound");
+  EXPECT_EQ(csv[1].substr(csv[1].rfind(',') + 1), std::to_string(bounded));
   fs::remove_all(dir);
 }
 
-TEST(CompareCommand, ControllerComparisonWritesARowPerController) {
+fs::path WriteCompareConfig(const fs::path& dir, const std::string& tune) {
+  const std::string configs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
+  fs::create_directories(dir);
+  const fs::path p = dir / "compare.yaml";
+  std::ofstream(p) << "compare:\n  repetitions: 1\n  set: [\"simulation.horizon=2\"]\n" << tune
+                   << "  controllers:\n    - {name: ROAC, config: " << configs << "roac_setpoint.yaml}\n"
+                   << "    - {name: GAC, config: " << configs << "gac_setpoint_tune.yaml}\n";
+  return p;
+}
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+nlohmann::json Json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(CompareCommand, ControllerComparisonAtPublishedGainsMatchesSimulate) {
   const fs::path dir = FreshDir("compare_ctrl");
   CompareArgs args;
-  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/compare_roac_gac.yaml";
-  args.out = dir.string();
-  args.overrides = {"simulation.horizon=2"};
+  args.config = WriteCompareConfig(dir / "cfg", "").string();
+  args.out = (dir / "out").string();
   args.quiet = true;
+  ::testing::internal::CaptureStdout();
   ASSERT_EQ(RunCompare(args), 0);
-  const auto csv = Lines(dir / "controllers.csv");
+  const auto csv = Lines(dir / "out" / "controllers.csv");
   ASSERT_EQ(csv.size(), 3u);
-  EXPECT_EQ(csv[1].rfind("ROAC,", 0), 0u);
-  EXPECT_EQ(csv[2].rfind("GAC,", 0), 0u);
+  EXPECT_EQ(csv[1].rfind("published,ROAC,,", 0), 0u);
+  EXPECT_EQ(csv[2].rfind("published,GAC,,", 0), 0u);
+  // J is the one `simulate` gives for the config (column 8).
+  SimulateArgs sim;
+  sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_setpoint.yaml";
+  sim.out = (dir / "sim").string();
+  sim.overrides = {"simulation.horizon=2"};
+  ASSERT_EQ(RunSimulate(sim), 0);
+  ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(std::stod(Split(csv[2])[7]), Json(dir / "sim" / "metrics.json")["J"].get<double>());
+  // The overlay starts at the initial attitude error: R(10, 10, 10 deg) ZYX
+  // against level, composed here as quaternions q = qz qy qx.
+  const auto overlay = Lines(dir / "out" / "overlay_published.csv");
+  ASSERT_GT(overlay.size(), 100u);
+  EXPECT_EQ(overlay[0], "t,ROAC_z,ROAC_attitude_error_deg,GAC_z,GAC_attitude_error_deg");
+  const double h = 5.0 * M_PI / 180.0, c = std::cos(h), s = std::sin(h);
+  // qz qy qx = (c,0,0,s)(c,0,s,0)(c,s,0,0): scalar part c^3 + s^3.
+  const double angle = 2.0 * std::acos(c * c * c + s * s * s) * 180.0 / M_PI;
+  for (int k : {2, 4}) EXPECT_NEAR(std::stod(Split(overlay[1])[k]), angle, 1e-9);
+  fs::remove_all(dir);
+}
+
+TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) {
+  const fs::path dir = FreshDir("compare_fair");
+  CompareArgs args;
+  args.config = WriteCompareConfig(dir / "cfg",
+                                   "  tune: {seeds: [1, 2], max_evaluations: 12, swarm_size: 6}\n").string();
+  args.out = (dir / "out").string();
+  args.quiet = true;
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(RunCompare(args), 0);
+  const std::string md = ::testing::internal::GetCapturedStdout();
+  const auto csv = Lines(dir / "out" / "controllers.csv");
+  ASSERT_EQ(csv.size(), 7u);  // header, 2 seeds x 2 controllers, 2 published
+  const char* names[2] = {"ROAC", "GAC"};
+  for (int c = 0; c < 2; ++c) {
+    for (int seed = 1; seed <= 2; ++seed) {
+      const auto row = Split(csv[1 + 2 * c + (seed - 1)]);
+      EXPECT_EQ(row[0], "tuned");
+      EXPECT_EQ(row[1], names[c]);
+      EXPECT_EQ(row[2], std::to_string(seed));
+      // The tuned row's J is the J its tuning reported, simulated again.
+      const auto r = Json(dir / "out" / "runs" / (std::string(names[c]) + "-seed" + std::to_string(seed)) / "result.json");
+      EXPECT_EQ(r["evaluations"].get<int>(), 12);
+      EXPECT_EQ(r["seed"].get<int>(), seed);
+      EXPECT_DOUBLE_EQ(std::stod(row[7]), r["best"]["J"].get<double>()) << csv[1 + 2 * c + (seed - 1)];
+    }
+  }
+  EXPECT_EQ(csv[5].rfind("published,ROAC,", 0), 0u);
+  EXPECT_NE(md.find("## Tuned: pso, 12 evaluations, seeds 1 2"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Published gains"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir / "out" / "overlay.csv"));
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,63 @@ TEST(PlotCommand, RendersValidPngFilesForASimulation) {
     // A 1000x600 line plot compresses to tens of kB; an empty image to < 5 kB.
     EXPECT_GT(fs::file_size(png), 10000u) << name;
   }
+  fs::remove_all(dir);
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = fs::temp_directory_path() / ("quadtune_plot_gac_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  SimulateArgs sim;
+  sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml";  // one 12 deg cone
+  sim.out = dir.string();
+  sim.overrides = {"simulation.horizon=2"};
+  ASSERT_EQ(RunSimulate(sim), 0);
+  // A comparison's files beside it: names with underscores, a best J.
+  std::ofstream(dir / "convergence.csv") << "evaluations,pso,nlopt:LN_COBYLA\n10,3.5,4\n20,3.1,3.02\n30,3,3.001\n";
+  std::ofstream(dir / "overlay.csv") << "t,ROAC_z,ROAC_attitude_error_deg,GAC_z,GAC_attitude_error_deg\n"
+                                     << "0,0,17,0,17\n1,0.9,2,0.8,1\n2,1,0.1,1,0\n";
+  PlotArgs args;
+  args.dir = dir.string();
+  ASSERT_EQ(RunPlot(args), 0);
+  for (const char* name : {"gac", "sphere", "convergence", "controllers", "responses"}) {
+    const fs::path png = dir / "plots" / (std::string(name) + ".png");
+    ASSERT_TRUE(fs::exists(png)) << name;
+    EXPECT_TRUE(IsPng(png)) << name;
+    EXPECT_GT(fs::file_size(png), 10000u) << name;
+    EXPECT_NE(Slurp(dir / "plots" / (std::string(name) + ".gp")).find("noenhanced"), std::string::npos) << name;
+  }
+  // The constraint-angle panel: the cone's half-angle as a limit line.
+  EXPECT_NE(Slurp(dir / "plots" / "gac.gp").find(", 12 with lines dt 2"), std::string::npos);
+  // The sphere: the cone as a cap whose edge lies 12 deg from its axis.
+  const std::string sphere = Slurp(dir / "plots" / "sphere.gp");
+  EXPECT_NE(sphere.find("cone1.dat"), std::string::npos) << sphere;
+  std::ifstream cap(dir / "plots" / "cone1.dat");
+  const double ax[3] = {0.700225, 0.700225, 0.139173};
+  const double n = std::sqrt(ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]);
+  double max_angle = 0.0;
+  int points = 0;
+  char comma1, comma2;
+  for (double x, y, z; cap >> x >> comma1 >> y >> comma2 >> z; ++points) {
+    EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-9);
+    max_angle = std::max(max_angle, std::acos((x * ax[0] + y * ax[1] + z * ax[2]) / n) * 180.0 / M_PI);
+  }
+  EXPECT_GT(points, 100);
+  EXPECT_NEAR(max_angle, 12.0, 1e-6);
+  // Convergence: the gap to the best J found (3, pso's last) on a log axis.
+  const std::string conv = Slurp(dir / "plots" / "convergence.gp");
+  EXPECT_NE(conv.find("set logscale y"), std::string::npos);
+  EXPECT_NE(conv.find("($3) - 3 > 0"), std::string::npos) << conv;
+  // The controller comparison is a time plot, not bars.
+  const std::string ctrl = Slurp(dir / "plots" / "controllers.gp");
+  EXPECT_EQ(ctrl.find("histograms"), std::string::npos);
+  EXPECT_NE(ctrl.find("title 'GAC'"), std::string::npos);
+  EXPECT_NE(ctrl.find("attitude error"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,189 @@
+// Issue 15, items 3 and 6: gains at a bound flagged, and the robustness of
+// a tuned optimum, checked against independent evaluations through the CLI.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/output.h"
+#include "cli/robustness.h"
+#include "cli/sweep.h"
+#include "tests/testing/files.h"
+
+namespace quadtune::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using quadtune::testing::FreshDir;
+using quadtune::testing::ReadFile;
+
+nlohmann::json ReadJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(AtBound, MeasuresOnTheSearchScaleWithinOnePerCentOfTheBox) {
+  TunedGain log_gain;
+  log_gain.name = "Gamma1";
+  log_gain.lower = 0.05, log_gain.upper = 20.0, log_gain.log_scale = true;
+  // The box is log10(400) = 2.602 decades wide; 1 % of it is 0.02602 decade,
+  // a factor 10^0.02602 = 1.0618 from a bound.
+  EXPECT_EQ(AtBound(log_gain, 0.0500079), "lower");  // the main job's Gamma1
+  EXPECT_EQ(AtBound(log_gain, 0.05 * 1.061), "lower");
+  EXPECT_EQ(AtBound(log_gain, 0.05 * 1.063), "");
+  EXPECT_EQ(AtBound(log_gain, 20.0 / 1.061), "upper");
+  EXPECT_EQ(AtBound(log_gain, 20.0 / 1.063), "");
+  EXPECT_EQ(AtBound(log_gain, 1.0), "");
+  TunedGain linear;
+  linear.name = "kp_z";
+  linear.lower = 0.0, linear.upper = 10.0;  // 1 % = 0.1
+  EXPECT_EQ(AtBound(linear, 0.099), "lower");
+  EXPECT_EQ(AtBound(linear, 0.101), "");
+  EXPECT_EQ(AtBound(linear, 9.901), "upper");
+  const auto j = AtBoundJson({log_gain, linear}, Eigen::Vector2d(0.0500079, 5.0));
+  EXPECT_EQ(j.dump(), R"({"Gamma1":"lower","kp_z":null})");
+}
+
+TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
+  EXPECT_EQ(RoundSignificant(3.1076912345, 6), 3.10769);
+  EXPECT_EQ(RoundSignificant(0.0500079123, 6), 0.0500079);
+  EXPECT_EQ(RoundSignificant(1.77544499, 6), 1.77544);
+  const auto corners = PerturbationSigns(3);
+  ASSERT_EQ(corners.size(), 8u);
+  std::set<std::vector<double>> distinct;
+  for (const auto& s : corners) distinct.insert(std::vector<double>(s.data(), s.data() + s.size()));
+  EXPECT_EQ(distinct.size(), 8u);  // every corner of the cube once
+  const auto many = PerturbationSigns(6);
+  ASSERT_EQ(many.size(), static_cast<size_t>(kMaxDirections));
+  const auto again = PerturbationSigns(6);
+  for (size_t k = 0; k < many.size(); ++k) {
+    EXPECT_EQ(many[k], again[k]);
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(std::fabs(many[k][i]), 1.0);
+  }
+}
+
+// The J that `quadtune simulate` gives for the ROAC set-point config at the
+// gains of a result.json map (Lambda, Gamma1, K_D), horizon as tuned.
+double SimulatedJ(const nlohmann::json& gains, const fs::path& dir) {
+  SimulateArgs sim;
+  sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
+  sim.out = dir.string();
+  sim.force = true;
+  auto set = [&](const char* key, const char* gain) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "controller.roac." << key << "=" << gains.at(gain).get<double>();
+    sim.overrides.push_back(os.str());
+  };
+  sim.overrides = {"simulation.horizon=3"};
+  set("lambda", "Lambda");
+  set("gamma1", "Gamma1");
+  set("k_d", "K_D");
+  ::testing::internal::CaptureStdout();
+  const int rc = RunSimulate(sim);
+  ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(rc, 0);
+  return ReadJson(dir / "metrics.json").at("J").get<double>();
+}
+
+TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
+  const fs::path dir = FreshDir("robust_tune");
+  TuneArgs args;
+  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
+  args.overrides = {"simulation.horizon=3", "tuning.max_evaluations=60", "tuning.pso.swarm_size=12"};
+  args.out = (dir / "tune").string();
+  args.quiet = true;
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(RunTune(args), 0);
+  const std::string summary = ::testing::internal::GetCapturedStdout();
+  const nlohmann::json r = ReadJson(dir / "tune" / "result.json");
+  ASSERT_TRUE(r.contains("robustness")) << r.dump(2);
+  const auto& rb = r["robustness"];
+  const double best = r["best"]["J"].get<double>();
+
+  // J at the printed gains: the gains rounded to 6 digits, simulated anew.
+  for (const auto& [name, v] : r["best"]["gains"].items())
+    EXPECT_EQ(rb["printed_gains"][name].get<double>(), RoundSignificant(v.get<double>(), 6)) << name;
+  EXPECT_DOUBLE_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"), rb["J_printed"].get<double>());
+  // The best itself reproduces the reported J.
+  EXPECT_DOUBLE_EQ(SimulatedJ(r["best"]["gains"], dir / "sim_best"), best);
+  // The worst perturbed point of each level: its gains are the best's times
+  // (1 +- level), and simulate gives the J reported for them.
+  ASSERT_EQ(rb["perturbations"].size(), 2u);
+  for (const auto& p : rb["perturbations"]) {
+    const double level = p["relative"].get<double>();
+    for (const auto& [name, v] : p["worst_gains"].items()) {
+      const double ratio = v.get<double>() / r["best"]["gains"][name].get<double>();
+      EXPECT_NEAR(std::fabs(ratio - 1.0), level, 1e-12) << name;
+    }
+    const double worst = SimulatedJ(p["worst_gains"], dir / "sim_worst");
+    EXPECT_DOUBLE_EQ(worst, p["worst_J"].get<double>());
+  }
+  // The robust best is a candidate whose worst J is no worse than the best's.
+  EXPECT_LE(rb["robust_best"]["worst_J"].get<double>(), rb["nominal_best"]["worst_J"].get<double>());
+  EXPECT_DOUBLE_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"), rb["robust_best"]["J"].get<double>());
+  // gains.csv carries both gain sets.
+  const std::string csv = ReadFile(dir / "tune" / "gains.csv");
+  EXPECT_EQ(csv.rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\n", 0), 0u) << csv;
+  // The summary prints the J of the gains as shown, and flags fragility
+  // exactly when a figure exceeds the best by more than 1 %.
+  EXPECT_NE(summary.find("J at the gains as printed (6 digits): " + FormatDouble(rb["J_printed"].get<double>())),
+            std::string::npos)
+      << summary;
+  bool fragile = rb["J_printed"].get<double>() > best + 0.01 * std::fabs(best);
+  for (const auto& p : rb["perturbations"]) fragile = fragile || p["worst_J"].get<double>() > best + 0.01 * std::fabs(best);
+  EXPECT_EQ(rb["fragile"].get<bool>(), fragile);
+  EXPECT_EQ(summary.find("% above the best") != std::string::npos, fragile) << summary;
+  // at_bound: one entry per gain, and a warning naming each flagged gain.
+  const auto& ab = r["best"]["at_bound"];
+  ASSERT_EQ(ab.size(), 3u);
+  for (const auto& [name, side] : ab.items()) {
+    const double x = r["best"]["gains"][name].get<double>();
+    const double lo = std::log10(name == "Gamma1" ? 0.05 : 0.2), hi = std::log10(20.0);
+    const bool low = std::log10(x) - lo <= 0.01 * (hi - lo), high = hi - std::log10(x) <= 0.01 * (hi - lo);
+    EXPECT_EQ(side.is_null() ? "" : side.get<std::string>(), low ? "lower" : high ? "upper" : "") << name;
+    EXPECT_EQ(summary.find("gain " + name + " is at its") != std::string::npos, low || high) << summary;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(SweepTables, MarkGainsAtABound) {
+  SweepConfig s;
+  s.source = "sweep.yaml";
+  SweepAxis axis;
+  axis.key = "tuning.seed";
+  axis.label = "seed";
+  s.axes.push_back(axis);
+  auto row = [](int point, double gamma, const nlohmann::ordered_json& at_bound) {
+    nlohmann::ordered_json r;
+    r["point"] = point;
+    r["axes"] = {std::to_string(point + 1)};
+    r["optimizer"] = "pso";
+    r["seed"] = point + 1;
+    r["gains"] = {{"Lambda", 3.0}, {"Gamma1", gamma}};
+    r["at_bound"] = at_bound;
+    for (const char* k : {"J", "SIVCL", "SST", "SLRS", "wall_time_s"}) r[k] = 1.0;
+    r["evaluations"] = 10;
+    r["status"] = "max_evaluations";
+    return r;
+  };
+  const SweepTables t = MakeSweepTables(
+      s, {row(0, 0.0500079, {{"Lambda", nullptr}, {"Gamma1", "lower"}}), row(1, 1.5, {{"Lambda", nullptr}, {"Gamma1", nullptr}})});
+  EXPECT_NE(t.md.find("| 0.0500079\\* |"), std::string::npos) << t.md;
+  EXPECT_NE(t.md.find("| 1.5 |"), std::string::npos) << t.md;
+  EXPECT_NE(t.md.find("\\* at a bound of its box"), std::string::npos) << t.md;
+  std::istringstream csv(t.csv);
+  std::string header, first, second;
+  std::getline(csv, header), std::getline(csv, first), std::getline(csv, second);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "at_bound");
+  EXPECT_EQ(first.substr(first.rfind(',') + 1), "Gamma1=lower");
+  EXPECT_EQ(second.back(), ',');  // nothing at a bound
+}
+
+}  // namespace
+}  // namespace quadtune::cli
