@@ -60,6 +60,22 @@ TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   fs::remove_all(dir);
 }
 
+// Runs f with stdout captured, releasing the capture whatever happens (gtest
+// allows one capturer at a time); an exception is a failure, status -1.
+template <class F>
+int Captured(F f, std::string* out = nullptr) {
+  ::testing::internal::CaptureStdout();
+  int status = -1;
+  try {
+    status = f();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  const std::string text = ::testing::internal::GetCapturedStdout();
+  if (out) *out = text;
+  return status;
+}
+
 fs::path WriteCompareConfig(const fs::path& dir, const std::string& tune) {
   const std::string configs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
   fs::create_directories(dir);
@@ -89,19 +105,19 @@ TEST(CompareCommand, ControllerComparisonAtPublishedGainsMatchesSimulate) {
   args.config = WriteCompareConfig(dir / "cfg", "").string();
   args.out = (dir / "out").string();
   args.quiet = true;
-  ::testing::internal::CaptureStdout();
-  ASSERT_EQ(RunCompare(args), 0);
+  const int status = Captured([&] { return RunCompare(args); });
+  SimulateArgs sim;
+  sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_setpoint.yaml";
+  sim.out = (dir / "sim").string();
+  sim.overrides = {"simulation.horizon=2"};
+  const int sim_status = Captured([&] { return RunSimulate(sim); });
+  ASSERT_EQ(status, 0);
+  ASSERT_EQ(sim_status, 0);
   const auto csv = Lines(dir / "out" / "controllers.csv");
   ASSERT_EQ(csv.size(), 3u);
   EXPECT_EQ(csv[1].rfind("published,ROAC,,", 0), 0u);
   EXPECT_EQ(csv[2].rfind("published,GAC,,", 0), 0u);
   // J is the one `simulate` gives for the config (column 8).
-  SimulateArgs sim;
-  sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_setpoint.yaml";
-  sim.out = (dir / "sim").string();
-  sim.overrides = {"simulation.horizon=2"};
-  ASSERT_EQ(RunSimulate(sim), 0);
-  ::testing::internal::GetCapturedStdout();
   EXPECT_EQ(std::stod(Split(csv[2])[7]), Json(dir / "sim" / "metrics.json")["J"].get<double>());
   // The overlay starts at the initial attitude error: R(10, 10, 10 deg) ZYX
   // against level, composed here as quaternions q = qz qy qx.
@@ -122,9 +138,9 @@ TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) 
                                    "  tune: {seeds: [1, 2], max_evaluations: 12, swarm_size: 6}\n").string();
   args.out = (dir / "out").string();
   args.quiet = true;
-  ::testing::internal::CaptureStdout();
-  ASSERT_EQ(RunCompare(args), 0);
-  const std::string md = ::testing::internal::GetCapturedStdout();
+  std::string md;
+  const int status = Captured([&] { return RunCompare(args); }, &md);
+  ASSERT_EQ(status, 0);
   const auto csv = Lines(dir / "out" / "controllers.csv");
   ASSERT_EQ(csv.size(), 7u);  // header, 2 seeds x 2 controllers, 2 published
   const char* names[2] = {"ROAC", "GAC"};

@@ -67,6 +67,22 @@ TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
   }
 }
 
+// Runs f with stdout captured, releasing the capture whatever happens (gtest
+// allows one capturer at a time); an exception is a failure, status -1.
+template <class F>
+int Captured(F f, std::string* out = nullptr) {
+  ::testing::internal::CaptureStdout();
+  int status = -1;
+  try {
+    status = f();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  const std::string text = ::testing::internal::GetCapturedStdout();
+  if (out) *out = text;
+  return status;
+}
+
 // The J that `quadtune simulate` gives for the ROAC set-point config at the
 // gains of a result.json map (Lambda, Gamma1, K_D), horizon as tuned.
 double SimulatedJ(const nlohmann::json& gains, const fs::path& dir) {
@@ -84,9 +100,7 @@ double SimulatedJ(const nlohmann::json& gains, const fs::path& dir) {
   set("lambda", "Lambda");
   set("gamma1", "Gamma1");
   set("k_d", "K_D");
-  ::testing::internal::CaptureStdout();
-  const int rc = RunSimulate(sim);
-  ::testing::internal::GetCapturedStdout();
+  const int rc = Captured([&] { return RunSimulate(sim); });
   EXPECT_EQ(rc, 0);
   return ReadJson(dir / "metrics.json").at("J").get<double>();
 }
@@ -98,9 +112,9 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   args.overrides = {"simulation.horizon=3", "tuning.max_evaluations=60", "tuning.pso.swarm_size=12"};
   args.out = (dir / "tune").string();
   args.quiet = true;
-  ::testing::internal::CaptureStdout();
-  ASSERT_EQ(RunTune(args), 0);
-  const std::string summary = ::testing::internal::GetCapturedStdout();
+  std::string summary;
+  const int status = Captured([&] { return RunTune(args); }, &summary);
+  ASSERT_EQ(status, 0);
   const nlohmann::json r = ReadJson(dir / "tune" / "result.json");
   ASSERT_TRUE(r.contains("robustness")) << r.dump(2);
   const auto& rb = r["robustness"];
