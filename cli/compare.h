@@ -18,10 +18,23 @@
 //   compare:
 //     controllers:
 //       - {name: ROAC, config: roac_setpoint.yaml}
-//       - {name: GAC, config: gac_setpoint.yaml, gains_from: path/result.json}
+//       - {name: GAC, config: gac_setpoint_tune.yaml, gains_from: path/result.json}
 //     repetitions: 5              # simulations timed per controller
-// writes controllers.csv / controllers.md: settling (response) time of the
-// attitude and of the altitude, overshoot, J, and run time per simulation.
+//     settling: {relative: 0.02, floor_position: 0.01, floor_angle_deg: 0.5}
+//     set: ["simulation.horizon=10"]   # overrides for every controller
+//     tune:                       # optional: tune each controller first
+//       seeds: [1, 2, 3, 4, 5]    # the same seeds, budget, optimiser and
+//       max_evaluations: 600      # cost kind for all (each config needs a
+//       optimizer: pso            # tuning: section with its gains)
+//       swarm_size: 20
+//       cost_kind: thesis
+// writes controllers.csv (block tuned/published, controller, seed, settling
+// time and overshoot of the attitude and the altitude measured on the
+// trajectory, J, SIVCL, SST, SLRS, run time per simulation, gains,
+// at_bound), controllers.md (tuned: median [min, max] over the seeds;
+// published: the configs' own gains), overlay.csv / overlay_published.csv
+// (z and the attitude error angle against time per controller, at the best
+// seed's tuned gains / the configs' gains) and runs/<name>-seed<k>/.
 #pragma once
 
 #include <optional>

@@ -105,6 +105,19 @@ void RecordingProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::s
   batches_.push_back(std::move(b));
 }
 
+void RecordingProblem::RecordPersonalBests(const optim::PsoState& state) {
+  Batch b;
+  for (size_t i = 0; i < state.personal_best_positions.size() && i < state.personal_best.size(); ++i) {
+    const optim::Evaluation& e = state.personal_best[i];
+    const bool ok = e.status == optim::EvaluationStatus::kOk && optim::TotalViolation(e.constraints) <= tolerance_ &&
+                    std::isfinite(e.cost);
+    b.x.push_back(state.personal_best_positions[i]);
+    b.cost.push_back(ok ? e.cost : std::numeric_limits<double>::infinity());
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  batches_.push_back(std::move(b));
+}
+
 std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, int swarm, int count) {
   std::vector<std::pair<double, Eigen::VectorXd>> pool;
   if (swarm > 0) {

@@ -31,6 +31,7 @@
 
 #include "optim/minimize.h"
 #include "optim/problem.h"
+#include "optim/pso.h"
 #include "optim/transform.h"
 #include "problems/tuning_problem.h"
 
@@ -68,6 +69,10 @@ class RecordingProblem : public optim::ForwardingProblem {
   };
   const std::vector<Batch>& batches() const { return batches_; }
   void set_constraint_tolerance(double t) { tolerance_ = t; }
+  // A run resumed from a checkpoint: its personal bests stand for the
+  // batches before it, so that the candidates (each particle's best) are
+  // those of the uninterrupted run.
+  void RecordPersonalBests(const optim::PsoState& state);
 
  private:
   mutable std::mutex mutex_;

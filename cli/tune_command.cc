@@ -92,6 +92,7 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   // candidate optima); it changes nothing the optimiser sees.
   RecordingProblem recorder(distributed);
   recorder.set_constraint_tolerance(options.constraint_tolerance);
+  if (resume_from) recorder.RecordPersonalBests(*resume_from);
   out.result = optim::Minimize(recorder, options);
   progress.Finish();
   out.best_natural = search.transform().ToNatural(out.result.best_x);

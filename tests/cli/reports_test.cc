@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -164,6 +165,62 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
     EXPECT_EQ(summary.find("gain " + name + " is at its") != std::string::npos, low || high) << summary;
   }
   fs::remove_all(dir);
+}
+
+TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
+  // A multimodal f on [-1, 1]^2 (Rastrigin-like, minimum at 0.3, 0.3), a
+  // PSO run of 10 generations of 6: some particles' bests are found early.
+  const optim::FunctionProblem f(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1), [](const Eigen::VectorXd& x) {
+    const Eigen::ArrayXd d = x.array() - 0.3;
+    return (d.square() + 0.3 * (1.0 - (6.0 * M_PI * d).cos())).sum();
+  });
+  optim::OptimizerOptions o;
+  o.optimizer = "pso";
+  o.seed = 7;
+  o.max_evaluations = 60;
+  o.threads = 1;
+  o.pso.swarm_size = 6;
+  o.pso.stall_iterations = 0;
+  std::optional<optim::PsoState> at4;
+  o.pso.checkpoint_every = 1;
+  o.pso.checkpoint_callback = [&](const optim::PsoState& s) {
+    if (s.iteration == 8) at4 = s;
+  };
+  const RecordingProblem whole(f);
+  const optim::Result r = optim::Minimize(whole, o);
+  ASSERT_EQ(whole.batches().size(), 10u);
+  // Each particle's best, found by brute force over its own points.
+  std::vector<std::pair<double, Eigen::VectorXd>> expected;
+  for (int i = 0; i < 6; ++i) {
+    double best = INFINITY;
+    Eigen::VectorXd at;
+    for (const auto& b : whole.batches())
+      if (f.Evaluate(b.x[i]).cost < best) best = f.Evaluate(b.x[i]).cost, at = b.x[i];
+    expected.emplace_back(best, at);
+  }
+  std::sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto candidates = CandidateOptima(whole, 6, 10);
+  ASSERT_EQ(candidates.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) EXPECT_EQ(candidates[k], expected[k].second) << k;
+  EXPECT_EQ(candidates[0], r.best_x);
+  // Resumed after generation 8: the checkpoint's personal bests stand for
+  // the generations the new recorder did not see (without them, the
+  // candidates differ: the check below would be vacuous otherwise).
+  ASSERT_TRUE(at4.has_value());
+  o.pso.checkpoint_every = 0;
+  o.pso.checkpoint_callback = nullptr;
+  o.pso.resume_from = at4;
+  RecordingProblem resumed(f), unseeded(f);
+  resumed.RecordPersonalBests(*at4);
+  optim::Minimize(resumed, o);
+  optim::Minimize(unseeded, o);
+  EXPECT_EQ(CandidateOptima(resumed, 6, 10), candidates);
+  EXPECT_NE(CandidateOptima(unseeded, 6, 10), candidates);
+  // Other optimisers: the best distinct points evaluated, best first.
+  const auto points = CandidateOptima(whole, 0, 3);
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0], r.best_x);
+  EXPECT_LE(f.Evaluate(points[1]).cost, f.Evaluate(points[2]).cost);
 }
 
 TEST(SweepTables, MarkGainsAtABound) {
