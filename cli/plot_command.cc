@@ -123,7 +123,10 @@ std::string ConvergenceScript(const fs::path& csv, const std::string& title, con
     << "'\nplot ";
   for (size_t c : use)
     s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:" << c + 1 << " with steps lw 2 title '" << cols[c] << "'";
-  s << "\nset logscale y\nset format y '%.0e'\nset ylabel 'J - best J (" << FormatDouble(best) << ")'\nplot ";
+  std::ostringstream shown;
+  shown.precision(6);
+  shown << best;
+  s << "\nset logscale y\nset format y '%.0e'\nset ylabel 'J - best J (" << shown.str() << ")'\nplot ";
   for (size_t c : use)
     s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:(($" << c + 1 << ") - " << FormatDouble(best) << " > 0 ? ($"
       << c + 1 << ") - " << FormatDouble(best) << " : 1/0) with steps lw 2 title '" << cols[c] << "'";
