@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -129,9 +130,11 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
     if (std::none_of(s.axes.begin(), s.axes.end(), [&](const SweepAxis& a) { return a.label == c; }))
       columns.push_back(c);
   for (const auto& g : gains) columns.push_back(g);
+  columns.push_back("at_bound");  // the CSV's; the Markdown marks the gains instead
   for (const char* c : {"J", "SIVCL", "SST", "SLRS", "evaluations", "wall_time_s", "status"}) columns.push_back(c);
   // A gain the box chose (result.json's best.at_bound): "*" after it in the
-  // Markdown, named in the CSV's at_bound column ("Gamma1=lower;K_D=upper").
+  // Markdown, named in the CSV's at_bound column ("Gamma1=lower;K_D=upper"),
+  // which follows the gains (the last columns stay wall_time_s, status).
   auto at_bound = [](const nlohmann::ordered_json& r, const std::string& gain) -> std::string {
     if (!r.contains("at_bound") || !r["at_bound"].is_object() || !r["at_bound"].contains(gain)) return "";
     const auto& v = r["at_bound"][gain];
@@ -139,7 +142,9 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
   };
   bool any_at_bound = false;
 
+  std::function<std::string(const nlohmann::ordered_json&)> bound_cell;
   auto cell = [&](const nlohmann::ordered_json& r, const std::string& col, bool full) -> std::string {
+    if (col == "at_bound") return bound_cell(r);
     if (col == "point") return std::to_string(r["point"].get<int>());
     for (size_t a = 0; a < s.axes.size(); ++a)
       if (col == s.axes[a].label) return r["axes"][a].get<std::string>();
@@ -152,7 +157,7 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
     any_at_bound = any_at_bound || flagged;
     return Short(v.get<double>()) + (flagged ? "\\*" : "");
   };
-  auto bound_cell = [&](const nlohmann::ordered_json& r) {
+  bound_cell = [&](const nlohmann::ordered_json& r) {
     std::string out;
     for (const auto& g : gains)
       if (const std::string side = at_bound(r, g); !side.empty()) out += (out.empty() ? "" : ";") + g + "=" + side;
@@ -160,17 +165,20 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
   };
   std::ostringstream csv, md;
   for (size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << CsvField(columns[c]);
-  csv << ",at_bound\n";
+  csv << "\n";
+  std::vector<std::string> md_columns;
+  for (const auto& c : columns)
+    if (c != "at_bound") md_columns.push_back(c);
   md << "|";
-  for (const auto& c : columns) md << " " << c << " |";
+  for (const auto& c : md_columns) md << " " << c << " |";
   md << "\n|";
-  for (size_t c = 0; c < columns.size(); ++c) md << "---|";
+  for (size_t c = 0; c < md_columns.size(); ++c) md << "---|";
   md << "\n";
   for (const auto& r : rows) {
     for (size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << CsvField(cell(r, columns[c], true));
-    csv << "," << CsvField(bound_cell(r)) << "\n";
+    csv << "\n";
     md << "|";
-    for (const auto& c : columns) md << " " << cell(r, c, false) << " |";
+    for (const auto& c : md_columns) md << " " << cell(r, c, false) << " |";
     md << "\n";
   }
   if (any_at_bound)

@@ -251,9 +251,12 @@ TEST(SweepTables, MarkGainsAtABound) {
   std::istringstream csv(t.csv);
   std::string header, first, second;
   std::getline(csv, header), std::getline(csv, first), std::getline(csv, second);
-  EXPECT_EQ(header.substr(header.rfind(',') + 1), "at_bound");
-  EXPECT_EQ(first.substr(first.rfind(',') + 1), "Gamma1=lower");
-  EXPECT_EQ(second.back(), ',');  // nothing at a bound
+  // After the gains, before J; the last columns stay wall_time_s, status.
+  EXPECT_NE(header.find(",Lambda,Gamma1,at_bound,J,"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - 19), ",wall_time_s,status");
+  EXPECT_NE(first.find(",3,0.0500079,Gamma1=lower,1,"), std::string::npos) << first;
+  EXPECT_NE(second.find(",3,1.5,,1,"), std::string::npos) << second;  // nothing at a bound
+  EXPECT_EQ(t.md.find("at_bound"), std::string::npos);  // the Markdown marks the gains instead
 }
 
 }  // namespace
