@@ -276,7 +276,12 @@ std::vector<double> AttitudeErrorDeg(const Trajectory& tr) {
 
 ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const Band& band, Trajectory* trajectory) {
   ControllerMetrics m;
-  const SimulationResult r = SimulateScenario(rc.scenario, rc.controller);
+  // Settling and overshoot are read off the trajectory, so it is recorded at
+  // every step: the figures must not depend on simulation.record_every
+  // (J does not: the cost integrals are accumulated per step).
+  SimulationOptions every_step = rc.scenario.simulation;
+  every_step.record_every = 1;
+  const SimulationResult r = SimulateScenario(rc.scenario, rc.controller, every_step);
   const CostBreakdown c = EvaluateCost(r, rc.cost);
   m.J = c.J, m.SIVCL = c.SIVCL, m.SST = c.SST, m.SLRS = c.SLRS, m.diverged = c.diverged;
   const Trajectory& tr = r.trajectory;
