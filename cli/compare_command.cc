@@ -303,7 +303,13 @@ ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
   }
   m.run_ms = Median(times);
-  if (trajectory) *trajectory = tr;
+  if (trajectory != nullptr) {  // the overlay keeps the config's recording interval
+    const long every = std::max(1, rc.scenario.simulation.record_every);
+    *trajectory = tr;
+    trajectory->rows.clear();
+    for (size_t i = 0; i < tr.rows.size(); ++i)
+      if (i % every == 0 || i + 1 == tr.rows.size()) trajectory->rows.push_back(tr.rows[i]);
+  }
   return m;
 }
 
