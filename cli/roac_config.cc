@@ -10,6 +10,8 @@
 //       adapt_parameters: true  # false: Gamma1 = 0, a_hat stays at the nominal model
 //       adapt_disturbance: ...  # default: true with the observer off, false with it on
 //                               # (then Gamma2 = 0: the NDO's compensation replaces D_hat)
+//       adaptation:
+//         normalised: false     # true: Gamma1 on relative errors, a_i = a_nom_i (1 + delta_i)
 //       anti_windup: true
 //       min_tilt_cosine: 0.2    # guard of u1 = v1 / (c_phi c_theta)
 //       projection:
@@ -92,6 +94,12 @@ RoacSpec ReadRoacSpec(ConfigMap map, const Scenario& scenario) {
     g.gamma2.fill(0.0);
   }
 
+  {
+    // Normalised adaptation (docs/roac.md): Gamma1 acts on relative errors.
+    ConfigMap adaptation = map.Map("adaptation");
+    spec.normalised_adaptation = adaptation.Bool("normalised", false);
+    adaptation.Finish();
+  }
   spec.anti_windup = map.Bool("anti_windup", spec.anti_windup);
   spec.min_tilt_cosine =
       map.Number("min_tilt_cosine", spec.min_tilt_cosine, {0.0, 1.0, false, true});

@@ -23,6 +23,8 @@
 //   void Derivative(double t, const Measurement<T>&, const ReferenceSample&,
 //                   const T* xc, const Evaluation&, const Actuation<T>&,
 //                   T* xc_dot) const;       // sees the applied (clipped) inputs
+//   // optional: states with a bounded domain put back into it after each step
+//   void Project(T* xc) const;
 //   std::array<T, kNumOutputs> Outputs(const Measurement<T>&) const;
 //   std::array<double, kNumOutputs> OutputReferences(const ReferenceSample&) const;
 //   std::vector<std::string> OutputNames() const;

@@ -17,9 +17,23 @@
 //   U_c = U - H_o d_hat                    (NDO compensation, when on)
 //   u1 = U_c1 / max(c_phi c_theta, min_tilt_cosine), [u2 u3 u4] = U_c2..4
 //   a_hat' = Proj(-Gamma1 Y^T s),  D_hat' = Proj(Gamma2 s)          (3.15)-(3.16)
-// With a_hat' and D_hat' unprojected, constant a and D = H d, and no
-// saturation, V = 1/2 (s^T H s + a~^T Gamma1^-1 a~ + D~^T Gamma2^-1 D~) of
-// (3.7) (a~ = a_hat - a, D~ = D - D_hat) has V' = -s^T K_D s exactly.
+// With constant a and D = H d and no saturation,
+// V = 1/2 (s^T H s + a~^T Gamma1^-1 a~ + D~^T Gamma2^-1 D~) of (3.7)/(3.17)
+// (a~ = a_hat - a, D~ = D - D_hat) has V' = -s^T K_D s + P, where P <= 0 is
+// what the projection removes (0 away from the bounds), provided the true
+// values lie inside the bounds. That needs the projection on the integrated
+// state itself (MODEL.md section 3): the rate of a component on a bound is
+// stopped only while it points outward, and after every step the state is
+// put back on the bound (Project), so the estimate never leaves the box and
+// is released the moment its rate turns inward. Between samples V can then
+// rise only by the integration error.
+//
+// Normalised adaptation (RoacOptions::normalised_adaptation): Gamma1 acts on
+// the relative errors delta of a_i = a_nom_i (1 + delta_i), with the
+// regressor Y N (N = diag(a_nom)): delta_hat' = -Gamma1 N Y^T s, i.e.
+// a_hat' = -Gamma1 N^2 Y^T s on the same state. V has delta~^T Gamma1^-1
+// delta~ = a~^T (Gamma1 N^2)^-1 a~ in place of the a~ term, so V' is
+// unchanged; the box on delta is the box on a_hat divided by N.
 //
 // NDO (3.24)-(3.34) on x = [z z' phi phi' theta theta' psi psi'] with the
 // exosystem chi' = A chi, d = C_d chi, A = blockdiag([[0 1], [-w_j^2 0]]):
@@ -62,9 +76,10 @@ template <typename T = double>
 struct RoacGains {
   // 1/s. Table 4.2 (a = b = c = 1): Lambda = 1.5364.
   Vec4<T> lambda = {T(1.5364), T(1.5364), T(1.5364), T(1.5364)};
-  // Adaptation gain of a_hat (units: [a]^2 / (Y s) per second). Table 4.2:
-  // 1.2805. 0 freezes that estimate (the Lyapunov function then drops its
-  // term); the config asks for an explicit switch to do that.
+  // Adaptation gain of a_hat (units: [a]^2 / (Y s) per second; with
+  // normalised adaptation, 1 / ([a] Y s) per second on the relative error).
+  // Table 4.2: 1.2805. 0 freezes that estimate (the Lyapunov function then
+  // drops its term); the config asks for an explicit switch to do that.
   Vec4<T> gamma1 = {T(1.2805), T(1.2805), T(1.2805), T(1.2805)};
   // N s/m and N m s/rad. Table 4.2: K_D = 1.2092.
   Vec4<T> k_d = {T(1.2092), T(1.2092), T(1.2092), T(1.2092)};
@@ -159,6 +174,10 @@ struct RoacObserverOptions {
 struct RoacOptions {
   RoacBounds bounds;
   RoacObserverOptions observer;
+  // Normalised adaptation: Gamma1 acts on the relative parameter errors, so
+  // a_hat_i' = -Gamma1_i a_nom_i^2 (Y^T s)_i (see the top of this file): one
+  // scalar Gamma1 then means the same relative rate for mass and inertias.
+  bool normalised_adaptation = false;
   // Anti-windup: while a rotor command is clipped, a component of a_hat' or
   // D_hat' whose effect on the commanded squared rotor speeds points further
   // outside the limits is stopped (see RoacController::Derivative).
@@ -236,14 +255,22 @@ T RoacLyapunov(const Vec4<T>& s, const Vec4<double>& a, const Vec4<T>& a_hat,
   return T(0.5) * v;
 }
 
-// The projection of a rate onto the box [lo, hi]: at or beyond a bound only
-// the inward part of `rate` survives. For diagonal Gamma this keeps the
-// Lyapunov argument (a~_i (proj_i - rate_i) / gamma_i <= 0 when the true
-// value lies inside).
+// The projection of a rate onto the box [lo, hi], decided on the integrated
+// state `value`: at or beyond a bound only the inward part of `rate`
+// survives. For diagonal Gamma this keeps the Lyapunov argument
+// (a~_i (proj_i - rate_i) / gamma_i <= 0 when the true value lies inside).
 template <typename T>
 T ProjectRate(const T& value, const T& rate, double lo, double hi) {
   T out = Select(value >= T(hi), Min(rate, T(0)), rate);
   return Select(value <= T(lo), Max(out, T(0)), out);
+}
+
+// A state put back into [lo, hi] after an integration step. Unlike Clamp
+// (Min(Max(NaN, lo), hi) = lo), a NaN stays NaN, so that the simulator
+// still sees a diverged run.
+template <typename T>
+T ProjectState(const T& value, double lo, double hi) {
+  return Select(value > T(hi), T(hi), Select(value < T(lo), T(lo), value));
 }
 
 template <typename T>
@@ -277,6 +304,13 @@ class RoacController {
     if (!options_.bounds.Contains(NominalParameters()))
       throw std::invalid_argument(
           "Invalid RoacOptions::bounds: the nominal [m Ixx Iyy Izz] = a_hat(0) lies outside");
+    // The rate gain on a_hat: Gamma1, or Gamma1 a_nom^2 (normalised). The
+    // default keeps Gamma1 itself, so its numbers are bit for bit those of
+    // the law without the option.
+    const Vec4<double> a0 = NominalParameters();
+    for (int i = 0; i < 4; ++i)
+      adaptation_gain_[i] = options_.normalised_adaptation ? gains_.gamma1[i] * T(a0[i] * a0[i])
+                                                           : gains_.gamma1[i];
   }
 
   const RoacGains<T>& gains() const { return gains_; }
@@ -375,7 +409,7 @@ class RoacController {
     for (int i = 0; i < 4; ++i) {
       T rate_a = T(0);
       for (int j = 0; j < 4; ++j) rate_a += ev.regressor[4 * j + i] * ev.s[j];
-      rate_a = -gains_.gamma1[i] * rate_a;
+      rate_a = -adaptation_gain_[i] * rate_a;
       T rate_d = gains_.gamma2[i] * ev.s[i];
       if (anti_windup) {
         Wrench<T> du_a;
@@ -392,6 +426,19 @@ class RoacController {
     ObserverDerivative(y, xc, ev, act, xc_dot);
   }
 
+  // After each integration step (the simulator calls it, as it calls the
+  // plant's Project for R): a_hat and D_hat back on their bounds. RK4 can
+  // carry a state past a bound within a step; left there, the estimate in
+  // force (clamped) would stay on the bound after its rate turned inward
+  // until the state came back, and V of (3.7) would rise meanwhile.
+  void Project(T* xc) const {
+    const RoacBounds& b = options_.bounds;
+    for (int i = 0; i < 4; ++i) {
+      xc[kEstimates + i] = ProjectState(xc[kEstimates + i], b.a_min[i], b.a_max[i]);
+      xc[kDisturbance + i] = ProjectState(xc[kDisturbance + i], -b.d_max[i], b.d_max[i]);
+    }
+  }
+
   std::array<T, 4> Outputs(const Measurement<T>& y) const { return AltitudeAttitudeOutputs(y); }
   std::array<double, 4> OutputReferences(const ReferenceSample& r) const {
     return AltitudeAttitudeReferences(r);
@@ -400,8 +447,8 @@ class RoacController {
 
   // m_hat Ixx_hat Iyy_hat Izz_hat and D1_hat..D4_hat (N, N m; when Gamma2
   // adapts): the estimates in force, i.e. the states clamped to the bounds
-  // (RK4 can carry a state up to one step's increment past a bound before
-  // the projection stops it; the controller never uses that excess).
+  // (at a step's start the state itself, which Project keeps in the box;
+  // only an RK4 stage inside a step can lie past a bound).
   // s1..s4; d1_hat..d4_hat, the NDO's accelerations, when it runs.
   std::vector<std::string> ColumnNames() const {
     std::vector<std::string> c = {"m_hat", "Ixx_hat", "Iyy_hat", "Izz_hat", "s1", "s2", "s3", "s4"};
@@ -499,6 +546,7 @@ class RoacController {
   RoacGains<T> gains_;
   RoacOptions options_;
   RotorModel rotors_;
+  Vec4<T> adaptation_gain_{};
 };
 
 }  // namespace quadtune

@@ -178,6 +178,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   State last_good = x;
   M active = M(true);
   long cvode_rhs = 0;
+  bool cvode_projected = false;  // the controller's Project moved the state: restart CVODE
 
   // Called after the first evaluation of each step (at the step's start).
   auto observe = [&](long k, double t, const State& state, const typename Loop::Stage& s, const M& on) {
@@ -271,17 +272,28 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
           },
           (k + 1) * dt);  // the next step's t exactly: its signals are then memoised
       plant.Project(x.data());
+      // The controller's states with a bounded domain, the same way (ROAC's
+      // estimates back on their projection bounds).
+      if constexpr (requires { controller.Project(x.data()); })
+        controller.Project(x.data() + Loop::kControllerOffset);
     } else if constexpr (kScalar) {
       State xd;
       loop.Derivative(t, x, disc, mass, &xd, &stage0);
       const bool restart = k == 0 || mass.mass != cvode_mass.mass || mass.inertia != cvode_mass.inertia ||
-                           (Controller::kUsesRotorSpeeds && !plant.has_motor_lag());
+                           (Controller::kUsesRotorSpeeds && !plant.has_motor_lag()) || cvode_projected;
+      cvode_projected = false;
       cvode_mass = mass;
       if (restart) cvode->Reset(t, x.data());
       try {
         cvode->AdvanceTo(t + dt, x.data());
       } catch (const std::runtime_error& e) {
         x.fill(std::numeric_limits<double>::quiet_NaN());  // reported as divergence below
+      }
+      if constexpr (requires { controller.Project(x.data()); }) {
+        // A state put back on a bound is a new initial value for CVODE.
+        const State before = x;
+        controller.Project(x.data() + Loop::kControllerOffset);
+        for (int i = 0; i < Loop::kSize; ++i) cvode_projected = cvode_projected || !(x[i] == before[i]);
       }
     }
     observe(k, t, last_good, stage0, active);

@@ -29,6 +29,9 @@ struct RoacSpec {
   RoacObserverOptions observer;
   bool anti_windup = true;
   double min_tilt_cosine = 0.2;
+  // controller.roac.adaptation.normalised: Gamma1 on relative parameter
+  // errors (RoacOptions::normalised_adaptation).
+  bool normalised_adaptation = false;
   // Time window [start, end] (s) of the tracking metrics; end <= start means
   // "the second half of the horizon".
   double metrics_start = 0.0;

@@ -22,6 +22,7 @@ RoacOptions OptionsFor(const Scenario& scenario, const RoacSpec& spec) {
   o.observer = spec.observer;
   o.anti_windup = spec.anti_windup;
   o.min_tilt_cosine = spec.min_tilt_cosine;
+  o.normalised_adaptation = spec.normalised_adaptation;
   const Vec3<double> rates =
       EulerRatesFromBodyRates(scenario.initial.euler, scenario.initial.body_rates);
   o.initial_rates = {scenario.initial.velocity.z, rates.x, rates.y, rates.z};
@@ -69,7 +70,7 @@ bool RoacSpecsShareLanes(const RoacSpec& a, const RoacSpec& b) {
   return a.lower_factor == b.lower_factor && a.upper_factor == b.upper_factor && a.d_max == b.d_max &&
          oa.enabled == ob.enabled && oa.frequency == ob.frequency && oa.l1 == ob.l1 && oa.l2 == ob.l2 &&
          oa.use_estimates == ob.use_estimates && a.anti_windup == b.anti_windup &&
-         a.min_tilt_cosine == b.min_tilt_cosine;
+         a.min_tilt_cosine == b.min_tilt_cosine && a.normalised_adaptation == b.normalised_adaptation;
 }
 
 std::vector<SimulationResult> SimulateRoacLanes(const Scenario& scenario, std::span<const RoacSpec* const> specs,

@@ -5,7 +5,7 @@ quadtune_add_test(gac_tests
   SOURCES gac_test.cc gac_bound_test.cc gac_simulation_test.cc
   LIBS quadtune::cli)
 quadtune_add_test(roac_tests
-  SOURCES roac_test.cc roac_scenarios_test.cc
+  SOURCES roac_test.cc roac_scenarios_test.cc roac_projection_test.cc roac_altitude_modes_test.cc
   LIBS quadtune::cli)
 quadtune_add_test(lanes_tests
   SOURCES lanes_test.cc
