@@ -23,6 +23,7 @@
 
 #include "cli/run_config.h"
 #include "core/quadrotor_plant.h"
+#include "problems/simulate_controllers.h"
 #include "problems/simulate_scenario.h"
 
 namespace quadtune {
@@ -131,6 +132,24 @@ TEST(RoacAltitudeModes, PrintTheStudyTable) {
         const AltitudeMode m = FindAltitudeMode(LinearizeAtHover(rc.scenario, rc.controller));
         std::printf("%s\n",
                     Row(std::string("adaptation off, NDO ") + (observer ? "on" : "off"), m).c_str());
+      }
+      // The scenario's own plant (mass and inertias 1.25 x nominal) instead
+      // of the nominal one LinearizeAtHover uses: with the NDO's nominal H,
+      // the observer is then inside the altitude loop. Level hover at the z
+      // set point; the Jacobian's altitude block does not depend on where
+      // m_hat and d_hat sit (their products with s and z_r'' vanish there).
+      for (double gamma1 : {0.3, 1.2805, 4.8}) {
+        cli::RunConfig rc =
+            Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1), obs, norm});
+        Scenario sc = rc.scenario;
+        sc.initial = InitialCondition{};
+        sc.initial.position = {0.0, 0.0, sc.references[0].Value(0.0)};
+        sc.disturbance = Disturbance{};
+        const AltitudeMode m = FindAltitudeMode(LinearizeRoac(sc, std::get<RoacSpec>(rc.controller)));
+        char label[160];
+        std::snprintf(label, sizeof label, "%s, NDO %s, Gamma1 %g, true plant 1.25 x nominal",
+                      normalised ? "normalised" : "default", observer ? "on" : "off", gamma1);
+        std::printf("%s\n", Row(label, m).c_str());
       }
     }
   }
