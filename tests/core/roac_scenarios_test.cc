@@ -66,12 +66,13 @@ TEST(RoacUncertaintyConfig,
   // The projection really acted, at both ends.
   EXPECT_GT(rows_at_upper, 0);
   EXPECT_GT(rows_at_lower, 0);
-  // The integrator state itself never winds up past a bound: RK4 can carry
-  // it at most one step's increment (Gamma1 Y s dt ~ 0.02 kg) beyond.
+  // The integrator state itself never winds up past a bound: it is put
+  // back on the bound after every step (tests/core/roac_projection_test.cc
+  // checks every step; here the state the run ends with).
   const double m_state =
       r.final_state[QuadrotorPlant::kStateSize + RoacController<double>::kEstimates];
-  EXPECT_LE(m_state, 4.2 * nominal.mass + 0.03);
-  EXPECT_GE(m_state, 0.8 * nominal.mass - 0.03);
+  EXPECT_LE(m_state, 4.2 * nominal.mass);
+  EXPECT_GE(m_state, 0.8 * nominal.mass);
 
   // Tracking recovers after each step (at 10, 20, 30 s): over the last 3 s
   // before the next step (or the end) the altitude error is below 1 cm and
