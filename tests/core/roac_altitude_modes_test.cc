@@ -81,12 +81,11 @@ std::string Row(const std::string& label, const AltitudeMode& m) {
 TEST(RoacAltitudeModes, MatchTheReducedAltitudeLoopWithTheObserverOffAndGamma2Zero) {
   for (bool normalised : {false, true}) {
     for (double gamma1 : {0.05, 0.3, 1.2805, 4.8}) {
-      const cli::RunConfig rc =
-          Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1),
-                    "controller.roac.observer.enabled=false",
-                    "controller.roac.adapt_disturbance=false",
-                    std::string("controller.roac.adaptation.normalised=") +
-                        (normalised ? "true" : "false")});
+      const cli::RunConfig rc = Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1),
+                                          "controller.roac.observer.enabled=false",
+                                          "controller.roac.adapt_disturbance=false",
+                                          std::string("controller.roac.adaptation.normalised=") +
+                                              (normalised ? "true" : "false")});
       const RoacSpec& spec = std::get<RoacSpec>(rc.controller);
       const AltitudeMode mode = FindAltitudeMode(LinearizeAtHover(rc.scenario, rc.controller));
       const double m = rc.scenario.model.mass, g = rc.scenario.model.g, k = spec.gains.k_d[0];
@@ -112,8 +111,8 @@ TEST(RoacAltitudeModes, MatchTheReducedAltitudeLoopWithTheObserverOffAndGamma2Ze
 TEST(RoacAltitudeModes, PrintTheStudyTable) {
   std::printf("| case | lambda (1/s) | f (Hz) | zeta |\n|---|---|---|---|\n");
   for (bool normalised : {false, true}) {
-    const std::string norm = std::string("controller.roac.adaptation.normalised=") +
-                             (normalised ? "true" : "false");
+    const std::string norm =
+        std::string("controller.roac.adaptation.normalised=") + (normalised ? "true" : "false");
     for (bool observer : {true, false}) {
       const std::string obs =
           std::string("controller.roac.observer.enabled=") + (observer ? "true" : "false");
@@ -127,11 +126,11 @@ TEST(RoacAltitudeModes, PrintTheStudyTable) {
         std::printf("%s\n", Row(label, m).c_str());
       }
       if (!normalised) {
-        const cli::RunConfig rc =
-            Setpoint({"controller.roac.adapt_parameters=false", obs, norm});
+        const cli::RunConfig rc = Setpoint({"controller.roac.adapt_parameters=false", obs, norm});
         const AltitudeMode m = FindAltitudeMode(LinearizeAtHover(rc.scenario, rc.controller));
-        std::printf("%s\n",
-                    Row(std::string("adaptation off, NDO ") + (observer ? "on" : "off"), m).c_str());
+        std::printf(
+            "%s\n",
+            Row(std::string("adaptation off, NDO ") + (observer ? "on" : "off"), m).c_str());
       }
       // The scenario's own plant (mass and inertias 1.25 x nominal) instead
       // of the nominal one LinearizeAtHover uses: with the NDO's nominal H,
@@ -145,7 +144,8 @@ TEST(RoacAltitudeModes, PrintTheStudyTable) {
         sc.initial = InitialCondition{};
         sc.initial.position = {0.0, 0.0, sc.references[0].Value(0.0)};
         sc.disturbance = Disturbance{};
-        const AltitudeMode m = FindAltitudeMode(LinearizeRoac(sc, std::get<RoacSpec>(rc.controller)));
+        const AltitudeMode m =
+            FindAltitudeMode(LinearizeRoac(sc, std::get<RoacSpec>(rc.controller)));
         char label[160];
         std::snprintf(label, sizeof label, "%s, NDO %s, Gamma1 %g, true plant 1.25 x nominal",
                       normalised ? "normalised" : "default", observer ? "on" : "off", gamma1);

@@ -34,8 +34,8 @@ class StateRecordingRoac : public RoacController<double> {
   using RoacController<double>::RoacController;
   std::vector<std::string> ColumnNames() const {
     std::vector<std::string> c = RoacController<double>::ColumnNames();
-    for (const char* n : {"m_state", "Ixx_state", "Iyy_state", "Izz_state", "D1_state",
-                          "D2_state", "D3_state", "D4_state"})
+    for (const char* n : {"m_state", "Ixx_state", "Iyy_state", "Izz_state", "D1_state", "D2_state",
+                          "D3_state", "D4_state"})
       c.push_back(n);
     return c;
   }
@@ -127,8 +127,7 @@ PropertyRun RunProperty(bool normalised) {
   run.result = Simulate(plant, controller, PropertyReferences(), PropertyInitial(), o);
   const VehicleParams n = Nominal();
   const Vec4<double> a = {n.mass, n.Ixx, n.Iyy, n.Izz};
-  for (int i = 0; i < 4; ++i)
-    run.gamma_a[i] = gains.gamma1[i] * (normalised ? a[i] * a[i] : 1.0);
+  for (int i = 0; i < 4; ++i) run.gamma_a[i] = gains.gamma1[i] * (normalised ? a[i] * a[i] : 1.0);
   return run;
 }
 
@@ -200,8 +199,9 @@ void ExpectLyapunovNonIncreasingAndStatesInBounds(bool normalised) {
                                     << longest_rising << " consecutive samples";
   std::cout << (normalised ? "normalised" : "default") << ": V(0) = " << v0
             << ", rows with m_hat on its lower bound " << rows_on_lower << ", releases "
-            << released_rows << ", rows outside the box " << rows_outside << ", worst rise " << worst_rise << ", total rise " << total_rise
-            << ", longest rising run " << longest_rising << "\n";
+            << released_rows << ", rows outside the box " << rows_outside << ", worst rise "
+            << worst_rise << ", total rise " << total_rise << ", longest rising run "
+            << longest_rising << "\n";
 }
 
 TEST(RoacProjectionOnState, LyapunovNeverRisesAndEstimatesStayInTheBox) {
@@ -217,10 +217,11 @@ TEST(RoacNormalisedAdaptation, LyapunovNeverRisesAndEstimatesStayInTheBox) {
 // rotor limits, observer and disturbance (roac_setpoint), at gains from
 // tame to wild, with m_hat on a tight bound.
 TEST(RoacNormalisedAdaptation, LanesEqualTheScalarPathBitForBit) {
-  const cli::RunConfig rc = cli::LoadRunConfig(
-      std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-      {"simulation.horizon=1.0", "controller.roac.adaptation.normalised=true",
-       "controller.roac.projection.lower_factor=0.9", "controller.roac.projection.upper_factor=1.3"});
+  const cli::RunConfig rc =
+      cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
+                         {"simulation.horizon=1.0", "controller.roac.adaptation.normalised=true",
+                          "controller.roac.projection.lower_factor=0.9",
+                          "controller.roac.projection.upper_factor=1.3"});
   ASSERT_TRUE(std::get<RoacSpec>(rc.controller).normalised_adaptation);
   SimulationOptions options = rc.scenario.simulation;
   options.record_every = 0;
@@ -247,8 +248,8 @@ TEST(RoacNormalisedAdaptation, LanesEqualTheScalarPathBitForBit) {
       ASSERT_EQ(lanes.size(), pack.size());
       for (size_t m = 0; m < pack.size(); ++m) {
         const SimulationResult &a = lanes[m], &b = scalar[begin + m];
-        const std::string where = "width " + std::to_string(width) + ", spec " +
-                                  std::to_string(begin + m);
+        const std::string where =
+            "width " + std::to_string(width) + ", spec " + std::to_string(begin + m);
         EXPECT_EQ(a.diverged, b.diverged) << where;
         EXPECT_EQ(a.steps, b.steps) << where;
         ASSERT_EQ(a.final_state.size(), b.final_state.size()) << where;
