@@ -64,6 +64,15 @@ struct BenchArgs {
 };
 int RunBench(const BenchArgs& args);
 
+// Every check a tuning makes before it evaluates anything, so that a command
+// can run them all before it creates its output folder: the tuning: section,
+// --lanes, the optimiser's options against the problem (budget >= one
+// generation, the start inside the bounds, ...), ROAC's projection bounds
+// around every sampled plant and, given `resume_from`, the checkpoint
+// (ValidatePsoState), named `checkpoint_file` in messages. Throws ConfigError.
+void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoState* resume_from = nullptr,
+                    const std::string& checkpoint_file = "checkpoint.json");
+
 // What a tuning run produced (the files' contents), for tune, sweep, compare.
 struct TuneOutcome {
   optim::Result result;

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <sstream>
 
 #include "cli/commands.h"
 #include "cli/compare.h"
+#include "cli/evaluate.h"
 #include "cli/interrupt.h"
 #include "cli/output.h"
 #include "cli/run_config.h"
@@ -28,7 +30,7 @@ double Median(std::vector<double> v) {
 }
 
 std::string Short(double v, int precision = 6) {
-  if (!std::isfinite(v)) return "-";
+  if (!std::isfinite(v)) return "n/a";  // as sweep's table.md; empty in the CSV, null in JSON
   std::ostringstream os;
   os.precision(precision);
   os << v;
@@ -53,7 +55,11 @@ struct Run {
   std::vector<std::pair<long, double>> history;  // (evaluations, best J)
 };
 
-int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args, const fs::path& dir) {
+// `prepare` makes the output folder; it is called once every run's config has
+// been loaded and checked, so that a refusal leaves nothing behind.
+using PrepareDir = std::function<fs::path()>;
+
+int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args, const PrepareDir& prepare) {
   const std::string base = (fs::path(source).parent_path() / m.String("base", "")).string();
   if (!fs::exists(base)) m.Fail("base", "names a file that does not exist: " + base);
   std::vector<std::string> optimizers;
@@ -72,20 +78,31 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   set.insert(set.end(), args.overrides.begin(), args.overrides.end());
   m.Finish();
 
-  std::vector<Run> runs;
+  // Every run's config, loaded and checked before anything runs or is written.
+  TuneArgs targs;
+  targs.quiet = args.quiet;
+  targs.lanes = args.lanes;
+  std::vector<RunConfig> configs;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
-      if (InterruptRequested()) break;
       std::vector<std::string> o = set;
       o.push_back("tuning.optimizer=" + optimizer);
       o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
       o.push_back("tuning.max_evaluations=" + std::to_string(budget));
       o.push_back("tuning.cost_kind=" + cost_kind);
       if (args.threads) o.push_back("tuning.threads=" + std::to_string(*args.threads));
-      const RunConfig rc = LoadRunConfig(base, o);
-      TuneArgs targs;
-      targs.quiet = args.quiet;
-      targs.lanes = args.lanes;
+      configs.push_back(LoadRunConfig(base, o));
+      ValidateTuning(configs.back(), targs);
+    }
+  }
+  const fs::path dir = prepare();
+
+  std::vector<Run> runs;
+  size_t next_config = 0;
+  for (const std::string& optimizer : optimizers) {
+    for (double seed : seeds) {
+      if (InterruptRequested()) break;
+      const RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
       const fs::path run_dir = dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
@@ -201,7 +218,7 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
-int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args, const fs::path& dir) {
+int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args, const PrepareDir& prepare) {
   const long repetitions = m.Integer("repetitions", 5, 1, 1000);
   struct Entry {
     std::string name;
@@ -219,8 +236,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     if (!gains_from.empty()) {
       std::ifstream in(gains_from);
       if (!in) c.Fail("gains_from", "cannot read " + gains_from);
-      const nlohmann::json r = nlohmann::json::parse(in);
-      for (const auto& [name, value] : r.at("best").at("gains").items()) SetGain(&e.rc.controller, name, value.get<double>());
+      ApplyGainsFile(gains_from, &e.rc.controller);  // names the file and the field it refuses
     }
     c.Finish();
     entries.push_back(std::move(e));
@@ -266,6 +282,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     md << "| " << e.name << " | " << Short(att_settle, 3) << " | " << Short(alt_settle, 3) << " | " << Short(att_over, 3)
        << " | " << Short(alt_over, 3) << " | " << Short(c.J, 5) << " | " << Short(run_ms, 3) << " |\n";
   }
+  const fs::path dir = prepare();  // after the simulations, which may refuse a config too
   WriteFileAtomic(dir / "controllers.csv", csv.str());
   WriteFileAtomic(dir / "controllers.md", md.str());
   std::cout << md.str() << "\nresults in " << dir.string() << "/\n";
@@ -301,9 +318,20 @@ int RunCompare(const CompareArgs& args) {
   root.Finish();
   const bool controllers = m.Has("controllers");
   if (controllers == m.Has("optimizers")) m.Fail("optimizers", "give either optimizers: or controllers:");
-  const fs::path dir = PrepareOutputDir(args.out, args.force, "compare");
+  CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);  // before any work
+  fs::path created;
+  const PrepareDir prepare = [&] { return PrepareOutputDir(args.out, args.force, "compare", &created); };
   InstallInterruptHandlers();
-  return controllers ? CompareControllers(m, args.config, args, dir) : CompareOptimizers(m, args.config, args, dir);
+  try {
+    return controllers ? CompareControllers(m, args.config, args, prepare)
+                       : CompareOptimizers(m, args.config, args, prepare);
+  } catch (const ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
+    DiscardOutputDir(created);
+    throw;
+  } catch (const std::invalid_argument&) {
+    DiscardOutputDir(created);
+    throw;
+  }
 }
 
 }  // namespace quadtune::cli

@@ -29,6 +29,10 @@ struct EvaluateOutcome {
   bool default_distributions = false;
 };
 
+// Sets the best.gains of a tune result.json at `path` on `spec`. Throws
+// ConfigError naming the file and the missing or mistyped field.
+void ApplyGainsFile(const std::string& path, ControllerSpec* spec);
+
 // When the config's scenarios: section samples nothing, a default set is
 // used: mass and inertia x U(0.8, 1.2), disturbance phase U(-pi, pi),
 // initial angles +- U(5 deg); the output says so.

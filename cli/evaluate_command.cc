@@ -53,27 +53,45 @@ Summary Summarise(const AggregatedCost& a, double cvar_level) {
 
 }  // namespace
 
-EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) {
-  RunConfig rc = rc_in;
-  if (!args.gains.empty()) {
-    std::ifstream in(args.gains);
-    if (!in) throw ConfigError("--gains '" + args.gains + "': cannot read the file");
-    nlohmann::json r;
+void ApplyGainsFile(const std::string& path, ControllerSpec* spec) {
+  const std::string where = "--gains '" + path + "'";
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw ConfigError(where + ": is a folder, not a tune result.json");
+  std::ifstream in(path);
+  if (!in) throw ConfigError(where + ": cannot read the file");
+  nlohmann::json r;
+  try {
+    r = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw ConfigError(where + ": not JSON (" + e.what() + ")");
+  }
+  // The shape of a tune result.json, checked field by field so that the
+  // message names what is missing or mistyped.
+  if (!r.is_object()) throw ConfigError(where + ": expected a tune result.json (a JSON object), got " + r.type_name());
+  if (!r.contains("best")) throw ConfigError(where + ": no best (expected a tune result.json)");
+  if (!r["best"].is_object()) throw ConfigError(where + ": best: expected an object, got " + r["best"].type_name());
+  if (!r["best"].contains("gains")) throw ConfigError(where + ": no best.gains (expected a tune result.json)");
+  const nlohmann::json& gains = r["best"]["gains"];
+  if (!gains.is_object() || gains.empty())
+    throw ConfigError(where + ": best.gains: expected an object of gain names and numbers, got " +
+                      (gains.is_object() ? std::string("an empty object") : std::string(gains.type_name())));
+  for (const auto& [name, value] : gains.items()) {
+    if (!value.is_number())
+      throw ConfigError(where + ": best.gains." + name + " = " + value.dump().substr(0, 40) + ": must be a number");
+    const double v = value.get<double>();
+    if (!std::isfinite(v))
+      throw ConfigError(where + ": best.gains." + name + " = " + FormatDouble(v) + ": must be finite");
     try {
-      r = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw ConfigError("--gains '" + args.gains + "': not JSON (" + e.what() + ")");
-    }
-    if (!r.contains("best") || !r["best"].contains("gains"))
-      throw ConfigError("--gains '" + args.gains + "': no best.gains (expected a tune result.json)");
-    for (const auto& [name, value] : r["best"]["gains"].items()) {
-      try {
-        SetGain(&rc.controller, name, value.get<double>());
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError("--gains '" + args.gains + "': " + e.what());
-      }
+      SetGain(spec, name, v);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(where + ": best.gains." + name + ": " + e.what());
     }
   }
+}
+
+EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) {
+  RunConfig rc = rc_in;
+  if (!args.gains.empty()) ApplyGainsFile(args.gains, &rc.controller);
   ScenarioSampling sampling = rc.sampling;
   sampling.samples = args.samples;
   // Held out: a seed the tuning did not use.
@@ -125,9 +143,18 @@ int RunEvaluate(const EvaluateArgs& args) {
   if (args.samples < 1) throw ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
   if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
     throw ConfigError("--cvar-level: must be in [0, 1)");
+  if (args.threads && *args.threads < 1)
+    throw ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
   const RunConfig rc = LoadRunConfig(args.config, args.overrides);
-  const fs::path dir = PrepareOutputDir(args.out, args.force, "evaluate");
+  // Every refusal before the folder exists: the gains file (read again by
+  // EvaluateGains, cheaply), and --out itself before the work.
+  if (!args.gains.empty()) {
+    ControllerSpec spec = rc.controller;
+    ApplyGainsFile(args.gains, &spec);
+  }
+  CheckOutputDir(ResolveOutputDir(args.out, "evaluate"), args.force);
   const EvaluateOutcome out = EvaluateGains(rc, args);
+  const fs::path dir = PrepareOutputDir(args.out, args.force, "evaluate");
   WriteFileAtomic(dir / "evaluate.json", out.json.dump(2) + "\n");
   WriteFileAtomic(dir / "evaluate.csv", out.csv);
   const auto& j = out.json;

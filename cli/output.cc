@@ -5,7 +5,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <stdexcept>
 
@@ -63,27 +65,99 @@ std::string TrajectoryCsv(const Trajectory& t) {
   return out;
 }
 
-fs::path PrepareOutputDir(const std::string& out, bool force, const std::string& command) {
-  fs::path dir;
-  if (!out.empty()) {
-    dir = out;
-    if (fs::exists(dir) && !fs::is_directory(dir))
-      throw ConfigError("--out '" + out + "': exists and is not a folder");
-    if (fs::exists(dir) && !fs::is_empty(dir) && !force)
-      throw ConfigError("--out '" + out + "': folder exists and is not empty (use --force to write into it)");
-  } else {
-    const auto now = std::chrono::system_clock::now();
-    const std::time_t tt = std::chrono::system_clock::to_time_t(now);
-    std::tm tm{};
-    gmtime_r(&tt, &tm);
-    char stamp[32];
-    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-    const fs::path base = fs::path("results") / "runs";
-    dir = base / (std::string(stamp) + "-" + command);
-    for (int i = 2; fs::exists(dir); ++i) dir = base / (std::string(stamp) + "-" + command + "-" + std::to_string(i));
-  }
-  fs::create_directories(dir);
+fs::path ResolveOutputDir(const std::string& out, const std::string& command) {
+  if (!out.empty()) return out;
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t tt = std::chrono::system_clock::to_time_t(now);
+  std::tm tm{};
+  gmtime_r(&tt, &tm);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+  const fs::path base = fs::path("results") / "runs";
+  fs::path dir = base / (std::string(stamp) + "-" + command);
+  std::error_code ec;
+  for (int i = 2; fs::exists(dir, ec); ++i) dir = base / (std::string(stamp) + "-" + command + "-" + std::to_string(i));
   return dir;
+}
+
+namespace {
+
+[[noreturn]] void Refuse(const fs::path& dir, const std::string& why) {
+  throw ConfigError("--out '" + dir.string() + "': " + why);
+}
+
+// The topmost of `dir` and its ancestors that does not exist yet (empty when
+// `dir` exists): what creating `dir` would make, and so what to remove.
+fs::path TopMissing(const fs::path& dir) {
+  fs::path top;
+  std::error_code ec;
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    if (fs::exists(fs::symlink_status(p, ec))) break;
+    top = p;
+    if (p == p.parent_path()) break;
+  }
+  return top;
+}
+
+// Creates and removes a file in `dir`: the one test of writability that
+// holds for every reason a write can fail (permissions, a read-only mount,
+// a pseudo file system), also for root, whom permission bits do not stop.
+void ProbeWritable(const fs::path& dir) {
+  const fs::path probe = dir / (".quadtune-probe." + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) Refuse(dir, std::string("cannot write there: ") + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace
+
+void CheckOutputDir(const fs::path& dir, bool force) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (ec && st.type() != fs::file_type::not_found) Refuse(dir, "cannot be used: " + ec.message());
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) Refuse(dir, "exists and is not a folder");
+    const bool empty = fs::is_empty(dir, ec);
+    if (ec) Refuse(dir, "cannot be read: " + ec.message());
+    if (!empty && !force) Refuse(dir, "folder exists and is not empty (use --force to write into it)");
+    ProbeWritable(dir);
+    return;
+  }
+  // Missing: make it to see that it can be made and written, then undo.
+  const fs::path top = TopMissing(dir);
+  fs::create_directories(dir, ec);
+  if (ec) {
+    if (!top.empty()) fs::remove_all(top, ec);
+    Refuse(dir, "cannot create the folder: " + std::string(std::strerror(ec.value())));
+  }
+  try {
+    ProbeWritable(dir);
+  } catch (...) {
+    if (!top.empty()) fs::remove_all(top, ec);
+    throw;
+  }
+  if (!top.empty()) fs::remove_all(top, ec);
+}
+
+fs::path PrepareOutputDir(const std::string& out, bool force, const std::string& command, fs::path* created_root) {
+  const fs::path dir = ResolveOutputDir(out, command);
+  CheckOutputDir(dir, force);
+  const fs::path top = TopMissing(dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    if (!top.empty()) fs::remove_all(top, ec);
+    Refuse(dir, "cannot create the folder: " + std::string(std::strerror(ec.value())));
+  }
+  if (created_root) *created_root = top;
+  return dir;
+}
+
+void DiscardOutputDir(const fs::path& created_root) noexcept {
+  if (created_root.empty()) return;
+  std::error_code ec;
+  fs::remove_all(created_root, ec);
 }
 
 }  // namespace quadtune::cli

@@ -41,9 +41,11 @@ nlohmann::ordered_json ScenarioSetMetrics(const RunConfig& rc) {
 }
 
 int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
+  // --out is checked before the work and made after it, so that neither an
+  // unusable folder nor a refusal found while simulating costs a run or
+  // leaves a folder behind.
+  CheckOutputDir(ResolveOutputDir(out, "simulate"), force);
   const SimulationResult result = SimulateScenario(rc.scenario, rc.controller);
-  const std::filesystem::path dir = PrepareOutputDir(out, force, "simulate");
-  WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
   nlohmann::ordered_json metrics;
   metrics["config"] = rc.source;
   metrics["scenario"] = rc.scenario.name;
@@ -56,6 +58,8 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
   if (rc.sampling.samples > 0) metrics["scenario_set"] = ScenarioSetMetrics(rc);
   if (const auto* roac = std::get_if<RoacSpec>(&rc.controller)) metrics.update(RoacMetrics(rc, *roac, result));
   if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) metrics.update(GacMetrics(rc, *gac, result));
+  const std::filesystem::path dir = PrepareOutputDir(out, force, "simulate");
+  WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
   WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
   WriteFileAtomic(dir / "config.resolved.yaml", EmitYaml(rc.resolved));
 

@@ -63,6 +63,18 @@ nlohmann::ordered_json ReadJson(const fs::path& p) {
   return nlohmann::ordered_json::parse(in);
 }
 
+// Point `i`'s config: the base, the sweep's set: and --set, the axis values,
+// then --threads.
+RunConfig PointConfig(const SweepConfig& sweep, size_t i, const std::optional<int>& threads) {
+  ConfigValue point = LoadConfigFile(sweep.base);
+  for (const std::string& o : sweep.set) ApplyOverride(o, &point);
+  const std::vector<size_t> idx = PointIndices(sweep, i);
+  for (size_t a = 0; a < sweep.axes.size(); ++a)
+    ApplyOverrideValue(sweep.axes[a].key, sweep.axes[a].values[idx[a]], &point);
+  if (threads) ApplyOverride("tuning.threads=" + std::to_string(*threads), &point);
+  return ReadRunConfigTree(std::move(point), sweep.base);
+}
+
 }  // namespace
 
 size_t SweepConfig::NumPoints() const {
@@ -138,7 +150,9 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
     if (col == "optimizer" || col == "status") return r[col].get<std::string>();
     if (col == "seed" || col == "evaluations") return std::to_string(r[col].get<long>());
     const nlohmann::ordered_json& v = r["gains"].contains(col) ? r["gains"][col] : r[col];
-    if (v.is_null()) return "";
+    // No value (no feasible point, a diverged run): empty in the CSV, n/a in
+    // Markdown, null in the JSON, as compare writes them.
+    if (v.is_null() || (v.is_number() && !std::isfinite(v.get<double>()))) return full ? "" : "n/a";
     return full ? FormatDouble(v.get<double>()) : Short(v.get<double>());
   };
   std::ostringstream csv, md;
@@ -189,9 +203,12 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
       std::vector<double> v;
       for (const auto* r : members) {
         const auto& x = q == "J" ? (*r)["J"] : (*r)["gains"][q];
-        if (!x.is_null()) v.push_back(x.get<double>());
+        if (x.is_number() && std::isfinite(x.get<double>())) v.push_back(x.get<double>());
       }
-      if (v.empty()) continue;
+      if (v.empty()) {  // no run of the group has one: keep the columns aligned
+        md << " n/a |";
+        continue;
+      }
       const double med = Median(v), lo = *std::min_element(v.begin(), v.end()),
                    hi = *std::max_element(v.begin(), v.end()), sd = StdDev(v);
       g[q] = {{"median", med}, {"min", lo}, {"max", hi}, {"std", sd}};
@@ -222,7 +239,16 @@ int RunSweep(const SweepArgs& args) {
       dir = args.resume;
       if (!fs::exists(dir / "sweep.json"))
         throw ConfigError("--resume '" + args.resume + "': not a sweep folder (no sweep.json)");
-      load = ReadJson(dir / "sweep.json");
+      try {
+        load = ReadJson(dir / "sweep.json");
+        if (!load.is_object() || !load.contains("config") || !load["config"].is_string() ||
+            !load.contains("overrides") || !load["overrides"].is_array())
+          throw std::runtime_error("expected {config: PATH, overrides: [...]}");
+        for (const auto& o : load["overrides"])
+          if (!o.is_string()) throw std::runtime_error("overrides: expected strings");
+      } catch (const std::exception& e) {
+        throw ConfigError("--resume '" + args.resume + "': " + (dir / "sweep.json").string() + ": " + e.what());
+      }
     } else {
       load = {{"config", args.config}, {"overrides", args.overrides}};
     }
@@ -230,6 +256,13 @@ int RunSweep(const SweepArgs& args) {
   load = nlohmann::ordered_json::parse(mpi.Broadcast(load.dump()));
   const SweepConfig sweep =
       LoadSweepConfig(load["config"].get<std::string>(), load["overrides"].get<std::vector<std::string>>());
+  {
+    // Every point's tuning checks (budget, lanes, ...) before the folder
+    // exists: a refusal of point 7 must not leave six points behind.
+    TuneArgs checks;
+    checks.lanes = args.lanes;
+    for (size_t i = 0; i < sweep.NumPoints(); ++i) ValidateTuning(PointConfig(sweep, i, args.threads), checks);
+  }
   if (mpi.root() && args.resume.empty()) {
     dir = PrepareOutputDir(args.out, args.force, "sweep");
     // A new sweep (not --resume) into a used folder (--force) starts over:
@@ -259,18 +292,11 @@ int RunSweep(const SweepArgs& args) {
   }
   bool interrupted = false;
   WorkQueueCallbacks queue;
+  TuneArgs targs;
+  targs.quiet = args.quiet || mpi.size() > 1;  // one progress line per rank would interleave
+  targs.lanes = args.lanes;
   queue.work = [&](size_t i) {
-    ConfigValue point = LoadConfigFile(sweep.base);
-    for (const std::string& o : sweep.set) ApplyOverride(o, &point);
-    const std::vector<size_t> idx = PointIndices(sweep, i);
-    for (size_t a = 0; a < sweep.axes.size(); ++a)
-      ApplyOverrideValue(sweep.axes[a].key, sweep.axes[a].values[idx[a]], &point);
-    if (args.threads) ApplyOverride("tuning.threads=" + std::to_string(*args.threads), &point);
-    const RunConfig rc = ReadRunConfigTree(std::move(point), sweep.base);
-    TuneArgs targs;
-    targs.quiet = args.quiet || mpi.size() > 1;  // one progress line per rank would interleave
-    targs.lanes = args.lanes;
-    const TuneOutcome out = RunTuning(rc, targs);
+    const TuneOutcome out = RunTuning(PointConfig(sweep, i, args.threads), targs);
     return nlohmann::ordered_json{{"result", out.json},
                                   {"history_csv", out.history_csv},
                                   {"gains_csv", out.gains_csv},

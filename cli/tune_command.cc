@@ -20,6 +20,7 @@
 #include "cli/run_config.h"
 #include "cli/sha256.h"
 #include "core/simd.h"
+#include "problems/roac_spec.h"
 #include "optim/transform.h"
 #include "core/linearize.h"
 #include "problems/simulate_scenario.h"
@@ -34,7 +35,12 @@ nlohmann::ordered_json GainsJson(const TuningProblem& p, const Eigen::VectorXd& 
   return g;
 }
 
-double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
+// A cost for result.json: null when there is none (no feasible point, a
+// diverged start), never a number that could be taken for a cost.
+nlohmann::ordered_json Finite(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+
+// A cost as text for gains.md and the summary line.
+std::string CostText(const nlohmann::ordered_json& v) { return v.is_number() ? FormatDouble(v.get<double>()) : "n/a"; }
 
 // The ranks that share each batch of RunTuning: the whole world for `quadtune
 // tune` (set by RunTune), this rank alone otherwise (a sweep under mpirun
@@ -43,11 +49,74 @@ thread_local const MpiContext* batch_ranks = nullptr;
 
 }  // namespace
 
+void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoState* resume_from,
+                    const std::string& checkpoint_file) {
+  const std::string& src = rc.source;
+  if (!rc.tuning.present || rc.tuning.gains.empty()) throw ConfigError(src + ": no tuning: section with gains to tune");
+  if (args.lanes && !IsSupportedLaneWidth(*args.lanes)) {
+    std::string supported;
+    for (int w : SupportedLaneWidths()) supported += (supported.empty() ? "" : ", ") + std::to_string(w);
+    throw ConfigError("--lanes " + std::to_string(*args.lanes) + ": this build supports " + supported);
+  }
+  optim::OptimizerOptions options = rc.tuning.optimizer;
+  if (options.threads == 0) options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  try {
+    options.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(src + ": tuning: " + e.what());
+  }
+  // What the optimisers check only once they start, which is after the
+  // output folder is made and the start is evaluated.
+  std::ostringstream why;
+  try {
+    const CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+    if (const auto* roac = std::get_if<RoacSpec>(&rc.controller))
+      for (const Scenario& s : evaluator.scenarios()) CheckRoacBoundsContainTruth(s, *roac);
+    const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
+    std::vector<optim::Scale> scales;
+    for (const TunedGain& g : rc.tuning.gains) scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
+    const optim::TransformedProblem search(problem, scales);
+    options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
+    options.RunOptions::Validate(search);
+    const int n = problem.Dimension();
+    const int64_t budget = options.max_evaluations;
+    if (options.optimizer == "pso" && budget < options.pso.swarm_size)
+      why << "tuning.max_evaluations = " << budget << ": must be >= tuning.pso.swarm_size = " << options.pso.swarm_size
+          << " (the first generation alone evaluates the whole swarm)";
+    else if (options.optimizer == "ipopt" && budget < 2 * n + 1)
+      why << "tuning.max_evaluations = " << budget << ": Ipopt needs >= 2 n + 1 = " << 2 * n + 1
+          << " (one point and one finite-difference gradient of the " << n << " gains)";
+    else if (options.optimizer.rfind("nlopt:", 0) == 0 && options.optimizer.find("MLSL") != std::string::npos &&
+             problem.NumConstraints() > 0)
+      why << "tuning.optimizer = " << options.optimizer << ": MLSL cannot handle the " << problem.NumConstraints()
+          << " gain constraint(s); use nlopt:LN_COBYLA, nlopt:GN_ISRES or pso";
+    if (resume_from && options.optimizer != "pso")
+      throw ConfigError(checkpoint_file + ": a PSO checkpoint, but tuning.optimizer = " + options.optimizer);
+    if (resume_from) {
+      CheckpointShape shape;
+      shape.swarm_size = options.pso.swarm_size;
+      shape.lower = search.LowerBounds();
+      shape.upper = search.UpperBounds();
+      shape.max_velocity_fraction = options.pso.max_velocity_fraction;
+      shape.num_constraints = problem.NumConstraints();
+      shape.max_evaluations = budget;
+      shape.constraint_tolerance = options.constraint_tolerance;
+      try {
+        ValidatePsoState(*resume_from, shape);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(checkpoint_file + ": " + e.what());
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(src + ": " + e.what());
+  }
+  if (!why.str().empty()) throw ConfigError(src + ": " + why.str());
+}
+
 TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::filesystem::path& checkpoint_path,
                       const std::optional<optim::PsoState>& resume_from) {
   RunConfig rc = rc_in;
-  if (!rc.tuning.present || rc.tuning.gains.empty())
-    throw ConfigError(rc.source + ": no tuning: section with gains to tune");
+  ValidateTuning(rc, args, resume_from ? &*resume_from : nullptr, checkpoint_path.string());
   optim::OptimizerOptions options = rc.tuning.optimizer;
   if (options.threads == 0) options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   rc.cost.kind = ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
@@ -108,9 +177,9 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   best["gains"] = GainsJson(problem, out.best_natural);
   best["J"] = Finite(out.result.best_cost);
   const std::vector<double>& comp = out.result.best_components;
-  best["SIVCL"] = comp.size() == 3 ? comp[0] : 0.0;
-  best["SST"] = comp.size() == 3 ? comp[1] : 0.0;
-  best["SLRS"] = comp.size() == 3 ? comp[2] : 0.0;
+  best["SIVCL"] = comp.size() == 3 ? Finite(comp[0]) : nullptr;
+  best["SST"] = comp.size() == 3 ? Finite(comp[1]) : nullptr;
+  best["SLRS"] = comp.size() == 3 ? Finite(comp[2]) : nullptr;
   j["best"] = best;
   const std::vector<double> g0 = problem.EvaluateConstraints(x0);
   const bool initial_feasible = optim::TotalViolation(g0) <= options.constraint_tolerance;
@@ -170,7 +239,7 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
     md << "| " << g.name << " | " << FormatDouble(out.best_natural[i]) << " | " << FormatDouble(x0[i]) << " | "
        << FormatDouble(g.lower) << " | " << FormatDouble(g.upper) << " | " << (g.log_scale ? "log" : "linear") << " |\n";
   }
-  md << "\nJ = " << FormatDouble(Finite(out.result.best_cost)) << " (" << ToString(rc.cost.kind) << " cost), "
+  md << "\nJ = " << CostText(Finite(out.result.best_cost)) << " (" << ToString(rc.cost.kind) << " cost), "
      << out.result.evaluations << " evaluations, " << out.result.optimizer << ", seed " << out.result.seed << ".\n\n"
      << "Closed loop linearised at hover: slowest decaying mode " << FormatDouble(modes.slowest.real())
      << (modes.slowest.imag() >= 0 ? " + " : " - ") << FormatDouble(std::fabs(modes.slowest.imag()))
@@ -211,17 +280,32 @@ int RunTune(const TuneArgs& args) {
     } catch (const std::exception& e) {
       throw ConfigError(checkpoint.string() + ": " + e.what());
     }
+    ValidateTuning(rc, args, &*resume_from, checkpoint.string());
   } else {
     rc = LoadRunConfig(args.config, overrides);
-    if (mpi.root()) {
-      dir = PrepareOutputDir(args.out, args.force, "tune");
-      // Written first, so that an interrupted run can be resumed from it.
-      WriteFileAtomic(dir / "config.resolved.yaml", EmitYaml(rc.resolved));
-    }
+    ValidateTuning(rc, args);  // every refusal before the folder exists
+  }
+  std::filesystem::path created;  // what PrepareOutputDir made, to undo on a late refusal
+  if (args.resume.empty() && mpi.root()) {
+    dir = PrepareOutputDir(args.out, args.force, "tune", &created);
+    // Written first, so that an interrupted run can be resumed from it.
+    WriteFileAtomic(dir / "config.resolved.yaml", EmitYaml(rc.resolved));
   }
   InstallInterruptHandlers();
   batch_ranks = &mpi;
-  const TuneOutcome out = RunTuning(rc, args, dir / "checkpoint.json", resume_from);
+  TuneOutcome out;
+  try {
+    out = RunTuning(rc, args, dir / "checkpoint.json", resume_from);
+  } catch (const ConfigError&) {
+    // A refusal (exit 2) that only the run could find: leave nothing behind.
+    batch_ranks = nullptr;
+    DiscardOutputDir(created);
+    throw;
+  } catch (const std::invalid_argument&) {
+    batch_ranks = nullptr;
+    DiscardOutputDir(created);
+    throw;
+  }
   batch_ranks = nullptr;
   if (!mpi.root()) return 0;  // it evaluated rank 0's batches; rank 0 reports
   WriteFileAtomic(dir / "result.json", out.json.dump(2) + "\n");
@@ -234,11 +318,10 @@ int RunTune(const TuneArgs& args) {
             << j["seed"] << ", " << j["threads"] << " threads, " << j["cost_kind"].get<std::string>() << " cost): "
             << j["status"].get<std::string>() << " after " << j["evaluations"] << " evaluations in "
             << std::fixed << std::setprecision(2) << j["wall_time_s"].get<double>() << " s\n";
-  std::cout << std::defaultfloat << "  J: " << FormatDouble(j["initial"]["J"].get<double>())
+  std::cout << std::defaultfloat << "  J: " << CostText(j["initial"]["J"])
             << (j["initial"]["feasible"].get<bool>() ? " (start) -> " : " (start, infeasible) -> ")
-            << FormatDouble(j["best"]["J"].get<double>()) << " (SIVCL " << FormatDouble(j["best"]["SIVCL"].get<double>())
-            << ", SST " << FormatDouble(j["best"]["SST"].get<double>()) << ", SLRS "
-            << FormatDouble(j["best"]["SLRS"].get<double>()) << ")\n\n";
+            << CostText(j["best"]["J"]) << " (SIVCL " << CostText(j["best"]["SIVCL"]) << ", SST "
+            << CostText(j["best"]["SST"]) << ", SLRS " << CostText(j["best"]["SLRS"]) << ")\n\n";
   std::cout << "  gain            tuned         start\n" << std::setprecision(6);
   for (const auto& [name, value] : j["best"]["gains"].items()) {
     std::cout << "  " << std::left << std::setw(14) << name << "  " << std::setw(12) << value.get<double>() << "  "

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace quadtune::optim {
 namespace {
@@ -28,17 +29,31 @@ ThreadPool::ThreadPool(int threads) {
                                 ": must be >= 1");
   }
   workers_.reserve(threads - 1);
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { WorkerLoop(); });
+  try {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { WorkerLoop(); });
+  } catch (const std::system_error& e) {
+    // The system refused a thread (a process or memory limit). Stop and join
+    // the workers already started: leaving them waiting on work_ready_ would
+    // hang its destruction (and joinable threads would terminate).
+    const int started = static_cast<int>(workers_.size());
+    StopWorkers();
+    throw std::system_error(e.code(), "cannot start " + std::to_string(threads) + " threads: the system refused thread " +
+                                          std::to_string(started + 2) + " (" + e.what() +
+                                          "); use fewer threads or raise the process's thread or memory limit");
+  }
 }
 
-ThreadPool::~ThreadPool() {
+void ThreadPool::StopWorkers() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   work_ready_.notify_all();
   for (std::thread& worker : workers_) worker.join();
+  workers_.clear();
 }
+
+ThreadPool::~ThreadPool() { StopWorkers(); }
 
 void ThreadPool::ParallelFor(int64_t n, const std::function<void(int64_t)>& fn) {
   if (n <= 0) return;

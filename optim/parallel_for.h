@@ -21,7 +21,9 @@ class ThreadPool {
  public:
   // Starts `threads - 1` workers; the thread that calls ParallelFor is the
   // last one. threads = 1 starts no thread at all and runs everything inline.
-  // Throws std::invalid_argument when threads < 1.
+  // Throws std::invalid_argument when threads < 1, and std::system_error
+  // (naming the count and the limit to raise) when the system refuses a
+  // thread; the workers it had started are joined first, so it never hangs.
   explicit ThreadPool(int threads);
   ~ThreadPool();
 
@@ -40,6 +42,8 @@ class ThreadPool {
 
  private:
   void WorkerLoop();
+  // Tells every worker to leave and joins them.
+  void StopWorkers();
   // Claims and runs indices of the current job until none is left.
   void RunIndices();
 

@@ -108,6 +108,25 @@ TEST(Resume, AnInterruptedTuneResumedEndsIdenticalToAnUninterruptedOne) {
   fs::remove_all(part);
 }
 
+// Under a 2 GiB address-space limit the system refuses some of 400 threads
+// (8 MiB of stack each): the tune must end with a message, not hang in the
+// thread pool's constructor. `timeout` turns a hang into a failure.
+TEST(Threads, AThreadTheSystemRefusesEndsTheRunWithAMessage) {
+  const fs::path dir = FreshDir("threads_refused"), err = FreshDir("threads_refused_err");
+  const std::string cmd = "ulimit -v 2097152 && exec timeout -s KILL 120 " + std::string(QUADTUNE_BINARY_DIR) +
+                          "/quadtune tune " + QUADTUNE_SOURCE_DIR +
+                          "/configs/baseline_tune.yaml --quiet --threads 400 --max-evals 8 --set "
+                          "tuning.pso.swarm_size=4 --set simulation.horizon=0.5 --out " + dir.string() +
+                          " >/dev/null 2>" + err.string();
+  const int status = std::system(("sh -c '" + cmd + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  const int code = WEXITSTATUS(status);
+  EXPECT_TRUE(code == 1 || code == 2) << "exit " << code << " (137: killed by the timeout, a hang)";
+  EXPECT_NE(ReadFile(err).find("cannot start 400 threads"), std::string::npos) << ReadFile(err);
+  fs::remove_all(dir);
+  fs::remove(err);
+}
+
 TEST(AtomicWrite, AKilledWriterLeavesTheOldFileWhole) {
   const fs::path dir = FreshDir("atomic");
   fs::create_directories(dir);

@@ -1,8 +1,15 @@
 #include "optim/parallel_for.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <fstream>
+#include <system_error>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -65,6 +72,47 @@ TEST(ThreadPool, NestedCallsRunInlineInsteadOfDeadlocking) {
 
 TEST(ThreadPool, RejectsFewerThanOneThread) {
   OPTIM_EXPECT_THROW_MESSAGE(ThreadPool(0), "Invalid ThreadPool threads = 0: must be >= 1");
+}
+
+// Under an address-space limit that holds a few thread stacks (8 MiB each)
+// and not 1024 of them, the system refuses a thread part way. The pool must
+// then join the workers it started and throw, not hang (the workers waiting
+// on its condition variable kept its destruction from returning) nor
+// terminate. In a child process, so the limit binds only there, with a
+// deadline so that a hang fails the test instead of stopping the suite.
+TEST(ThreadPool, AThreadTheSystemRefusesIsAnErrorNotADeadlock) {
+  long pages = 0;
+  std::ifstream("/proc/self/statm") >> pages;  // the address space in use now
+  ASSERT_GT(pages, 0);
+  const rlim_t limit = static_cast<rlim_t>(pages) * ::sysconf(_SC_PAGESIZE) + (256u << 20);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const rlimit rl{limit, limit};
+    if (setrlimit(RLIMIT_AS, &rl) != 0) _exit(10);
+    try {
+      ThreadPool pool(1024);
+      _exit(11);  // the limit did not bind: nothing was tested
+    } catch (const std::system_error& e) {
+      const std::string what = e.what();
+      _exit(what.find("cannot start 1024 threads") != std::string::npos ? 0 : 12);
+    } catch (...) {
+      _exit(13);
+    }
+  }
+  int status = 0;
+  pid_t done = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while ((done = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (done == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "ThreadPool(1024) under RLIMIT_AS hung (killed after 30 s)";
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "the child died of signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit failed, 11: no thread was refused, 12: wrong message, "
+                                       "13: another exception";
 }
 
 TEST(ParallelFor, WithoutAPoolRunsInIndexOrder) {

@@ -1,0 +1,277 @@
+// Refusals through the built executable: every exit-2 answer of every
+// command (simulate, tune, sweep, compare, evaluate) leaves no file or
+// folder behind, names what it refused, and an unusable --out is refused
+// before any work. Also: a run with no feasible point writes null, not 0.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/testing/files.h"
+
+namespace quadtune::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using quadtune::testing::FreshDir;
+using quadtune::testing::ReadFile;
+
+const std::string kConfigs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
+const std::string kTune = kConfigs + "baseline_tune.yaml";
+const std::string kHover = kConfigs + "hover.yaml";
+// Seconds, not minutes, for whatever does run.
+const std::string kShort = " --set simulation.horizon=0.5 --set tuning.pso.swarm_size=4 --max-evals 8 --quiet";
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `quadtune ARGS` in the folder `cwd` (the shell reads ARGS as written).
+Outcome Run(const std::string& args, const fs::path& cwd) {
+  const fs::path log = FreshDir("refusal_log");
+  fs::create_directories(log);
+  const std::string cmd = "cd '" + cwd.string() + "' && " + std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args +
+                          " >" + (log / "out").string() + " 2>" + (log / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  Outcome o;
+  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = ReadFile(log / "out");
+  o.err = ReadFile(log / "err");
+  fs::remove_all(log);
+  return o;
+}
+
+// Everything under `dir`, as relative paths (to see that nothing appeared).
+std::vector<std::string> Listing(const fs::path& dir) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) v.push_back(fs::relative(e.path(), dir).string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// A scratch folder for one case: the working directory of the command (so
+// that the default results/runs/ location lands here, never in the source
+// tree) holding the case's input files.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& name) : dir_(FreshDir("refusal_" + name)) { fs::create_directories(dir_); }
+  ~Scratch() { fs::remove_all(dir_); }
+  const fs::path& dir() const { return dir_; }
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+
+ private:
+  fs::path dir_;
+};
+
+struct Refusal {
+  std::string name;
+  std::string args;     // after the subcommand's inputs; --out is added
+  std::string message;  // a part of stderr
+};
+
+// Expects exit 2, `message` on stderr, no --out folder and nothing new in the
+// working folder; then the same without --out (the default results/runs/).
+void ExpectRefusedAndNothingWritten(const Scratch& s, const std::string& args, const std::string& message) {
+  const std::vector<std::string> before = Listing(s.dir());
+  const fs::path out = s.dir() / "out";
+  Outcome o = Run(args + " --out '" + out.string() + "'", s.dir());
+  EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
+  EXPECT_NE(o.err.find(message), std::string::npos) << args << "\nstderr: " << o.err << "\nexpected: " << message;
+  EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out)) << args << " created " << out;
+  EXPECT_EQ(Listing(s.dir()), before) << args;
+  o = Run(args, s.dir());
+  EXPECT_EQ(o.status, 2) << args << " (default --out)\n" << o.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "results")) << args << " created results/ under its working folder";
+  EXPECT_EQ(Listing(s.dir()), before) << args;
+}
+
+TEST(Refusals, TuneRefusesBeforeItMakesTheOutputFolder) {
+  Scratch s("tune");
+  const std::vector<Refusal> cases = {
+      {"lanes", "tune " + kTune + kShort + " --lanes 3", "--lanes 3: this build supports 1"},
+      {"swarm_over_budget", "tune " + kTune + " --quiet --set tuning.pso.swarm_size=50 --max-evals 20",
+       "tuning.max_evaluations = 20: must be >= tuning.pso.swarm_size = 50"},
+      {"no_tuning_section", "tune " + kHover + " --quiet", "no tuning: section with gains to tune"},
+      {"ipopt_budget", "tune " + kTune + " --quiet --optimizer ipopt --max-evals 5",
+       "tuning.max_evaluations = 5: Ipopt needs >= 2 n + 1 = 9"},
+  };
+  for (const Refusal& c : cases) {
+    SCOPED_TRACE(c.name);
+    ExpectRefusedAndNothingWritten(s, c.args, c.message);
+  }
+}
+
+TEST(Refusals, EvaluateRefusesAGainsFileOfTheWrongShapeNamingTheFileAndTheField) {
+  Scratch s("evaluate");
+  const std::string not_object = s.Write("array.json", "[1, 2]");
+  const std::string no_gains = s.Write("no_gains.json", R"({"best": {"J": 1}})");
+  const std::string best_number = s.Write("best_number.json", R"({"best": 3})");
+  const std::string text_gain = s.Write("text_gain.json", R"({"best": {"gains": {"kp_z": "high"}}})");
+  const std::string unknown_gain = s.Write("unknown_gain.json", R"({"best": {"gains": {"kp_zz": 2.0}}})");
+  const std::vector<Refusal> cases = {
+      {"not_an_object", "evaluate " + kTune + " --samples 1 --gains " + not_object,
+       "--gains '" + not_object + "': expected a tune result.json (a JSON object), got array"},
+      {"no_gains", "evaluate " + kTune + " --samples 1 --gains " + no_gains,
+       "--gains '" + no_gains + "': no best.gains"},
+      {"best_not_object", "evaluate " + kTune + " --samples 1 --gains " + best_number,
+       "--gains '" + best_number + "': best: expected an object, got number"},
+      {"text_gain", "evaluate " + kTune + " --samples 1 --gains " + text_gain,
+       "--gains '" + text_gain + "': best.gains.kp_z = \"high\": must be a number"},
+      {"unknown_gain", "evaluate " + kTune + " --samples 1 --gains " + unknown_gain,
+       "--gains '" + unknown_gain + "': best.gains.kp_zz: unknown"},
+      {"threads", "evaluate " + kTune + " --samples 1 --threads 0", "--threads 0: must be >= 1"},
+  };
+  for (const Refusal& c : cases) {
+    SCOPED_TRACE(c.name);
+    ExpectRefusedAndNothingWritten(s, c.args, c.message);
+  }
+}
+
+TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
+  Scratch s("sweep_compare");
+  // Point 0 is fine, point 1's budget is below one generation.
+  const std::string sweep = s.Write("sweep.yaml", "sweep:\n  base: " + kTune +
+                                                      "\n  set: [\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\"]\n"
+                                                      "  axes:\n    - key: tuning.max_evaluations\n      values: [8, 3]\n");
+  const std::string compare = s.Write("compare.yaml", "compare:\n  base: " + kTune +
+                                                          "\n  optimizers: [random, pso]\n  seeds: [1]\n"
+                                                          "  max_evaluations: 3\n  set: [\"simulation.horizon=0.5\"]\n");
+  const std::string bad_gains = s.Write("bad_gains.json", R"({"best": {"gains": []}})");
+  const std::string controllers = s.Write(
+      "controllers.yaml", "compare:\n  controllers:\n    - {name: PD, config: " + kTune + ", gains_from: " + bad_gains +
+                              "}\n  repetitions: 1\n");
+  const std::vector<Refusal> cases = {
+      {"sweep_point_budget", "sweep " + sweep + " --quiet", "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size = 4"},
+      {"sweep_lanes", "sweep " + sweep + " --quiet --lanes 3", "--lanes 3: this build supports 1"},
+      {"compare_budget", "compare " + compare + " --quiet", "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size"},
+      {"compare_gains_from", "compare " + controllers + " --quiet",
+       "--gains '" + bad_gains + "': best.gains: expected an object of gain names and numbers, got array"},
+  };
+  for (const Refusal& c : cases) {
+    SCOPED_TRACE(c.name);
+    ExpectRefusedAndNothingWritten(s, c.args, c.message);
+  }
+}
+
+TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
+  Scratch s("unusable_out");
+  const std::string file = s.Write("a_file", "x");
+  struct Out {
+    std::string name, out, message;
+  };
+  const std::vector<Out> outs = {
+      {"under_a_regular_file", file + "/sub", "--out '" + file + "/sub': cannot create the folder: Not a directory"},
+      {"a_regular_file", file, "--out '" + file + "': exists and is not a folder"},
+      {"in_proc", "/proc/quadtune_refusal_test", "--out '/proc/quadtune_refusal_test': cannot create the folder"},
+      {"proc_with_force", "/proc/self --force", "--out '/proc/self': cannot write there"},
+  };
+  // The simulation is long (a 1000 s horizon at 1 ms: many seconds), so a
+  // refusal that came after it would show in the wall time.
+  const std::vector<std::string> commands = {
+      "simulate " + kHover + " --set simulation.horizon=1000",
+      "tune " + kTune + kShort,
+      "evaluate " + kTune + " --samples 1",
+      "sweep " + s.Write("sweep.yaml", "sweep:\n  base: " + kTune + "\n  axes:\n    - key: tuning.seed\n      values: [1]\n") +
+          " --quiet",
+      "compare " + s.Write("compare.yaml", "compare:\n  base: " + kTune + "\n  optimizers: [pso]\n  seeds: [1]\n") +
+          " --quiet",
+  };
+  for (const std::string& command : commands) {
+    for (const Out& o : outs) {
+      SCOPED_TRACE(command + " --out " + o.out);
+      const auto t0 = std::chrono::steady_clock::now();
+      const Outcome r = Run(command + " --out " + o.out, s.dir());
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      EXPECT_EQ(r.status, 2) << r.err;
+      EXPECT_NE(r.err.find(o.message), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+      EXPECT_LT(seconds, 5.0) << "refused only after the work";
+      EXPECT_TRUE(fs::is_regular_file(file));
+    }
+  }
+  EXPECT_FALSE(fs::exists("/proc/quadtune_refusal_test"));
+}
+
+TEST(Refusals, AReadOnlyOutFolderIsExitTwo) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders: nothing to refuse";
+  Scratch s("read_only");
+  const fs::path ro = s.dir() / "ro";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  const Outcome r = Run("tune " + kTune + kShort + " --out '" + (ro / "x").string() + "'", s.dir());
+  fs::permissions(ro, fs::perms::owner_all);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot create the folder: Permission denied"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(ro / "x"));
+}
+
+// No point is feasible: with a 5 degree tilt envelope, the 10 degree start
+// of baseline_tune.yaml diverges at once, for every candidate.
+TEST(Metrics, ARunWithNoFeasiblePointWritesNullNotZero) {
+  Scratch s("no_feasible");
+  const fs::path out = s.dir() / "out";
+  const Outcome r =
+      Run("tune " + kTune + kShort + " --set simulation.envelope.max_tilt_deg=5 --out '" + out.string() + "'", s.dir());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(out / "result.json"));
+  EXPECT_EQ(j["evaluations"], 8);
+  EXPECT_GT(j["diverged_candidates"].get<int>(), 0);
+  for (const char* key : {"J", "SIVCL", "SST", "SLRS"}) EXPECT_TRUE(j["best"][key].is_null()) << key << ": " << j["best"];
+  EXPECT_TRUE(j["initial"]["J"].is_null()) << j["initial"];
+  EXPECT_NE(ReadFile(out / "gains.md").find("\nJ = n/a ("), std::string::npos) << ReadFile(out / "gains.md");
+  EXPECT_NE(r.out.find("  J: n/a (start"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-> n/a (SIVCL n/a, SST n/a, SLRS n/a)"), std::string::npos) << r.out;
+}
+
+TEST(Metrics, SweepAndCompareTablesShowAMissingJAsEmptyNaAndNull) {
+  Scratch s("no_feasible_tables");
+  const std::string set = "[\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\", \"simulation.envelope.max_tilt_deg=5\"]";
+  const std::string sweep = s.Write("sweep.yaml", "sweep:\n  base: " + kTune + "\n  set: " + set +
+                                                      "\n  axes:\n    - key: tuning.max_evaluations\n      values: [8]\n");
+  const fs::path sweep_out = s.dir() / "sweep_out";
+  Outcome r = Run("sweep " + sweep + " --quiet --out '" + sweep_out.string() + "'", s.dir());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = ReadFile(sweep_out / "table.csv");
+  const std::string md = ReadFile(sweep_out / "table.md");
+  const nlohmann::json table = nlohmann::json::parse(ReadFile(sweep_out / "table.json"));
+  EXPECT_TRUE(table["rows"][0]["J"].is_null()) << table["rows"][0];
+  // The J column of the one row: empty in the CSV, n/a in Markdown.
+  const std::string header = csv.substr(0, csv.find('\n'));
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  auto field = [](const std::string& line, size_t k) {
+    size_t b = 0;
+    for (size_t i = 0; i < k; ++i) b = line.find(',', b) + 1;
+    return line.substr(b, line.find_first_of(",\n", b) - b);
+  };
+  size_t jcol = 0;
+  while (field(header, jcol) != "J") ++jcol;
+  EXPECT_EQ(field(row, jcol), "") << csv;
+  EXPECT_NE(md.find("| n/a | n/a | n/a | n/a |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| 0 | 0 |"), std::string::npos) << md;
+
+  const std::string compare = s.Write("compare.yaml", "compare:\n  base: " + kTune +
+                                                          "\n  optimizers: [pso]\n  seeds: [1]\n  max_evaluations: 8\n"
+                                                          "  set: " + set + "\n");
+  const fs::path compare_out = s.dir() / "compare_out";
+  r = Run("compare " + compare + " --quiet --out '" + compare_out.string() + "'", s.dir());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string ccsv = ReadFile(compare_out / "compare.csv");
+  EXPECT_NE(ccsv.find("\npso,1,,,,,,"), std::string::npos) << ccsv;
+  EXPECT_NE(ReadFile(compare_out / "compare.md").find("| pso | 1 | n/a [n/a, n/a] | n/a | n/a |"), std::string::npos)
+      << ReadFile(compare_out / "compare.md");
+  const nlohmann::json run = nlohmann::json::parse(ReadFile(compare_out / "runs" / "pso-seed1" / "result.json"));
+  EXPECT_TRUE(run["best"]["J"].is_null());
+}
+
+}  // namespace
+}  // namespace quadtune::cli
