@@ -236,7 +236,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     if (!gains_from.empty()) {
       std::ifstream in(gains_from);
       if (!in) c.Fail("gains_from", "cannot read " + gains_from);
-      ApplyGainsFile(gains_from, &e.rc.controller);  // names the file and the field it refuses
+      ApplyGainsFile(gains_from, &e.rc.controller, "gains_from");  // names the file and the field it refuses
     }
     c.Finish();
     entries.push_back(std::move(e));

@@ -30,8 +30,8 @@ struct EvaluateOutcome {
 };
 
 // Sets the best.gains of a tune result.json at `path` on `spec`. Throws
-// ConfigError naming the file and the missing or mistyped field.
-void ApplyGainsFile(const std::string& path, ControllerSpec* spec);
+// ConfigError "LABEL 'PATH': FIELD ..." naming the missing or mistyped field.
+void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::string& label = "--gains");
 
 // When the config's scenarios: section samples nothing, a default set is
 // used: mass and inertia x U(0.8, 1.2), disturbance phase U(-pi, pi),

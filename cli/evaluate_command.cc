@@ -53,8 +53,8 @@ Summary Summarise(const AggregatedCost& a, double cvar_level) {
 
 }  // namespace
 
-void ApplyGainsFile(const std::string& path, ControllerSpec* spec) {
-  const std::string where = "--gains '" + path + "'";
+void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::string& label) {
+  const std::string where = label + " '" + path + "'";
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw ConfigError(where + ": is a folder, not a tune result.json");
   std::ifstream in(path);

@@ -128,8 +128,9 @@ void CheckOutputDir(const fs::path& dir, bool force) {
   const fs::path top = TopMissing(dir);
   fs::create_directories(dir, ec);
   if (ec) {
+    const std::string why = ec.message();
     if (!top.empty()) fs::remove_all(top, ec);
-    Refuse(dir, "cannot create the folder: " + std::string(std::strerror(ec.value())));
+    Refuse(dir, "cannot create the folder: " + why);
   }
   try {
     ProbeWritable(dir);
@@ -147,8 +148,9 @@ fs::path PrepareOutputDir(const std::string& out, bool force, const std::string&
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) {
+    const std::string why = ec.message();
     if (!top.empty()) fs::remove_all(top, ec);
-    Refuse(dir, "cannot create the folder: " + std::string(std::strerror(ec.value())));
+    Refuse(dir, "cannot create the folder: " + why);
   }
   if (created_root) *created_root = top;
   return dir;

@@ -261,7 +261,13 @@ int RunSweep(const SweepArgs& args) {
     // exists: a refusal of point 7 must not leave six points behind.
     TuneArgs checks;
     checks.lanes = args.lanes;
-    for (size_t i = 0; i < sweep.NumPoints(); ++i) ValidateTuning(PointConfig(sweep, i, args.threads), checks);
+    for (size_t i = 0; i < sweep.NumPoints(); ++i) {
+      try {
+        ValidateTuning(PointConfig(sweep, i, args.threads), checks);
+      } catch (const ConfigError& e) {
+        throw ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
+      }
+    }
   }
   if (mpi.root() && args.resume.empty()) {
     dir = PrepareOutputDir(args.out, args.force, "sweep");

@@ -53,6 +53,8 @@ void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoS
                     const std::string& checkpoint_file) {
   const std::string& src = rc.source;
   if (!rc.tuning.present || rc.tuning.gains.empty()) throw ConfigError(src + ": no tuning: section with gains to tune");
+  if (args.checkpoint_every < 0)
+    throw ConfigError("--checkpoint-every " + std::to_string(args.checkpoint_every) + ": must be >= 0 (0: never)");
   if (args.lanes && !IsSupportedLaneWidth(*args.lanes)) {
     std::string supported;
     for (int w : SupportedLaneWidths()) supported += (supported.empty() ? "" : ", ") + std::to_string(w);

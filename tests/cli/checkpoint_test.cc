@@ -41,7 +41,7 @@ const nlohmann::json& RealCheckpoint() {
     TuneArgs args;
     args.quiet = true;
     args.checkpoint_every = 1;
-    args.stop = [](const optim::Progress& p) { return p.iterations >= 3; };
+    args.stop = [](const optim::Progress& p) { return p.iteration >= 4; };  // the last checkpoint: before generation 4
     RunTuning(ShortTuning(), args, dir / "checkpoint.json");
     const nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "checkpoint.json"));
     fs::remove_all(dir);

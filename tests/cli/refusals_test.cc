@@ -33,7 +33,7 @@ struct Outcome {
 };
 
 // Runs `quadtune ARGS` in the folder `cwd` (the shell reads ARGS as written).
-Outcome Run(const std::string& args, const fs::path& cwd) {
+Outcome RunQuadtune(const std::string& args, const fs::path& cwd) {
   const fs::path log = FreshDir("refusal_log");
   fs::create_directories(log);
   const std::string cmd = "cd '" + cwd.string() + "' && " + std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args +
@@ -83,13 +83,13 @@ struct Refusal {
 void ExpectRefusedAndNothingWritten(const Scratch& s, const std::string& args, const std::string& message) {
   const std::vector<std::string> before = Listing(s.dir());
   const fs::path out = s.dir() / "out";
-  Outcome o = Run(args + " --out '" + out.string() + "'", s.dir());
+  Outcome o = RunQuadtune(args + " --out '" + out.string() + "'", s.dir());
   EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
   EXPECT_NE(o.err.find(message), std::string::npos) << args << "\nstderr: " << o.err << "\nexpected: " << message;
   EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(out)) << args << " created " << out;
   EXPECT_EQ(Listing(s.dir()), before) << args;
-  o = Run(args, s.dir());
+  o = RunQuadtune(args, s.dir());
   EXPECT_EQ(o.status, 2) << args << " (default --out)\n" << o.err;
   EXPECT_FALSE(fs::exists(s.dir() / "results")) << args << " created results/ under its working folder";
   EXPECT_EQ(Listing(s.dir()), before) << args;
@@ -102,6 +102,7 @@ TEST(Refusals, TuneRefusesBeforeItMakesTheOutputFolder) {
       {"swarm_over_budget", "tune " + kTune + " --quiet --set tuning.pso.swarm_size=50 --max-evals 20",
        "tuning.max_evaluations = 20: must be >= tuning.pso.swarm_size = 50"},
       {"no_tuning_section", "tune " + kHover + " --quiet", "no tuning: section with gains to tune"},
+      {"checkpoint_every", "tune " + kTune + kShort + " --checkpoint-every -3", "--checkpoint-every -3: must be >= 0"},
       {"ipopt_budget", "tune " + kTune + " --quiet --optimizer ipopt --max-evals 5",
        "tuning.max_evaluations = 5: Ipopt needs >= 2 n + 1 = 9"},
   };
@@ -151,11 +152,11 @@ TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
       "controllers.yaml", "compare:\n  controllers:\n    - {name: PD, config: " + kTune + ", gains_from: " + bad_gains +
                               "}\n  repetitions: 1\n");
   const std::vector<Refusal> cases = {
-      {"sweep_point_budget", "sweep " + sweep + " --quiet", "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size = 4"},
+      {"sweep_point_budget", "sweep " + sweep + " --quiet", "sweep point 1: " + kTune + ": tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size = 4"},
       {"sweep_lanes", "sweep " + sweep + " --quiet --lanes 3", "--lanes 3: this build supports 1"},
       {"compare_budget", "compare " + compare + " --quiet", "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size"},
       {"compare_gains_from", "compare " + controllers + " --quiet",
-       "--gains '" + bad_gains + "': best.gains: expected an object of gain names and numbers, got array"},
+       "gains_from '" + bad_gains + "': best.gains: expected an object of gain names and numbers, got array"},
   };
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.name);
@@ -190,7 +191,7 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
     for (const Out& o : outs) {
       SCOPED_TRACE(command + " --out " + o.out);
       const auto t0 = std::chrono::steady_clock::now();
-      const Outcome r = Run(command + " --out " + o.out, s.dir());
+      const Outcome r = RunQuadtune(command + " --out " + o.out, s.dir());
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       EXPECT_EQ(r.status, 2) << r.err;
       EXPECT_NE(r.err.find(o.message), std::string::npos) << r.err;
@@ -208,38 +209,49 @@ TEST(Refusals, AReadOnlyOutFolderIsExitTwo) {
   const fs::path ro = s.dir() / "ro";
   fs::create_directories(ro);
   fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
-  const Outcome r = Run("tune " + kTune + kShort + " --out '" + (ro / "x").string() + "'", s.dir());
+  const Outcome r = RunQuadtune("tune " + kTune + kShort + " --out '" + (ro / "x").string() + "'", s.dir());
   fs::permissions(ro, fs::perms::owner_all);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("cannot create the folder: Permission denied"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(ro / "x"));
 }
 
-// No point is feasible: with a 5 degree tilt envelope, the 10 degree start
-// of baseline_tune.yaml diverges at once, for every candidate.
+// No point is feasible: gac_tune.yaml's Lyapunov bound c <= c_max(k_R,
+// k_Omega) fails everywhere in a box of small k_R, k_Omega and c near 2
+// (margin about -1.8), so no candidate is simulated and there is no J.
+const std::string kGac = kConfigs + "gac_tune.yaml";
+const std::vector<std::string> kInfeasible = {
+    "simulation.horizon=0.5", "tuning.pso.swarm_size=4", "controller.gac.k_R=0.055", "controller.gac.k_Omega=0.055",
+    "controller.gac.c=1.95",
+    "tuning.gains=[{name: k_R, lower: 0.05, upper: 0.06}, {name: k_Omega, lower: 0.05, upper: 0.06}, "
+    "{name: c, lower: 1.9, upper: 2.0}]"};
+
 TEST(Metrics, ARunWithNoFeasiblePointWritesNullNotZero) {
   Scratch s("no_feasible");
   const fs::path out = s.dir() / "out";
-  const Outcome r =
-      Run("tune " + kTune + kShort + " --set simulation.envelope.max_tilt_deg=5 --out '" + out.string() + "'", s.dir());
+  std::string args = "tune " + kGac + " --quiet --max-evals 8 --out '" + out.string() + "'";
+  for (const std::string& o : kInfeasible) args += " --set '" + o + "'";
+  const Outcome r = RunQuadtune(args, s.dir());
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(ReadFile(out / "result.json"));
-  EXPECT_EQ(j["evaluations"], 8);
-  EXPECT_GT(j["diverged_candidates"].get<int>(), 0);
+  ASSERT_EQ(j["status"], "infeasible") << j["message"];
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_LT(j["constraints"][0]["margin"].get<double>(), 0.0);
   for (const char* key : {"J", "SIVCL", "SST", "SLRS"}) EXPECT_TRUE(j["best"][key].is_null()) << key << ": " << j["best"];
-  EXPECT_TRUE(j["initial"]["J"].is_null()) << j["initial"];
+  // The start was simulated (its J is a number) though it is infeasible.
+  EXPECT_TRUE(j["initial"]["J"].is_number()) << j["initial"];
   EXPECT_NE(ReadFile(out / "gains.md").find("\nJ = n/a ("), std::string::npos) << ReadFile(out / "gains.md");
-  EXPECT_NE(r.out.find("  J: n/a (start"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("-> n/a (SIVCL n/a, SST n/a, SLRS n/a)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(start, infeasible) -> n/a (SIVCL n/a, SST n/a, SLRS n/a)"), std::string::npos) << r.out;
 }
 
 TEST(Metrics, SweepAndCompareTablesShowAMissingJAsEmptyNaAndNull) {
   Scratch s("no_feasible_tables");
-  const std::string set = "[\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\", \"simulation.envelope.max_tilt_deg=5\"]";
-  const std::string sweep = s.Write("sweep.yaml", "sweep:\n  base: " + kTune + "\n  set: " + set +
+  std::string set;
+  for (const std::string& o : kInfeasible) set += "\n    - '" + o + "'";
+  const std::string sweep = s.Write("sweep.yaml", "sweep:\n  base: " + kGac + "\n  set:" + set +
                                                       "\n  axes:\n    - key: tuning.max_evaluations\n      values: [8]\n");
   const fs::path sweep_out = s.dir() / "sweep_out";
-  Outcome r = Run("sweep " + sweep + " --quiet --out '" + sweep_out.string() + "'", s.dir());
+  Outcome r = RunQuadtune("sweep " + sweep + " --quiet --out '" + sweep_out.string() + "'", s.dir());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = ReadFile(sweep_out / "table.csv");
   const std::string md = ReadFile(sweep_out / "table.md");
@@ -259,11 +271,11 @@ TEST(Metrics, SweepAndCompareTablesShowAMissingJAsEmptyNaAndNull) {
   EXPECT_NE(md.find("| n/a | n/a | n/a | n/a |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| 0 | 0 |"), std::string::npos) << md;
 
-  const std::string compare = s.Write("compare.yaml", "compare:\n  base: " + kTune +
+  const std::string compare = s.Write("compare.yaml", "compare:\n  base: " + kGac +
                                                           "\n  optimizers: [pso]\n  seeds: [1]\n  max_evaluations: 8\n"
-                                                          "  set: " + set + "\n");
+                                                          "  set:" + set + "\n");
   const fs::path compare_out = s.dir() / "compare_out";
-  r = Run("compare " + compare + " --quiet --out '" + compare_out.string() + "'", s.dir());
+  r = RunQuadtune("compare " + compare + " --quiet --out '" + compare_out.string() + "'", s.dir());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string ccsv = ReadFile(compare_out / "compare.csv");
   EXPECT_NE(ccsv.find("\npso,1,,,,,,"), std::string::npos) << ccsv;
