@@ -38,7 +38,8 @@ double FromD(const nlohmann::json& j, const std::string& field) {
   return v;
 }
 
-const nlohmann::json& At(const nlohmann::json& j, const std::string& key, const std::string& field) {
+const nlohmann::json& At(const nlohmann::json& j, const std::string& key,
+                         const std::string& field) {
   if (!j.is_object() || !j.contains(key)) Bad(field + key, "missing");
   return j[key];
 }
@@ -51,7 +52,8 @@ const nlohmann::json& Array(const nlohmann::json& j, const std::string& field) {
 // An integer count: a JSON integer within int64 (a float or a huge value
 // would be cast with undefined behaviour).
 int64_t Count(const nlohmann::json& j, const std::string& field) {
-  if (j.is_number_unsigned() && j.get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int64_t>::max()))
+  if (j.is_number_unsigned() &&
+      j.get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<int64_t>::max()))
     Bad(field, j.dump() + " exceeds the int64 range");
   if (!j.is_number_integer()) Bad(field, "expected an integer, got " + j.dump().substr(0, 40));
   return j.get<int64_t>();
@@ -75,7 +77,8 @@ nlohmann::ordered_json Doubles(const std::vector<double>& v) {
 }
 std::vector<double> FromDoubles(const nlohmann::json& j, const std::string& field) {
   std::vector<double> v;
-  for (const auto& x : Array(j, field)) v.push_back(FromD(x, field + "[" + std::to_string(v.size()) + "]"));
+  for (const auto& x : Array(j, field))
+    v.push_back(FromD(x, field + "[" + std::to_string(v.size()) + "]"));
   return v;
 }
 nlohmann::ordered_json Eval(const optim::Evaluation& e) {
@@ -140,7 +143,8 @@ optim::PsoState PsoStateFromJson(const nlohmann::json& j) {
   vecs("velocities", &s.velocities);
   vecs("personal_best_positions", &s.personal_best_positions);
   for (const auto& e : Array(At(j, "personal_best", ""), "personal_best"))
-    s.personal_best.push_back(FromEval(e, "personal_best[" + std::to_string(s.personal_best.size()) + "]"));
+    s.personal_best.push_back(
+        FromEval(e, "personal_best[" + std::to_string(s.personal_best.size()) + "]"));
   s.best_position = FromVec(At(j, "best_position", ""), "best_position");
   s.best = FromEval(At(j, "best", ""), "best");
   for (const auto& h : Array(At(j, "history", ""), "history")) {
@@ -166,7 +170,8 @@ template <typename T>
 bool SameDouble(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 bool SameEvaluation(const optim::Evaluation& a, const optim::Evaluation& b) {
-  if (a.status != b.status || !SameDouble(a.cost, b.cost) || a.constraints.size() != b.constraints.size())
+  if (a.status != b.status || !SameDouble(a.cost, b.cost) ||
+      a.constraints.size() != b.constraints.size())
     return false;
   for (size_t k = 0; k < a.constraints.size(); ++k)
     if (!SameDouble(a.constraints[k], b.constraints[k])) return false;
@@ -185,19 +190,22 @@ void CheckEvaluation(const optim::Evaluation& e, const std::string& field, int n
     Invalid(field + ".constraints", "a list of " + std::to_string(e.constraints.size()),
             "must hold one value per constraint (" + std::to_string(num_constraints) + ")");
   for (size_t k = 0; k < e.constraints.size(); ++k)
-    if (std::isnan(e.constraints[k])) Invalid(field + ".constraints[" + std::to_string(k) + "]", "nan", "must be a number");
+    if (std::isnan(e.constraints[k]))
+      Invalid(field + ".constraints[" + std::to_string(k) + "]", "nan", "must be a number");
   if (e.status == EvaluationStatus::kOk)
     for (size_t k = 0; k < e.components.size(); ++k)
       if (!std::isfinite(e.components[k]))
-        Invalid(field + ".components[" + std::to_string(k) + "]", e.components[k], "must be finite for status ok");
+        Invalid(field + ".components[" + std::to_string(k) + "]", e.components[k],
+                "must be finite for status ok");
 }
 
-void CheckPoints(const std::vector<Eigen::VectorXd>& xs, const std::string& field, const CheckpointShape& shape,
-                 bool velocities) {
+void CheckPoints(const std::vector<Eigen::VectorXd>& xs, const std::string& field,
+                 const CheckpointShape& shape, bool velocities) {
   const Eigen::Index n = shape.lower.size();
   if (xs.size() != static_cast<size_t>(shape.swarm_size))
     Invalid(field, "a list of " + std::to_string(xs.size()),
-            "must hold one entry per particle (tuning.pso.swarm_size = " + std::to_string(shape.swarm_size) + ")");
+            "must hold one entry per particle (tuning.pso.swarm_size = " +
+                std::to_string(shape.swarm_size) + ")");
   for (size_t i = 0; i < xs.size(); ++i) {
     const std::string f = field + "[" + std::to_string(i) + "]";
     if (xs[i].size() != n)
@@ -214,7 +222,8 @@ void CheckPoints(const std::vector<Eigen::VectorXd>& xs, const std::string& fiel
           Invalid(fd, FormatDouble(x), "exceeds the velocity limit " + FormatDouble(limit));
       } else if (!(x >= shape.lower[d] && x <= shape.upper[d])) {
         Invalid(fd, FormatDouble(x),
-                "lies outside the search box [" + FormatDouble(shape.lower[d]) + ", " + FormatDouble(shape.upper[d]) + "]");
+                "lies outside the search box [" + FormatDouble(shape.lower[d]) + ", " +
+                    FormatDouble(shape.upper[d]) + "]");
       }
     }
   }
@@ -224,66 +233,83 @@ void CheckPoints(const std::vector<Eigen::VectorXd>& xs, const std::string& fiel
 
 void ValidatePsoState(const optim::PsoState& s, const CheckpointShape& shape) {
   const int64_t swarm = shape.swarm_size;
-  if (s.iteration < 1) Invalid("iteration", s.iteration, "must be >= 1 (the initial swarm is generation 1)");
+  if (s.iteration < 1)
+    Invalid("iteration", s.iteration, "must be >= 1 (the initial swarm is generation 1)");
   if (s.evaluations < 0) Invalid("evaluations", s.evaluations, "must be >= 0");
   int64_t expected = 0, next = 0;
   if (__builtin_mul_overflow(s.iteration, swarm, &expected))
     Invalid("iteration", s.iteration, "times the swarm size overflows the evaluation count");
   if (s.evaluations != expected)
     Invalid("evaluations", s.evaluations,
-            "must be iteration * swarm_size = " + std::to_string(s.iteration) + " * " + std::to_string(swarm) + " = " +
-                std::to_string(expected) + " (every generation evaluates the whole swarm)");
+            "must be iteration * swarm_size = " + std::to_string(s.iteration) + " * " +
+                std::to_string(swarm) + " = " + std::to_string(expected) +
+                " (every generation evaluates the whole swarm)");
   if (s.evaluations > shape.max_evaluations)
     Invalid("evaluations", s.evaluations,
-            "exceeds tuning.max_evaluations = " + std::to_string(shape.max_evaluations) + " (raise it with --max-evals)");
+            "exceeds tuning.max_evaluations = " + std::to_string(shape.max_evaluations) +
+                " (raise it with --max-evals)");
   if (__builtin_add_overflow(s.evaluations, swarm, &next))
     Invalid("evaluations", s.evaluations, "plus one generation overflows the evaluation count");
   if (s.stall_iterations < 0 || s.stall_iterations >= s.iteration)
-    Invalid("stall_iterations", s.stall_iterations, "must be in [0, iteration - 1 = " + std::to_string(s.iteration - 1) + "]");
+    Invalid("stall_iterations", s.stall_iterations,
+            "must be in [0, iteration - 1 = " + std::to_string(s.iteration - 1) + "]");
   if (s.history.size() != static_cast<size_t>(s.iteration))
     Invalid("history", "a list of " + std::to_string(s.history.size()),
             "must hold one entry per generation (iteration = " + std::to_string(s.iteration) + ")");
   for (size_t k = 0; k < s.history.size(); ++k) {
     const optim::HistoryEntry& h = s.history[k];
     const std::string f = "history[" + std::to_string(k) + "]";
-    if (h.iteration != static_cast<int64_t>(k) + 1) Invalid(f + "[1]", h.iteration, "must be " + std::to_string(k + 1));
+    if (h.iteration != static_cast<int64_t>(k) + 1)
+      Invalid(f + "[1]", h.iteration, "must be " + std::to_string(k + 1));
     if (h.evaluations != (static_cast<int64_t>(k) + 1) * swarm)
-      Invalid(f + "[0]", h.evaluations, "must be " + std::to_string((static_cast<int64_t>(k) + 1) * swarm));
-    if (std::isnan(h.best_cost) || h.best_cost == -INFINITY) Invalid(f + "[2]", h.best_cost, "must be a cost or inf");
+      Invalid(f + "[0]", h.evaluations,
+              "must be " + std::to_string((static_cast<int64_t>(k) + 1) * swarm));
+    if (std::isnan(h.best_cost) || h.best_cost == -INFINITY)
+      Invalid(f + "[2]", h.best_cost, "must be a cost or inf");
     if (k > 0 && h.best_cost > s.history[k - 1].best_cost)
-      Invalid(f + "[2]", FormatDouble(h.best_cost), "a best cost cannot rise (it was " + FormatDouble(s.history[k - 1].best_cost) + ")");
+      Invalid(f + "[2]", FormatDouble(h.best_cost),
+              "a best cost cannot rise (it was " + FormatDouble(s.history[k - 1].best_cost) + ")");
   }
   CheckPoints(s.positions, "positions", shape, false);
   CheckPoints(s.velocities, "velocities", shape, true);
   CheckPoints(s.personal_best_positions, "personal_best_positions", shape, false);
-  CheckPoints({s.best_position}, "best_position", CheckpointShape{1, shape.lower, shape.upper}, false);
+  CheckPoints({s.best_position}, "best_position", CheckpointShape{1, shape.lower, shape.upper},
+              false);
   if (s.personal_best.size() != static_cast<size_t>(swarm))
     Invalid("personal_best", "a list of " + std::to_string(s.personal_best.size()),
             "must hold one entry per particle (" + std::to_string(swarm) + ")");
   for (size_t i = 0; i < s.personal_best.size(); ++i)
-    CheckEvaluation(s.personal_best[i], "personal_best[" + std::to_string(i) + "]", shape.num_constraints);
+    CheckEvaluation(s.personal_best[i], "personal_best[" + std::to_string(i) + "]",
+                    shape.num_constraints);
   CheckEvaluation(s.best, "best", shape.num_constraints);
   const bool feasible = optim::TotalViolation(s.best.constraints) <= shape.constraint_tolerance;
-  const double recorded = feasible && s.best.status == optim::EvaluationStatus::kOk ? s.best.cost : INFINITY;
+  const double recorded =
+      feasible && s.best.status == optim::EvaluationStatus::kOk ? s.best.cost : INFINITY;
   if (!SameDouble(s.history.back().best_cost, recorded))
     Invalid("best.cost", FormatDouble(s.best.cost),
-            "does not match the last history entry's best cost " + FormatDouble(s.history.back().best_cost));
+            "does not match the last history entry's best cost " +
+                FormatDouble(s.history.back().best_cost));
   // The run's best is one of the personal bests (the particle that found it
   // kept it) and none of them is better.
   bool found = false;
   for (size_t i = 0; i < s.personal_best.size(); ++i) {
     if (optim::DebBetter(s.personal_best[i], s.best, shape.constraint_tolerance))
       Invalid("best.cost", FormatDouble(s.best.cost),
-              "personal_best[" + std::to_string(i) + "] is better (" + FormatDouble(s.personal_best[i].cost) +
-                  "): the best does not match the swarm");
-    found = found || (s.personal_best_positions[i] == s.best_position && SameEvaluation(s.personal_best[i], s.best));
+              "personal_best[" + std::to_string(i) + "] is better (" +
+                  FormatDouble(s.personal_best[i].cost) + "): the best does not match the swarm");
+    found = found || (s.personal_best_positions[i] == s.best_position &&
+                      SameEvaluation(s.personal_best[i], s.best));
   }
   if (!found)
-    Invalid("best_position", "a point", "is no particle's personal best with the same evaluation: the best does not match the swarm");
+    Invalid("best_position", "a point",
+            "is no particle's personal best with the same evaluation: the best does not match the "
+            "swarm");
   std::istringstream rng_in(s.rng_state);
   std::mt19937_64 rng;
   rng_in >> rng;
-  if (!rng_in) Invalid("rng_state", "'" + s.rng_state.substr(0, 20) + "...'", "is not a std::mt19937_64 state");
+  if (!rng_in)
+    Invalid("rng_state", "'" + s.rng_state.substr(0, 20) + "...'",
+            "is not a std::mt19937_64 state");
 }
 
 }  // namespace quadtune::cli

@@ -70,7 +70,8 @@ int RunBench(const BenchArgs& args);
 // generation, the start inside the bounds, ...), ROAC's projection bounds
 // around every sampled plant and, given `resume_from`, the checkpoint
 // (ValidatePsoState), named `checkpoint_file` in messages. Throws ConfigError.
-void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoState* resume_from = nullptr,
+void ValidateTuning(const RunConfig& rc, const TuneArgs& args,
+                    const optim::PsoState* resume_from = nullptr,
                     const std::string& checkpoint_file = "checkpoint.json");
 
 // What a tuning run produced (the files' contents), for tune, sweep, compare.

@@ -59,7 +59,8 @@ struct Run {
 // been loaded and checked, so that a refusal leaves nothing behind.
 using PrepareDir = std::function<fs::path()>;
 
-int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args, const PrepareDir& prepare) {
+int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args,
+                      const PrepareDir& prepare) {
   const std::string base = (fs::path(source).parent_path() / m.String("base", "")).string();
   if (!fs::exists(base)) m.Fail("base", "names a file that does not exist: " + base);
   std::vector<std::string> optimizers;
@@ -218,7 +219,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
-int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args, const PrepareDir& prepare) {
+int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args,
+                       const PrepareDir& prepare) {
   const long repetitions = m.Integer("repetitions", 5, 1, 1000);
   struct Entry {
     std::string name;
@@ -236,7 +238,8 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     if (!gains_from.empty()) {
       std::ifstream in(gains_from);
       if (!in) c.Fail("gains_from", "cannot read " + gains_from);
-      ApplyGainsFile(gains_from, &e.rc.controller, "gains_from");  // names the file and the field it refuses
+      ApplyGainsFile(gains_from, &e.rc.controller,
+                     "gains_from");  // names the file and the field it refuses
     }
     c.Finish();
     entries.push_back(std::move(e));
@@ -320,7 +323,9 @@ int RunCompare(const CompareArgs& args) {
   if (controllers == m.Has("optimizers")) m.Fail("optimizers", "give either optimizers: or controllers:");
   CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);  // before any work
   fs::path created;
-  const PrepareDir prepare = [&] { return PrepareOutputDir(args.out, args.force, "compare", &created); };
+  const PrepareDir prepare = [&] {
+    return PrepareOutputDir(args.out, args.force, "compare", &created);
+  };
   InstallInterruptHandlers();
   try {
     return controllers ? CompareControllers(m, args.config, args, prepare)

@@ -31,7 +31,8 @@ struct EvaluateOutcome {
 
 // Sets the best.gains of a tune result.json at `path` on `spec`. Throws
 // ConfigError "LABEL 'PATH': FIELD ..." naming the missing or mistyped field.
-void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::string& label = "--gains");
+void ApplyGainsFile(const std::string& path, ControllerSpec* spec,
+                    const std::string& label = "--gains");
 
 // When the config's scenarios: section samples nothing, a default set is
 // used: mass and inertia x U(0.8, 1.2), disturbance phase U(-pi, pi),

@@ -56,7 +56,8 @@ Summary Summarise(const AggregatedCost& a, double cvar_level) {
 void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::string& label) {
   const std::string where = label + " '" + path + "'";
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw ConfigError(where + ": is a folder, not a tune result.json");
+  if (fs::is_directory(path, ec))
+    throw ConfigError(where + ": is a folder, not a tune result.json");
   std::ifstream in(path);
   if (!in) throw ConfigError(where + ": cannot read the file");
   nlohmann::json r;
@@ -67,20 +68,27 @@ void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::st
   }
   // The shape of a tune result.json, checked field by field so that the
   // message names what is missing or mistyped.
-  if (!r.is_object()) throw ConfigError(where + ": expected a tune result.json (a JSON object), got " + r.type_name());
+  if (!r.is_object())
+    throw ConfigError(where + ": expected a tune result.json (a JSON object), got " +
+                      r.type_name());
   if (!r.contains("best")) throw ConfigError(where + ": no best (expected a tune result.json)");
-  if (!r["best"].is_object()) throw ConfigError(where + ": best: expected an object, got " + r["best"].type_name());
-  if (!r["best"].contains("gains")) throw ConfigError(where + ": no best.gains (expected a tune result.json)");
+  if (!r["best"].is_object())
+    throw ConfigError(where + ": best: expected an object, got " + r["best"].type_name());
+  if (!r["best"].contains("gains"))
+    throw ConfigError(where + ": no best.gains (expected a tune result.json)");
   const nlohmann::json& gains = r["best"]["gains"];
   if (!gains.is_object() || gains.empty())
-    throw ConfigError(where + ": best.gains: expected an object of gain names and numbers, got " +
-                      (gains.is_object() ? std::string("an empty object") : std::string(gains.type_name())));
+    throw ConfigError(
+        where + ": best.gains: expected an object of gain names and numbers, got " +
+        (gains.is_object() ? std::string("an empty object") : std::string(gains.type_name())));
   for (const auto& [name, value] : gains.items()) {
     if (!value.is_number())
-      throw ConfigError(where + ": best.gains." + name + " = " + value.dump().substr(0, 40) + ": must be a number");
+      throw ConfigError(where + ": best.gains." + name + " = " + value.dump().substr(0, 40) +
+                        ": must be a number");
     const double v = value.get<double>();
     if (!std::isfinite(v))
-      throw ConfigError(where + ": best.gains." + name + " = " + FormatDouble(v) + ": must be finite");
+      throw ConfigError(where + ": best.gains." + name + " = " + FormatDouble(v) +
+                        ": must be finite");
     try {
       SetGain(spec, name, v);
     } catch (const std::invalid_argument& e) {

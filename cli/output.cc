@@ -3,9 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
@@ -76,7 +76,8 @@ fs::path ResolveOutputDir(const std::string& out, const std::string& command) {
   const fs::path base = fs::path("results") / "runs";
   fs::path dir = base / (std::string(stamp) + "-" + command);
   std::error_code ec;
-  for (int i = 2; fs::exists(dir, ec); ++i) dir = base / (std::string(stamp) + "-" + command + "-" + std::to_string(i));
+  for (int i = 2; fs::exists(dir, ec); ++i)
+    dir = base / (std::string(stamp) + "-" + command + "-" + std::to_string(i));
   return dir;
 }
 
@@ -120,7 +121,8 @@ void CheckOutputDir(const fs::path& dir, bool force) {
     if (!fs::is_directory(st)) Refuse(dir, "exists and is not a folder");
     const bool empty = fs::is_empty(dir, ec);
     if (ec) Refuse(dir, "cannot be read: " + ec.message());
-    if (!empty && !force) Refuse(dir, "folder exists and is not empty (use --force to write into it)");
+    if (!empty && !force)
+      Refuse(dir, "folder exists and is not empty (use --force to write into it)");
     ProbeWritable(dir);
     return;
   }
@@ -141,7 +143,8 @@ void CheckOutputDir(const fs::path& dir, bool force) {
   if (!top.empty()) fs::remove_all(top, ec);
 }
 
-fs::path PrepareOutputDir(const std::string& out, bool force, const std::string& command, fs::path* created_root) {
+fs::path PrepareOutputDir(const std::string& out, bool force, const std::string& command,
+                          fs::path* created_root) {
   const fs::path dir = ResolveOutputDir(out, command);
   CheckOutputDir(dir, force);
   const fs::path top = TopMissing(dir);

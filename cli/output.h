@@ -36,7 +36,8 @@ void CheckOutputDir(const std::filesystem::path& dir, bool force);
 // ResolveOutputDir + CheckOutputDir, then creates the folder. If
 // `created_root` is given it receives the topmost folder this call created
 // (empty when the folder existed), for DiscardOutputDir.
-std::filesystem::path PrepareOutputDir(const std::string& out, bool force, const std::string& command,
+std::filesystem::path PrepareOutputDir(const std::string& out, bool force,
+                                       const std::string& command,
                                        std::filesystem::path* created_root = nullptr);
 
 // Removes `created_root` (from PrepareOutputDir) and everything under it;

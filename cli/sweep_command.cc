@@ -247,7 +247,8 @@ int RunSweep(const SweepArgs& args) {
         for (const auto& o : load["overrides"])
           if (!o.is_string()) throw std::runtime_error("overrides: expected strings");
       } catch (const std::exception& e) {
-        throw ConfigError("--resume '" + args.resume + "': " + (dir / "sweep.json").string() + ": " + e.what());
+        throw ConfigError("--resume '" + args.resume + "': " + (dir / "sweep.json").string() +
+                          ": " + e.what());
       }
     } else {
       load = {{"config", args.config}, {"overrides", args.overrides}};

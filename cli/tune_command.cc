@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -19,10 +19,10 @@
 #include "cli/progress.h"
 #include "cli/run_config.h"
 #include "cli/sha256.h"
-#include "core/simd.h"
-#include "problems/roac_spec.h"
-#include "optim/transform.h"
 #include "core/linearize.h"
+#include "core/simd.h"
+#include "optim/transform.h"
+#include "problems/roac_spec.h"
 #include "problems/simulate_scenario.h"
 #include "problems/tuning_problem.h"
 
@@ -37,10 +37,14 @@ nlohmann::ordered_json GainsJson(const TuningProblem& p, const Eigen::VectorXd& 
 
 // A cost for result.json: null when there is none (no feasible point, a
 // diverged start), never a number that could be taken for a cost.
-nlohmann::ordered_json Finite(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+nlohmann::ordered_json Finite(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr;
+}
 
 // A cost as text for gains.md and the summary line.
-std::string CostText(const nlohmann::ordered_json& v) { return v.is_number() ? FormatDouble(v.get<double>()) : "n/a"; }
+std::string CostText(const nlohmann::ordered_json& v) {
+  return v.is_number() ? FormatDouble(v.get<double>()) : "n/a";
+}
 
 // The ranks that share each batch of RunTuning: the whole world for `quadtune
 // tune` (set by RunTune), this rank alone otherwise (a sweep under mpirun
@@ -52,16 +56,21 @@ thread_local const MpiContext* batch_ranks = nullptr;
 void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoState* resume_from,
                     const std::string& checkpoint_file) {
   const std::string& src = rc.source;
-  if (!rc.tuning.present || rc.tuning.gains.empty()) throw ConfigError(src + ": no tuning: section with gains to tune");
+  if (!rc.tuning.present || rc.tuning.gains.empty())
+    throw ConfigError(src + ": no tuning: section with gains to tune");
   if (args.checkpoint_every < 0)
-    throw ConfigError("--checkpoint-every " + std::to_string(args.checkpoint_every) + ": must be >= 0 (0: never)");
+    throw ConfigError("--checkpoint-every " + std::to_string(args.checkpoint_every) +
+                      ": must be >= 0 (0: never)");
   if (args.lanes && !IsSupportedLaneWidth(*args.lanes)) {
     std::string supported;
-    for (int w : SupportedLaneWidths()) supported += (supported.empty() ? "" : ", ") + std::to_string(w);
-    throw ConfigError("--lanes " + std::to_string(*args.lanes) + ": this build supports " + supported);
+    for (int w : SupportedLaneWidths())
+      supported += (supported.empty() ? "" : ", ") + std::to_string(w);
+    throw ConfigError("--lanes " + std::to_string(*args.lanes) + ": this build supports " +
+                      supported);
   }
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.threads == 0)
+    options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     options.Validate();
   } catch (const std::invalid_argument& e) {
@@ -71,29 +80,34 @@ void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoS
   // output folder is made and the start is evaluated.
   std::ostringstream why;
   try {
-    const CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+    const CostEvaluator evaluator =
+        CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
     if (const auto* roac = std::get_if<RoacSpec>(&rc.controller))
       for (const Scenario& s : evaluator.scenarios()) CheckRoacBoundsContainTruth(s, *roac);
     const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
     std::vector<optim::Scale> scales;
-    for (const TunedGain& g : rc.tuning.gains) scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
+    for (const TunedGain& g : rc.tuning.gains)
+      scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
     const optim::TransformedProblem search(problem, scales);
     options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
     options.RunOptions::Validate(search);
     const int n = problem.Dimension();
     const int64_t budget = options.max_evaluations;
     if (options.optimizer == "pso" && budget < options.pso.swarm_size)
-      why << "tuning.max_evaluations = " << budget << ": must be >= tuning.pso.swarm_size = " << options.pso.swarm_size
+      why << "tuning.max_evaluations = " << budget
+          << ": must be >= tuning.pso.swarm_size = " << options.pso.swarm_size
           << " (the first generation alone evaluates the whole swarm)";
     else if (options.optimizer == "ipopt" && budget < 2 * n + 1)
       why << "tuning.max_evaluations = " << budget << ": Ipopt needs >= 2 n + 1 = " << 2 * n + 1
           << " (one point and one finite-difference gradient of the " << n << " gains)";
-    else if (options.optimizer.rfind("nlopt:", 0) == 0 && options.optimizer.find("MLSL") != std::string::npos &&
-             problem.NumConstraints() > 0)
-      why << "tuning.optimizer = " << options.optimizer << ": MLSL cannot handle the " << problem.NumConstraints()
+    else if (options.optimizer.rfind("nlopt:", 0) == 0 &&
+             options.optimizer.find("MLSL") != std::string::npos && problem.NumConstraints() > 0)
+      why << "tuning.optimizer = " << options.optimizer << ": MLSL cannot handle the "
+          << problem.NumConstraints()
           << " gain constraint(s); use nlopt:LN_COBYLA, nlopt:GN_ISRES or pso";
     if (resume_from && options.optimizer != "pso")
-      throw ConfigError(checkpoint_file + ": a PSO checkpoint, but tuning.optimizer = " + options.optimizer);
+      throw ConfigError(checkpoint_file +
+                        ": a PSO checkpoint, but tuning.optimizer = " + options.optimizer);
     if (resume_from) {
       CheckpointShape shape;
       shape.swarm_size = options.pso.swarm_size;
@@ -241,13 +255,16 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
     md << "| " << g.name << " | " << FormatDouble(out.best_natural[i]) << " | " << FormatDouble(x0[i]) << " | "
        << FormatDouble(g.lower) << " | " << FormatDouble(g.upper) << " | " << (g.log_scale ? "log" : "linear") << " |\n";
   }
-  md << "\nJ = " << CostText(Finite(out.result.best_cost)) << " (" << ToString(rc.cost.kind) << " cost), "
-     << out.result.evaluations << " evaluations, " << out.result.optimizer << ", seed " << out.result.seed << ".\n\n"
-     << "Closed loop linearised at hover: slowest decaying mode " << FormatDouble(modes.slowest.real())
-     << (modes.slowest.imag() >= 0 ? " + " : " - ") << FormatDouble(std::fabs(modes.slowest.imag()))
-     << "i (damping " << FormatDouble(modes.slowest_damping) << ", time constant "
-     << FormatDouble(modes.slowest_time_constant_s) << " s); " << modes.unstable_modes << " unstable and "
-     << modes.marginal_modes << " marginal modes (integrators: horizontal position, adaptive estimates, the rotation's "
+  md << "\nJ = " << CostText(Finite(out.result.best_cost)) << " (" << ToString(rc.cost.kind)
+     << " cost), " << out.result.evaluations << " evaluations, " << out.result.optimizer
+     << ", seed " << out.result.seed << ".\n\n"
+     << "Closed loop linearised at hover: slowest decaying mode "
+     << FormatDouble(modes.slowest.real()) << (modes.slowest.imag() >= 0 ? " + " : " - ")
+     << FormatDouble(std::fabs(modes.slowest.imag())) << "i (damping "
+     << FormatDouble(modes.slowest_damping) << ", time constant "
+     << FormatDouble(modes.slowest_time_constant_s) << " s); " << modes.unstable_modes
+     << " unstable and " << modes.marginal_modes
+     << " marginal modes (integrators: horizontal position, adaptive estimates, the rotation's "
         "redundant directions).\n";
   for (size_t i = 0; i < details.size(); ++i)
     md << "\nConstraint " << names[i] << ": value " << FormatDouble(details[i].value) << ", limit "

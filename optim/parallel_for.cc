@@ -37,9 +37,10 @@ ThreadPool::ThreadPool(int threads) {
     // hang its destruction (and joinable threads would terminate).
     const int started = static_cast<int>(workers_.size());
     StopWorkers();
-    throw std::system_error(e.code(), "cannot start " + std::to_string(threads) + " threads: the system refused thread " +
-                                          std::to_string(started + 2) +
-                                          "; use fewer threads or raise the process's thread or memory limit");
+    throw std::system_error(
+        e.code(), "cannot start " + std::to_string(threads) +
+                      " threads: the system refused thread " + std::to_string(started + 2) +
+                      "; use fewer threads or raise the process's thread or memory limit");
   }
 }
 

@@ -1,16 +1,17 @@
 // Checkpoints are data from a file: one that parses but holds counts,
 // shapes, values or a best that no run could have written is refused,
 // naming the file and the field, and `tune --resume` then writes nothing.
+#include "cli/checkpoint.h"
+
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
-#include "cli/checkpoint.h"
 #include "cli/commands.h"
 #include "cli/config_tree.h"
 #include "tests/testing/files.h"
@@ -41,7 +42,9 @@ const nlohmann::json& RealCheckpoint() {
     TuneArgs args;
     args.quiet = true;
     args.checkpoint_every = 1;
-    args.stop = [](const optim::Progress& p) { return p.iteration >= 4; };  // the last checkpoint: before generation 4
+    args.stop = [](const optim::Progress& p) {
+      return p.iteration >= 4;
+    };  // the last checkpoint: before generation 4
     RunTuning(ShortTuning(), args, dir / "checkpoint.json");
     const nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "checkpoint.json"));
     fs::remove_all(dir);
@@ -88,7 +91,8 @@ TEST(Checkpoint, CountsThatNoRunWritesAreRefusedNamingTheField) {
       {"evaluations", std::numeric_limits<uint64_t>::max(),
        "ck.json: evaluations: 18446744073709551615 exceeds the int64 range"},
       {"evaluations", "18", "ck.json: evaluations: expected an integer, got \"18\""},
-      {"iteration", max / 2, "ck.json: iteration = " + std::to_string(max / 2) + ": times the swarm size overflows"},
+      {"iteration", max / 2,
+       "ck.json: iteration = " + std::to_string(max / 2) + ": times the swarm size overflows"},
       {"iteration", 0, "ck.json: iteration = 0: must be >= 1"},
       {"stall_iterations", 3, "ck.json: stall_iterations = 3: must be in [0, iteration - 1 = 2]"},
       {"stall_iterations", -1, "ck.json: stall_iterations = -1: must be in [0, iteration - 1 = 2]"},
@@ -96,12 +100,14 @@ TEST(Checkpoint, CountsThatNoRunWritesAreRefusedNamingTheField) {
   for (const Case& c : cases) {
     nlohmann::json j = RealCheckpoint();
     j[c.field] = c.value;
-    EXPECT_EQ(Refusal(j).rfind(c.message, 0), 0u) << c.field << " = " << c.value << ": " << Refusal(j);
+    EXPECT_EQ(Refusal(j).rfind(c.message, 0), 0u)
+        << c.field << " = " << c.value << ": " << Refusal(j);
   }
   // A count that fits the config's budget no longer does after --max-evals
   // lowers it.
-  EXPECT_EQ(Refusal(RealCheckpoint(), {"tuning.max_evaluations=12"}),
-            "ck.json: evaluations = 18: exceeds tuning.max_evaluations = 12 (raise it with --max-evals)");
+  EXPECT_EQ(
+      Refusal(RealCheckpoint(), {"tuning.max_evaluations=12"}),
+      "ck.json: evaluations = 18: exceeds tuning.max_evaluations = 12 (raise it with --max-evals)");
   // Near the top of the int64 range one more generation would overflow (a
   // shape with that budget: the count checks come before the others).
   optim::PsoState state = PsoStateFromJson(RealCheckpoint());
@@ -110,8 +116,9 @@ TEST(Checkpoint, CountsThatNoRunWritesAreRefusedNamingTheField) {
   CheckpointShape shape;
   shape.swarm_size = 6;
   shape.max_evaluations = max;
-  EXPECT_THROW_MESSAGE(ValidatePsoState(state, shape), "^evaluations = " + std::to_string(state.evaluations) +
-                                                           ": plus one generation overflows the evaluation count$");
+  EXPECT_THROW_MESSAGE(ValidatePsoState(state, shape),
+                       "^evaluations = " + std::to_string(state.evaluations) +
+                           ": plus one generation overflows the evaluation count$");
 }
 
 TEST(Checkpoint, ShapesAndValuesThatDoNotFitTheConfigAreRefused) {
@@ -120,39 +127,60 @@ TEST(Checkpoint, ShapesAndValuesThatDoNotFitTheConfigAreRefused) {
     edit(j);
     return Refusal(j);
   };
-  EXPECT_EQ(with([](nlohmann::json& j) { j["positions"][2][1] = "nan"; }).rfind("ck.json: positions[2][1] = nan: must be finite", 0), 0u);
-  EXPECT_EQ(with([](nlohmann::json& j) { j["positions"][2][1] = "inf"; }).rfind("ck.json: positions[2][1] = inf: must be finite", 0), 0u);
-  EXPECT_EQ(with([](nlohmann::json& j) { j["positions"][2][1] = 0.5; })
-                .rfind("ck.json: positions[2][1]: expected a number written as text, got 0.5", 0),
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["positions"][2][1] = "nan";
+            }).rfind("ck.json: positions[2][1] = nan: must be finite", 0),
             0u);
-  EXPECT_EQ(with([](nlohmann::json& j) { j["positions"][2][1] = "0.5x"; })
-                .rfind("ck.json: positions[2][1]: '0.5x' is not a number", 0),
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["positions"][2][1] = "inf";
+            }).rfind("ck.json: positions[2][1] = inf: must be finite", 0),
             0u);
-  EXPECT_EQ(with([](nlohmann::json& j) { j["positions"][0].erase(3); })
-                .rfind("ck.json: positions[0] = a list of 3: must hold one value per tuned gain (4)", 0),
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["positions"][2][1] = 0.5;
+            }).rfind("ck.json: positions[2][1]: expected a number written as text, got 0.5", 0),
             0u);
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["positions"][2][1] = "0.5x";
+            }).rfind("ck.json: positions[2][1]: '0.5x' is not a number", 0),
+            0u);
+  EXPECT_EQ(
+      with([](nlohmann::json& j) {
+        j["positions"][0].erase(3);
+      }).rfind("ck.json: positions[0] = a list of 3: must hold one value per tuned gain (4)", 0),
+      0u);
   EXPECT_EQ(with([](nlohmann::json& j) { j["velocities"].erase(5); })
-                .rfind("ck.json: velocities = a list of 5: must hold one entry per particle (tuning.pso.swarm_size = 6)", 0),
+                .rfind("ck.json: velocities = a list of 5: must hold one entry per particle "
+                       "(tuning.pso.swarm_size = 6)",
+                       0),
             0u);
   // The search box of kp_z is log10 [0.5, 50] = [-0.30103, 1.69897].
   EXPECT_EQ(with([](nlohmann::json& j) { j["personal_best_positions"][1][0] = "7"; })
-                .rfind("ck.json: personal_best_positions[1][0] = 7: lies outside the search box [-0.30102999", 0),
+                .rfind("ck.json: personal_best_positions[1][0] = 7: lies outside the search box "
+                       "[-0.30102999",
+                       0),
             0u);
-  EXPECT_EQ(with([](nlohmann::json& j) { j["velocities"][1][0] = "1e6"; })
-                .rfind("ck.json: velocities[1][0] = 1000000: exceeds the velocity limit", 0),
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["velocities"][1][0] = "1e6";
+            }).rfind("ck.json: velocities[1][0] = 1000000: exceeds the velocity limit", 0),
             0u);
-  EXPECT_EQ(with([](nlohmann::json& j) { j["personal_best"][4]["status"] = 9; })
-                .rfind("ck.json: personal_best[4].status: 9 is not an evaluation status", 0),
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["personal_best"][4]["status"] = 9;
+            }).rfind("ck.json: personal_best[4].status: 9 is not an evaluation status", 0),
             0u);
   EXPECT_EQ(with([](nlohmann::json& j) { j.erase("rng_state"); }), "ck.json: rng_state: missing");
-  EXPECT_EQ(with([](nlohmann::json& j) { j["rng_state"] = "1 2 3"; }).rfind("ck.json: rng_state = '1 2 3...'", 0), 0u);
+  EXPECT_EQ(with([](nlohmann::json& j) {
+              j["rng_state"] = "1 2 3";
+            }).rfind("ck.json: rng_state = '1 2 3...'", 0),
+            0u);
 }
 
 TEST(Checkpoint, ABestThatDoesNotMatchTheSwarmIsRefused) {
   // A best cost lower than anything the run recorded.
   nlohmann::json j = RealCheckpoint();
   j["best"]["cost"] = "1e-9";
-  EXPECT_EQ(Refusal(j).rfind("ck.json: best.cost = 1e-09: does not match the last history entry's best cost", 0), 0u)
+  EXPECT_EQ(Refusal(j).rfind(
+                "ck.json: best.cost = 1e-09: does not match the last history entry's best cost", 0),
+            0u)
       << Refusal(j);
   // A personal best better than the run's best (and than its history).
   j = RealCheckpoint();
@@ -162,18 +190,23 @@ TEST(Checkpoint, ABestThatDoesNotMatchTheSwarmIsRefused) {
   EXPECT_NE(Refusal(j).find("personal_best[3] is better (1e-09)"), std::string::npos) << Refusal(j);
   // The best point moved away from every personal best.
   j = RealCheckpoint();
-  j["best_position"][0] = j["positions"][0][0] == j["best_position"][0] ? j["positions"][1][0] : j["positions"][0][0];
-  EXPECT_EQ(Refusal(j).rfind("ck.json: best_position = a point: is no particle's personal best", 0), 0u) << Refusal(j);
+  j["best_position"][0] =
+      j["positions"][0][0] == j["best_position"][0] ? j["positions"][1][0] : j["positions"][0][0];
+  EXPECT_EQ(Refusal(j).rfind("ck.json: best_position = a point: is no particle's personal best", 0),
+            0u)
+      << Refusal(j);
   // A history whose best cost rises.
   j = RealCheckpoint();
   j["history"][1][2] = "1e9";
-  EXPECT_EQ(Refusal(j).rfind("ck.json: history[1][2] = 1000000000: a best cost cannot rise", 0), 0u) << Refusal(j);
+  EXPECT_EQ(Refusal(j).rfind("ck.json: history[1][2] = 1000000000: a best cost cannot rise", 0), 0u)
+      << Refusal(j);
 }
 
 TEST(Checkpoint, ResumeRefusesABadCheckpointWithExitTwoAndWritesNothing) {
   const fs::path dir = FreshDir("checkpoint_resume");
   const std::string bin = std::string(QUADTUNE_BINARY_DIR) + "/quadtune";
-  std::string cmd = bin + " tune " + QUADTUNE_SOURCE_DIR + "/configs/baseline_tune.yaml --quiet --checkpoint-every 1";
+  std::string cmd = bin + " tune " + QUADTUNE_SOURCE_DIR +
+                    "/configs/baseline_tune.yaml --quiet --checkpoint-every 1";
   for (const std::string& o : kShort) cmd += " --set " + o;
   cmd += " --out " + dir.string() + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -183,11 +216,13 @@ TEST(Checkpoint, ResumeRefusesABadCheckpointWithExitTwoAndWritesNothing) {
   j["evaluations"] = -6;
   std::ofstream(dir / "checkpoint.json") << j.dump();
   const fs::path err = FreshDir("checkpoint_resume_err");
-  const int status =
-      std::system((bin + " tune --resume " + dir.string() + " --quiet >/dev/null 2>" + err.string()).c_str());
+  const int status = std::system(
+      (bin + " tune --resume " + dir.string() + " --quiet >/dev/null 2>" + err.string()).c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  EXPECT_EQ(ReadFile(err), "quadtune: error: " + (dir / "checkpoint.json").string() + ": evaluations = -6: must be >= 0\n");
-  for (const char* f : {"result.json", "history.csv", "gains.csv", "gains.md"}) EXPECT_FALSE(fs::exists(dir / f)) << f;
+  EXPECT_EQ(ReadFile(err), "quadtune: error: " + (dir / "checkpoint.json").string() +
+                               ": evaluations = -6: must be >= 0\n");
+  for (const char* f : {"result.json", "history.csv", "gains.csv", "gains.md"})
+    EXPECT_FALSE(fs::exists(dir / f)) << f;
   fs::remove_all(dir);
   fs::remove(err);
 }

@@ -3,12 +3,12 @@
 // folder behind, names what it refused, and an unusable --out is refused
 // before any work. Also: a run with no feasible point writes null, not 0.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -25,7 +25,8 @@ const std::string kConfigs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
 const std::string kTune = kConfigs + "baseline_tune.yaml";
 const std::string kHover = kConfigs + "hover.yaml";
 // Seconds, not minutes, for whatever does run.
-const std::string kShort = " --set simulation.horizon=0.5 --set tuning.pso.swarm_size=4 --max-evals 8 --quiet";
+const std::string kShort =
+    " --set simulation.horizon=0.5 --set tuning.pso.swarm_size=4 --max-evals 8 --quiet";
 
 struct Outcome {
   int status = -1;
@@ -36,8 +37,9 @@ struct Outcome {
 Outcome RunQuadtune(const std::string& args, const fs::path& cwd) {
   const fs::path log = FreshDir("refusal_log");
   fs::create_directories(log);
-  const std::string cmd = "cd '" + cwd.string() + "' && " + std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args +
-                          " >" + (log / "out").string() + " 2>" + (log / "err").string() + " </dev/null";
+  const std::string cmd = "cd '" + cwd.string() + "' && " + std::string(QUADTUNE_BINARY_DIR) +
+                          "/quadtune " + args + " >" + (log / "out").string() + " 2>" +
+                          (log / "err").string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   Outcome o;
   o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -50,7 +52,8 @@ Outcome RunQuadtune(const std::string& args, const fs::path& cwd) {
 // Everything under `dir`, as relative paths (to see that nothing appeared).
 std::vector<std::string> Listing(const fs::path& dir) {
   std::vector<std::string> v;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) v.push_back(fs::relative(e.path(), dir).string());
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    v.push_back(fs::relative(e.path(), dir).string());
   std::sort(v.begin(), v.end());
   return v;
 }
@@ -60,7 +63,9 @@ std::vector<std::string> Listing(const fs::path& dir) {
 // tree) holding the case's input files.
 class Scratch {
  public:
-  explicit Scratch(const std::string& name) : dir_(FreshDir("refusal_" + name)) { fs::create_directories(dir_); }
+  explicit Scratch(const std::string& name) : dir_(FreshDir("refusal_" + name)) {
+    fs::create_directories(dir_);
+  }
   ~Scratch() { fs::remove_all(dir_); }
   const fs::path& dir() const { return dir_; }
   std::string Write(const std::string& name, const std::string& text) const {
@@ -80,18 +85,21 @@ struct Refusal {
 
 // Expects exit 2, `message` on stderr, no --out folder and nothing new in the
 // working folder; then the same without --out (the default results/runs/).
-void ExpectRefusedAndNothingWritten(const Scratch& s, const std::string& args, const std::string& message) {
+void ExpectRefusedAndNothingWritten(const Scratch& s, const std::string& args,
+                                    const std::string& message) {
   const std::vector<std::string> before = Listing(s.dir());
   const fs::path out = s.dir() / "out";
   Outcome o = RunQuadtune(args + " --out '" + out.string() + "'", s.dir());
   EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
-  EXPECT_NE(o.err.find(message), std::string::npos) << args << "\nstderr: " << o.err << "\nexpected: " << message;
+  EXPECT_NE(o.err.find(message), std::string::npos)
+      << args << "\nstderr: " << o.err << "\nexpected: " << message;
   EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(out)) << args << " created " << out;
   EXPECT_EQ(Listing(s.dir()), before) << args;
   o = RunQuadtune(args, s.dir());
   EXPECT_EQ(o.status, 2) << args << " (default --out)\n" << o.err;
-  EXPECT_FALSE(fs::exists(s.dir() / "results")) << args << " created results/ under its working folder";
+  EXPECT_FALSE(fs::exists(s.dir() / "results"))
+      << args << " created results/ under its working folder";
   EXPECT_EQ(Listing(s.dir()), before) << args;
 }
 
@@ -99,10 +107,12 @@ TEST(Refusals, TuneRefusesBeforeItMakesTheOutputFolder) {
   Scratch s("tune");
   const std::vector<Refusal> cases = {
       {"lanes", "tune " + kTune + kShort + " --lanes 3", "--lanes 3: this build supports 1"},
-      {"swarm_over_budget", "tune " + kTune + " --quiet --set tuning.pso.swarm_size=50 --max-evals 20",
+      {"swarm_over_budget",
+       "tune " + kTune + " --quiet --set tuning.pso.swarm_size=50 --max-evals 20",
        "tuning.max_evaluations = 20: must be >= tuning.pso.swarm_size = 50"},
       {"no_tuning_section", "tune " + kHover + " --quiet", "no tuning: section with gains to tune"},
-      {"checkpoint_every", "tune " + kTune + kShort + " --checkpoint-every -3", "--checkpoint-every -3: must be >= 0"},
+      {"checkpoint_every", "tune " + kTune + kShort + " --checkpoint-every -3",
+       "--checkpoint-every -3: must be >= 0"},
       {"ipopt_budget", "tune " + kTune + " --quiet --optimizer ipopt --max-evals 5",
        "tuning.max_evaluations = 5: Ipopt needs >= 2 n + 1 = 9"},
   };
@@ -117,8 +127,10 @@ TEST(Refusals, EvaluateRefusesAGainsFileOfTheWrongShapeNamingTheFileAndTheField)
   const std::string not_object = s.Write("array.json", "[1, 2]");
   const std::string no_gains = s.Write("no_gains.json", R"({"best": {"J": 1}})");
   const std::string best_number = s.Write("best_number.json", R"({"best": 3})");
-  const std::string text_gain = s.Write("text_gain.json", R"({"best": {"gains": {"kp_z": "high"}}})");
-  const std::string unknown_gain = s.Write("unknown_gain.json", R"({"best": {"gains": {"kp_zz": 2.0}}})");
+  const std::string text_gain =
+      s.Write("text_gain.json", R"({"best": {"gains": {"kp_z": "high"}}})");
+  const std::string unknown_gain =
+      s.Write("unknown_gain.json", R"({"best": {"gains": {"kp_zz": 2.0}}})");
   const std::vector<Refusal> cases = {
       {"not_an_object", "evaluate " + kTune + " --samples 1 --gains " + not_object,
        "--gains '" + not_object + "': expected a tune result.json (a JSON object), got array"},
@@ -141,22 +153,28 @@ TEST(Refusals, EvaluateRefusesAGainsFileOfTheWrongShapeNamingTheFileAndTheField)
 TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
   Scratch s("sweep_compare");
   // Point 0 is fine, point 1's budget is below one generation.
-  const std::string sweep = s.Write("sweep.yaml", "sweep:\n  base: " + kTune +
-                                                      "\n  set: [\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\"]\n"
-                                                      "  axes:\n    - key: tuning.max_evaluations\n      values: [8, 3]\n");
-  const std::string compare = s.Write("compare.yaml", "compare:\n  base: " + kTune +
-                                                          "\n  optimizers: [random, pso]\n  seeds: [1]\n"
-                                                          "  max_evaluations: 3\n  set: [\"simulation.horizon=0.5\"]\n");
+  const std::string sweep = s.Write(
+      "sweep.yaml", "sweep:\n  base: " + kTune +
+                        "\n  set: [\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\"]\n"
+                        "  axes:\n    - key: tuning.max_evaluations\n      values: [8, 3]\n");
+  const std::string compare =
+      s.Write("compare.yaml", "compare:\n  base: " + kTune +
+                                  "\n  optimizers: [random, pso]\n  seeds: [1]\n"
+                                  "  max_evaluations: 3\n  set: [\"simulation.horizon=0.5\"]\n");
   const std::string bad_gains = s.Write("bad_gains.json", R"({"best": {"gains": []}})");
-  const std::string controllers = s.Write(
-      "controllers.yaml", "compare:\n  controllers:\n    - {name: PD, config: " + kTune + ", gains_from: " + bad_gains +
-                              "}\n  repetitions: 1\n");
+  const std::string controllers =
+      s.Write("controllers.yaml", "compare:\n  controllers:\n    - {name: PD, config: " + kTune +
+                                      ", gains_from: " + bad_gains + "}\n  repetitions: 1\n");
   const std::vector<Refusal> cases = {
-      {"sweep_point_budget", "sweep " + sweep + " --quiet", "sweep point 1: " + kTune + ": tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size = 4"},
+      {"sweep_point_budget", "sweep " + sweep + " --quiet",
+       "sweep point 1: " + kTune +
+           ": tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size = 4"},
       {"sweep_lanes", "sweep " + sweep + " --quiet --lanes 3", "--lanes 3: this build supports 1"},
-      {"compare_budget", "compare " + compare + " --quiet", "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size"},
+      {"compare_budget", "compare " + compare + " --quiet",
+       "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size"},
       {"compare_gains_from", "compare " + controllers + " --quiet",
-       "gains_from '" + bad_gains + "': best.gains: expected an object of gain names and numbers, got array"},
+       "gains_from '" + bad_gains +
+           "': best.gains: expected an object of gain names and numbers, got array"},
   };
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.name);
@@ -171,9 +189,11 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
     std::string name, out, message;
   };
   const std::vector<Out> outs = {
-      {"under_a_regular_file", file + "/sub", "--out '" + file + "/sub': cannot create the folder: Not a directory"},
+      {"under_a_regular_file", file + "/sub",
+       "--out '" + file + "/sub': cannot create the folder: Not a directory"},
       {"a_regular_file", file, "--out '" + file + "': exists and is not a folder"},
-      {"in_proc", "/proc/quadtune_refusal_test", "--out '/proc/quadtune_refusal_test': cannot create the folder"},
+      {"in_proc", "/proc/quadtune_refusal_test",
+       "--out '/proc/quadtune_refusal_test': cannot create the folder"},
       {"proc_with_force", "/proc/self --force", "--out '/proc/self': cannot write there"},
   };
   // The simulation is long (a 1000 s horizon at 1 ms: many seconds), so a
@@ -182,9 +202,13 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
       "simulate " + kHover + " --set simulation.horizon=1000",
       "tune " + kTune + kShort,
       "evaluate " + kTune + " --samples 1",
-      "sweep " + s.Write("sweep.yaml", "sweep:\n  base: " + kTune + "\n  axes:\n    - key: tuning.seed\n      values: [1]\n") +
+      "sweep " +
+          s.Write("sweep.yaml", "sweep:\n  base: " + kTune +
+                                    "\n  axes:\n    - key: tuning.seed\n      values: [1]\n") +
           " --quiet",
-      "compare " + s.Write("compare.yaml", "compare:\n  base: " + kTune + "\n  optimizers: [pso]\n  seeds: [1]\n") +
+      "compare " +
+          s.Write("compare.yaml",
+                  "compare:\n  base: " + kTune + "\n  optimizers: [pso]\n  seeds: [1]\n") +
           " --quiet",
   };
   for (const std::string& command : commands) {
@@ -192,7 +216,8 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
       SCOPED_TRACE(command + " --out " + o.out);
       const auto t0 = std::chrono::steady_clock::now();
       const Outcome r = RunQuadtune(command + " --out " + o.out, s.dir());
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       EXPECT_EQ(r.status, 2) << r.err;
       EXPECT_NE(r.err.find(o.message), std::string::npos) << r.err;
       EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
@@ -209,7 +234,8 @@ TEST(Refusals, AReadOnlyOutFolderIsExitTwo) {
   const fs::path ro = s.dir() / "ro";
   fs::create_directories(ro);
   fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
-  const Outcome r = RunQuadtune("tune " + kTune + kShort + " --out '" + (ro / "x").string() + "'", s.dir());
+  const Outcome r =
+      RunQuadtune("tune " + kTune + kShort + " --out '" + (ro / "x").string() + "'", s.dir());
   fs::permissions(ro, fs::perms::owner_all);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("cannot create the folder: Permission denied"), std::string::npos) << r.err;
@@ -220,11 +246,14 @@ TEST(Refusals, AReadOnlyOutFolderIsExitTwo) {
 // k_Omega) fails everywhere in a box of small k_R, k_Omega and c near 2
 // (margin about -1.8), so no candidate is simulated and there is no J.
 const std::string kGac = kConfigs + "gac_tune.yaml";
-const std::vector<std::string> kInfeasible = {
-    "simulation.horizon=0.5", "tuning.pso.swarm_size=4", "controller.gac.k_R=0.055", "controller.gac.k_Omega=0.055",
-    "controller.gac.c=1.95",
-    "tuning.gains=[{name: k_R, lower: 0.05, upper: 0.06}, {name: k_Omega, lower: 0.05, upper: 0.06}, "
-    "{name: c, lower: 1.9, upper: 2.0}]"};
+const std::vector<std::string> kInfeasible = {"simulation.horizon=0.5",
+                                              "tuning.pso.swarm_size=4",
+                                              "controller.gac.k_R=0.055",
+                                              "controller.gac.k_Omega=0.055",
+                                              "controller.gac.c=1.95",
+                                              "tuning.gains=[{name: k_R, lower: 0.05, upper: "
+                                              "0.06}, {name: k_Omega, lower: 0.05, upper: 0.06}, "
+                                              "{name: c, lower: 1.9, upper: 2.0}]"};
 
 TEST(Metrics, ARunWithNoFeasiblePointWritesNullNotZero) {
   Scratch s("no_feasible");
@@ -237,21 +266,27 @@ TEST(Metrics, ARunWithNoFeasiblePointWritesNullNotZero) {
   ASSERT_EQ(j["status"], "infeasible") << j["message"];
   EXPECT_FALSE(j["feasible"].get<bool>());
   EXPECT_LT(j["constraints"][0]["margin"].get<double>(), 0.0);
-  for (const char* key : {"J", "SIVCL", "SST", "SLRS"}) EXPECT_TRUE(j["best"][key].is_null()) << key << ": " << j["best"];
+  for (const char* key : {"J", "SIVCL", "SST", "SLRS"})
+    EXPECT_TRUE(j["best"][key].is_null()) << key << ": " << j["best"];
   // The start was simulated (its J is a number) though it is infeasible.
   EXPECT_TRUE(j["initial"]["J"].is_number()) << j["initial"];
-  EXPECT_NE(ReadFile(out / "gains.md").find("\nJ = n/a ("), std::string::npos) << ReadFile(out / "gains.md");
-  EXPECT_NE(r.out.find("(start, infeasible) -> n/a (SIVCL n/a, SST n/a, SLRS n/a)"), std::string::npos) << r.out;
+  EXPECT_NE(ReadFile(out / "gains.md").find("\nJ = n/a ("), std::string::npos)
+      << ReadFile(out / "gains.md");
+  EXPECT_NE(r.out.find("(start, infeasible) -> n/a (SIVCL n/a, SST n/a, SLRS n/a)"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(Metrics, SweepAndCompareTablesShowAMissingJAsEmptyNaAndNull) {
   Scratch s("no_feasible_tables");
   std::string set;
   for (const std::string& o : kInfeasible) set += "\n    - '" + o + "'";
-  const std::string sweep = s.Write("sweep.yaml", "sweep:\n  base: " + kGac + "\n  set:" + set +
-                                                      "\n  axes:\n    - key: tuning.max_evaluations\n      values: [8]\n");
+  const std::string sweep = s.Write(
+      "sweep.yaml", "sweep:\n  base: " + kGac + "\n  set:" + set +
+                        "\n  axes:\n    - key: tuning.max_evaluations\n      values: [8]\n");
   const fs::path sweep_out = s.dir() / "sweep_out";
-  Outcome r = RunQuadtune("sweep " + sweep + " --quiet --out '" + sweep_out.string() + "'", s.dir());
+  Outcome r =
+      RunQuadtune("sweep " + sweep + " --quiet --out '" + sweep_out.string() + "'", s.dir());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = ReadFile(sweep_out / "table.csv");
   const std::string md = ReadFile(sweep_out / "table.md");
@@ -271,17 +306,21 @@ TEST(Metrics, SweepAndCompareTablesShowAMissingJAsEmptyNaAndNull) {
   EXPECT_NE(md.find("| n/a | n/a | n/a | n/a |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| 0 | 0 |"), std::string::npos) << md;
 
-  const std::string compare = s.Write("compare.yaml", "compare:\n  base: " + kGac +
-                                                          "\n  optimizers: [pso]\n  seeds: [1]\n  max_evaluations: 8\n"
-                                                          "  set:" + set + "\n");
+  const std::string compare =
+      s.Write("compare.yaml", "compare:\n  base: " + kGac +
+                                  "\n  optimizers: [pso]\n  seeds: [1]\n  max_evaluations: 8\n"
+                                  "  set:" +
+                                  set + "\n");
   const fs::path compare_out = s.dir() / "compare_out";
   r = RunQuadtune("compare " + compare + " --quiet --out '" + compare_out.string() + "'", s.dir());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string ccsv = ReadFile(compare_out / "compare.csv");
   EXPECT_NE(ccsv.find("\npso,1,,,,,,"), std::string::npos) << ccsv;
-  EXPECT_NE(ReadFile(compare_out / "compare.md").find("| pso | 1 | n/a [n/a, n/a] | n/a | n/a |"), std::string::npos)
+  EXPECT_NE(ReadFile(compare_out / "compare.md").find("| pso | 1 | n/a [n/a, n/a] | n/a | n/a |"),
+            std::string::npos)
       << ReadFile(compare_out / "compare.md");
-  const nlohmann::json run = nlohmann::json::parse(ReadFile(compare_out / "runs" / "pso-seed1" / "result.json"));
+  const nlohmann::json run =
+      nlohmann::json::parse(ReadFile(compare_out / "runs" / "pso-seed1" / "result.json"));
   EXPECT_TRUE(run["best"]["J"].is_null());
 }
 

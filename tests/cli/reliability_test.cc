@@ -113,11 +113,12 @@ TEST(Resume, AnInterruptedTuneResumedEndsIdenticalToAnUninterruptedOne) {
 // thread pool's constructor. `timeout` turns a hang into a failure.
 TEST(Threads, AThreadTheSystemRefusesEndsTheRunWithAMessage) {
   const fs::path dir = FreshDir("threads_refused"), err = FreshDir("threads_refused_err");
-  const std::string cmd = "ulimit -v 2097152 && exec timeout -s KILL 120 " + std::string(QUADTUNE_BINARY_DIR) +
-                          "/quadtune tune " + QUADTUNE_SOURCE_DIR +
+  const std::string cmd = "ulimit -v 2097152 && exec timeout -s KILL 120 " +
+                          std::string(QUADTUNE_BINARY_DIR) + "/quadtune tune " +
+                          QUADTUNE_SOURCE_DIR +
                           "/configs/baseline_tune.yaml --quiet --threads 400 --max-evals 8 --set "
-                          "tuning.pso.swarm_size=4 --set simulation.horizon=0.5 --out " + dir.string() +
-                          " >/dev/null 2>" + err.string();
+                          "tuning.pso.swarm_size=4 --set simulation.horizon=0.5 --out " +
+                          dir.string() + " >/dev/null 2>" + err.string();
   const int status = std::system(("sh -c '" + cmd + "'").c_str());
   ASSERT_TRUE(WIFEXITED(status));
   const int code = WEXITSTATUS(status);

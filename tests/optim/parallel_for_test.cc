@@ -8,10 +8,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <fstream>
-#include <system_error>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -103,7 +103,8 @@ TEST(ThreadPool, AThreadTheSystemRefusesIsAnErrorNotADeadlock) {
   int status = 0;
   pid_t done = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while ((done = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
+  while ((done = waitpid(pid, &status, WNOHANG)) == 0 &&
+         std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   if (done == 0) {
     kill(pid, SIGKILL);
@@ -111,8 +112,9 @@ TEST(ThreadPool, AThreadTheSystemRefusesIsAnErrorNotADeadlock) {
     FAIL() << "ThreadPool(1024) under RLIMIT_AS hung (killed after 30 s)";
   }
   ASSERT_TRUE(WIFEXITED(status)) << "the child died of signal " << WTERMSIG(status);
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: setrlimit failed, 11: no thread was refused, 12: wrong message, "
-                                       "13: another exception";
+  EXPECT_EQ(WEXITSTATUS(status), 0)
+      << "10: setrlimit failed, 11: no thread was refused, 12: wrong message, "
+         "13: another exception";
 }
 
 TEST(ParallelFor, WithoutAPoolRunsInIndexOrder) {
