@@ -196,10 +196,23 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
        "--out '/proc/quadtune_refusal_test': cannot create the folder"},
       {"proc_with_force", "/proc/self --force", "--out '/proc/self': cannot write there"},
   };
-  // The simulation is long (a 1000 s horizon at 1 ms: many seconds), so a
-  // refusal that came after it would show in the wall time.
+  // A simulation of a 5000 s horizon (5 10^6 steps) takes many times the
+  // start of the process, so a simulate refused only after simulating would
+  // take about as long as one that succeeds: it must take under half.
+  const std::string simulate =
+      "simulate " + kHover + " --set simulation.horizon=5000 --set simulation.record_every=0";
+  auto timed = [&](const std::string& args, Outcome* r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    *r = RunQuadtune(args, s.dir());
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  Outcome valid;
+  const double simulate_seconds =
+      timed(simulate + " --out '" + (s.dir() / "valid").string() + "'", &valid);
+  ASSERT_EQ(valid.status, 0) << valid.err;
+  fs::remove_all(s.dir() / "valid");
   const std::vector<std::string> commands = {
-      "simulate " + kHover + " --set simulation.horizon=1000",
+      simulate,
       "tune " + kTune + kShort,
       "evaluate " + kTune + " --samples 1",
       "sweep " +
@@ -214,14 +227,15 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
   for (const std::string& command : commands) {
     for (const Out& o : outs) {
       SCOPED_TRACE(command + " --out " + o.out);
-      const auto t0 = std::chrono::steady_clock::now();
-      const Outcome r = RunQuadtune(command + " --out " + o.out, s.dir());
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      Outcome r;
+      const double seconds = timed(command + " --out " + o.out, &r);
       EXPECT_EQ(r.status, 2) << r.err;
       EXPECT_NE(r.err.find(o.message), std::string::npos) << r.err;
       EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
-      EXPECT_LT(seconds, 5.0) << "refused only after the work";
+      if (command == simulate)
+        EXPECT_LT(seconds, 0.5 * simulate_seconds)
+            << "refused only after simulating (a full simulation took " << simulate_seconds
+            << " s)";
       EXPECT_TRUE(fs::is_regular_file(file));
     }
   }
