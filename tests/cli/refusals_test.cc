@@ -196,11 +196,15 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
        "--out '/proc/quadtune_refusal_test': cannot create the folder"},
       {"proc_with_force", "/proc/self --force", "--out '/proc/self': cannot write there"},
   };
-  // A simulation of a 5000 s horizon (5 10^6 steps) takes many times the
-  // start of the process, so a simulate refused only after simulating would
-  // take about as long as one that succeeds: it must take under half.
-  const std::string simulate =
-      "simulate " + kHover + " --set simulation.horizon=5000 --set simulation.record_every=0";
+  // Hovering for 1000 s (10^6 steps, about a second; the envelope widened
+  // so that the slow drift does not end it early) takes many times the start
+  // of the process, so a simulate refused only after simulating would take
+  // about as long as one that succeeds: it must take under half.
+  const std::string simulate = "simulate " + kHover +
+                               " --set simulation.horizon=1000 --set simulation.record_every=1000"
+                               " --set simulation.envelope.max_horizontal=1e9"
+                               " --set simulation.envelope.min_altitude=-1e9"
+                               " --set simulation.envelope.max_altitude=1e9";
   auto timed = [&](const std::string& args, Outcome* r) {
     const auto t0 = std::chrono::steady_clock::now();
     *r = RunQuadtune(args, s.dir());
