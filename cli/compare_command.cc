@@ -5,12 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <sstream>
 
 #include "cli/commands.h"
 #include "cli/compare.h"
+#include "cli/evaluate.h"
 #include "cli/interrupt.h"
 #include "cli/output.h"
 #include "cli/run_config.h"
@@ -31,7 +33,7 @@ double Median(std::vector<double> v) {
 }
 
 std::string Short(double v, int precision = 6) {
-  if (!std::isfinite(v)) return "-";
+  if (!std::isfinite(v)) return "n/a";  // as sweep's table.md; empty in the CSV, null in JSON
   std::ostringstream os;
   os.precision(precision);
   os << v;
@@ -57,7 +59,12 @@ struct Run {
   std::vector<std::string> at_bound;             // gains at a bound of the box
 };
 
-int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args, const fs::path& dir) {
+// `prepare` makes the output folder; it is called once every run's config has
+// been loaded and checked, so that a refusal leaves nothing behind.
+using PrepareDir = std::function<fs::path()>;
+
+int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args,
+                      const PrepareDir& prepare) {
   const std::string base = (fs::path(source).parent_path() / m.String("base", "")).string();
   if (!fs::exists(base)) m.Fail("base", "names a file that does not exist: " + base);
   std::vector<std::string> optimizers;
@@ -76,20 +83,31 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   set.insert(set.end(), args.overrides.begin(), args.overrides.end());
   m.Finish();
 
-  std::vector<Run> runs;
+  // Every run's config, loaded and checked before anything runs or is written.
+  TuneArgs targs;
+  targs.quiet = args.quiet;
+  targs.lanes = args.lanes;
+  std::vector<RunConfig> configs;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
-      if (InterruptRequested()) break;
       std::vector<std::string> o = set;
       o.push_back("tuning.optimizer=" + optimizer);
       o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
       o.push_back("tuning.max_evaluations=" + std::to_string(budget));
       o.push_back("tuning.cost_kind=" + cost_kind);
       if (args.threads) o.push_back("tuning.threads=" + std::to_string(*args.threads));
-      const RunConfig rc = LoadRunConfig(base, o);
-      TuneArgs targs;
-      targs.quiet = args.quiet;
-      targs.lanes = args.lanes;
+      configs.push_back(LoadRunConfig(base, o));
+      ValidateTuning(configs.back(), targs);
+    }
+  }
+  const fs::path dir = prepare();
+
+  std::vector<Run> runs;
+  size_t next_config = 0;
+  for (const std::string& optimizer : optimizers) {
+    for (double seed : seeds) {
+      if (InterruptRequested()) break;
+      const RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
       const fs::path run_dir = dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
@@ -351,7 +369,8 @@ std::string Spread(const std::vector<double>& v, int precision) {
   return s;
 }
 
-int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args, const fs::path& dir) {
+int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args,
+                       const PrepareDir& prepare) {
   const long repetitions = m.Integer("repetitions", 5, 1, 1000);
   Band band;
   {
@@ -402,8 +421,8 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     if (!gains_from.empty()) {
       std::ifstream in(gains_from);
       if (!in) c.Fail("gains_from", "cannot read " + gains_from);
-      const nlohmann::json r = nlohmann::json::parse(in);
-      for (const auto& [name, value] : r.at("best").at("gains").items()) SetGain(&e.rc.controller, name, value.get<double>());
+      ApplyGainsFile(gains_from, &e.rc.controller,
+                     "gains_from");  // names the file and the field it refuses
     }
     c.Finish();
     entries.push_back(std::move(e));
@@ -455,12 +474,14 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     md << ", " << cost_kind << " cost\n\nMedian [min, max] over the seeds; gains of the seed with the lowest J.\n\n"
        << header;
   }
-  for (const Entry& e : entries) {
-    if (!tune) break;
-    std::vector<ControllerMetrics> per_seed;
-    std::vector<nlohmann::ordered_json> results;
+  // Every tuning's config, loaded and checked before anything runs or is
+  // written, so that a refusal leaves nothing behind.
+  TuneArgs targs;
+  targs.quiet = args.quiet;
+  targs.lanes = args.lanes;
+  std::vector<std::vector<RunConfig>> tune_configs(entries.size());
+  for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {
-      if (InterruptRequested()) break;
       std::vector<std::string> o = set;
       o.push_back("tuning.optimizer=" + optimizer);
       o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
@@ -468,10 +489,20 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
       o.push_back("tuning.cost_kind=" + cost_kind);
       if (swarm > 0) o.push_back("tuning.pso.swarm_size=" + std::to_string(swarm));
       if (args.threads) o.push_back("tuning.threads=" + std::to_string(*args.threads));
-      const RunConfig rc = LoadRunConfig(e.config, o);
-      TuneArgs targs;
-      targs.quiet = args.quiet;
-      targs.lanes = args.lanes;
+      tune_configs[i].push_back(LoadRunConfig(entries[i].config, o));
+      ValidateTuning(tune_configs[i].back(), targs);
+    }
+  }
+  const fs::path dir = prepare();
+
+  for (size_t i = 0; tune && i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    std::vector<ControllerMetrics> per_seed;
+    std::vector<nlohmann::ordered_json> results;
+    for (size_t k = 0; k < seeds.size(); ++k) {
+      if (InterruptRequested()) break;
+      const double seed = seeds[k];
+      const RunConfig& rc = tune_configs[i][k];
       if (!args.quiet) std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
       const fs::path run_dir = dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
@@ -568,9 +599,22 @@ int RunCompare(const CompareArgs& args) {
   root.Finish();
   const bool controllers = m.Has("controllers");
   if (controllers == m.Has("optimizers")) m.Fail("optimizers", "give either optimizers: or controllers:");
-  const fs::path dir = PrepareOutputDir(args.out, args.force, "compare");
+  CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);  // before any work
+  fs::path created;
+  const PrepareDir prepare = [&] {
+    return PrepareOutputDir(args.out, args.force, "compare", &created);
+  };
   InstallInterruptHandlers();
-  return controllers ? CompareControllers(m, args.config, args, dir) : CompareOptimizers(m, args.config, args, dir);
+  try {
+    return controllers ? CompareControllers(m, args.config, args, prepare)
+                       : CompareOptimizers(m, args.config, args, prepare);
+  } catch (const ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
+    DiscardOutputDir(created);
+    throw;
+  } catch (const std::invalid_argument&) {
+    DiscardOutputDir(created);
+    throw;
+  }
 }
 
 }  // namespace quadtune::cli
