@@ -2,8 +2,15 @@
 
 #include "cli/output.h"
 
+#include <yaml-cpp/depthguard.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,15 +34,73 @@ std::string Join(const std::string& path, const std::string& key) {
 // A config holds a few hundred values. YAML aliases share a node, which
 // Convert copies at each use, so nested aliases could expand a small file
 // without bound ("billion laughs"); this caps the values one text may give.
-constexpr size_t kMaxValues = 100000;
+constexpr size_t kMaxValues = kMaxConfigValues;
 // A config nests a handful of levels; an alias inside its own anchor nests
 // without end. Either way the recursion below must stay off the stack's end.
-constexpr int kMaxDepth = 100;
+constexpr int kMaxDepth = kMaxConfigNesting;
+
+// A byte sequence that is not UTF-8 (RFC 3629: no overlong forms, no
+// surrogates, nothing above U+10FFFF) would be copied into result.json and
+// metrics.json, whose writer refuses it after all the work is done; so it is
+// refused here, at load time. Returns the offset of the first bad byte, or
+// npos.
+size_t FirstInvalidUtf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const size_t n = s.size();
+  size_t i = 0;
+  while (i < n) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + len > n) return i;
+    if (p[i + 1] < lo || p[i + 1] > hi) return i;
+    for (size_t k = 2; k < len; ++k)
+      if (p[i + k] < 0x80 || p[i + k] > 0xBF) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+std::string HexByte(unsigned char c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02x", c);
+  return buf;
+}
+
+// Throws for the first non-UTF-8 byte of a text, located at its line and
+// column (the column counts bytes).
+void RequireUtf8Text(const std::string& text, const std::string& name) {
+  const size_t bad = FirstInvalidUtf8(text);
+  if (bad == std::string::npos) return;
+  const size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
+  const size_t line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+  const size_t column = bad - (line_start == std::string::npos || bad == 0 ? 0 : line_start + 1) + 1;
+  throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": config: byte " +
+                    HexByte(static_cast<unsigned char>(text[bad])) +
+                    " is not UTF-8 (configs are UTF-8 text: re-save the file as UTF-8)");
+}
 
 // `path` is the key path of `node` ("" for the root), for messages;
 // `budget` counts the values still allowed; `depth` is the nesting of `node`.
+// `aliases`: the text defines anchors, so values may be shared.
 ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::string& path, size_t* budget,
-                    int depth = 0) {
+                    bool aliases, int depth = 0) {
   ConfigValue v;
   v.location = At(file, node.Mark());
   if (depth > kMaxDepth) {
@@ -45,8 +110,13 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
                       " levels deep (an alias inside its own anchor?)");
   }
   if (*budget == 0) {
-    throw ConfigError(v.location.ToString() + ": " + (path.empty() ? "config" : path) + ": the config expands to more than " +
-                      std::to_string(kMaxValues) + " values (aliases of aliases?)");
+    // Only a text with anchors can expand through aliases; a plain long list
+    // is told so.
+    throw ConfigError(v.location.ToString() + ": " + (path.empty() ? "config" : path) +
+                      (aliases ? ": the config expands to more than " + std::to_string(kMaxValues) +
+                                     " values (aliases of aliases?)"
+                               : ": the config holds more than " + std::to_string(kMaxValues) +
+                                     " values (a config holds a few hundred; is this list meant to be this long?)"));
   }
   --*budget;
   switch (node.Type()) {
@@ -57,11 +127,15 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
     case YAML::NodeType::Scalar:
       v.kind = ConfigValue::Kind::kScalar;
       v.scalar = node.Scalar();
+      // An escape ("\\ud800") can make a scalar that is not UTF-8 from text that is.
+      if (FirstInvalidUtf8(v.scalar) != std::string::npos)
+        throw ConfigError(v.location.ToString() + ": " + (path.empty() ? "config" : path) +
+                          ": the value is not UTF-8 text (an escape of a surrogate or a lone byte?)");
       break;
     case YAML::NodeType::Sequence:
       v.kind = ConfigValue::Kind::kSequence;
       for (const YAML::Node& item : node)
-        v.sequence.push_back(Convert(item, file, path + "[" + std::to_string(v.sequence.size()) + "]", budget, depth + 1));
+        v.sequence.push_back(Convert(item, file, path + "[" + std::to_string(v.sequence.size()) + "]", budget, aliases, depth + 1));
       break;
     case YAML::NodeType::Map:
       v.kind = ConfigValue::Kind::kMap;
@@ -73,11 +147,14 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
                             ": map keys must be plain names, not " + what);
         }
         const std::string key = kv.first.Scalar();
+        if (FirstInvalidUtf8(key) != std::string::npos)
+          throw ConfigError(key_loc.ToString() + ": " + (path.empty() ? "config" : path) +
+                            ": a key is not UTF-8 text");
         if (const ConfigValue* first = v.Find(key)) {
           throw ConfigError(key_loc.ToString() + ": " + Join(path, key) + ": appears twice in the same map (first at line " +
                             std::to_string(first->key_location.line) + ")");
         }
-        ConfigValue child = Convert(kv.second, file, Join(path, key), budget, depth + 1);
+        ConfigValue child = Convert(kv.second, file, Join(path, key), budget, aliases, depth + 1);
         child.key_location = key_loc;
         if (child.kind == ConfigValue::Kind::kNull) child.location = key_loc;
         v.map.emplace_back(key, std::move(child));
@@ -98,9 +175,25 @@ std::string Quote(const ConfigValue& v) {
 }
 
 ConfigValue ParseYaml(const std::string& text, const std::string& name, const std::string& path = "") {
+  // Every check on the raw text comes before yaml-cpp sees it: its parser
+  // holds the whole tree (hundreds of bytes a value) and recurses per level.
+  if (text.size() > kMaxConfigBytes) {
+    throw ConfigError(name + ": config: " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                      std::to_string(kMaxConfigBytes) + " bytes for one config text (a config is a few KB)");
+  }
+  RequireUtf8Text(text, name);
   try {
     size_t budget = kMaxValues;
-    return Convert(YAML::Load(text), name, path, &budget);
+    // An anchor is written '&name'; without one no value is shared.
+    const bool aliases = text.find('&') != std::string::npos;
+    return Convert(YAML::Load(text), name, path, &budget, aliases);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard against a stack overflow says only "bad file".
+    std::ostringstream os;
+    os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << (path.empty() ? "config" : path)
+       << ": nested too deep for the YAML parser (lists or maps inside each other, more than " << kMaxDepth
+       << " levels are refused)";
+    throw ConfigError(os.str());
   } catch (const YAML::Exception& e) {
     std::ostringstream os;
     os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
@@ -138,44 +231,110 @@ void RequireMapRoot(ConfigValue* root, const std::string& file) {
     throw ConfigError(root->location.ToString() + ": config = " + Quote(*root) + ": must be a map of sections");
 }
 
-// `extends` is the value that named `path` (null for the top-level file).
-ConfigValue LoadRecursive(const fs::path& path, std::vector<fs::path>* chain, const ConfigValue* extends) {
-  // Messages about the file itself are located where it was named.
-  const std::string prefix =
-      extends == nullptr ? std::string() : extends->location.ToString() + ": extends = " + extends->scalar + ": ";
-  std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(path, ec);
-  if (std::find(chain->begin(), chain->end(), canonical) != chain->end()) {
-    std::string cycle;
-    for (const fs::path& p : *chain) cycle += p.filename().string() + " -> ";
-    throw ConfigError(extends->location.ToString() + ": extends: cyclic chain " + cycle + path.filename().string());
+// Reads at most kMaxConfigBytes + 1 bytes of `path`, so that a device
+// (/dev/zero), a FIFO or an endless stream is refused once it is too long
+// instead of growing without bound. `prefix` locates messages about the file.
+std::string ReadConfigBytes(const fs::path& path, const std::string& prefix) {
+  const std::string shown = "'" + path.string() + "'";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    std::string why;
+    if (err == ENOENT) why = "no such file";
+    else if (err == ELOOP) why = "a symbolic link loop: the links point at each other";
+    else if (err == EACCES) why = "permission denied";
+    else if (err == ENOTDIR) why = "a part of the path is not a folder";
+    else why = std::strerror(err);
+    throw ConfigError(prefix + "cannot read config file " + shown + " (" + why + ")");
   }
-  // An ifstream opens a folder without complaint and reads nothing from it.
-  if (fs::is_directory(path, ec)) throw ConfigError(prefix + "'" + path.string() + "' is a folder, not a config file");
-  std::ifstream in(path);
-  if (!in) {
-    const char* why = fs::exists(path, ec) ? "it exists but cannot be opened" : "no such file";
-    throw ConfigError(prefix + "cannot read config file '" + path.string() + "' (" + why + ")");
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw ConfigError(prefix + shown + " is a folder, not a config file");
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ConfigError(prefix + "cannot read config file '" + path.string() + "' (read error)");
-  ConfigValue root = ParseYaml(buffer.str(), path.string());
-  RequireMapRoot(&root, path.string());
+  std::string text;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw ConfigError(prefix + "cannot read config file " + shown + " (read error: " + std::strerror(err) + ")");
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<size_t>(n));
+    if (text.size() > kMaxConfigBytes) {
+      ::close(fd);
+      throw ConfigError(prefix + "config file " + shown + " is larger than the limit of " +
+                        std::to_string(kMaxConfigBytes) + " bytes (a config is a few KB; is it a device or a stream?)");
+    }
+  }
+  ::close(fd);
+  return text;
+}
 
-  ConfigValue* base_name = root.Find("extends");
-  if (base_name == nullptr) return root;
-  if (base_name->kind != ConfigValue::Kind::kScalar || base_name->scalar.empty())
-    throw ConfigError(base_name->location.ToString() + ": extends = " + Quote(*base_name) + ": must be a file name");
-  const fs::path base_path = path.parent_path() / base_name->scalar;
-  chain->push_back(canonical);
-  ConfigValue base = LoadRecursive(base_path, chain, base_name);
-  chain->pop_back();
-  root.map.erase(std::remove_if(root.map.begin(), root.map.end(),
-                                [](const auto& kv) { return kv.first == "extends"; }),
-                 root.map.end());
-  Merge(root, &base);
-  return base;
+// A file name is copied into every result (result.json's "config"), whose
+// writer refuses bytes that are not UTF-8: refused here, before any work.
+void RequireUtf8Path(const fs::path& path, const std::string& prefix) {
+  const std::string name = path.string();
+  const size_t bad = FirstInvalidUtf8(name);
+  if (bad == std::string::npos) return;
+  std::string escaped;
+  for (unsigned char c : name) {
+    if (c >= 0x20 && c < 0x7f) escaped += static_cast<char>(c);
+    else escaped += "\\x" + HexByte(c).substr(2);
+  }
+  throw ConfigError(prefix + "config file name '" + escaped + "': byte " +
+                    HexByte(static_cast<unsigned char>(name[bad])) + " at offset " + std::to_string(bad) +
+                    " is not UTF-8 (results record the name; rename the file or a folder above it)");
+}
+
+// Reads `path` and the chain of files its `extends:` names, base last, as a
+// loop (no recursion: a chain of thousands of files once overflowed the
+// stack), then merges them from the base up.
+ConfigValue LoadChain(const fs::path& top) {
+  std::vector<ConfigValue> files;  // files[0] is `top`, files.back() the last base
+  std::vector<fs::path> chain;     // canonical paths read so far, for cycles
+  fs::path path = top;
+  std::optional<ConfigValue> extends;  // the value that named `path` (none for the top file)
+  for (;;) {
+    // Messages about the file itself are located where it was named.
+    const std::string prefix =
+        !extends ? std::string() : extends->location.ToString() + ": extends = " + extends->scalar + ": ";
+    RequireUtf8Path(path, prefix);
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(path, ec);
+    if (!ec && std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+      std::string cycle;
+      for (const fs::path& p : chain) cycle += p.filename().string() + " -> ";
+      throw ConfigError(extends->location.ToString() + ": extends: cyclic chain " + cycle + path.filename().string());
+    }
+    if (extends && files.size() > static_cast<size_t>(kMaxExtendsDepth)) {
+      throw ConfigError(prefix + "the extends: chain is longer than " + std::to_string(kMaxExtendsDepth) +
+                        " files (" + top.filename().string() + " and its bases)");
+    }
+    ConfigValue root = ParseYaml(ReadConfigBytes(path, prefix), path.string());
+    RequireMapRoot(&root, path.string());
+    chain.push_back(canonical);
+    ConfigValue* base_name = root.Find("extends");
+    if (base_name == nullptr) {
+      files.push_back(std::move(root));
+      break;
+    }
+    if (base_name->kind != ConfigValue::Kind::kScalar || base_name->scalar.empty())
+      throw ConfigError(base_name->location.ToString() + ": extends = " + Quote(*base_name) + ": must be a file name");
+    extends = *base_name;
+    const fs::path next = path.parent_path() / base_name->scalar;
+    root.map.erase(std::remove_if(root.map.begin(), root.map.end(),
+                                  [](const auto& kv) { return kv.first == "extends"; }),
+                   root.map.end());
+    files.push_back(std::move(root));
+    path = next;
+  }
+  ConfigValue merged = std::move(files.back());
+  for (size_t i = files.size() - 1; i-- > 0;) Merge(files[i], &merged);
+  return merged;
 }
 
 size_t EditDistance(const std::string& a, const std::string& b) {
@@ -213,8 +372,7 @@ ConfigValue* ConfigValue::Find(const std::string& key) {
 }
 
 ConfigValue LoadConfigFile(const std::string& path) {
-  std::vector<fs::path> chain;
-  return LoadRecursive(fs::path(path), &chain, nullptr);
+  return LoadChain(fs::path(path));
 }
 
 ConfigValue ParseConfigText(const std::string& text, const std::string& name) {
@@ -229,6 +387,14 @@ void ApplyOverride(const std::string& assignment, ConfigValue* root) {
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("--set '" + assignment + "': expected key.path=value (for example --set simulation.horizon=2)");
   const std::string key_path = assignment.substr(0, eq);
+  if (const size_t bad = FirstInvalidUtf8(assignment); bad != std::string::npos)
+    throw ConfigError("--set " + key_path.substr(0, std::min(bad, key_path.size())) + ": byte " +
+                      HexByte(static_cast<unsigned char>(assignment[bad])) + " at offset " + std::to_string(bad) +
+                      " of the assignment is not UTF-8 (values are UTF-8 text)");
+  // An empty value would parse as null, which silently restores the default.
+  if (assignment.find_first_not_of(" \t", eq + 1) == std::string::npos)
+    throw ConfigError("--set '" + assignment + "': empty value; give one (for example --set " + key_path +
+                      "=1), or leave the --set out to keep the config's value");
   ApplyOverrideValue(key_path, ParseYaml(assignment.substr(eq + 1), "--set " + key_path, key_path), root);
 }
 
@@ -513,6 +679,11 @@ std::vector<ConfigMap> ConfigMap::MapList(const std::string& key) {
 }
 
 void ConfigMap::Ignore(const std::string& key) { read_.insert(key); }
+
+void ConfigMap::Drop(const std::string& key) {
+  read_.insert(key);
+  resolved_.remove(key);
+}
 
 const ConfigValue* ConfigMap::Raw(const std::string& key) {
   read_.insert(key);

@@ -10,6 +10,22 @@
 //
 // Unknown keys are errors (with a "did you mean" suggestion): a typo in a
 // gain name must never be silently ignored.
+//
+// The resolved form (`config.resolved.yaml`, `quadtune check`) holds every
+// key in force, defaults included, and ONLY keys that apply to the chosen
+// plant model, controller and optimiser: a reader removes with
+// ConfigMap::Drop what does not apply (ROAC's gamma2 with adapt_disturbance
+// false, GAC's altitude gains on plant.model = rigid_body, the sections of
+// the optimisers not chosen, ...). So a resolved config loads back, resolves
+// to the same text and reproduces the run bit for bit (tests/cli/
+// round_trip_test.cc, and the fuzzer checks the property on every input
+// that loads).
+//
+// Inputs are bounded (docs/troubleshooting.md lists every limit): a config
+// text is at most kMaxConfigBytes and must be UTF-8 (so is a config's file
+// name and a --set value: results record them, and their JSON writer refuses
+// anything else), an `extends:` chain at most kMaxExtendsDepth files, a text
+// at most kMaxConfigValues values nested at most kMaxConfigNesting levels.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -25,6 +41,13 @@
 #include <vector>
 
 namespace quadtune::cli {
+
+// Input limits (docs/troubleshooting.md). Configs are a few KB; these only
+// stop a device, a stream or a runaway generator before it costs memory.
+inline constexpr size_t kMaxConfigBytes = 1 << 20;  // one config text (file or --set value)
+inline constexpr size_t kMaxConfigValues = 100000;  // values one text expands to (aliases included)
+inline constexpr int kMaxConfigNesting = 100;       // lists and maps inside each other
+inline constexpr int kMaxExtendsDepth = 64;         // files an extends: chain may read
 
 struct Location {
   std::string file;  // "<command line>" for --set overrides
@@ -127,6 +150,10 @@ class ConfigMap {
   const ConfigValue* Raw(const std::string& key);
   // Marks a key as known without reading it (handled elsewhere).
   void Ignore(const std::string& key);
+  // Marks a key as known and removes it from the resolved tree: it does not
+  // apply to this config (see the resolved form above), so the resolved
+  // text must not hold it. Call it after the key was read.
+  void Drop(const std::string& key);
 
   // Throws ConfigError for the first key that was never read.
   void Finish() const;

@@ -13,12 +13,14 @@
 //            (-1, cos theta_i), include_positivity_limit: bool}
 //   torque_limit: N m, number or 3 numbers (rigid_body only; absent: unlimited)
 //   altitude: {kp_z, kd_z, tilt_guard} (full plant only)
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <sstream>
 
 #include "cli/controller_configs.h"
+#include "cli/output.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune::cli {
@@ -31,12 +33,21 @@ constexpr double kDeg = M_PI / 180.0;
 // norm 0.951).
 Vec3<double> ReadUnitVector(ConfigMap& m, const std::string& key, const std::vector<double>& def) {
   const bool given = m.Has(key);
-  const std::vector<double> v = m.Numbers(key, def, 3);
-  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  std::vector<double> v = m.Numbers(key, def, 3);
+  double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  double scale = 1.0;  // the norm of the vector as given is norm * scale
+  if (!std::isfinite(norm)) {
+    // The squares overflow (entries near 1e155 and up): scale first. Only
+    // here, so that ordinary axes keep their exact normalisation.
+    const double big = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+    for (double& x : v) x /= big;
+    norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    scale = big;
+  }
   if (!(norm > 1e-12)) m.Fail(key, "must not be the zero vector");
-  if (given && std::abs(norm - 1.0) > 1e-3) {
+  if (given && std::abs(norm * scale - 1.0) > 1e-3) {
     std::ostringstream os;
-    os << m.location().ToString() << ": warning: " << m.KeyPath(key) << " has norm " << norm
+    os << m.location().ToString() << ": warning: " << m.KeyPath(key) << " has norm " << norm * scale
        << "; normalised to [" << v[0] / norm << ", " << v[1] / norm << ", " << v[2] / norm << "]\n";
     std::cerr << os.str();
   }
@@ -132,7 +143,7 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
       const double cos_theta = std::cos(geo.cones[i].theta);
       if (!(spec.domain.beta[i] > -1.0 && spec.domain.beta[i] < cos_theta))
         dom.Fail("beta", "beta[" + std::to_string(i) + "] must be in (-1, cos theta_" + std::to_string(i + 1) +
-                             " = " + std::to_string(cos_theta) + ")");
+                             " = " + FormatDouble(cos_theta) + ")");
     }
   } else {
     dom.Ignore("beta");
@@ -173,6 +184,9 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   a.kd_z = alt.Number("kd_z", a.kd_z, Range::Positive());
   a.tilt_guard = alt.Number("tilt_guard", a.tilt_guard, {0.0, 1.0, false, true});
   alt.Finish();
+  // The rigid body has no altitude loop: its resolved form leaves the section
+  // out, or it would be refused by the rule above (config_tree.h).
+  if (rigid) map.Drop("altitude");
   map.Finish();
 
   if (rigid && !scenario.disturbance.channels[0].IsZero())

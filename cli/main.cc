@@ -4,7 +4,9 @@
 // file, line and key), 1 an internal failure.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,50 @@ std::string Who() {
   return world.root() ? "quadtune" : "quadtune (rank " + std::to_string(world.rank()) + ")";
 }
 
+// A count given on the command line: digits only, so that "-3" is reported as
+// written (a negative number read into an unsigned seed used to be reported as
+// 18446744073709551613) and a negative count is refused rather than wrapped.
+CLI::Validator NonNegativeInteger() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits) return "must be a whole number >= 0, got '" + text + "'";
+        return "";
+      },
+      "INT>=0");
+}
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// CLI11 reports an unknown first word only as an unexpected argument; name it
+// and the subcommands that exist.
+bool ReportUnknownSubcommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return false;
+  const std::string word = argv[1];
+  std::string names, best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == word) return false;
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    const size_t d = EditDistance(word, sub->get_name());
+    if (d < best_distance) best_distance = d, best = sub->get_name();
+  }
+  std::cerr << "quadtune: unknown subcommand '" << word << "'";
+  if (best_distance <= std::max<size_t>(2, word.size() / 3)) std::cerr << " (did you mean '" << best << "'?)";
+  std::cerr << "; the subcommands are: " << names << "\nRun with --help for more information.\n";
+  return true;
+}
+
 int Main(int argc, char** argv) {
   using namespace quadtune::cli;
   CLI::App app{"quadtune: offline gain tuning for nonlinear quadrotor attitude controllers"};
@@ -40,10 +86,11 @@ int Main(int argc, char** argv) {
   TuneArgs tune;
   CLI::App* tun = app.add_subcommand("tune", "Tune a config's gains and write result.json, history.csv, gains.csv, config.resolved.yaml");
   tun->add_option("config", tune.config, "YAML config with a tuning: section");
-  tun->add_option("--checkpoint-every", tune.checkpoint_every, "PSO: write DIR/checkpoint.json every K generations");
+  tun->add_option("--checkpoint-every", tune.checkpoint_every, "PSO: write DIR/checkpoint.json every K generations")
+      ->check(NonNegativeInteger());
   tun->add_option("--resume", tune.resume, "Continue the interrupted run in DIR (needs its checkpoint.json)");
   tun->add_option("--optimizer", tune.optimizer, "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)");
-  tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)");
+  tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)")->check(NonNegativeInteger());
   tun->add_option("--threads", tune.threads, "Threads for batch evaluation; 0 = all (overrides tuning.threads)");
   tun->add_option("--max-evals", tune.max_evals, "Evaluation budget (overrides tuning.max_evaluations)");
   tun->add_option("--lanes", tune.lanes, "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)");
@@ -78,7 +125,8 @@ int Main(int argc, char** argv) {
   evl->add_option("config", evaluate.config, "YAML config")->required();
   evl->add_option("--gains", evaluate.gains, "A tune result.json whose best gains to evaluate");
   evl->add_option("--samples", evaluate.samples, "Number of held-out scenarios (default 20)");
-  evl->add_option("--seed", evaluate.seed, "Seed of the held-out samples (default: the tuning's + 1000003)");
+  evl->add_option("--seed", evaluate.seed, "Seed of the held-out samples (default: the tuning's + 1000003)")
+      ->check(NonNegativeInteger());
   evl->add_option("--cvar-level", evaluate.cvar_level, "CVaR level (default 0.8: the worst 20 %)");
   evl->add_option("--out", evaluate.out, "Output folder (default: a new folder under results/runs/)");
   evl->add_option("--set", evaluate.overrides, "Override a config key: key.path=value");
@@ -102,6 +150,7 @@ int Main(int argc, char** argv) {
   chk->add_option("config", check.config, "YAML config")->required();
   chk->add_option("--set", check.overrides, "Override a config key: key.path=value (repeatable)");
 
+  if (ReportUnknownSubcommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

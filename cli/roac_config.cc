@@ -68,6 +68,10 @@ RoacObserverOptions ReadObserver(ConfigMap m) {
     o.SetPoles(poles);
   }
   m.Finish();
+  // Checked as given, but a switched-off observer's settings do not apply:
+  // the resolved form leaves them out (config_tree.h).
+  if (!o.enabled)
+    for (const char* key : {"model", "frequencies", "poles", "gains"}) m.Drop(key);
   return o;
 }
 
@@ -84,12 +88,18 @@ RoacSpec ReadRoacSpec(ConfigMap map, const Scenario& scenario) {
   g.k_d = ToVec4(map.NumberOrNumbers("k_d", FromVec4(g.k_d), 4, kGainRange));
   const bool gamma2_given = map.Has("gamma2");
   g.gamma2 = ToVec4(map.NumberOrNumbers("gamma2", {0.5, 0.5, 0.5, 0.5}, 4, kGainRange));
-  if (!map.Bool("adapt_parameters", true)) g.gamma1.fill(0.0);
+  if (!map.Bool("adapt_parameters", true)) {
+    g.gamma1.fill(0.0);
+    map.Drop("gamma1");  // does not apply (config_tree.h); reads back as the default, zeroed
+  }
   const bool adapt_disturbance = map.Bool("adapt_disturbance", !observer || gamma2_given);
   if (!adapt_disturbance) {
     if (gamma2_given && map.Has("adapt_disturbance"))
       map.Fail("gamma2", "is set, but adapt_disturbance is false: remove one of them");
     g.gamma2.fill(0.0);
+    // Not in the resolved form, which states adapt_disturbance: false and so
+    // must not state a gamma2 as well (the rule above).
+    map.Drop("gamma2");
   }
 
   spec.anti_windup = map.Bool("anti_windup", spec.anti_windup);

@@ -28,14 +28,27 @@ Vec3<double> ReadAngles(ConfigMap& m, const std::string& name, const Vec3<double
   return ReadVec3(m, name + "_deg", def, kDeg);
 }
 
-void ReadSimulation(ConfigMap m, SimulationOptions* o) {
+void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& limits) {
   o->time_step = m.Number("time_step", o->time_step, Range::Positive());
   o->horizon = m.Number("horizon", o->horizon, Range::Positive());
   if (o->time_step > o->horizon)
     m.Fail("time_step", "must not exceed simulation.horizon (" + FormatDouble(o->horizon) + ")");
+  // The workload caps (WorkloadLimits), before anything is allocated for them
+  // (and before NumSteps, whose lround has no answer beyond a long).
+  const double steps = std::round(o->horizon / o->time_step);
+  if (steps > static_cast<double>(limits.max_steps_per_simulation))
+    m.Fail("horizon", "gives " + FormatDouble(steps) + " steps (horizon / time_step = " + FormatDouble(o->time_step) +
+                          "), " + RaiseLimitHint("max_steps_per_simulation", limits.max_steps_per_simulation));
   if (std::fabs(o->NumSteps() * o->time_step - o->horizon) > 1e-9 * o->horizon)
     m.Fail("horizon", "must be a whole number of time steps (time_step = " + FormatDouble(o->time_step) + ")");
   o->record_every = static_cast<int>(m.Integer("record_every", 10, 0, std::numeric_limits<int>::max()));
+  if (o->record_every > 0) {
+    const double rows = std::floor(steps / o->record_every);  // and the row at t = 0
+    if (rows > static_cast<double>(limits.max_recorded_rows))
+      m.Fail("record_every", "records " + FormatDouble(rows) + " trajectory rows (steps / record_every), " +
+                                 RaiseLimitHint("max_recorded_rows", limits.max_recorded_rows) +
+                                 "; or record fewer: a larger record_every, 0 for none");
+  }
   const std::string integrator = m.Choice("integrator", "rk4", {"rk4", "cvode"});
   o->integrator = integrator == "rk4" ? IntegratorKind::kRk4 : IntegratorKind::kCvode;
   ConfigMap cv = m.Map("cvode");
@@ -82,6 +95,9 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   rc.source = source;
   rc.resolved = YAML::Node(YAML::NodeType::Map);
   ConfigMap root(&tree, "", rc.resolved, Location{source, 1, 1});
+  // The limits bound what the sections below may ask for, so they are read
+  // first; the resolved form gets them at the end (root.Map below).
+  rc.limits = ReadLimits(ConfigMap(tree.Find("limits"), "limits", YAML::Node(YAML::NodeType::Map), root.location()));
   Scenario& s = rc.scenario;
   s.name = root.String("name", "unnamed");
   root.String("description", "");
@@ -145,7 +161,7 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   }
   ref.Finish();
 
-  ReadSimulation(root.Map("simulation"), &s.simulation);
+  ReadSimulation(root.Map("simulation"), &s.simulation, rc.limits);
   s.measurement = ReadMeasurementNoise(root.Map("measurement"));
   {
     // The rotors must hold hover at the heaviest true mass (Scenario::Validate's
@@ -169,8 +185,9 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   const std::vector<std::string> outputs = ControllerOutputNames(rc.controller);
   rc.cost = ReadCost(root.Map("cost"), outputs, &s.simulation.settling_bands);
   ReadScenarioSampling(root.Map("scenarios"), &rc.sampling, &rc.aggregation);
-  if (root.Has("tuning")) rc.tuning = ReadTuning(root.Map("tuning"), rc.controller);
+  if (root.Has("tuning")) rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits);
   else root.Ignore("tuning");
+  ReadLimits(root.Map("limits"));
   for (const std::string& extra : extra_sections) root.Ignore(extra);
   root.Finish();
   rc.tree = std::move(tree);

@@ -14,6 +14,8 @@
 //   measurement: sensor noise and delay of the nominal scenario
 //   scenarios:   sampled variants for robust costs, and their aggregation
 //   tuning:      what `quadtune tune` searches and how (cli/tuning_config.h)
+//   limits:      workload caps: swarm size, steps per simulation, recorded rows,
+//                threads (cli/tuning_config.h, docs/troubleshooting.md)
 //
 // A signal is a number (a constant) or a map {constant, steps: [{time,
 // amplitude}], sinusoids: [{amplitude, frequency, phase}]}; in a key ending
@@ -43,6 +45,7 @@ struct RunConfig {
   ScenarioSampling sampling;       // scenarios: (variants of the nominal scenario)
   AggregationOptions aggregation;  // scenarios.aggregation
   TuningConfig tuning;             // tuning: (present only in tuning configs)
+  WorkloadLimits limits;           // limits:
   YAML::Node resolved;       // every key in force, defaults included
   // Sections other commands read (tuning, cost, ...) stay in the tree.
   ConfigValue tree;

@@ -41,13 +41,31 @@ void ValidateAt(const ConfigMap& map, const Options& options) {
 
 }  // namespace
 
-TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec) {
+WorkloadLimits ReadLimits(ConfigMap m) {
+  WorkloadLimits l;
+  l.max_swarm_size = m.Integer("max_swarm_size", l.max_swarm_size, 2, kIntMax);
+  l.max_steps_per_simulation = m.Integer("max_steps_per_simulation", l.max_steps_per_simulation, 1);
+  l.max_recorded_rows = m.Integer("max_recorded_rows", l.max_recorded_rows, 1);
+  l.max_threads = m.Integer("max_threads", l.max_threads, 1, kIntMax);
+  m.Finish();
+  return l;
+}
+
+std::string RaiseLimitHint(const std::string& limit_key, long limit) {
+  return "more than the limit limits." + limit_key + " = " + std::to_string(limit) +
+         " (raise it in the config's limits: section, or with --set limits." + limit_key +
+         "=N; see docs/troubleshooting.md)";
+}
+
+TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadLimits& limits) {
   TuningConfig t;
   t.present = true;
   optim::OptimizerOptions& o = t.optimizer;
   o.optimizer = m.Choice("optimizer", "pso", optim::OptimizerNames());
   o.seed = static_cast<uint64_t>(m.Integer("seed", 1, 0));
-  o.threads = static_cast<int>(m.Integer("threads", 0, 0, 1024));
+  const long threads = m.Integer("threads", 0, 0);
+  if (threads > limits.max_threads) m.Fail("threads", RaiseLimitHint("max_threads", limits.max_threads));
+  o.threads = static_cast<int>(threads);
   o.max_evaluations = m.Integer("max_evaluations", 3000, 1);
   o.max_iterations = m.Integer("max_iterations", 0, 0);
   if (m.Has("target_cost")) o.target_cost = m.Number("target_cost", 0.0);
@@ -90,7 +108,9 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec) {
   ConfigMap p = m.Map("pso");
   optim::PsoOptions& pso = o.pso;
   // Two particles at least, so that they have someone to learn from.
-  pso.swarm_size = static_cast<int>(p.Integer("swarm_size", pso.swarm_size, 2, kIntMax));
+  const long swarm = p.Integer("swarm_size", pso.swarm_size, 2);
+  if (swarm > limits.max_swarm_size) p.Fail("swarm_size", RaiseLimitHint("max_swarm_size", limits.max_swarm_size));
+  pso.swarm_size = static_cast<int>(swarm);
   pso.velocity_rule = p.Choice("velocity_rule", "constriction", {"constriction", "inertia"}) == "constriction"
                           ? optim::PsoOptions::VelocityRule::kConstriction
                           : optim::PsoOptions::VelocityRule::kInertia;
@@ -119,6 +139,8 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec) {
   pso.stall_relative_tolerance = p.Number("stall_relative_tolerance", pso.stall_relative_tolerance, Range::NonNegative());
   p.Finish();
   if (m.Has("pso") || o.optimizer == "pso") ValidateAt(p, pso);
+  // The resolved form holds only the chosen optimiser's section (config_tree.h).
+  if (o.optimizer != "pso") m.Drop("pso");
 
   ConfigMap n = m.Map("nlopt");
   o.nlopt.local_algorithm = n.String("local_algorithm", o.nlopt.local_algorithm);
@@ -133,6 +155,7 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec) {
     if (o.optimizer.rfind("nlopt:", 0) == 0) chosen.algorithm = o.optimizer.substr(6);
     ValidateAt(n, chosen);
   }
+  if (o.optimizer.rfind("nlopt:", 0) != 0) m.Drop("nlopt");
 
   ConfigMap ip = m.Map("ipopt");
   o.ipopt.starts = static_cast<int>(ip.Integer("starts", o.ipopt.starts, 1, kIntMax));
@@ -159,6 +182,7 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec) {
   }
   ip.Finish();
   if (m.Has("ipopt") || o.optimizer == "ipopt") ValidateAt(ip, o.ipopt);
+  if (o.optimizer != "ipopt") m.Drop("ipopt");
   m.Finish();
   // Everything above is checked at its key; this is the backstop, so that
   // `quadtune tune` never fails on its options after making its output folder.

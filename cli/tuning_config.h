@@ -29,6 +29,26 @@
 
 namespace quadtune::cli {
 
+// Workload caps (the `limits:` section of a run config; docs/troubleshooting.md).
+// Each stops a typo (a time_step of 1e-9, a swarm of 1e9) from asking for
+// hours or gigabytes; a config that really needs more raises the limit:
+//
+//   limits:
+//     max_swarm_size: 10000                 # tuning.pso.swarm_size
+//     max_steps_per_simulation: 10000000    # simulation.horizon / time_step
+//     max_recorded_rows: 1000000            # steps / simulation.record_every
+//     max_threads: 1024                     # tuning.threads, tune --threads
+struct WorkloadLimits {
+  long max_swarm_size = 10000;
+  long max_steps_per_simulation = 10000000;
+  long max_recorded_rows = 1000000;
+  long max_threads = 1024;
+};
+// Reads the limits: section (absent: the defaults above).
+WorkloadLimits ReadLimits(ConfigMap map);
+// The end of a message for a value above a limit: how to raise it.
+std::string RaiseLimitHint(const std::string& limit_key, long limit);
+
 struct TuningConfig {
   optim::OptimizerOptions optimizer;   // seed, budgets, threads, per-method options
   std::string cost_kind = "auto";      // as written
@@ -37,7 +57,7 @@ struct TuningConfig {
 };
 
 // `spec` is the config's controller, for checking gain names.
-TuningConfig ReadTuning(ConfigMap map, const ControllerSpec& spec);
+TuningConfig ReadTuning(ConfigMap map, const ControllerSpec& spec, const WorkloadLimits& limits = {});
 
 // The cost a run minimises: the config's choice, or for "auto" the thesis
 // cost for population and global methods and the ITAE surrogate for local

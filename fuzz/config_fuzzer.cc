@@ -9,8 +9,14 @@
 // std::invalid_argument (both exit status 2 in the CLI). Any other exception
 // escapes and aborts, and a crash, a leak or undefined behaviour is reported
 // by the sanitizers: each is a finding.
+//
+// An input that loads must round-trip (cli/config_tree.h): its resolved text
+// loads, and resolves to the same text. A resolved config that is refused, or
+// that resolves differently, aborts: `tune --resume` reads the resolved form.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,10 +35,26 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (end == std::string::npos) break;
     at = end + 1;
   }
+  std::string resolved;
   try {
-    quadtune::cli::ParseRunConfig(text, "fuzz.yaml", overrides);
+    resolved = quadtune::cli::EmitYaml(quadtune::cli::ParseRunConfig(text, "fuzz.yaml", overrides).resolved);
   } catch (const quadtune::cli::ConfigError&) {
+    return 0;
   } catch (const std::invalid_argument&) {
+    return 0;
+  }
+  std::string again;
+  try {
+    again = quadtune::cli::EmitYaml(quadtune::cli::ParseRunConfig(resolved, "fuzz.resolved.yaml").resolved);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "the resolved form of a config that loads is refused: %s\n--- resolved:\n%s", e.what(),
+                 resolved.c_str());
+    std::abort();
+  }
+  if (again != resolved) {
+    std::fprintf(stderr, "the resolved form resolves differently\n--- resolved:\n%s--- resolved again:\n%s",
+                 resolved.c_str(), again.c_str());
+    std::abort();
   }
   return 0;
 }

@@ -202,11 +202,15 @@ TEST_P(BadConfigThroughTheBinary, SimulateAndTuneExitWithStatusTwoAndWriteNothin
   }
 }
 
-// A syntax error, a range error in a base file, a cyclic extends, and two
-// tuning errors that used to surface only after the output folder was made.
+// A syntax error, a range error in a base file, a cyclic extends, two
+// tuning errors that used to surface only after the output folder was made,
+// a non-UTF-8 name that used to fail in the JSON writer after the whole run
+// (exit 1, partial output), and a workload over its limit.
 INSTANTIATE_TEST_SUITE_P(Cases, BadConfigThroughTheBinary,
                          ::testing::Values("yaml_syntax_error", "error_in_a_base_file", "extends_cycle",
-                                           "unknown_optimizer", "swarm_of_one_particle"),
+                                           "unknown_optimizer", "swarm_of_one_particle", "non_utf8_byte_in_the_name",
+                                           "steps_per_simulation_above_the_limit", "swarm_above_the_limit",
+                                           "nesting_deeper_than_the_yaml_parser_allows"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // ---------------------------------------------------------------------------
