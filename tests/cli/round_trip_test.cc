@@ -61,7 +61,7 @@ struct Outcome {
 };
 
 // Runs the built `quadtune` with `args` (each passed as one word).
-Outcome Run(const std::vector<std::string>& args, const fs::path& scratch) {
+Outcome RunQuadtune(const std::vector<std::string>& args, const fs::path& scratch) {
   std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune";
   for (const std::string& a : args) cmd += " '" + a + "'";
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
@@ -114,22 +114,22 @@ TEST_P(ShippedConfig, ResolvedFormChecksResolvesToItselfAndSimulatesIdentically)
   fs::create_directories(dir);
   const std::vector<std::string> sets = ShortRunOverrides(config);
 
-  const Outcome first = Run(WithSets({"check", config.string()}, sets), dir);
+  const Outcome first = RunQuadtune(WithSets({"check", config.string()}, sets), dir);
   ASSERT_EQ(first.status, 0) << first.err;
   const std::string resolved = ResolvedText(first.out);
   const fs::path resolved_file = dir / "resolved.yaml";
   std::ofstream(resolved_file) << resolved;
 
   // The resolved form is a config `check` accepts, and a fixed point.
-  const Outcome second = Run({"check", resolved_file.string()}, dir);
+  const Outcome second = RunQuadtune({"check", resolved_file.string()}, dir);
   ASSERT_EQ(second.status, 0) << second.err << "\n--- resolved form:\n" << resolved;
   EXPECT_EQ(ResolvedText(second.out), resolved);
 
   // Both simulate to the same run: the same metrics, trajectory and resolved file.
   const fs::path a = dir / "from_config", b = dir / "from_resolved";
-  const Outcome run_a = Run(WithSets({"simulate", config.string(), "--out", a.string()}, sets), dir);
+  const Outcome run_a = RunQuadtune(WithSets({"simulate", config.string(), "--out", a.string()}, sets), dir);
   ASSERT_EQ(run_a.status, 0) << run_a.err;
-  const Outcome run_b = Run(WithSets({"simulate", resolved_file.string(), "--out", b.string()}, sets), dir);
+  const Outcome run_b = RunQuadtune(WithSets({"simulate", resolved_file.string(), "--out", b.string()}, sets), dir);
   ASSERT_EQ(run_b.status, 0) << run_b.err;
   EXPECT_EQ(RunMetrics(a / "metrics.json"), RunMetrics(b / "metrics.json"));
   EXPECT_EQ(ReadFile(a / "trajectory.csv"), ReadFile(b / "trajectory.csv"));
