@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 #include "cli/run_config.h"
 #include "tests/testing/matchers.h"
@@ -114,6 +115,71 @@ TEST(RunConfig, DegreesAndRadiansCannotBothBeGiven) {
 TEST(RunConfig, YamlSyntaxErrorsAreLocated) {
   EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: [1, 2\n", "t.yaml"), "t\\.yaml:[0-9]+:[0-9]+: YAML syntax error");
 }
+
+// The resolved form writes only the keys that apply (config_tree.h), so
+// that it loads back: one case per key whose use depends on another.
+struct ConditionalKey {
+  const char* name;
+  const char* config;
+  const char* absent;  // a line the resolved form must not hold ("" for none)
+};
+
+class ResolvedForm : public ::testing::TestWithParam<ConditionalKey> {};
+
+TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
+  const ConditionalKey& c = GetParam();
+  const RunConfig rc = ParseRunConfig(c.config, "t.yaml");
+  const std::string text = EmitYaml(rc.resolved);
+  if (*c.absent != '\0') EXPECT_EQ(text.find(c.absent), std::string::npos) << c.absent << " in:\n" << text;
+  RunConfig again;
+  ASSERT_NO_THROW(again = ParseRunConfig(text, "resolved.yaml")) << text;
+  EXPECT_EQ(EmitYaml(again.resolved), text);
+  // The same controller, number for number (the spec as the engine gets it).
+  if (const auto* roac = std::get_if<RoacSpec>(&rc.controller)) {
+    const RoacSpec& back = std::get<RoacSpec>(again.controller);
+    EXPECT_EQ(back.gains.gamma1, roac->gains.gamma1);
+    EXPECT_EQ(back.gains.gamma2, roac->gains.gamma2);
+    EXPECT_EQ(back.gains.lambda, roac->gains.lambda);
+    EXPECT_EQ(back.observer.enabled, roac->observer.enabled);
+    EXPECT_EQ(back.observer.l1, roac->observer.l1);
+  }
+  if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) {
+    const GacSpec& back = std::get<GacSpec>(again.controller);
+    EXPECT_EQ(back.settings.altitude.kp_z, gac->settings.altitude.kp_z);
+    EXPECT_EQ(back.gains.k_R, gac->gains.k_R);
+  }
+  EXPECT_EQ(again.tuning.optimizer.optimizer, rc.tuning.optimizer.optimizer);
+  EXPECT_EQ(again.tuning.optimizer.pso.swarm_size, rc.tuning.optimizer.pso.swarm_size);
+}
+
+const char kTuneKp[] = "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    ConditionalKeys, ResolvedForm,
+    ::testing::Values(
+        ConditionalKey{"roac_no_disturbance_adaptation",
+                       "controller: {type: roac, roac: {adapt_disturbance: false}}\n", "gamma2"},
+        ConditionalKey{"roac_observer_on", "controller: {type: roac, roac: {observer: {enabled: true}}}\n", "gamma2"},
+        ConditionalKey{"roac_observer_on_with_gamma2",
+                       "controller: {type: roac, roac: {gamma2: 0.3, observer: {enabled: true}}}\n", ""},
+        ConditionalKey{"roac_no_parameter_adaptation",
+                       "controller: {type: roac, roac: {adapt_parameters: false, gamma1: 2}}\n", "gamma1"},
+        ConditionalKey{"roac_observer_off_with_gains",
+                       "controller: {type: roac, roac: {observer: {enabled: false, gains: [20, 100, 20, 100, 20, 100, "
+                       "20, 100]}}}\n",
+                       "gains:"},
+        ConditionalKey{"gac_rigid_body", "plant: {model: rigid_body}\ncontroller: {type: gac}\n", "altitude"},
+        ConditionalKey{"gac_rigid_body_torque_limit",
+                       "plant: {model: rigid_body}\ncontroller: {type: gac, gac: {torque_limit: 0.5}}\n", "altitude"},
+        ConditionalKey{"gac_full", "controller: {type: gac}\n", ""},
+        ConditionalKey{"ipopt_with_a_pso_section",
+                       "tuning:\n  optimizer: ipopt\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n  pso: {swarm_size: "
+                       "9}\n",
+                       "pso:"},
+        ConditionalKey{"nlopt", "tuning:\n  optimizer: nlopt:LN_COBYLA\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n",
+                       "ipopt:"},
+        ConditionalKey{"pso", kTuneKp, "nlopt:"}),
+    [](const ::testing::TestParamInfo<ConditionalKey>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace quadtune::cli

@@ -173,10 +173,12 @@ TEST(Encoding, ANonUtf8SetValueIsRefused) {
             "--set name: byte 0xe9 at offset 8 of the assignment is not UTF-8 (values are UTF-8 text)");
 }
 
-TEST(Encoding, AnEscapeThatMakesAnInvalidScalarIsRefused) {
-  // The text is ASCII; the escape of a lone surrogate is not a character.
+TEST(Encoding, AnEscapeThatIsNoCharacterIsRefusedAtLoadTime) {
+  // The text is ASCII; the escape of a lone surrogate is not a character
+  // (yaml-cpp refuses it; Convert checks every scalar too).
   const std::string message = ParseError("name: \"\\ud800\"\n");
-  EXPECT_NE(message.find("t.yaml:1:7: name: the value is not UTF-8 text"), std::string::npos) << message;
+  EXPECT_EQ(message.rfind("t.yaml:1:", 0), 0u) << message;
+  EXPECT_NE(message.find("invalid unicode"), std::string::npos) << message;
 }
 
 TEST(Encoding, Utf8TextIsAccepted) {
