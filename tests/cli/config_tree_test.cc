@@ -141,7 +141,7 @@ TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
     EXPECT_EQ(back.gains.gamma2, roac->gains.gamma2);
     EXPECT_EQ(back.gains.lambda, roac->gains.lambda);
     EXPECT_EQ(back.observer.enabled, roac->observer.enabled);
-    EXPECT_EQ(back.observer.l1, roac->observer.l1);
+    if (roac->observer.enabled) EXPECT_EQ(back.observer.l1, roac->observer.l1);  // off: not used
   }
   if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) {
     const GacSpec& back = std::get<GacSpec>(again.controller);
@@ -149,7 +149,8 @@ TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
     EXPECT_EQ(back.gains.k_R, gac->gains.k_R);
   }
   EXPECT_EQ(again.tuning.optimizer.optimizer, rc.tuning.optimizer.optimizer);
-  EXPECT_EQ(again.tuning.optimizer.pso.swarm_size, rc.tuning.optimizer.pso.swarm_size);
+  if (rc.tuning.optimizer.optimizer == "pso")
+    EXPECT_EQ(again.tuning.optimizer.pso.swarm_size, rc.tuning.optimizer.pso.swarm_size);
 }
 
 const char kTuneKp[] = "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n";
@@ -168,9 +169,10 @@ INSTANTIATE_TEST_SUITE_P(
                        "controller: {type: roac, roac: {observer: {enabled: false, gains: [20, 100, 20, 100, 20, 100, "
                        "20, 100]}}}\n",
                        "gains:"},
-        ConditionalKey{"gac_rigid_body", "plant: {model: rigid_body}\ncontroller: {type: gac}\n", "altitude"},
+        ConditionalKey{"gac_rigid_body", "plant: {model: rigid_body}\ncontroller: {type: gac}\n", "\n    altitude:"},
         ConditionalKey{"gac_rigid_body_torque_limit",
-                       "plant: {model: rigid_body}\ncontroller: {type: gac, gac: {torque_limit: 0.5}}\n", "altitude"},
+                       "plant: {model: rigid_body}\ncontroller: {type: gac, gac: {torque_limit: 0.5}}\n",
+                       "\n    altitude:"},
         ConditionalKey{"gac_full", "controller: {type: gac}\n", ""},
         ConditionalKey{"ipopt_with_a_pso_section",
                        "tuning:\n  optimizer: ipopt\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n  pso: {swarm_size: "
