@@ -6,6 +6,7 @@
 // corpus (tests/data/bad_configs/); these need generated files, links,
 // devices or the command line.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,6 +63,19 @@ TEST(ConfigSize, ADeviceThatNeverEndsIsRefusedOnceItPassesTheCap) {
   const std::string message = LoadError("/dev/zero");
   EXPECT_EQ(message, "config file '/dev/zero' is larger than the limit of " + std::to_string(kMaxConfigBytes) +
                          " bytes (a config is a few KB; is it a device or a stream?)");
+}
+
+TEST(ConfigSize, AnEndlessStreamThroughAFifoIsRefusedOnceItPassesTheCap) {
+  const fs::path dir = FreshDir("fifo");
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "stream.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // `yes` writes without end; it dies of SIGPIPE once the reader is gone.
+  ASSERT_EQ(std::system(("yes 'name: x' > '" + fifo.string() + "' 2>/dev/null &").c_str()), 0);
+  EXPECT_EQ(LoadError(fifo.string()), "config file '" + fifo.string() + "' is larger than the limit of " +
+                                          std::to_string(kMaxConfigBytes) +
+                                          " bytes (a config is a few KB; is it a device or a stream?)");
+  fs::remove_all(dir);
 }
 
 TEST(ConfigSize, AFiftyMegabyteListFailsFastWithoutBlamingAliases) {
