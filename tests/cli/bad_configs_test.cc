@@ -127,7 +127,11 @@ TEST(BadConfigCorpus, HoldsACaseForEveryFailureTheLoaderMustCatch) {
        {"unknown_key_gets_a_suggestion", "text_where_a_number_is_expected", "mass_of_zero", "negative_inertia",
         "time_step_of_zero", "time_step_longer_than_the_horizon", "gain_lower_bound_not_below_upper",
         "not_a_number", "infinite_horizon", "empty_swarm", "negative_cost_weight", "missing_required_key",
-        "missing_extends_file", "extends_cycle", "unknown_optimizer", "yaml_syntax_error", "duplicate_key"}) {
+        "missing_extends_file", "extends_cycle", "unknown_optimizer", "yaml_syntax_error", "duplicate_key",
+        // issue 14: encoding, nesting past the YAML parser's guard, workload limits
+        "non_utf8_byte_in_the_name", "nesting_deeper_than_the_yaml_parser_allows",
+        "steps_per_simulation_above_the_limit", "recorded_rows_above_the_limit", "swarm_above_the_limit",
+        "threads_above_the_limit", "limit_that_is_not_a_count"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
   }
 }

@@ -61,7 +61,8 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 TEST(ConfigSize, ADeviceThatNeverEndsIsRefusedOnceItPassesTheCap) {
   // /dev/zero used to be read until memory ran out.
   const std::string message = LoadError("/dev/zero");
-  EXPECT_EQ(message, "config file '/dev/zero' is larger than the limit of " + std::to_string(kMaxConfigBytes) +
+  EXPECT_EQ(message, "config file '/dev/zero' is larger than the limit of " +
+                         std::to_string(kMaxConfigBytes) +
                          " bytes (a config is a few KB; is it a device or a stream?)");
 }
 
@@ -72,9 +73,10 @@ TEST(ConfigSize, AnEndlessStreamThroughAFifoIsRefusedOnceItPassesTheCap) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // `yes` writes without end; it dies of SIGPIPE once the reader is gone.
   ASSERT_EQ(std::system(("yes 'name: x' > '" + fifo.string() + "' 2>/dev/null &").c_str()), 0);
-  EXPECT_EQ(LoadError(fifo.string()), "config file '" + fifo.string() + "' is larger than the limit of " +
-                                          std::to_string(kMaxConfigBytes) +
-                                          " bytes (a config is a few KB; is it a device or a stream?)");
+  EXPECT_EQ(LoadError(fifo.string()),
+            "config file '" + fifo.string() + "' is larger than the limit of " +
+                std::to_string(kMaxConfigBytes) +
+                " bytes (a config is a few KB; is it a device or a stream?)");
   fs::remove_all(dir);
 }
 
@@ -86,9 +88,10 @@ TEST(ConfigSize, AFiftyMegabyteListFailsFastWithoutBlamingAliases) {
   const auto start = std::chrono::steady_clock::now();
   const std::string message = ParseError(text);
   EXPECT_LT(SecondsSince(start), 2.0);
-  EXPECT_NE(message.find("t.yaml: config: " + std::to_string(text.size()) + " bytes, more than the limit of " +
-                         std::to_string(kMaxConfigBytes) + " bytes"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find("t.yaml: config: " + std::to_string(text.size()) +
+                   " bytes, more than the limit of " + std::to_string(kMaxConfigBytes) + " bytes"),
+      std::string::npos)
       << message;
   EXPECT_EQ(message.find("alias"), std::string::npos) << message;
 }
@@ -100,16 +103,18 @@ TEST(ConfigSize, AListOfMoreValuesThanTheCapIsToldItIsLongNotAliased) {
   text += "1]\n";
   ASSERT_LT(text.size(), kMaxConfigBytes);
   const std::string message = ParseError(text);
-  EXPECT_NE(message.find(": initial.position[" + std::to_string(kMaxConfigValues - 3) + "]: the config holds more than " +
-                         std::to_string(kMaxConfigValues) + " values"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find(": initial.position[" + std::to_string(kMaxConfigValues - 3) +
+                   "]: the config holds more than " + std::to_string(kMaxConfigValues) + " values"),
+      std::string::npos)
       << message;
   EXPECT_EQ(message.find("alias"), std::string::npos) << message;
 }
 
 TEST(ConfigSize, AnOverlongSetValueIsRefusedBySize) {
   const std::string value = "[" + std::string(kMaxConfigBytes, '1') + "]";
-  EXPECT_NE(ParseError("", {"initial.position=" + value}).find("more than the limit of"), std::string::npos);
+  EXPECT_NE(ParseError("", {"initial.position=" + value}).find("more than the limit of"),
+            std::string::npos);
 }
 
 // --- extends: ---------------------------------------------------------------
@@ -138,7 +143,8 @@ TEST(ExtendsChain, AChainLongerThanTheCapIsRefusedWhereTheLastBaseIsNamed) {
   const std::string last = std::to_string(kMaxExtendsDepth);
   EXPECT_EQ(LoadError(top), (dir / ("c" + std::to_string(kMaxExtendsDepth) + ".yaml")).string() +
                                 ":1:10: extends = c" + std::to_string(kMaxExtendsDepth + 1) +
-                                ".yaml: the extends: chain is longer than " + last + " files (c0.yaml and its bases)");
+                                ".yaml: the extends: chain is longer than " + last +
+                                " files (c0.yaml and its bases)");
   fs::remove_all(dir);
 }
 
@@ -164,7 +170,8 @@ TEST(ConfigFile, ASymlinkLoopIsReportedAsALoopNotAsMissing) {
   std::ofstream(dir / "child.yaml") << "extends: a.yaml\n";
   EXPECT_EQ(LoadError((dir / "child.yaml").string()),
             (dir / "child.yaml").string() + ":1:10: extends = a.yaml: cannot read config file '" +
-                (dir / "a.yaml").string() + "' (a symbolic link loop: the links point at each other)");
+                (dir / "a.yaml").string() +
+                "' (a symbolic link loop: the links point at each other)");
   fs::remove_all(dir);
 }
 
@@ -176,15 +183,17 @@ TEST(Encoding, ANonUtf8FileNameIsRefusedWithTheByteEscaped) {
   const fs::path file = dir / "caf\xe9.yaml";
   std::ofstream(file) << "name: fine\n";
   const std::string message = LoadError(file.string());
-  EXPECT_EQ(message, "config file name '" + dir.string() + "/caf\\xe9.yaml': byte 0xe9 at offset " +
-                         std::to_string(dir.string().size() + 4) +
-                         " is not UTF-8 (results record the name; rename the file or a folder above it)");
+  EXPECT_EQ(message,
+            "config file name '" + dir.string() + "/caf\\xe9.yaml': byte 0xe9 at offset " +
+                std::to_string(dir.string().size() + 4) +
+                " is not UTF-8 (results record the name; rename the file or a folder above it)");
   fs::remove_all(dir);
 }
 
 TEST(Encoding, ANonUtf8SetValueIsRefused) {
-  EXPECT_EQ(ParseError("", {"name=caf\xe9"}),
-            "--set name: byte 0xe9 at offset 8 of the assignment is not UTF-8 (values are UTF-8 text)");
+  EXPECT_EQ(
+      ParseError("", {"name=caf\xe9"}),
+      "--set name: byte 0xe9 at offset 8 of the assignment is not UTF-8 (values are UTF-8 text)");
 }
 
 TEST(Encoding, AnEscapeThatIsNoCharacterIsRefusedAtLoadTime) {
@@ -196,7 +205,8 @@ TEST(Encoding, AnEscapeThatIsNoCharacterIsRefusedAtLoadTime) {
 }
 
 TEST(Encoding, Utf8TextIsAccepted) {
-  EXPECT_EQ(ParseRunConfig("name: \"caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81\"\n", "t.yaml").scenario.name,
+  EXPECT_EQ(ParseRunConfig("name: \"caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81\"\n", "t.yaml")
+                .scenario.name,
             "caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81");
 }
 
@@ -206,13 +216,16 @@ TEST(WorkloadLimits, ARaisedLimitAdmitsWhatTheDefaultRefuses) {
   const std::string tune = "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n";
   EXPECT_NE(ParseError(tune, {"tuning.pso.swarm_size=20000"}).find("limits.max_swarm_size = 10000"),
             std::string::npos);
-  EXPECT_EQ(ParseRunConfig(tune, "t.yaml", {"tuning.pso.swarm_size=20000", "limits.max_swarm_size=20000"})
-                .tuning.optimizer.pso.swarm_size,
-            20000);
-  EXPECT_EQ(ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"}).tuning.optimizer.threads,
+  EXPECT_EQ(
+      ParseRunConfig(tune, "t.yaml", {"tuning.pso.swarm_size=20000", "limits.max_swarm_size=20000"})
+          .tuning.optimizer.pso.swarm_size,
+      20000);
+  EXPECT_EQ(ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"})
+                .tuning.optimizer.threads,
             2000);
-  EXPECT_EQ(ParseRunConfig("simulation: {time_step: 1.0e-6, horizon: 20}\n", "t.yaml",
-                           {"limits.max_steps_per_simulation=20000000", "limits.max_recorded_rows=2000000"})
+  EXPECT_EQ(ParseRunConfig(
+                "simulation: {time_step: 1.0e-6, horizon: 20}\n", "t.yaml",
+                {"limits.max_steps_per_simulation=20000000", "limits.max_recorded_rows=2000000"})
                 .scenario.simulation.NumSteps(),
             20000000);
 }
@@ -255,8 +268,8 @@ struct Outcome {
 
 Outcome RunQuadtune(const std::string& args) {
   const fs::path out = FreshDir("bounds_stdout"), err = FreshDir("bounds_stderr");
-  const std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
+  const std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args + " >'" +
+                          out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   Outcome o;
   o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -270,15 +283,17 @@ Outcome RunQuadtune(const std::string& args) {
 TEST(CommandLine, ASetWithAnEmptyValueIsAnErrorNotTheDefault) {
   const Outcome o = RunQuadtune("check " + kHover + " --set simulation.horizon=");
   EXPECT_EQ(o.status, 2);
-  EXPECT_EQ(o.err,
-            "quadtune: error: --set 'simulation.horizon=': empty value; give one (for example --set "
-            "simulation.horizon=1), or leave the --set out to keep the config's value\n");
+  EXPECT_EQ(
+      o.err,
+      "quadtune: error: --set 'simulation.horizon=': empty value; give one (for example --set "
+      "simulation.horizon=1), or leave the --set out to keep the config's value\n");
   EXPECT_EQ(o.out, "");
 }
 
 TEST(CommandLine, ANegativeSeedIsReportedAsGiven) {
   const fs::path out = FreshDir("negative_seed");
-  const Outcome o = RunQuadtune("tune " + kTune + " --seed -1 --quiet --out '" + out.string() + "'");
+  const Outcome o =
+      RunQuadtune("tune " + kTune + " --seed -1 --quiet --out '" + out.string() + "'");
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("--seed"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("must be a whole number >= 0, got '-1'"), std::string::npos) << o.err;
@@ -288,7 +303,8 @@ TEST(CommandLine, ANegativeSeedIsReportedAsGiven) {
 
 TEST(CommandLine, ANegativeCheckpointIntervalIsRefused) {
   const fs::path out = FreshDir("negative_checkpoint");
-  const Outcome o = RunQuadtune("tune " + kTune + " --checkpoint-every -3 --quiet --out '" + out.string() + "'");
+  const Outcome o =
+      RunQuadtune("tune " + kTune + " --checkpoint-every -3 --quiet --out '" + out.string() + "'");
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("--checkpoint-every"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("got '-3'"), std::string::npos) << o.err;
@@ -298,10 +314,12 @@ TEST(CommandLine, ANegativeCheckpointIntervalIsRefused) {
 TEST(CommandLine, AnUnknownSubcommandIsNamedWithASuggestion) {
   const Outcome o = RunQuadtune("simulat " + kHover);
   EXPECT_EQ(o.status, 2);
-  EXPECT_EQ(o.err.rfind("quadtune: unknown subcommand 'simulat' (did you mean 'simulate'?); the subcommands are: "
-                        "simulate, tune, ",
-                        0),
-            0u)
+  EXPECT_EQ(
+      o.err.rfind(
+          "quadtune: unknown subcommand 'simulat' (did you mean 'simulate'?); the subcommands are: "
+          "simulate, tune, ",
+          0),
+      0u)
       << o.err;
   EXPECT_NE(o.err.find("Run with --help"), std::string::npos) << o.err;
 }
@@ -311,7 +329,8 @@ TEST(CommandLine, ANonUtf8NameIsRefusedBeforeAnyWorkAndNothingIsWritten) {
   // partial output.
   const fs::path dir = FreshDir("non_utf8_set");
   // (The shell's printf writes the byte: std::system's sh has no $'...'.)
-  const Outcome o = RunQuadtune("simulate " + kHover + " --set \"$(printf 'name=caf\\351')\" --out '" + dir.string() + "'");
+  const Outcome o = RunQuadtune(
+      "simulate " + kHover + " --set \"$(printf 'name=caf\\351')\" --out '" + dir.string() + "'");
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_NE(o.err.find("is not UTF-8"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir));
@@ -321,8 +340,8 @@ TEST(CommandLine, AConfigUnderANonUtf8NameIsRefusedBeforeAnyWork) {
   const fs::path dir = FreshDir("non_utf8_file"), out = FreshDir("non_utf8_file_out");
   fs::create_directories(dir);
   fs::copy_file(kHover, dir / "hover\xff.yaml");
-  const Outcome o =
-      RunQuadtune("simulate \"$(printf '%s/hover\\377.yaml' '" + dir.string() + "')\" --out '" + out.string() + "'");
+  const Outcome o = RunQuadtune("simulate \"$(printf '%s/hover\\377.yaml' '" + dir.string() +
+                                "')\" --out '" + out.string() + "'");
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_NE(o.err.find("hover\\xff.yaml': byte 0xff"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(out));

@@ -5,13 +5,13 @@
 // shipped tuning config, resumed from its own folder, ends exactly where an
 // uninterrupted one does.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -32,7 +32,8 @@ const fs::path kConfigs = fs::path(QUADTUNE_SOURCE_DIR) / "configs";
 std::vector<std::string> ShippedConfigs() {
   std::vector<std::string> names;
   for (const fs::directory_entry& e : fs::directory_iterator(kConfigs))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+    if (e.is_regular_file() && e.path().extension() == ".yaml")
+      names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -51,7 +52,8 @@ std::string SpecKind(const fs::path& file) {
 std::vector<std::string> ShortRunOverrides(const fs::path& file) {
   std::vector<std::string> o = {"simulation.horizon=1"};
   const RunConfig rc = LoadRunConfig(file.string(), {});
-  if (std::holds_alternative<RoacSpec>(rc.controller)) o.push_back("controller.roac.metrics_window=[0.5, 1]");
+  if (std::holds_alternative<RoacSpec>(rc.controller))
+    o.push_back("controller.roac.metrics_window=[0.5, 1]");
   return o;
 }
 
@@ -74,7 +76,8 @@ Outcome RunQuadtune(const std::vector<std::string>& args, const fs::path& scratc
   return o;
 }
 
-std::vector<std::string> WithSets(std::vector<std::string> args, const std::vector<std::string>& sets) {
+std::vector<std::string> WithSets(std::vector<std::string> args,
+                                  const std::vector<std::string>& sets) {
   for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
   return args;
 }
@@ -109,7 +112,8 @@ class ShippedConfig : public ::testing::TestWithParam<std::string> {};
 TEST_P(ShippedConfig, ResolvedFormChecksResolvesToItselfAndSimulatesIdentically) {
   const fs::path config = kConfigs / (GetParam() + ".yaml");
   if (const std::string kind = SpecKind(config); !kind.empty())
-    GTEST_SKIP() << "a " << kind << " spec, resolved by the " << kind << " reader, not a run config";
+    GTEST_SKIP() << "a " << kind << " spec, resolved by the " << kind
+                 << " reader, not a run config";
   const fs::path dir = FreshDir("round_trip_" + GetParam());
   fs::create_directories(dir);
   const std::vector<std::string> sets = ShortRunOverrides(config);
@@ -127,9 +131,11 @@ TEST_P(ShippedConfig, ResolvedFormChecksResolvesToItselfAndSimulatesIdentically)
 
   // Both simulate to the same run: the same metrics, trajectory and resolved file.
   const fs::path a = dir / "from_config", b = dir / "from_resolved";
-  const Outcome run_a = RunQuadtune(WithSets({"simulate", config.string(), "--out", a.string()}, sets), dir);
+  const Outcome run_a =
+      RunQuadtune(WithSets({"simulate", config.string(), "--out", a.string()}, sets), dir);
   ASSERT_EQ(run_a.status, 0) << run_a.err;
-  const Outcome run_b = RunQuadtune(WithSets({"simulate", resolved_file.string(), "--out", b.string()}, sets), dir);
+  const Outcome run_b =
+      RunQuadtune(WithSets({"simulate", resolved_file.string(), "--out", b.string()}, sets), dir);
   ASSERT_EQ(run_b.status, 0) << run_b.err;
   EXPECT_EQ(RunMetrics(a / "metrics.json"), RunMetrics(b / "metrics.json"));
   EXPECT_EQ(ReadFile(a / "trajectory.csv"), ReadFile(b / "trajectory.csv"));
@@ -139,7 +145,9 @@ TEST_P(ShippedConfig, ResolvedFormChecksResolvesToItselfAndSimulatesIdentically)
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedConfig, ::testing::ValuesIn(ShippedConfigs()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 // ---------------------------------------------------------------------------
 // tune --resume of every shipped tuning config.
@@ -152,8 +160,8 @@ TuneArgs ShortTune(const fs::path& config, const fs::path& out) {
   args.out = out.string();
   args.overrides = ShortRunOverrides(config);
   // 6 generations of 6 particles; no stall stop, so both runs use the budget.
-  for (const char* o : {"tuning.pso.swarm_size=6", "tuning.max_evaluations=36", "tuning.pso.stall_iterations=0",
-                        "tuning.threads=1"})
+  for (const char* o : {"tuning.pso.swarm_size=6", "tuning.max_evaluations=36",
+                        "tuning.pso.stall_iterations=0", "tuning.threads=1"})
     args.overrides.push_back(o);
   args.checkpoint_every = 1;
   args.quiet = true;
@@ -167,9 +175,11 @@ TEST_P(ShippedTuningConfig, AnInterruptedTuneResumedEndsIdenticalToAnUninterrupt
   const RunConfig rc = LoadRunConfig(config.string(), {});
   if (!rc.tuning.present) GTEST_SKIP() << "no tuning: section";
   if (rc.tuning.optimizer.optimizer != "pso")
-    GTEST_SKIP() << "optimizer " << rc.tuning.optimizer.optimizer << ": only PSO writes checkpoints";
+    GTEST_SKIP() << "optimizer " << rc.tuning.optimizer.optimizer
+                 << ": only PSO writes checkpoints";
 
-  const fs::path whole = FreshDir("resume_whole_" + GetParam()), part = FreshDir("resume_part_" + GetParam());
+  const fs::path whole = FreshDir("resume_whole_" + GetParam()),
+                 part = FreshDir("resume_part_" + GetParam());
   ASSERT_EQ(RunTune(ShortTune(config, whole)), 0);
 
   // Interrupted after its third generation: the progress callback answers
@@ -180,7 +190,8 @@ TEST_P(ShippedTuningConfig, AnInterruptedTuneResumedEndsIdenticalToAnUninterrupt
   ASSERT_EQ(RunTune(interrupted), 0);
   const nlohmann::json stopped = nlohmann::json::parse(ReadFile(part / "result.json"));
   const nlohmann::json finished = nlohmann::json::parse(ReadFile(whole / "result.json"));
-  ASSERT_LT(stopped["evaluations"].get<long>(), finished["evaluations"].get<long>()) << "not interrupted";
+  ASSERT_LT(stopped["evaluations"].get<long>(), finished["evaluations"].get<long>())
+      << "not interrupted";
   ASSERT_TRUE(fs::exists(part / "checkpoint.json"));
 
   // What the interrupted run prints: quadtune tune --resume DIR.
@@ -198,7 +209,9 @@ TEST_P(ShippedTuningConfig, AnInterruptedTuneResumedEndsIdenticalToAnUninterrupt
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedTuningConfig, ::testing::ValuesIn(ShippedConfigs()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 }  // namespace
 }  // namespace quadtune::cli
