@@ -24,7 +24,7 @@
 // Inputs are bounded (docs/troubleshooting.md lists every limit): a config
 // text is at most kMaxConfigBytes and must be UTF-8 (so is a config's file
 // name and a --set value: results record them, and their JSON writer refuses
-// anything else), an `extends:` chain at most kMaxExtendsDepth files, a text
+// anything else), an `extends:` chain at most kMaxExtendsDepth bases, a text
 // at most kMaxConfigValues values nested at most kMaxConfigNesting levels.
 #pragma once
 
@@ -47,7 +47,7 @@ namespace quadtune::cli {
 inline constexpr size_t kMaxConfigBytes = 1 << 20;  // one config text (file or --set value)
 inline constexpr size_t kMaxConfigValues = 100000;  // values one text expands to (aliases included)
 inline constexpr int kMaxConfigNesting = 100;       // lists and maps inside each other
-inline constexpr int kMaxExtendsDepth = 64;         // files an extends: chain may read
+inline constexpr int kMaxExtendsDepth = 64;         // bases an extends: chain may read below the top file
 
 struct Location {
   std::string file;  // "<command line>" for --set overrides
