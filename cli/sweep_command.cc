@@ -120,12 +120,12 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
   root.Finish();
   // Every point must be a valid tuning config: check them all before running any.
   for (size_t i = 0; i < s.NumPoints(); ++i) {
-    ConfigValue point = LoadConfigFile(s.base);
-    for (const std::string& o : s.set) ApplyOverride(o, &point);
-    const std::vector<size_t> idx = PointIndices(s, i);
-    for (size_t a = 0; a < s.axes.size(); ++a) ApplyOverrideValue(s.axes[a].key, s.axes[a].values[idx[a]], &point);
-    const RunConfig rc = ReadRunConfigTree(std::move(point), s.base);
-    if (!rc.tuning.present) throw ConfigError(s.base + ": the sweep's base config has no tuning: section");
+    try {
+      if (!PointConfig(s, i, std::nullopt).tuning.present)
+        throw ConfigError(s.base + ": the sweep's base config has no tuning: section");
+    } catch (const ConfigError& e) {
+      throw ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
+    }
   }
   return s;
 }

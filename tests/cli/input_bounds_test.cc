@@ -217,7 +217,9 @@ TEST(WorkloadLimits, ARaisedLimitAdmitsWhatTheDefaultRefuses) {
   EXPECT_NE(ParseError(tune, {"tuning.pso.swarm_size=20000"}).find("limits.max_swarm_size = 10000"),
             std::string::npos);
   EXPECT_EQ(
-      ParseRunConfig(tune, "t.yaml", {"tuning.pso.swarm_size=20000", "limits.max_swarm_size=20000"})
+      ParseRunConfig(tune, "t.yaml",
+                     {"tuning.pso.swarm_size=20000", "tuning.max_evaluations=20000",
+                      "limits.max_swarm_size=20000"})
           .tuning.optimizer.pso.swarm_size,
       20000);
   EXPECT_EQ(ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"})

@@ -109,10 +109,10 @@ TEST(Refusals, TuneRefusesBeforeItMakesTheOutputFolder) {
       {"lanes", "tune " + kTune + kShort + " --lanes 3", "--lanes 3: this build supports 1"},
       {"swarm_over_budget",
        "tune " + kTune + " --quiet --set tuning.pso.swarm_size=50 --max-evals 20",
-       "tuning.max_evaluations = 20: must be >= tuning.pso.swarm_size = 50"},
+       "tuning.pso.swarm_size = 50: larger than max_evaluations = 20"},
       {"no_tuning_section", "tune " + kHover + " --quiet", "no tuning: section with gains to tune"},
       {"checkpoint_every", "tune " + kTune + kShort + " --checkpoint-every -3",
-       "--checkpoint-every -3: must be >= 0"},
+       "--checkpoint-every: must be a whole number >= 0, got '-3'"},
       {"ipopt_budget", "tune " + kTune + " --quiet --optimizer ipopt --max-evals 5",
        "tuning.max_evaluations = 5: Ipopt needs >= 2 n + 1 = 9"},
   };
@@ -157,6 +157,11 @@ TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
       "sweep.yaml", "sweep:\n  base: " + kTune +
                         "\n  set: [\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\"]\n"
                         "  axes:\n    - key: tuning.max_evaluations\n      values: [8, 3]\n");
+  // Every point fine: only the command line is wrong.
+  const std::string sweep_ok = s.Write(
+      "sweep_ok.yaml", "sweep:\n  base: " + kTune +
+                           "\n  set: [\"simulation.horizon=0.5\", \"tuning.pso.swarm_size=4\"]\n"
+                           "  axes:\n    - key: tuning.max_evaluations\n      values: [8, 4]\n");
   const std::string compare =
       s.Write("compare.yaml", "compare:\n  base: " + kTune +
                                   "\n  optimizers: [random, pso]\n  seeds: [1]\n"
@@ -167,11 +172,11 @@ TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
                                       ", gains_from: " + bad_gains + "}\n  repetitions: 1\n");
   const std::vector<Refusal> cases = {
       {"sweep_point_budget", "sweep " + sweep + " --quiet",
-       "sweep point 1: " + kTune +
-           ": tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size = 4"},
-      {"sweep_lanes", "sweep " + sweep + " --quiet --lanes 3", "--lanes 3: this build supports 1"},
+       "sweep point 1: --set tuning.pso.swarm_size: tuning.pso.swarm_size = 4: larger than "
+       "max_evaluations = 3"},
+      {"sweep_lanes", "sweep " + sweep_ok + " --quiet --lanes 3", "--lanes 3: this build supports 1"},
       {"compare_budget", "compare " + compare + " --quiet",
-       "tuning.max_evaluations = 3: must be >= tuning.pso.swarm_size"},
+       "tuning.pso.swarm_size = 20: larger than max_evaluations = 3"},
       {"compare_gains_from", "compare " + controllers + " --quiet",
        "gains_from '" + bad_gains +
            "': best.gains: expected an object of gain names and numbers, got array"},
