@@ -236,7 +236,7 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
-// Settling and overshoot measured on the recorded trajectory in the same
+// Settling and overshoot measured at every simulation step in the same
 // way for every controller (the controllers' own costs regulate different
 // outputs: ROAC phi, theta, psi and z; GAC the attitude error angle), with
 // the band of the thesis cost: relative * |step|, at least the floor.
@@ -457,7 +457,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   md << "# Controller comparison: " << source << "\n\n"
      << "Settling (response) time: the last exit from the 2 % band (relative " << band.relative << " of the step, "
      << "at least " << band.floor_position << " m or " << band.floor_angle * 180.0 / M_PI
-     << " deg), measured on the recorded trajectory in the same way for every controller; attitude = the slowest of "
+     << " deg), measured at every simulation step in the same way for every controller; attitude = the slowest of "
         "phi, theta, psi; overshoot past the reference in % of the step (the largest of the three angles). "
         "J, SIVCL, SST, SLRS: each controller's own cost (ROAC regulates z, phi, theta, psi; GAC its attitude error "
         "angle), so J compares tunings of one controller, not the two controllers. Run time: median wall time of "

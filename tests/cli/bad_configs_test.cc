@@ -27,7 +27,9 @@
 
 #include "cli/config_tree.h"
 #include "cli/run_config.h"
+#include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
+#include "tests/testing/run_quadtune.h"
 
 namespace quadtune::cli {
 namespace {
@@ -36,12 +38,9 @@ namespace fs = std::filesystem;
 
 const fs::path kCorpus = fs::path(QUADTUNE_SOURCE_DIR) / "tests" / "data" / "bad_configs";
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using quadtune::testing::Outcome;
+using quadtune::testing::ReadFile;
+using quadtune::testing::RunQuadtune;
 
 std::string RegexEscape(const std::string& text) {
   static const std::string kSpecial = R"(\^$.|?*+()[]{})";
@@ -154,10 +153,6 @@ TEST(ConfigFile, AFolderIsNotReadAsAnEmptyConfig) {
 // ---------------------------------------------------------------------------
 // The binary: exit status 2, the message on stderr, nothing written.
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
 
 fs::path Scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("quadtune_bad_" + std::to_string(::getpid()) + "_" + name);
@@ -165,20 +160,6 @@ fs::path Scratch(const std::string& name) {
   return p;
 }
 
-// Runs `quadtune ARGS` (arguments are passed to the shell as written).
-Outcome RunQuadtune(const std::string& args) {
-  const fs::path out = Scratch("stdout"), err = Scratch("stderr");
-  const std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args + " >" + out.string() + " 2>" +
-                          err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = ReadFile(out);
-  o.err = ReadFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return o;
-}
 
 std::string Quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 

@@ -11,12 +11,14 @@
 #include "cli/commands.h"
 #include "cli/compare.h"
 
+#include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
 namespace quadtune::cli {
 namespace {
 
 using quadtune::testing::FreshDir;
+using quadtune::testing::Captured;
 using quadtune::testing::ReadFile;
 
 namespace fs = std::filesystem;
@@ -60,21 +62,6 @@ TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   fs::remove_all(dir);
 }
 
-// Runs f with stdout captured, releasing the capture whatever happens (gtest
-// allows one capturer at a time); an exception is a failure, status -1.
-template <class F>
-int Captured(F f, std::string* out = nullptr) {
-  ::testing::internal::CaptureStdout();
-  int status = -1;
-  try {
-    status = f();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << e.what();
-  }
-  const std::string text = ::testing::internal::GetCapturedStdout();
-  if (out) *out = text;
-  return status;
-}
 
 fs::path WriteCompareConfig(const fs::path& dir, const std::string& tune) {
   const std::string configs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";

@@ -22,6 +22,7 @@
 #include "cli/config_tree.h"
 #include "cli/run_config.h"
 #include "tests/testing/files.h"
+#include "tests/testing/run_quadtune.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::cli {
@@ -29,7 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using quadtune::testing::FreshDir;
+using quadtune::testing::Outcome;
 using quadtune::testing::ReadFile;
+using quadtune::testing::RunQuadtune;
 
 const std::string kHover = std::string(QUADTUNE_SOURCE_DIR) + "/configs/hover.yaml";
 const std::string kTune = std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml";
@@ -263,24 +266,7 @@ TEST(GacConfig, AHugeConeAxisIsNormalisedLikeItsDirection) {
 
 // --- The command line --------------------------------------------------------
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
 
-Outcome RunQuadtune(const std::string& args) {
-  const fs::path out = FreshDir("bounds_stdout"), err = FreshDir("bounds_stderr");
-  const std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = ReadFile(out);
-  o.err = ReadFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return o;
-}
 
 TEST(CommandLine, ASetWithAnEmptyValueIsAnErrorNotTheDefault) {
   const Outcome o = RunQuadtune("check " + kHover + " --set simulation.horizon=");

@@ -13,13 +13,16 @@
 #include <vector>
 
 #include "tests/testing/files.h"
+#include "tests/testing/run_quadtune.h"
 
 namespace quadtune::cli {
 namespace {
 
 namespace fs = std::filesystem;
 using quadtune::testing::FreshDir;
+using quadtune::testing::Outcome;
 using quadtune::testing::ReadFile;
+using quadtune::testing::RunQuadtune;
 
 const std::string kConfigs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
 const std::string kTune = kConfigs + "baseline_tune.yaml";
@@ -28,26 +31,7 @@ const std::string kHover = kConfigs + "hover.yaml";
 const std::string kShort =
     " --set simulation.horizon=0.5 --set tuning.pso.swarm_size=4 --max-evals 8 --quiet";
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
 
-// Runs `quadtune ARGS` in the folder `cwd` (the shell reads ARGS as written).
-Outcome RunQuadtune(const std::string& args, const fs::path& cwd) {
-  const fs::path log = FreshDir("refusal_log");
-  fs::create_directories(log);
-  const std::string cmd = "cd '" + cwd.string() + "' && " + std::string(QUADTUNE_BINARY_DIR) +
-                          "/quadtune " + args + " >" + (log / "out").string() + " 2>" +
-                          (log / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = ReadFile(log / "out");
-  o.err = ReadFile(log / "err");
-  fs::remove_all(log);
-  return o;
-}
 
 // Everything under `dir`, as relative paths (to see that nothing appeared).
 std::vector<std::string> Listing(const fs::path& dir) {

@@ -14,6 +14,7 @@
 #include "cli/output.h"
 #include "cli/robustness.h"
 #include "cli/sweep.h"
+#include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
 namespace quadtune::cli {
@@ -21,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using quadtune::testing::FreshDir;
+using quadtune::testing::Captured;
 using quadtune::testing::ReadFile;
 
 nlohmann::json ReadJson(const fs::path& p) {
@@ -68,21 +70,6 @@ TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
   }
 }
 
-// Runs f with stdout captured, releasing the capture whatever happens (gtest
-// allows one capturer at a time); an exception is a failure, status -1.
-template <class F>
-int Captured(F f, std::string* out = nullptr) {
-  ::testing::internal::CaptureStdout();
-  int status = -1;
-  try {
-    status = f();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << e.what();
-  }
-  const std::string text = ::testing::internal::GetCapturedStdout();
-  if (out) *out = text;
-  return status;
-}
 
 // The J that `quadtune simulate` gives for the ROAC set-point config at the
 // gains of a result.json map (Lambda, Gamma1, K_D), horizon as tuned.

@@ -19,13 +19,16 @@
 #include "cli/config_tree.h"
 #include "cli/run_config.h"
 #include "tests/testing/files.h"
+#include "tests/testing/run_quadtune.h"
 
 namespace quadtune::cli {
 namespace {
 
 namespace fs = std::filesystem;
 using quadtune::testing::FreshDir;
+using quadtune::testing::Outcome;
 using quadtune::testing::ReadFile;
+using quadtune::testing::RunQuadtune;
 
 const fs::path kConfigs = fs::path(QUADTUNE_SOURCE_DIR) / "configs";
 
@@ -57,24 +60,7 @@ std::vector<std::string> ShortRunOverrides(const fs::path& file) {
   return o;
 }
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
 
-// Runs the built `quadtune` with `args` (each passed as one word).
-Outcome RunQuadtune(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune";
-  for (const std::string& a : args) cmd += " '" + a + "'";
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  cmd += " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.out = ReadFile(out);
-  o.err = ReadFile(err);
-  return o;
-}
 
 std::vector<std::string> WithSets(std::vector<std::string> args,
                                   const std::vector<std::string>& sets) {
