@@ -102,9 +102,10 @@ controller:
     lambda: [1.5364, 1.5364, 1.5364, 1.5364]
     gamma1: [1.2805, 1.2805, 1.2805, 1.2805]
     k_d: [1.2092, 1.2092, 1.2092, 1.2092]
-    gamma2: [0.5, 0.5, 0.5, 0.5]
     adapt_parameters: true
     adapt_disturbance: false
+    adaptation:
+      normalised: false
     anti_windup: true
     min_tilt_cosine: 0.2
     projection:
@@ -183,16 +184,8 @@ tuning:
     initialization: latin_hypercube
     stall_iterations: 100
     stall_relative_tolerance: 1e-12
-  nlopt:
-    local_algorithm: LN_BOBYQA
-    starts: 1
-    x_relative_tolerance: 1e-10
-    f_relative_tolerance: 1e-14
-    initial_step_fraction: 0.1
-    population: 0
-  ipopt:
-    starts: 1
-    finite_difference_relative_step: 6e-06
-    tolerance: 1e-09
-    options:
-      {}
+limits:
+  max_swarm_size: 10000
+  max_steps_per_simulation: 10000000
+  max_recorded_rows: 1000000
+  max_threads: 1024
