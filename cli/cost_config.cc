@@ -78,7 +78,7 @@ CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs, std::
 MeasurementNoise ReadMeasurementNoise(ConfigMap m) { return ReadNoise(m, true); }
 
 void ReadScenarioSampling(ConfigMap m, ScenarioSampling* s, AggregationOptions* a) {
-  s->samples = static_cast<int>(m.Integer("samples", 0, 0, 100000));
+  s->samples = static_cast<int>(m.Integer("samples", 0, 0, kMaxScenarioSamples));
   s->seed = static_cast<uint64_t>(m.Integer("seed", 1, 0));
   s->include_nominal = m.Bool("include_nominal", true);
   if (s->samples == 0 && !s->include_nominal) m.Fail("include_nominal", "must be true when samples is 0");

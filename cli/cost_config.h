@@ -27,6 +27,10 @@
 
 namespace quadtune::cli {
 
+// The most sampled scenarios a config (scenarios.samples) or `evaluate
+// --samples` may ask for: each is a whole simulation per evaluation.
+inline constexpr int kMaxScenarioSamples = 100000;
+
 // Also fills one settling band per output (positions get floor_position,
 // angles floor_angle_deg).
 CostOptions ReadCost(ConfigMap map, const std::vector<std::string>& outputs, std::vector<SettlingBand>* bands);

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/cost_config.h"
 #include "cli/evaluate.h"
 #include "cli/output.h"
 #include "cli/run_config.h"
@@ -154,6 +155,13 @@ int RunEvaluate(const EvaluateArgs& args) {
   if (args.threads && *args.threads < 1)
     throw ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
   const RunConfig rc = LoadRunConfig(args.config, args.overrides);
+  // The same workload caps as a config's (docs/troubleshooting.md, Limits).
+  if (args.threads && *args.threads > rc.limits.max_threads)
+    throw ConfigError("--threads " + std::to_string(*args.threads) + ": " +
+                      RaiseLimitHint("max_threads", rc.limits.max_threads));
+  if (args.samples > kMaxScenarioSamples)
+    throw ConfigError("--samples " + std::to_string(args.samples) + ": must be <= " +
+                      std::to_string(kMaxScenarioSamples) + " (the cap of scenarios.samples)");
   // Every refusal before the folder exists: the gains file (read again by
   // EvaluateGains, cheaply), and --out itself before the work.
   if (!args.gains.empty()) {

@@ -37,7 +37,7 @@ namespace quadtune::cli {
 //     max_swarm_size: 10000                 # tuning.pso.swarm_size
 //     max_steps_per_simulation: 10000000    # simulation.horizon / time_step
 //     max_recorded_rows: 1000000            # steps / simulation.record_every
-//     max_threads: 1024                     # tuning.threads, tune --threads
+//     max_threads: 1024                     # tuning.threads, every command's --threads
 struct WorkloadLimits {
   long max_swarm_size = 10000;
   long max_steps_per_simulation = 10000000;

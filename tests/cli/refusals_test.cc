@@ -127,6 +127,10 @@ TEST(Refusals, EvaluateRefusesAGainsFileOfTheWrongShapeNamingTheFileAndTheField)
       {"unknown_gain", "evaluate " + kTune + " --samples 1 --gains " + unknown_gain,
        "--gains '" + unknown_gain + "': best.gains.kp_zz: unknown"},
       {"threads", "evaluate " + kTune + " --samples 1 --threads 0", "--threads 0: must be >= 1"},
+      {"threads_over_limit", "evaluate " + kTune + " --samples 1 --threads 5000",
+       "--threads 5000: more than the limit limits.max_threads = 1024"},
+      {"samples_over_cap", "evaluate " + kTune + " --samples 200000",
+       "--samples 200000: must be <= 100000"},
   };
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.name);
