@@ -12,6 +12,7 @@
 
 #include "cli/output.h"
 #include "tests/testing/files.h"
+#include "tests/testing/sanitizers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -112,6 +113,8 @@ TEST(Resume, AnInterruptedTuneResumedEndsIdenticalToAnUninterruptedOne) {
 // (8 MiB of stack each): the tune must end with a message, not hang in the
 // thread pool's constructor. `timeout` turns a hang into a failure.
 TEST(Threads, AThreadTheSystemRefusesEndsTheRunWithAMessage) {
+  if (quadtune::testing::kAddressSanitizer)
+    GTEST_SKIP() << "AddressSanitizer cannot run under an address-space limit";
   const fs::path dir = FreshDir("threads_refused"), err = FreshDir("threads_refused_err");
   const std::string cmd = "ulimit -v 2097152 && exec timeout -s KILL 120 " +
                           std::string(QUADTUNE_BINARY_DIR) + "/quadtune tune " +

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tests/optim/expect_throw.h"
+#include "tests/testing/sanitizers.h"
 
 namespace quadtune::optim {
 namespace {
@@ -81,6 +82,8 @@ TEST(ThreadPool, RejectsFewerThanOneThread) {
 // terminate. In a child process, so the limit binds only there, with a
 // deadline so that a hang fails the test instead of stopping the suite.
 TEST(ThreadPool, AThreadTheSystemRefusesIsAnErrorNotADeadlock) {
+  if (quadtune::testing::kAddressSanitizer)
+    GTEST_SKIP() << "AddressSanitizer cannot run under an address-space limit";
   long pages = 0;
   std::ifstream("/proc/self/statm") >> pages;  // the address space in use now
   ASSERT_GT(pages, 0);
