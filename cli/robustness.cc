@@ -137,7 +137,10 @@ std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, i
   }
   std::stable_sort(pool.begin(), pool.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Eigen::VectorXd> out;
-  for (const auto& [c, x] : pool) {
+  // Not a structured binding: clang 14 (the fuzzer's compiler) cannot
+  // capture one in a lambda.
+  for (const auto& entry : pool) {
+    const Eigen::VectorXd& x = entry.second;
     if (static_cast<int>(out.size()) >= count) break;
     if (std::any_of(out.begin(), out.end(), [&](const Eigen::VectorXd& y) { return y == x; })) continue;
     out.push_back(x);
