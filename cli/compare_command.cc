@@ -59,6 +59,20 @@ struct Run {
   std::vector<std::string> at_bound;             // gains at a bound of the box
 };
 
+// The --set list of one tuning run of a comparison: the comparison's own
+// overrides, then its optimiser, seed, budget and cost (swarm 0: the config's).
+std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::string& optimizer, double seed,
+                                         long budget, const std::string& cost_kind, long swarm,
+                                         const std::optional<int>& threads) {
+  o.push_back("tuning.optimizer=" + optimizer);
+  o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
+  o.push_back("tuning.max_evaluations=" + std::to_string(budget));
+  o.push_back("tuning.cost_kind=" + cost_kind);
+  if (swarm > 0) o.push_back("tuning.pso.swarm_size=" + std::to_string(swarm));
+  if (threads) o.push_back("tuning.threads=" + std::to_string(*threads));
+  return o;
+}
+
 // `prepare` makes the output folder; it is called once every run's config has
 // been loaded and checked, so that a refusal leaves nothing behind.
 using PrepareDir = std::function<fs::path()>;
@@ -90,13 +104,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   std::vector<RunConfig> configs;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
-      std::vector<std::string> o = set;
-      o.push_back("tuning.optimizer=" + optimizer);
-      o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
-      o.push_back("tuning.max_evaluations=" + std::to_string(budget));
-      o.push_back("tuning.cost_kind=" + cost_kind);
-      if (args.threads) o.push_back("tuning.threads=" + std::to_string(*args.threads));
-      configs.push_back(LoadRunConfig(base, o));
+      configs.push_back(
+          LoadRunConfig(base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
       ValidateTuning(configs.back(), targs);
     }
   }
@@ -482,14 +491,8 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   std::vector<std::vector<RunConfig>> tune_configs(entries.size());
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {
-      std::vector<std::string> o = set;
-      o.push_back("tuning.optimizer=" + optimizer);
-      o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
-      o.push_back("tuning.max_evaluations=" + std::to_string(budget));
-      o.push_back("tuning.cost_kind=" + cost_kind);
-      if (swarm > 0) o.push_back("tuning.pso.swarm_size=" + std::to_string(swarm));
-      if (args.threads) o.push_back("tuning.threads=" + std::to_string(*args.threads));
-      tune_configs[i].push_back(LoadRunConfig(entries[i].config, o));
+      tune_configs[i].push_back(LoadRunConfig(
+          entries[i].config, TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
       ValidateTuning(tune_configs[i].back(), targs);
     }
   }
