@@ -110,8 +110,10 @@ double FlopsPerStep(const Scenario& scenario, const Plant& plant, const Controll
   SimulationOptions options = scenario.simulation;
   options.record_every = 0;
   counting::g_flops = 0;
-  const auto results = SimulateLanes(plant, controller, scenario.references, scenario.initial, options, scenario.measurement);
-  if (results[0].diverged) throw std::runtime_error("flop_count: the run diverged; the count would be short");
+  const auto results = SimulateLanes(plant, controller, scenario.references, scenario.initial,
+                                     options, scenario.measurement);
+  if (results[0].diverged)
+    throw std::runtime_error("flop_count: the run diverged; the count would be short");
   return static_cast<double>(counting::g_flops) / static_cast<double>(results[0].steps);
 }
 
@@ -148,7 +150,8 @@ double GacFlops(const cli::RunConfig& rc) {
   g.c = resolved.c;
   g.k_Delta = resolved.k_Delta;
   const GacController<Counted> controller(s.model, g, settings);
-  return FlopsPerStep(s, RigidBodyPlant(s.plant, s.schedule, s.disturbance, spec.rigid_body), controller);
+  return FlopsPerStep(s, RigidBodyPlant(s.plant, s.schedule, s.disturbance, spec.rigid_body),
+                      controller);
 }
 
 }  // namespace
@@ -158,8 +161,10 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : std::string(QUADTUNE_SOURCE_DIR) + "/configs";
   try {
     const std::vector<std::string> horizon = {"simulation.horizon=1.0"};
-    const double roac = quadtune::RoacFlops(quadtune::cli::LoadRunConfig(dir + "/roac_setpoint.yaml", horizon));
-    const double gac = quadtune::GacFlops(quadtune::cli::LoadRunConfig(dir + "/gac_tune.yaml", horizon));
+    const double roac =
+        quadtune::RoacFlops(quadtune::cli::LoadRunConfig(dir + "/roac_setpoint.yaml", horizon));
+    const double gac =
+        quadtune::GacFlops(quadtune::cli::LoadRunConfig(dir + "/gac_tune.yaml", horizon));
     std::cout << "{\"roac\": " << roac << ", \"gac\": " << gac << "}\n";
     return 0;
   } catch (const std::exception& e) {

@@ -16,6 +16,9 @@
 //     swarm to quadtune's batch evaluator (lanes and threads): pagmo's
 //     optimiser with quadtune's engine, which isolates the optimiser's cost
 //     (pagmo_batch_ratio).
+#include <chrono>
+#include <iomanip>
+#include <iostream>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/batch_evaluators/member_bfe.hpp>
@@ -23,10 +26,6 @@
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
-
-#include <chrono>
-#include <iomanip>
-#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -53,7 +52,8 @@ std::pair<pagmo::vector_double, pagmo::vector_double> Bounds() {
 // One candidate at a time (natural units), as a pagmo user would write it.
 struct ScalarUdp {
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+    const Eigen::VectorXd v =
+        Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
     return {g_problem->Evaluate(v).cost};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return Bounds(); }
@@ -68,7 +68,8 @@ struct BatchUdp : ScalarUdp {
     for (size_t i = 0; i < dvs.size(); i += n)
       xs.push_back(Eigen::Map<const Eigen::VectorXd>(dvs.data() + i, static_cast<Eigen::Index>(n)));
     std::vector<quadtune::optim::Evaluation> out(xs.size());
-    static quadtune::optim::ThreadPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    static quadtune::optim::ThreadPool pool(
+        static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
     quadtune::optim::EvaluateOptions options;
     options.pool = &pool;
     g_problem->EvaluateBatch(xs, out, options);
@@ -87,9 +88,11 @@ template <class Udp, class Bfe>
 PagmoRun RunPagmo(int particles, int generations) {
   const auto start = Clock::now();
   pagmo::problem prob{Udp{}};
-  pagmo::pso_gen pso(static_cast<unsigned>(generations - 1), 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, false, 1u);
+  pagmo::pso_gen pso(static_cast<unsigned>(generations - 1), 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u,
+                     false, 1u);
   pso.set_bfe(pagmo::bfe{Bfe{}});
-  pagmo::population pop{prob, pagmo::bfe{Bfe{}}, static_cast<pagmo::population::size_type>(particles), 1u};
+  pagmo::population pop{prob, pagmo::bfe{Bfe{}},
+                        static_cast<pagmo::population::size_type>(particles), 1u};
   pop = pagmo::algorithm{pso}.evolve(pop);
   PagmoRun r;
   r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -120,12 +123,15 @@ int main(int argc, char** argv) {
     const PagmoRun scalar = RunPagmo<ScalarUdp, pagmo::thread_bfe>(particles, generations);
     const PagmoRun batch = RunPagmo<BatchUdp, pagmo::member_bfe>(particles, generations);
 
-    std::cout << std::setprecision(6) << "{\"particles\": " << particles << ", \"generations\": " << generations
-              << ", \"threads\": " << ours.threads << ", \"quadtune_s\": " << ours.wall_s
-              << ", \"quadtune_evaluations\": " << ours.evaluations << ", \"quadtune_best_J\": " << ours.best_J
-              << ", \"pagmo_s\": " << scalar.seconds << ", \"pagmo_evaluations\": " << scalar.evaluations
+    std::cout << std::setprecision(6) << "{\"particles\": " << particles
+              << ", \"generations\": " << generations << ", \"threads\": " << ours.threads
+              << ", \"quadtune_s\": " << ours.wall_s
+              << ", \"quadtune_evaluations\": " << ours.evaluations
+              << ", \"quadtune_best_J\": " << ours.best_J << ", \"pagmo_s\": " << scalar.seconds
+              << ", \"pagmo_evaluations\": " << scalar.evaluations
               << ", \"pagmo_best_J\": " << scalar.best << ", \"pagmo_batch_s\": " << batch.seconds
-              << ", \"pagmo_batch_evaluations\": " << batch.evaluations << ", \"pagmo_batch_best_J\": " << batch.best
+              << ", \"pagmo_batch_evaluations\": " << batch.evaluations
+              << ", \"pagmo_batch_best_J\": " << batch.best
               << ", \"pagmo_ratio\": " << scalar.seconds / ours.wall_s
               << ", \"pagmo_batch_ratio\": " << batch.seconds / ours.wall_s << "}\n";
     return 0;

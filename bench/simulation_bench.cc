@@ -22,8 +22,9 @@ const cli::RunConfig& Config(const std::string& name) {
   for (const auto& [n, rc] : cache)
     if (n == name) return rc;
   // 2 s horizons: long enough for a steady per-step cost, short enough to repeat.
-  cache.emplace_back(name, cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name,
-                                              {"simulation.horizon=2.0", "simulation.record_every=0"}));
+  cache.emplace_back(name,
+                     cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name,
+                                        {"simulation.horizon=2.0", "simulation.record_every=0"}));
   return cache.back().second;
 }
 
@@ -31,7 +32,8 @@ std::vector<ControllerSpec> Specs(const cli::RunConfig& rc, int n) {
   std::vector<ControllerSpec> specs;
   for (int i = 0; i < n; ++i) {
     ControllerSpec s = rc.controller;
-    for (const TunedGain& g : rc.tuning.gains) SetGain(&s, g.name, GetGain(rc.controller, g.name) * (1.0 + 0.01 * i));
+    for (const TunedGain& g : rc.tuning.gains)
+      SetGain(&s, g.name, GetGain(rc.controller, g.name) * (1.0 + 0.01 * i));
     specs.push_back(s);
   }
   return specs;
@@ -51,9 +53,11 @@ void Steps(benchmark::State& state, const char* config) {
   double steps = 0.0;
   for (auto _ : state) {
     if (lanes == 1) {
-      steps += static_cast<double>(SimulateScenario(rc.scenario, specs[0], rc.scenario.simulation).steps);
+      steps += static_cast<double>(
+          SimulateScenario(rc.scenario, specs[0], rc.scenario.simulation).steps);
     } else {
-      for (const SimulationResult& r : SimulateScenarioLanes(rc.scenario, pack, rc.scenario.simulation, lanes))
+      for (const SimulationResult& r :
+           SimulateScenarioLanes(rc.scenario, pack, rc.scenario.simulation, lanes))
         steps += static_cast<double>(r.steps);
     }
   }
@@ -67,7 +71,8 @@ BENCHMARK(GacSteps)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecon
 // A 30-particle batch; range(0) = threads. Reports evaluations per second.
 void RoacCostEvaluations(benchmark::State& state) {
   const cli::RunConfig& rc = Config("roac_setpoint.yaml");
-  const CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+  const CostEvaluator evaluator =
+      CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   const std::vector<ControllerSpec> specs = Specs(rc, 30);
   std::vector<AggregatedCost> out(specs.size());
   optim::ThreadPool pool(static_cast<int>(state.range(0)));

@@ -42,7 +42,9 @@ namespace quadtune::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 std::string FindConfigDir(const std::string& given) {
   if (!given.empty()) return given;
@@ -81,7 +83,8 @@ std::vector<ControllerSpec> Swarm(const RunConfig& rc, int n, double lo, double 
   std::vector<ControllerSpec> specs;
   for (int i = 0; i < n; ++i) {
     ControllerSpec s = rc.controller;
-    for (const TunedGain& g : rc.tuning.gains) SetGain(&s, g.name, GetGain(rc.controller, g.name) * std::exp(u(rng)));
+    for (const TunedGain& g : rc.tuning.gains)
+      SetGain(&s, g.name, GetGain(rc.controller, g.name) * std::exp(u(rng)));
     specs.push_back(s);
   }
   return specs;
@@ -98,20 +101,23 @@ StepTimes TimeSteps(const RunConfig& rc, int lanes, double budget_s) {
   options.record_every = 0;
   const std::vector<ControllerSpec> specs = Swarm(rc, lanes, 0.98, 1.02, 3);
   StepTimes t;
-  t.scalar_ns = 1e9 * SecondsPerUnit(budget_s, [&] {
-    return static_cast<double>(SimulateScenario(rc.scenario, specs[0], options).steps);
-  });
+  t.scalar_ns =
+      1e9 * SecondsPerUnit(budget_s, [&] {
+        return static_cast<double>(SimulateScenario(rc.scenario, specs[0], options).steps);
+      });
   if (lanes == 1) {
     t.lane_ns = t.scalar_ns;
     return t;
   }
   std::vector<const ControllerSpec*> pack;
   for (const ControllerSpec& s : specs) pack.push_back(&s);
-  t.lane_ns = 1e9 * SecondsPerUnit(budget_s, [&] {
-    double steps = 0.0;
-    for (const SimulationResult& r : SimulateScenarioLanes(rc.scenario, pack, options, lanes)) steps += r.steps;
-    return steps;
-  });
+  t.lane_ns =
+      1e9 * SecondsPerUnit(budget_s, [&] {
+        double steps = 0.0;
+        for (const SimulationResult& r : SimulateScenarioLanes(rc.scenario, pack, options, lanes))
+          steps += r.steps;
+        return steps;
+      });
   return t;
 }
 
@@ -138,7 +144,8 @@ bool CaptureChild(const std::function<int(int)>& child, std::string* text) {
   close(fd[1]);
   text->clear();
   char buffer[512];
-  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;) text->append(buffer, static_cast<size_t>(n));
+  for (ssize_t n; (n = read(fd[0], buffer, sizeof buffer)) > 0;)
+    text->append(buffer, static_cast<size_t>(n));
   close(fd[0]);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -176,9 +183,11 @@ struct CvodeFigures {
   bool matched = false;  // CVODE reached RK4's accuracy within the tolerances tried
 };
 
-double FinalStateError(const SimulationResult& a, const SimulationResult& reference, int plant_states) {
+double FinalStateError(const SimulationResult& a, const SimulationResult& reference,
+                       int plant_states) {
   double e = 0.0;
-  for (int i = 0; i < plant_states; ++i) e = std::max(e, std::fabs(a.final_state[i] - reference.final_state[i]));
+  for (int i = 0; i < plant_states; ++i)
+    e = std::max(e, std::fabs(a.final_state[i] - reference.final_state[i]));
   return e;
 }
 
@@ -194,19 +203,22 @@ CvodeFigures CompareCvode(const RunConfig& rc, double budget_s) {
   constexpr int kPlantStates = 22;  // the full plant: p v R Omega w
   CvodeFigures f;
   f.rk4_error = FinalStateError(SimulateScenario(s, rc.controller, rk4), reference, kPlantStates);
-  f.rk4_s = SecondsPerUnit(budget_s, [&] { return SimulateScenario(s, rc.controller, rk4).diverged ? 1.0 : 1.0; });
+  f.rk4_s = SecondsPerUnit(
+      budget_s, [&] { return SimulateScenario(s, rc.controller, rk4).diverged ? 1.0 : 1.0; });
   SimulationOptions cv = rk4;
   cv.integrator = IntegratorKind::kCvode;
   cv.time_step = 10.0 * rk4.time_step;  // output interval: CVODE chooses its own steps in between
   for (double rtol = 1e-4; rtol >= 1e-13; rtol /= 10.0) {
     cv.cvode.relative_tolerance = rtol;
     cv.cvode.absolute_tolerance = rtol * 1e-2;
-    f.cvode_error = FinalStateError(SimulateScenario(s, rc.controller, cv), reference, kPlantStates);
+    f.cvode_error =
+        FinalStateError(SimulateScenario(s, rc.controller, cv), reference, kPlantStates);
     f.relative_tolerance = rtol;
     f.matched = f.cvode_error <= f.rk4_error;
     if (f.matched) break;
   }
-  f.cvode_s = SecondsPerUnit(budget_s, [&] { return SimulateScenario(s, rc.controller, cv).diverged ? 1.0 : 1.0; });
+  f.cvode_s = SecondsPerUnit(
+      budget_s, [&] { return SimulateScenario(s, rc.controller, cv).diverged ? 1.0 : 1.0; });
   return f;
 }
 
@@ -262,7 +274,8 @@ double CpuMegahertz() {
 int RunBench(const BenchArgs& args) {
   const std::string dir = FindConfigDir(args.config_dir);
   const int lanes = args.lanes ? *args.lanes : NativeLaneWidth();
-  if (!IsSupportedLaneWidth(lanes)) DispatchLaneWidth(lanes, []<int W>() {});  // throws, naming the widths
+  if (!IsSupportedLaneWidth(lanes))
+    DispatchLaneWidth(lanes, []<int W>() {});  // throws, naming the widths
   const bool quick = args.quick;
   const double budget = quick ? 0.05 : 0.5;
   const std::string horizon = quick ? "simulation.horizon=1.0" : "simulation.horizon=10.0";
@@ -277,7 +290,8 @@ int RunBench(const BenchArgs& args) {
 
   // 1. The reference tuning first, in a child, while this process is small.
   std::vector<std::string> tune_overrides = {horizon};
-  if (quick) tune_overrides.push_back("tuning.max_evaluations=150");  // 30 particles x 5 generations
+  if (quick)
+    tune_overrides.push_back("tuning.max_evaluations=150");  // 30 particles x 5 generations
   const RunConfig roac = LoadRunConfig(dir + "/roac_setpoint.yaml", tune_overrides);
   const TuningFigures tuning = ReferenceTuningInChild(roac, lanes);
 
@@ -287,7 +301,8 @@ int RunBench(const BenchArgs& args) {
   const StepTimes gac_steps = TimeSteps(gac, lanes, budget);
 
   // 3. Cost evaluations per second of a 30-particle batch at 1 and 2 threads.
-  CostEvaluator evaluator = CostEvaluator::FromSampling(roac.scenario, roac.sampling, roac.cost, roac.aggregation);
+  CostEvaluator evaluator =
+      CostEvaluator::FromSampling(roac.scenario, roac.sampling, roac.cost, roac.aggregation);
   evaluator.set_lanes(lanes);
   const std::vector<ControllerSpec> swarm = Swarm(roac, 30, 0.7, 1.4, 5);
   // The machines are shared: 1 and 2 threads take turns, and each keeps
@@ -307,7 +322,8 @@ int RunBench(const BenchArgs& args) {
   const double evals_per_s[2] = {swarm.size() / best_s[0], swarm.size() / best_s[1]};
 
   // 4. RK4 against CVODE on a smooth loop (the baseline's set point).
-  const RunConfig smooth = LoadRunConfig(dir + "/baseline_tune.yaml", {quick ? "simulation.horizon=1.0" : "simulation.horizon=5.0"});
+  const RunConfig smooth = LoadRunConfig(
+      dir + "/baseline_tune.yaml", {quick ? "simulation.horizon=1.0" : "simulation.horizon=5.0"});
   const CvodeFigures cvode = CompareCvode(smooth, budget);
 
   j["ns_per_step"] = {{"roac_scalar", roac_steps.scalar_ns},
@@ -318,7 +334,9 @@ int RunBench(const BenchArgs& args) {
                        {"gac", gac_steps.scalar_ns / gac_steps.lane_ns}};
   j["evals_per_s"] = {{"threads_1", evals_per_s[0]}, {"threads_2", evals_per_s[1]}};
   j["thread_scaling"] = evals_per_s[1] / evals_per_s[0];
-  j["pso_overhead_fraction"] = tuning.wall_s > 0.0 ? std::max(0.0, tuning.wall_s - tuning.evaluation_s) / tuning.wall_s : 0.0;
+  j["pso_overhead_fraction"] =
+      tuning.wall_s > 0.0 ? std::max(0.0, tuning.wall_s - tuning.evaluation_s) / tuning.wall_s
+                          : 0.0;
   j["default_tune_wall_s"] = tuning.wall_s;
   j["default_tune_peak_rss_mib"] = tuning.peak_rss_mib;
   j["default_tune"] = {{"config", dir + "/roac_setpoint.yaml"},
@@ -337,7 +355,8 @@ int RunBench(const BenchArgs& args) {
   std::string pagmo_why, flops_why;
   std::vector<std::string> pagmo_args = {dir + "/roac_setpoint.yaml"};
   pagmo_args.insert(pagmo_args.end(), tune_overrides.begin(), tune_overrides.end());
-  nlohmann::ordered_json pagmo = RunHelperProgram("pagmo_bench", args.pagmo, pagmo_args, &pagmo_why);
+  nlohmann::ordered_json pagmo =
+      RunHelperProgram("pagmo_bench", args.pagmo, pagmo_args, &pagmo_why);
   if (pagmo.is_null() && args.pagmo.empty()) pagmo_why += " (install libpagmo-dev and rebuild)";
 
   // 5. Flops per step, counted (bench/flop_count), against the peak: the
@@ -351,37 +370,41 @@ int RunBench(const BenchArgs& args) {
     const double gac_gflops = flops["gac"].get<double>() / gac_steps.lane_ns;
     j["flops_per_step"] = {{"roac", flops["roac"]}, {"gac", flops["gac"]}};
     j["gflops_per_core"] = {{"roac", roac_gflops}, {"gac", gac_gflops}};
-    j["peak_gflops_per_core"] = peak_gflops > 0.0 ? nlohmann::ordered_json(peak_gflops) : nlohmann::ordered_json();
-    j["peak_fraction"] = peak_gflops > 0.0 ? nlohmann::ordered_json{{"roac", roac_gflops / peak_gflops},
-                                                                     {"gac", gac_gflops / peak_gflops}}
-                                           : nlohmann::ordered_json();
+    j["peak_gflops_per_core"] =
+        peak_gflops > 0.0 ? nlohmann::ordered_json(peak_gflops) : nlohmann::ordered_json();
+    j["peak_fraction"] = peak_gflops > 0.0
+                             ? nlohmann::ordered_json{{"roac", roac_gflops / peak_gflops},
+                                                      {"gac", gac_gflops / peak_gflops}}
+                             : nlohmann::ordered_json();
   } else {
     j["flops_per_step"] = nullptr;
   }
   j["pagmo_ratio"] = pagmo.is_null() ? nlohmann::ordered_json() : pagmo["pagmo_ratio"];
   j["pagmo"] = pagmo;
 
-  std::cout << std::setprecision(4) << "quadtune bench" << (quick ? " --quick" : "") << " on " << CpuModel() << " ("
-            << std::thread::hardware_concurrency() << " cores, " << InstructionSetName() << ", " << lanes
-            << " lanes)\n"
-            << "  ns/step   ROAC scalar " << roac_steps.scalar_ns << ", per lane " << roac_steps.lane_ns << " (x"
-            << roac_steps.scalar_ns / roac_steps.lane_ns << ")\n"
-            << "            GAC  scalar " << gac_steps.scalar_ns << ", per lane " << gac_steps.lane_ns << " (x"
-            << gac_steps.scalar_ns / gac_steps.lane_ns << ")\n"
-            << "  evals/s   1 thread " << evals_per_s[0] << ", 2 threads " << evals_per_s[1] << " (x"
-            << evals_per_s[1] / evals_per_s[0] << ")\n"
-            << "  tuning    " << tuning.evaluations << " evaluations in " << tuning.wall_s << " s on " << tuning.threads
-            << " threads, peak RSS " << tuning.peak_rss_mib << " MiB, PSO bookkeeping "
-            << 100.0 * j["pso_overhead_fraction"].get<double>() << " %\n"
+  std::cout << std::setprecision(4) << "quadtune bench" << (quick ? " --quick" : "") << " on "
+            << CpuModel() << " (" << std::thread::hardware_concurrency() << " cores, "
+            << InstructionSetName() << ", " << lanes << " lanes)\n"
+            << "  ns/step   ROAC scalar " << roac_steps.scalar_ns << ", per lane "
+            << roac_steps.lane_ns << " (x" << roac_steps.scalar_ns / roac_steps.lane_ns << ")\n"
+            << "            GAC  scalar " << gac_steps.scalar_ns << ", per lane "
+            << gac_steps.lane_ns << " (x" << gac_steps.scalar_ns / gac_steps.lane_ns << ")\n"
+            << "  evals/s   1 thread " << evals_per_s[0] << ", 2 threads " << evals_per_s[1]
+            << " (x" << evals_per_s[1] / evals_per_s[0] << ")\n"
+            << "  tuning    " << tuning.evaluations << " evaluations in " << tuning.wall_s
+            << " s on " << tuning.threads << " threads, peak RSS " << tuning.peak_rss_mib
+            << " MiB, PSO bookkeeping " << 100.0 * j["pso_overhead_fraction"].get<double>()
+            << " %\n"
             << "  CVODE/RK4 time at equal accuracy " << cvode.cvode_s / cvode.rk4_s << " (rtol "
-            << cvode.relative_tolerance << (cvode.matched ? "" : ", RK4's accuracy not reached") << ")\n"
+            << cvode.relative_tolerance << (cvode.matched ? "" : ", RK4's accuracy not reached")
+            << ")\n"
             << "  flops     ";
   if (flops.is_null()) {
     std::cout << flops_why << "\n";
   } else {
-    std::cout << "per step ROAC " << flops["roac"].get<double>() << ", GAC " << flops["gac"].get<double>() << ": "
-              << j["gflops_per_core"]["roac"].get<double>() << " and " << j["gflops_per_core"]["gac"].get<double>()
-              << " GFLOP/s per core";
+    std::cout << "per step ROAC " << flops["roac"].get<double>() << ", GAC "
+              << flops["gac"].get<double>() << ": " << j["gflops_per_core"]["roac"].get<double>()
+              << " and " << j["gflops_per_core"]["gac"].get<double>() << " GFLOP/s per core";
     if (peak_gflops > 0.0)
       std::cout << ", " << 100.0 * j["peak_fraction"]["roac"].get<double>() << " % and "
                 << 100.0 * j["peak_fraction"]["gac"].get<double>() << " % of the " << peak_gflops
@@ -392,10 +415,12 @@ int RunBench(const BenchArgs& args) {
   if (pagmo.is_null()) {
     std::cout << pagmo_why << " (pagmo_ratio: null)\n";
   } else {
-    std::cout << "pso_gen + thread_bfe " << pagmo["pagmo_s"].get<double>() << " s, + member_bfe on quadtune's batches "
-              << pagmo["pagmo_batch_s"].get<double>() << " s, quadtune " << pagmo["quadtune_s"].get<double>()
-              << " s for " << pagmo["quadtune_evaluations"].get<long>() << " evaluations each (pagmo/quadtune x"
-              << pagmo["pagmo_ratio"].get<double>() << ", batched x" << pagmo["pagmo_batch_ratio"].get<double>() << ")\n";
+    std::cout << "pso_gen + thread_bfe " << pagmo["pagmo_s"].get<double>()
+              << " s, + member_bfe on quadtune's batches " << pagmo["pagmo_batch_s"].get<double>()
+              << " s, quadtune " << pagmo["quadtune_s"].get<double>() << " s for "
+              << pagmo["quadtune_evaluations"].get<long>() << " evaluations each (pagmo/quadtune x"
+              << pagmo["pagmo_ratio"].get<double>() << ", batched x"
+              << pagmo["pagmo_batch_ratio"].get<double>() << ")\n";
   }
   if (!args.json.empty()) {
     WriteFileAtomic(args.json, j.dump(2) + "\n");

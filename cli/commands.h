@@ -3,10 +3,9 @@
 // internal failure (exit 1).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,8 +58,9 @@ struct BenchArgs {
   bool quick = false;        // shortened horizons and tuning: seconds, not minutes
   std::string json;          // write the figures here too
   std::optional<int> lanes;  // SIMD lanes (default: the widest)
-  std::string config_dir;    // where roac_setpoint.yaml etc. live (default: ./configs or the source tree's)
-  std::string pagmo;         // bench/pagmo_bench (default: next to this executable's build tree)
+  std::string
+      config_dir;  // where roac_setpoint.yaml etc. live (default: ./configs or the source tree's)
+  std::string pagmo;  // bench/pagmo_bench (default: next to this executable's build tree)
 };
 int RunBench(const BenchArgs& args);
 
@@ -85,8 +85,8 @@ struct TuneOutcome {
 };
 // `checkpoint_path` (may be empty) receives PSO checkpoints; `resume_from`
 // continues a run. outcome.interrupted is set when a signal stopped it.
-TuneOutcome RunTuning(const RunConfig& rc, const TuneArgs& args, const std::filesystem::path& checkpoint_path = {},
+TuneOutcome RunTuning(const RunConfig& rc, const TuneArgs& args,
+                      const std::filesystem::path& checkpoint_path = {},
                       const std::optional<optim::PsoState>& resume_from = std::nullopt);
-
 
 }  // namespace quadtune::cli

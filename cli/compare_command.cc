@@ -1,5 +1,4 @@
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,8 +16,8 @@
 #include "cli/output.h"
 #include "cli/run_config.h"
 #include "problems/gains.h"
-#include "problems/tuning_problem.h"
 #include "problems/simulate_scenario.h"
+#include "problems/tuning_problem.h"
 
 namespace quadtune::cli {
 namespace {
@@ -61,9 +60,9 @@ struct Run {
 
 // The --set list of one tuning run of a comparison: the comparison's own
 // overrides, then its optimiser, seed, budget and cost (swarm 0: the config's).
-std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::string& optimizer, double seed,
-                                         long budget, const std::string& cost_kind, long swarm,
-                                         const std::optional<int>& threads) {
+std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::string& optimizer,
+                                         double seed, long budget, const std::string& cost_kind,
+                                         long swarm, const std::optional<int>& threads) {
   o.push_back("tuning.optimizer=" + optimizer);
   o.push_back("tuning.seed=" + std::to_string(static_cast<long>(seed)));
   o.push_back("tuning.max_evaluations=" + std::to_string(budget));
@@ -82,7 +81,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   const std::string base = (fs::path(source).parent_path() / m.String("base", "")).string();
   if (!fs::exists(base)) m.Fail("base", "names a file that does not exist: " + base);
   std::vector<std::string> optimizers;
-  if (const ConfigValue* v = m.Raw("optimizers"); v != nullptr && v->kind == ConfigValue::Kind::kSequence) {
+  if (const ConfigValue* v = m.Raw("optimizers");
+      v != nullptr && v->kind == ConfigValue::Kind::kSequence) {
     for (const ConfigValue& o : v->sequence) optimizers.push_back(o.scalar);
   }
   if (optimizers.empty()) m.Fail("optimizers", "must list at least one optimiser");
@@ -104,8 +104,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   std::vector<RunConfig> configs;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
-      configs.push_back(
-          LoadRunConfig(base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
+      configs.push_back(LoadRunConfig(
+          base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
       ValidateTuning(configs.back(), targs);
     }
   }
@@ -119,7 +119,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
       const RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
-      const fs::path run_dir = dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
+      const fs::path run_dir =
+          dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
       fs::create_directories(run_dir);
       WriteFileAtomic(run_dir / "result.json", out.json.dump(2) + "\n");
       WriteFileAtomic(run_dir / "history.csv", out.history_csv);
@@ -151,14 +152,17 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   };
 
   std::ostringstream csv, md, profile;
-  csv << "optimizer,runs,median_J,min_J,max_J,median_ci_low,median_ci_high,reached_target,median_evals_to_target,"
+  csv << "optimizer,runs,median_J,min_J,max_J,median_ci_low,median_ci_high,reached_target,median_"
+         "evals_to_target,"
          "median_wall_time_s,min_constraint_margin,runs_at_bound\n";
   md << "# Optimiser comparison: " << source << "\n\n"
      << "Budget " << budget << " evaluations per run, " << seeds.size() << " seeds, " << cost_kind
      << " cost. Target J = " << Short(target) << " (best J of any run " << Short(best_any) << " + "
-     << target_relative * 100 << " %). NLopt evaluates one point at a time (serially), so its wall times are not"
+     << target_relative * 100
+     << " %). NLopt evaluates one point at a time (serially), so its wall times are not"
      << " comparable with the batch-parallel PSO and Ipopt gradients.\n\n"
-     << "| optimizer | runs | median J [95 % CI] | min J | max J | reached target | median evals to target | median wall s | min margin | runs at a bound |\n"
+     << "| optimizer | runs | median J [95 % CI] | min J | max J | reached target | median evals "
+        "to target | median wall s | min margin | runs at a bound |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   bool any_at_bound = false;
   for (const std::string& optimizer : optimizers) {
@@ -173,7 +177,8 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
       if (!std::isnan(r.margin)) margins.push_back(r.margin);
       if (!r.at_bound.empty()) ++bounded;
       for (const std::string& b : r.at_bound)
-        if (std::find(bound_names.begin(), bound_names.end(), b) == bound_names.end()) bound_names.push_back(b);
+        if (std::find(bound_names.begin(), bound_names.end(), b) == bound_names.end())
+          bound_names.push_back(b);
       const double e = evals_to_target(r);
       if (!std::isnan(e)) ++reached, evals.push_back(e);
     }
@@ -182,18 +187,21 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
     const double mn = bests.empty() ? NAN : *std::min_element(bests.begin(), bests.end());
     const double mx = bests.empty() ? NAN : *std::max_element(bests.begin(), bests.end());
     const double margin = margins.empty() ? NAN : *std::min_element(margins.begin(), margins.end());
-    csv << optimizer << "," << count << "," << CsvNumber(med) << "," << CsvNumber(mn) << "," << CsvNumber(mx) << ","
-        << CsvNumber(lo) << "," << CsvNumber(hi) << "," << reached << "," << CsvNumber(Median(evals)) << ","
-        << CsvNumber(Median(walls)) << "," << CsvNumber(margin) << "," << bounded << "\n";
+    csv << optimizer << "," << count << "," << CsvNumber(med) << "," << CsvNumber(mn) << ","
+        << CsvNumber(mx) << "," << CsvNumber(lo) << "," << CsvNumber(hi) << "," << reached << ","
+        << CsvNumber(Median(evals)) << "," << CsvNumber(Median(walls)) << "," << CsvNumber(margin)
+        << "," << bounded << "\n";
     std::string bounds = std::to_string(bounded) + "/" + std::to_string(count);
     for (size_t b = 0; b < bound_names.size(); ++b) bounds += (b ? ", " : " (") + bound_names[b];
     if (!bound_names.empty()) bounds += ")\\*", any_at_bound = true;
-    md << "| " << optimizer << " | " << count << " | " << Short(med) << " [" << Short(lo) << ", " << Short(hi) << "] | "
-       << Short(mn) << " | " << Short(mx) << " | " << reached << "/" << count << " | " << Short(Median(evals)) << " | "
-       << Short(Median(walls), 3) << " | " << Short(margin) << " | " << bounds << " |\n";
+    md << "| " << optimizer << " | " << count << " | " << Short(med) << " [" << Short(lo) << ", "
+       << Short(hi) << "] | " << Short(mn) << " | " << Short(mx) << " | " << reached << "/" << count
+       << " | " << Short(Median(evals)) << " | " << Short(Median(walls), 3) << " | "
+       << Short(margin) << " | " << bounds << " |\n";
   }
   if (any_at_bound)
-    md << "\n\\* runs whose best has a gain within 1 % of a bound of its box (on its search scale): the box, "
+    md << "\n\\* runs whose best has a gain within 1 % of a bound of its box (on its search "
+          "scale): the box, "
           "not the cost, chose it.\n";
   // Data profile: the share of each optimiser's runs that reached the target
   // within e evaluations.
@@ -261,8 +269,8 @@ struct ControllerMetrics {
 
 // Last time the column leaves ref +- band (NaN: never inside at the end),
 // and the overshoot past ref in % of the step.
-std::pair<double, double> SettleAndOvershoot(const Trajectory& tr, int col, int ref_col, double floor,
-                                             double relative) {
+std::pair<double, double> SettleAndOvershoot(const Trajectory& tr, int col, int ref_col,
+                                             double floor, double relative) {
   if (col < 0 || ref_col < 0 || tr.rows.empty()) return {NAN, NAN};
   const double y0 = tr.rows.front()[col], ref = tr.rows.back()[ref_col];
   const double step = ref - y0;
@@ -272,8 +280,10 @@ std::pair<double, double> SettleAndOvershoot(const Trajectory& tr, int col, int 
   double over = 0.0;
   for (const auto& row : tr.rows) {
     const double e = row[col] - row[ref_col];
-    if (std::fabs(e) > band) settle = row[0], inside = false;
-    else if (!inside) inside = true;
+    if (std::fabs(e) > band)
+      settle = row[0], inside = false;
+    else if (!inside)
+      inside = true;
     if (step != 0.0) over = std::max(over, (step > 0 ? e : -e) / std::fabs(step) * 100.0);
   }
   const double last = tr.rows.back()[col] - tr.rows.back()[ref_col];
@@ -295,13 +305,15 @@ std::vector<double> AttitudeErrorDeg(const Trajectory& tr) {
                            Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()));
   };
   for (const auto& row : tr.rows) {
-    const Eigen::Matrix3d e = rot(row[r[0]], row[r[1]], row[r[2]]).transpose() * rot(row[c[0]], row[c[1]], row[c[2]]);
+    const Eigen::Matrix3d e =
+        rot(row[r[0]], row[r[1]], row[r[2]]).transpose() * rot(row[c[0]], row[c[1]], row[c[2]]);
     out.push_back(std::acos(std::clamp((e.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI);
   }
   return out;
 }
 
-ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const Band& band, Trajectory* trajectory) {
+ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const Band& band,
+                                    Trajectory* trajectory) {
   ControllerMetrics m;
   // Settling and overshoot are read off the trajectory, so it is recorded at
   // every step: the figures must not depend on simulation.record_every
@@ -314,20 +326,21 @@ ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const
   const Trajectory& tr = r.trajectory;
   m.att_settle = 0.0, m.att_over = 0.0;
   for (const char* a : {"phi", "theta", "psi"}) {
-    const auto [st, ov] = SettleAndOvershoot(tr, tr.Column(a), tr.Column(std::string(a) + "_ref"), band.floor_angle,
-                                             band.relative);
+    const auto [st, ov] = SettleAndOvershoot(tr, tr.Column(a), tr.Column(std::string(a) + "_ref"),
+                                             band.floor_angle, band.relative);
     m.att_settle = std::isnan(st) || std::isnan(m.att_settle) ? NAN : std::max(m.att_settle, st);
     m.att_over = std::max(m.att_over, std::isnan(ov) ? 0.0 : ov);
   }
-  std::tie(m.alt_settle, m.alt_over) =
-      SettleAndOvershoot(tr, tr.Column("z"), tr.Column("z_ref"), band.floor_position, band.relative);
+  std::tie(m.alt_settle, m.alt_over) = SettleAndOvershoot(tr, tr.Column("z"), tr.Column("z_ref"),
+                                                          band.floor_position, band.relative);
   std::vector<double> times;
   for (long k = 0; k < repetitions; ++k) {
     SimulationOptions o = rc.scenario.simulation;
     o.record_every = 0;
     const auto t0 = std::chrono::steady_clock::now();
     SimulateScenario(rc.scenario, rc.controller, o);
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() *
+                    1e3);
   }
   m.run_ms = Median(times);
   if (trajectory != nullptr) {  // the overlay keeps the config's recording interval
@@ -372,8 +385,9 @@ std::string Spread(const std::vector<double>& v, int precision) {
   for (double x : v)
     if (std::isfinite(x)) finite.push_back(x);
   if (finite.empty()) return "never";
-  std::string s = Short(Median(finite), precision) + " [" + Short(*std::min_element(finite.begin(), finite.end()), precision) +
-                  ", " + Short(*std::max_element(finite.begin(), finite.end()), precision) + "]";
+  std::string s = Short(Median(finite), precision) + " [" +
+                  Short(*std::min_element(finite.begin(), finite.end()), precision) + ", " +
+                  Short(*std::max_element(finite.begin(), finite.end()), precision) + "]";
   if (finite.size() < v.size()) s += " (" + std::to_string(v.size() - finite.size()) + " never)";
   return s;
 }
@@ -425,7 +439,8 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     if (!fs::exists(e.config)) c.Fail("config", "names a file that does not exist: " + e.config);
     e.rc = LoadRunConfig(e.config, set);
     if (tune && (!e.rc.tuning.present || e.rc.tuning.gains.empty()))
-      c.Fail("config", "has no tuning: section with gains, which compare's tune: needs: " + e.config);
+      c.Fail("config",
+             "has no tuning: section with gains, which compare's tune: needs: " + e.config);
     const std::string gains_from = c.String("gains_from", "");
     if (!gains_from.empty()) {
       std::ifstream in(gains_from);
@@ -440,19 +455,26 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   m.Finish();
 
   std::ostringstream csv, md;
-  csv << "block,controller,seed,attitude_settling_time_s,altitude_settling_time_s,attitude_overshoot_pct,"
+  csv << "block,controller,seed,attitude_settling_time_s,altitude_settling_time_s,attitude_"
+         "overshoot_pct,"
          "altitude_overshoot_pct,J,SIVCL,SST,SLRS,diverged,run_time_ms,gains,at_bound\n";
   auto csv_row = [&](const std::string& block, const std::string& name, const std::string& seed,
-                     const ControllerMetrics& x, const std::string& gains, const std::string& at_bound) {
-    csv << block << "," << name << "," << seed << "," << CsvNumber(x.att_settle) << "," << CsvNumber(x.alt_settle)
-        << "," << CsvNumber(x.att_over) << "," << CsvNumber(x.alt_over) << "," << CsvNumber(x.J) << ","
-        << CsvNumber(x.SIVCL) << "," << CsvNumber(x.SST) << "," << CsvNumber(x.SLRS) << ","
-        << (x.diverged ? "true" : "false") << "," << CsvNumber(x.run_ms) << "," << gains << "," << at_bound << "\n";
+                     const ControllerMetrics& x, const std::string& gains,
+                     const std::string& at_bound) {
+    csv << block << "," << name << "," << seed << "," << CsvNumber(x.att_settle) << ","
+        << CsvNumber(x.alt_settle) << "," << CsvNumber(x.att_over) << "," << CsvNumber(x.alt_over)
+        << "," << CsvNumber(x.J) << "," << CsvNumber(x.SIVCL) << "," << CsvNumber(x.SST) << ","
+        << CsvNumber(x.SLRS) << "," << (x.diverged ? "true" : "false") << "," << CsvNumber(x.run_ms)
+        << "," << gains << "," << at_bound << "\n";
   };
-  auto gains_text = [](const nlohmann::ordered_json& gains, const nlohmann::ordered_json& at_bound, bool markdown) {
+  auto gains_text = [](const nlohmann::ordered_json& gains, const nlohmann::ordered_json& at_bound,
+                       bool markdown) {
     std::string s;
     for (const auto& [name, v] : gains.items()) {
-      s += (s.empty() ? "" : markdown ? ", " : ";") + name + (markdown ? " " : "=") + Short(v.get<double>());
+      s += (s.empty()  ? ""
+            : markdown ? ", "
+                       : ";") +
+           name + (markdown ? " " : "=") + Short(v.get<double>());
       if (markdown && at_bound.contains(name) && at_bound[name].is_string()) s += "\\*";
     }
     return s;
@@ -464,23 +486,30 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     return s;
   };
   md << "# Controller comparison: " << source << "\n\n"
-     << "Settling (response) time: the last exit from the 2 % band (relative " << band.relative << " of the step, "
+     << "Settling (response) time: the last exit from the 2 % band (relative " << band.relative
+     << " of the step, "
      << "at least " << band.floor_position << " m or " << band.floor_angle * 180.0 / M_PI
-     << " deg), measured at every simulation step in the same way for every controller; attitude = the slowest of "
-        "phi, theta, psi; overshoot past the reference in % of the step (the largest of the three angles). "
-        "J, SIVCL, SST, SLRS: each controller's own cost (ROAC regulates z, phi, theta, psi; GAC its attitude error "
-        "angle), so J compares tunings of one controller, not the two controllers. Run time: median wall time of "
+     << " deg), measured at every simulation step in the same way for every controller; attitude = "
+        "the slowest of "
+        "phi, theta, psi; overshoot past the reference in % of the step (the largest of the three "
+        "angles). "
+        "J, SIVCL, SST, SLRS: each controller's own cost (ROAC regulates z, phi, theta, psi; GAC "
+        "its attitude error "
+        "angle), so J compares tunings of one controller, not the two controllers. Run time: "
+        "median wall time of "
         "one simulation over "
      << repetitions << " repetitions (this machine, C++; the thesis reports MATLAB seconds).\n\n";
   const std::string header =
-      "| controller | attitude settling s | attitude overshoot % | altitude settling s | altitude overshoot % | J | "
+      "| controller | attitude settling s | attitude overshoot % | altitude settling s | altitude "
+      "overshoot % | J | "
       "SIVCL | SST | SLRS | run time ms | gains |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool any_at_bound = false;
   std::vector<Trajectory> tuned_tr;
   if (tune) {
     md << "## Tuned: " << optimizer << ", " << budget << " evaluations, seeds";
     for (double s : seeds) md << " " << static_cast<long>(s);
-    md << ", " << cost_kind << " cost\n\nMedian [min, max] over the seeds; gains of the seed with the lowest J.\n\n"
+    md << ", " << cost_kind
+       << " cost\n\nMedian [min, max] over the seeds; gains of the seed with the lowest J.\n\n"
        << header;
   }
   // Every tuning's config, loaded and checked before anything runs or is
@@ -492,7 +521,8 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {
       tune_configs[i].push_back(LoadRunConfig(
-          entries[i].config, TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
+          entries[i].config,
+          TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
       ValidateTuning(tune_configs[i].back(), targs);
     }
   }
@@ -506,9 +536,11 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
       if (InterruptRequested()) break;
       const double seed = seeds[k];
       const RunConfig& rc = tune_configs[i][k];
-      if (!args.quiet) std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
+      if (!args.quiet)
+        std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
-      const fs::path run_dir = dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
+      const fs::path run_dir =
+          dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
       fs::create_directories(run_dir);
       WriteFileAtomic(run_dir / "result.json", out.json.dump(2) + "\n");
       WriteFileAtomic(run_dir / "history.csv", out.history_csv);
@@ -525,10 +557,12 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     if (per_seed.empty()) continue;
     size_t best_seed = 0;
     for (size_t k = 1; k < per_seed.size(); ++k)
-      if (results[k]["best"]["J"].get<double>() < results[best_seed]["best"]["J"].get<double>()) best_seed = k;
+      if (results[k]["best"]["J"].get<double>() < results[best_seed]["best"]["J"].get<double>())
+        best_seed = k;
     // The figure's trajectory: the best seed's gains, recorded once more.
     RunConfig best_rc = e.rc;
-    for (const auto& [name, v] : results[best_seed]["best"]["gains"].items()) SetGain(&best_rc.controller, name, v.get<double>());
+    for (const auto& [name, v] : results[best_seed]["best"]["gains"].items())
+      SetGain(&best_rc.controller, name, v.get<double>());
     Trajectory tr;
     MeasureController(best_rc, 0, band, &tr);
     tuned_tr.push_back(tr);
@@ -538,16 +572,22 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
       return v;
     };
     const auto& bb = results[best_seed]["best"];
-    for (const auto& [name, v] : bb["at_bound"].items()) any_at_bound = any_at_bound || v.is_string();
+    for (const auto& [name, v] : bb["at_bound"].items())
+      any_at_bound = any_at_bound || v.is_string();
     md << "| " << e.name << " | " << Spread(col(&ControllerMetrics::att_settle), 3) << " | "
-       << Spread(col(&ControllerMetrics::att_over), 3) << " | " << Spread(col(&ControllerMetrics::alt_settle), 3) << " | "
-       << Spread(col(&ControllerMetrics::alt_over), 3) << " | " << Spread(col(&ControllerMetrics::J), 5) << " | "
-       << Spread(col(&ControllerMetrics::SIVCL), 4) << " | " << Spread(col(&ControllerMetrics::SST), 4) << " | "
-       << Spread(col(&ControllerMetrics::SLRS), 4) << " | " << Spread(col(&ControllerMetrics::run_ms), 3) << " | "
+       << Spread(col(&ControllerMetrics::att_over), 3) << " | "
+       << Spread(col(&ControllerMetrics::alt_settle), 3) << " | "
+       << Spread(col(&ControllerMetrics::alt_over), 3) << " | "
+       << Spread(col(&ControllerMetrics::J), 5) << " | "
+       << Spread(col(&ControllerMetrics::SIVCL), 4) << " | "
+       << Spread(col(&ControllerMetrics::SST), 4) << " | "
+       << Spread(col(&ControllerMetrics::SLRS), 4) << " | "
+       << Spread(col(&ControllerMetrics::run_ms), 3) << " | "
        << gains_text(bb["gains"], bb["at_bound"], true) << " |\n";
   }
   if (tune && any_at_bound)
-    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not the cost, chose it.\n";
+    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not "
+          "the cost, chose it.\n";
 
   md << (tune ? "\n## Published gains (each config's own)\n\n" : "") << header;
   std::vector<Trajectory> published_tr;
@@ -558,25 +598,28 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     nlohmann::ordered_json gains = nlohmann::ordered_json::object();
     for (const TunedGain& g : e.rc.tuning.gains) gains[g.name] = GetGain(e.rc.controller, g.name);
     csv_row("published", e.name, "", x, gains_text(gains, {}, false), "");
-    md << "| " << e.name << " | " << (std::isnan(x.att_settle) ? "never" : Short(x.att_settle, 3)) << " | "
-       << Short(x.att_over, 3) << " | " << (std::isnan(x.alt_settle) ? "never" : Short(x.alt_settle, 3)) << " | " << Short(x.alt_over, 3) << " | "
-       << Short(x.J, 5) << " | " << Short(x.SIVCL, 4) << " | " << Short(x.SST, 4) << " | " << Short(x.SLRS, 4) << " | "
-       << Short(x.run_ms, 3) << " | " << gains_text(gains, {}, true) << " |\n";
+    md << "| " << e.name << " | " << (std::isnan(x.att_settle) ? "never" : Short(x.att_settle, 3))
+       << " | " << Short(x.att_over, 3) << " | "
+       << (std::isnan(x.alt_settle) ? "never" : Short(x.alt_settle, 3)) << " | "
+       << Short(x.alt_over, 3) << " | " << Short(x.J, 5) << " | " << Short(x.SIVCL, 4) << " | "
+       << Short(x.SST, 4) << " | " << Short(x.SLRS, 4) << " | " << Short(x.run_ms, 3) << " | "
+       << gains_text(gains, {}, true) << " |\n";
   }
   std::vector<std::string> names;
   for (const Entry& e : entries) names.push_back(e.name);
   WriteFileAtomic(dir / "controllers.csv", csv.str());
   WriteFileAtomic(dir / "controllers.md", md.str());
   WriteFileAtomic(dir / "overlay_published.csv", OverlayCsv(names, published_tr));
-  if (tune && tuned_tr.size() == entries.size()) WriteFileAtomic(dir / "overlay.csv", OverlayCsv(names, tuned_tr));
+  if (tune && tuned_tr.size() == entries.size())
+    WriteFileAtomic(dir / "overlay.csv", OverlayCsv(names, tuned_tr));
   std::cout << md.str() << "\nresults in " << dir.string() << "/\n";
   return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
 }  // namespace
 
-std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& values, int resamples, double level,
-                                                  unsigned long seed) {
+std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& values, int resamples,
+                                                  double level, unsigned long seed) {
   if (values.empty()) return {NAN, NAN};
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<size_t> pick(0, values.size() - 1);
@@ -587,7 +630,8 @@ std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& val
   }
   std::sort(medians.begin(), medians.end());
   auto quantile = [&](double q) {
-    const size_t i = static_cast<size_t>(std::clamp(q * (medians.size() - 1), 0.0, double(medians.size() - 1)));
+    const size_t i =
+        static_cast<size_t>(std::clamp(q * (medians.size() - 1), 0.0, double(medians.size() - 1)));
     return medians[i];
   };
   return {quantile((1.0 - level) / 2.0), quantile((1.0 + level) / 2.0)};
@@ -601,7 +645,8 @@ int RunCompare(const CompareArgs& args) {
   ConfigMap m = root.Map("compare");
   root.Finish();
   const bool controllers = m.Has("controllers");
-  if (controllers == m.Has("optimizers")) m.Fail("optimizers", "give either optimizers: or controllers:");
+  if (controllers == m.Has("optimizers"))
+    m.Fail("optimizers", "give either optimizers: or controllers:");
   CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);  // before any work
   fs::path created;
   const PrepareDir prepare = [&] {

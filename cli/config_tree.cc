@@ -1,22 +1,21 @@
 #include "cli/config_tree.h"
 
-#include "cli/output.h"
-
-#include <yaml-cpp/depthguard.h>
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "cli/output.h"
 
 namespace quadtune::cli {
 namespace {
@@ -56,7 +55,8 @@ size_t FirstInvalidUtf8(const std::string& s) {
     }
     size_t len = 0;
     unsigned char lo = 0x80, hi = 0xBF;
-    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    if (c >= 0xC2 && c <= 0xDF)
+      len = 2;
     else if (c >= 0xE0 && c <= 0xEF) {
       len = 3;
       if (c == 0xE0) lo = 0xA0;
@@ -89,34 +89,39 @@ void RequireUtf8Text(const std::string& text, const std::string& name) {
   const size_t bad = FirstInvalidUtf8(text);
   if (bad == std::string::npos) return;
   const size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
-  const size_t line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
-  const size_t column = bad - (line_start == std::string::npos || bad == 0 ? 0 : line_start + 1) + 1;
-  throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": config: byte " +
-                    HexByte(static_cast<unsigned char>(text[bad])) +
+  const size_t line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+  const size_t column =
+      bad - (line_start == std::string::npos || bad == 0 ? 0 : line_start + 1) + 1;
+  throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                    ": config: byte " + HexByte(static_cast<unsigned char>(text[bad])) +
                     " is not UTF-8 (configs are UTF-8 text: re-save the file as UTF-8)");
 }
 
 // `path` is the key path of `node` ("" for the root), for messages;
 // `budget` counts the values still allowed; `depth` is the nesting of `node`.
 // `aliases`: the text defines anchors, so values may be shared.
-ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::string& path, size_t* budget,
-                    bool aliases, int depth = 0) {
+ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::string& path,
+                    size_t* budget, bool aliases, int depth = 0) {
   ConfigValue v;
   v.location = At(file, node.Mark());
   if (depth > kMaxDepth) {
     // The first levels say where; cut before a key or index, not inside one.
-    const std::string shown = path.size() > 60 ? path.substr(0, path.find_last_of("[.", 60)) + "..." : path;
-    throw ConfigError(v.location.ToString() + ": " + shown + ": nested more than " + std::to_string(kMaxDepth) +
-                      " levels deep (an alias inside its own anchor?)");
+    const std::string shown =
+        path.size() > 60 ? path.substr(0, path.find_last_of("[.", 60)) + "..." : path;
+    throw ConfigError(v.location.ToString() + ": " + shown + ": nested more than " +
+                      std::to_string(kMaxDepth) + " levels deep (an alias inside its own anchor?)");
   }
   if (*budget == 0) {
     // Only a text with anchors can expand through aliases; a plain long list
     // is told so.
-    throw ConfigError(v.location.ToString() + ": " + (path.empty() ? "config" : path) +
-                      (aliases ? ": the config expands to more than " + std::to_string(kMaxValues) +
-                                     " values (aliases of aliases?)"
-                               : ": the config holds more than " + std::to_string(kMaxValues) +
-                                     " values (a config holds a few hundred; is this list meant to be this long?)"));
+    throw ConfigError(
+        v.location.ToString() + ": " + (path.empty() ? "config" : path) +
+        (aliases
+             ? ": the config expands to more than " + std::to_string(kMaxValues) +
+                   " values (aliases of aliases?)"
+             : ": the config holds more than " + std::to_string(kMaxValues) +
+                   " values (a config holds a few hundred; is this list meant to be this long?)"));
   }
   --*budget;
   switch (node.Type()) {
@@ -129,20 +134,25 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
       v.scalar = node.Scalar();
       // An escape ("\\ud800") can make a scalar that is not UTF-8 from text that is.
       if (FirstInvalidUtf8(v.scalar) != std::string::npos)
-        throw ConfigError(v.location.ToString() + ": " + (path.empty() ? "config" : path) +
-                          ": the value is not UTF-8 text (an escape of a surrogate or a lone byte?)");
+        throw ConfigError(
+            v.location.ToString() + ": " + (path.empty() ? "config" : path) +
+            ": the value is not UTF-8 text (an escape of a surrogate or a lone byte?)");
       break;
     case YAML::NodeType::Sequence:
       v.kind = ConfigValue::Kind::kSequence;
       for (const YAML::Node& item : node)
-        v.sequence.push_back(Convert(item, file, path + "[" + std::to_string(v.sequence.size()) + "]", budget, aliases, depth + 1));
+        v.sequence.push_back(Convert(item, file,
+                                     path + "[" + std::to_string(v.sequence.size()) + "]", budget,
+                                     aliases, depth + 1));
       break;
     case YAML::NodeType::Map:
       v.kind = ConfigValue::Kind::kMap;
       for (const auto& kv : node) {
         const Location key_loc = At(file, kv.first.Mark());
         if (!kv.first.IsScalar()) {
-          const char* what = kv.first.IsSequence() ? "a list" : kv.first.IsMap() ? "a map" : "empty";
+          const char* what = kv.first.IsSequence() ? "a list"
+                             : kv.first.IsMap()    ? "a map"
+                                                   : "empty";
           throw ConfigError(key_loc.ToString() + ": " + (path.empty() ? "config" : path) +
                             ": map keys must be plain names, not " + what);
         }
@@ -151,7 +161,8 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
           throw ConfigError(key_loc.ToString() + ": " + (path.empty() ? "config" : path) +
                             ": a key is not UTF-8 text");
         if (const ConfigValue* first = v.Find(key)) {
-          throw ConfigError(key_loc.ToString() + ": " + Join(path, key) + ": appears twice in the same map (first at line " +
+          throw ConfigError(key_loc.ToString() + ": " + Join(path, key) +
+                            ": appears twice in the same map (first at line " +
                             std::to_string(first->key_location.line) + ")");
         }
         ConfigValue child = Convert(kv.second, file, Join(path, key), budget, aliases, depth + 1);
@@ -166,20 +177,26 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
 
 std::string Quote(const ConfigValue& v) {
   switch (v.kind) {
-    case ConfigValue::Kind::kScalar: return v.scalar;
-    case ConfigValue::Kind::kNull: return "(empty)";
-    case ConfigValue::Kind::kMap: return "(a map)";
-    case ConfigValue::Kind::kSequence: return "(a list)";
+    case ConfigValue::Kind::kScalar:
+      return v.scalar;
+    case ConfigValue::Kind::kNull:
+      return "(empty)";
+    case ConfigValue::Kind::kMap:
+      return "(a map)";
+    case ConfigValue::Kind::kSequence:
+      return "(a list)";
   }
   return "";
 }
 
-ConfigValue ParseYaml(const std::string& text, const std::string& name, const std::string& path = "") {
+ConfigValue ParseYaml(const std::string& text, const std::string& name,
+                      const std::string& path = "") {
   // Every check on the raw text comes before yaml-cpp sees it: its parser
   // holds the whole tree (hundreds of bytes a value) and recurses per level.
   if (text.size() > kMaxConfigBytes) {
-    throw ConfigError(name + ": config: " + std::to_string(text.size()) + " bytes, more than the limit of " +
-                      std::to_string(kMaxConfigBytes) + " bytes for one config text (a config is a few KB)");
+    throw ConfigError(name + ": config: " + std::to_string(text.size()) +
+                      " bytes, more than the limit of " + std::to_string(kMaxConfigBytes) +
+                      " bytes for one config text (a config is a few KB)");
   }
   RequireUtf8Text(text, name);
   try {
@@ -190,13 +207,15 @@ ConfigValue ParseYaml(const std::string& text, const std::string& name, const st
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard against a stack overflow says only "bad file".
     std::ostringstream os;
-    os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": " << (path.empty() ? "config" : path)
-       << ": nested too deep for the YAML parser (lists or maps inside each other, more than " << kMaxDepth
-       << " levels are refused)";
+    os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": "
+       << (path.empty() ? "config" : path)
+       << ": nested too deep for the YAML parser (lists or maps inside each other, more than "
+       << kMaxDepth << " levels are refused)";
     throw ConfigError(os.str());
   } catch (const YAML::Exception& e) {
     std::ostringstream os;
-    os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
+    os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+       << ": YAML syntax error: " << e.msg;
     throw ConfigError(os.str());
   }
 }
@@ -228,7 +247,8 @@ void RequireMapRoot(ConfigValue* root, const std::string& file) {
     root->location = {file, 1, 1};
   }
   if (root->kind != ConfigValue::Kind::kMap)
-    throw ConfigError(root->location.ToString() + ": config = " + Quote(*root) + ": must be a map of sections");
+    throw ConfigError(root->location.ToString() + ": config = " + Quote(*root) +
+                      ": must be a map of sections");
 }
 
 // Reads at most kMaxConfigBytes + 1 bytes of `path`, so that a device
@@ -240,11 +260,16 @@ std::string ReadConfigBytes(const fs::path& path, const std::string& prefix) {
   if (fd < 0) {
     const int err = errno;
     std::string why;
-    if (err == ENOENT) why = "no such file";
-    else if (err == ELOOP) why = "a symbolic link loop: the links point at each other";
-    else if (err == EACCES) why = "permission denied";
-    else if (err == ENOTDIR) why = "a part of the path is not a folder";
-    else why = std::strerror(err);
+    if (err == ENOENT)
+      why = "no such file";
+    else if (err == ELOOP)
+      why = "a symbolic link loop: the links point at each other";
+    else if (err == EACCES)
+      why = "permission denied";
+    else if (err == ENOTDIR)
+      why = "a part of the path is not a folder";
+    else
+      why = std::strerror(err);
     throw ConfigError(prefix + "cannot read config file " + shown + " (" + why + ")");
   }
   struct stat st {};
@@ -260,14 +285,16 @@ std::string ReadConfigBytes(const fs::path& path, const std::string& prefix) {
     if (n < 0) {
       const int err = errno;
       ::close(fd);
-      throw ConfigError(prefix + "cannot read config file " + shown + " (read error: " + std::strerror(err) + ")");
+      throw ConfigError(prefix + "cannot read config file " + shown +
+                        " (read error: " + std::strerror(err) + ")");
     }
     if (n == 0) break;
     text.append(buffer, static_cast<size_t>(n));
     if (text.size() > kMaxConfigBytes) {
       ::close(fd);
       throw ConfigError(prefix + "config file " + shown + " is larger than the limit of " +
-                        std::to_string(kMaxConfigBytes) + " bytes (a config is a few KB; is it a device or a stream?)");
+                        std::to_string(kMaxConfigBytes) +
+                        " bytes (a config is a few KB; is it a device or a stream?)");
     }
   }
   ::close(fd);
@@ -282,12 +309,15 @@ void RequireUtf8Path(const fs::path& path, const std::string& prefix) {
   if (bad == std::string::npos) return;
   std::string escaped;
   for (unsigned char c : name) {
-    if (c >= 0x20 && c < 0x7f) escaped += static_cast<char>(c);
-    else escaped += "\\x" + HexByte(c).substr(2);
+    if (c >= 0x20 && c < 0x7f)
+      escaped += static_cast<char>(c);
+    else
+      escaped += "\\x" + HexByte(c).substr(2);
   }
-  throw ConfigError(prefix + "config file name '" + escaped + "': byte " +
-                    HexByte(static_cast<unsigned char>(name[bad])) + " at offset " + std::to_string(bad) +
-                    " is not UTF-8 (results record the name; rename the file or a folder above it)");
+  throw ConfigError(
+      prefix + "config file name '" + escaped + "': byte " +
+      HexByte(static_cast<unsigned char>(name[bad])) + " at offset " + std::to_string(bad) +
+      " is not UTF-8 (results record the name; rename the file or a folder above it)");
 }
 
 // Reads `path` and the chain of files its `extends:` names, base last, as a
@@ -301,18 +331,21 @@ ConfigValue LoadChain(const fs::path& top) {
   for (;;) {
     // Messages about the file itself are located where it was named.
     const std::string prefix =
-        !extends ? std::string() : extends->location.ToString() + ": extends = " + extends->scalar + ": ";
+        !extends ? std::string()
+                 : extends->location.ToString() + ": extends = " + extends->scalar + ": ";
     RequireUtf8Path(path, prefix);
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(path, ec);
     if (!ec && std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
       std::string cycle;
       for (const fs::path& p : chain) cycle += p.filename().string() + " -> ";
-      throw ConfigError(extends->location.ToString() + ": extends: cyclic chain " + cycle + path.filename().string());
+      throw ConfigError(extends->location.ToString() + ": extends: cyclic chain " + cycle +
+                        path.filename().string());
     }
     if (extends && files.size() > static_cast<size_t>(kMaxExtendsDepth)) {
-      throw ConfigError(prefix + "the extends: chain is longer than " + std::to_string(kMaxExtendsDepth) +
-                        " files (" + top.filename().string() + " and its bases)");
+      throw ConfigError(prefix + "the extends: chain is longer than " +
+                        std::to_string(kMaxExtendsDepth) + " files (" + top.filename().string() +
+                        " and its bases)");
     }
     ConfigValue root = ParseYaml(ReadConfigBytes(path, prefix), path.string());
     RequireMapRoot(&root, path.string());
@@ -323,7 +356,8 @@ ConfigValue LoadChain(const fs::path& top) {
       break;
     }
     if (base_name->kind != ConfigValue::Kind::kScalar || base_name->scalar.empty())
-      throw ConfigError(base_name->location.ToString() + ": extends = " + Quote(*base_name) + ": must be a file name");
+      throw ConfigError(base_name->location.ToString() + ": extends = " + Quote(*base_name) +
+                        ": must be a file name");
     extends = *base_name;
     const fs::path next = path.parent_path() / base_name->scalar;
     root.map.erase(std::remove_if(root.map.begin(), root.map.end(),
@@ -343,13 +377,13 @@ size_t EditDistance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
     }
     std::swap(prev, cur);
   }
   return prev[b.size()];
 }
-
 
 }  // namespace
 
@@ -371,9 +405,7 @@ ConfigValue* ConfigValue::Find(const std::string& key) {
   return nullptr;
 }
 
-ConfigValue LoadConfigFile(const std::string& path) {
-  return LoadChain(fs::path(path));
-}
+ConfigValue LoadConfigFile(const std::string& path) { return LoadChain(fs::path(path)); }
 
 ConfigValue ParseConfigText(const std::string& text, const std::string& name) {
   ConfigValue root = ParseYaml(text, name);
@@ -385,17 +417,20 @@ ConfigValue ParseConfigText(const std::string& text, const std::string& name) {
 void ApplyOverride(const std::string& assignment, ConfigValue* root) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--set '" + assignment + "': expected key.path=value (for example --set simulation.horizon=2)");
+    throw ConfigError("--set '" + assignment +
+                      "': expected key.path=value (for example --set simulation.horizon=2)");
   const std::string key_path = assignment.substr(0, eq);
   if (const size_t bad = FirstInvalidUtf8(assignment); bad != std::string::npos)
     throw ConfigError("--set " + key_path.substr(0, std::min(bad, key_path.size())) + ": byte " +
-                      HexByte(static_cast<unsigned char>(assignment[bad])) + " at offset " + std::to_string(bad) +
+                      HexByte(static_cast<unsigned char>(assignment[bad])) + " at offset " +
+                      std::to_string(bad) +
                       " of the assignment is not UTF-8 (values are UTF-8 text)");
   // An empty value would parse as null, which silently restores the default.
   if (assignment.find_first_not_of(" \t", eq + 1) == std::string::npos)
-    throw ConfigError("--set '" + assignment + "': empty value; give one (for example --set " + key_path +
-                      "=1), or leave the --set out to keep the config's value");
-  ApplyOverrideValue(key_path, ParseYaml(assignment.substr(eq + 1), "--set " + key_path, key_path), root);
+    throw ConfigError("--set '" + assignment + "': empty value; give one (for example --set " +
+                      key_path + "=1), or leave the --set out to keep the config's value");
+  ApplyOverrideValue(key_path, ParseYaml(assignment.substr(eq + 1), "--set " + key_path, key_path),
+                     root);
 }
 
 void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigValue* root) {
@@ -407,7 +442,8 @@ void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigVa
   std::string part;
   std::vector<std::string> keys;
   while (std::getline(parts, part, '.')) {
-    if (part.empty()) throw ConfigError("--set '" + key_path + "': empty key in '" + key_path + "'");
+    if (part.empty())
+      throw ConfigError("--set '" + key_path + "': empty key in '" + key_path + "'");
     keys.push_back(part);
   }
   if (keys.empty()) throw ConfigError("--set: empty key path");
@@ -431,16 +467,20 @@ void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigVa
 
 std::string RenderFlow(const ConfigValue& v) {
   switch (v.kind) {
-    case ConfigValue::Kind::kNull: return "null";
-    case ConfigValue::Kind::kScalar: return v.scalar;
+    case ConfigValue::Kind::kNull:
+      return "null";
+    case ConfigValue::Kind::kScalar:
+      return v.scalar;
     case ConfigValue::Kind::kSequence: {
       std::string s = "[";
-      for (size_t i = 0; i < v.sequence.size(); ++i) s += (i ? ", " : "") + RenderFlow(v.sequence[i]);
+      for (size_t i = 0; i < v.sequence.size(); ++i)
+        s += (i ? ", " : "") + RenderFlow(v.sequence[i]);
       return s + "]";
     }
     case ConfigValue::Kind::kMap: {
       std::string s = "{";
-      for (size_t i = 0; i < v.map.size(); ++i) s += (i ? ", " : "") + v.map[i].first + ": " + RenderFlow(v.map[i].second);
+      for (size_t i = 0; i < v.map.size(); ++i)
+        s += (i ? ", " : "") + v.map[i].first + ": " + RenderFlow(v.map[i].second);
       return s + "}";
     }
   }
@@ -458,7 +498,8 @@ std::string Range::Describe() const {
   std::ostringstream os;
   const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
   if (has_min && has_max) {
-    os << "must be in " << (min_inclusive ? "[" : "(") << min << ", " << max << (max_inclusive ? "]" : ")");
+    os << "must be in " << (min_inclusive ? "[" : "(") << min << ", " << max
+       << (max_inclusive ? "]" : ")");
   } else if (has_min) {
     os << "must be " << (min_inclusive ? ">= " : "> ") << min;
   } else if (has_max) {
@@ -469,12 +510,16 @@ std::string Range::Describe() const {
   return os.str();
 }
 
-ConfigMap::ConfigMap(const ConfigValue* value, std::string path, YAML::Node resolved, Location parent)
-    : value_(value), path_(std::move(path)), resolved_(resolved), parent_location_(std::move(parent)) {
+ConfigMap::ConfigMap(const ConfigValue* value, std::string path, YAML::Node resolved,
+                     Location parent)
+    : value_(value),
+      path_(std::move(path)),
+      resolved_(resolved),
+      parent_location_(std::move(parent)) {
   if (value_ != nullptr && value_->kind == ConfigValue::Kind::kNull) value_ = nullptr;
   if (value_ != nullptr && value_->kind != ConfigValue::Kind::kMap) {
-    throw ConfigError(value_->location.ToString() + ": " + (path_.empty() ? "config" : path_) + " = " +
-                      Quote(*value_) + ": must be a map of keys");
+    throw ConfigError(value_->location.ToString() + ": " + (path_.empty() ? "config" : path_) +
+                      " = " + Quote(*value_) + ": must be a map of keys");
   }
 }
 
@@ -505,7 +550,8 @@ bool ConfigMap::Has(const std::string& key) const {
 void ConfigMap::Fail(const std::string& key, const std::string& rule) const {
   const ConfigValue* v = value_ != nullptr ? value_->Find(key) : nullptr;
   if (v != nullptr) {
-    throw ConfigError(v->location.ToString() + ": " + KeyPath(key) + " = " + Quote(*v) + ": " + rule);
+    throw ConfigError(v->location.ToString() + ": " + KeyPath(key) + " = " + Quote(*v) + ": " +
+                      rule);
   }
   throw ConfigError(location().ToString() + ": " + KeyPath(key) + ": " + rule);
 }
@@ -524,7 +570,8 @@ double ConfigMap::ParseNumber(const ConfigValue& v, const std::string& key_path)
   char* end = nullptr;
   const double d = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(d)) {
-    throw ConfigError(v.location.ToString() + ": " + key_path + " = " + s + ": must be a finite number");
+    throw ConfigError(v.location.ToString() + ": " + key_path + " = " + s +
+                      ": must be a finite number");
   }
   return d;
 }
@@ -556,8 +603,9 @@ long ConfigMap::Integer(const std::string& key, long default_value, long min, lo
       // config's, so a value below `min` is told only that.
       const bool open_above = max == std::numeric_limits<long>::max() ||
                               (max == std::numeric_limits<int>::max() && n < min);
-      Fail(key, open_above ? "must be >= " + std::to_string(min)
-                           : "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      Fail(key, open_above
+                    ? "must be >= " + std::to_string(min)
+                    : "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     }
   }
   resolved_[key] = n;
@@ -569,9 +617,12 @@ bool ConfigMap::Bool(const std::string& key, bool default_value) {
   bool b = default_value;
   if (v != nullptr) {
     const std::string& s = v->scalar;
-    if (s == "true" || s == "yes" || s == "on") b = true;
-    else if (s == "false" || s == "no" || s == "off") b = false;
-    else Fail(key, "must be true or false");
+    if (s == "true" || s == "yes" || s == "on")
+      b = true;
+    else if (s == "false" || s == "no" || s == "off")
+      b = false;
+    else
+      Fail(key, "must be true or false");
   }
   resolved_[key] = b;
   return b;
@@ -597,20 +648,23 @@ std::string ConfigMap::Choice(const std::string& key, const std::string& default
     }
     std::string rule = "must be one of: " + list;
     // The same closeness rule as for unknown keys (Finish).
-    if (!best.empty() && best_distance <= std::max<size_t>(2, s.size() / 3)) rule += " (did you mean '" + best + "'?)";
+    if (!best.empty() && best_distance <= std::max<size_t>(2, s.size() / 3))
+      rule += " (did you mean '" + best + "'?)";
     Fail(key, rule);
   }
   return s;
 }
 
-std::vector<double> ConfigMap::Numbers(const std::string& key, const std::vector<double>& default_value,
-                                       size_t length, const Range& range) {
+std::vector<double> ConfigMap::Numbers(const std::string& key,
+                                       const std::vector<double>& default_value, size_t length,
+                                       const Range& range) {
   read_.insert(key);
   std::vector<double> out = default_value;
   if (Has(key)) {
     const ConfigValue* v = value_->Find(key);
     if (v->kind != ConfigValue::Kind::kSequence)
-      Fail(key, length ? "must be a list of " + std::to_string(length) + " numbers" : "must be a list of numbers");
+      Fail(key, length ? "must be a list of " + std::to_string(length) + " numbers"
+                       : "must be a list of numbers");
     // An empty list stands for "not given" where the default is empty (an
     // optional list), so that a resolved config reads back.
     const bool optional_empty = v->sequence.empty() && default_value.empty();
@@ -638,8 +692,8 @@ std::vector<double> ConfigMap::Numbers(const std::string& key, const std::vector
 }
 
 std::vector<double> ConfigMap::NumberOrNumbers(const std::string& key,
-                                               const std::vector<double>& default_value, size_t length,
-                                               const Range& range) {
+                                               const std::vector<double>& default_value,
+                                               size_t length, const Range& range) {
   if (Has(key) && value_->Find(key)->kind == ConfigValue::Kind::kScalar) {
     const double d = Number(key, 0.0, range);
     std::vector<double> out(length, d);
@@ -673,7 +727,8 @@ std::vector<ConfigMap> ConfigMap::MapList(const std::string& key) {
   for (size_t i = 0; i < v->sequence.size(); ++i) {
     YAML::Node item(YAML::NodeType::Map);
     seq.push_back(item);
-    out.emplace_back(&v->sequence[i], KeyPath(key) + "[" + std::to_string(i) + "]", seq[i], v->location);
+    out.emplace_back(&v->sequence[i], KeyPath(key) + "[" + std::to_string(i) + "]", seq[i],
+                     v->location);
   }
   return out;
 }

@@ -47,7 +47,7 @@ namespace quadtune::cli {
 inline constexpr size_t kMaxConfigBytes = 1 << 20;  // one config text (file or --set value)
 inline constexpr size_t kMaxConfigValues = 100000;  // values one text expands to (aliases included)
 inline constexpr int kMaxConfigNesting = 100;       // lists and maps inside each other
-inline constexpr int kMaxExtendsDepth = 64;         // bases an extends: chain may read below the top file
+inline constexpr int kMaxExtendsDepth = 64;  // bases an extends: chain may read below the top file
 
 struct Location {
   std::string file;  // "<command line>" for --set overrides
@@ -80,7 +80,8 @@ struct ConfigValue {
 
 // One key of a map and its value (`first`, `second`, as in a std::pair).
 struct ConfigEntry {
-  ConfigEntry(std::string key, ConfigValue value) : first(std::move(key)), second(std::move(value)) {}
+  ConfigEntry(std::string key, ConfigValue value)
+      : first(std::move(key)), second(std::move(value)) {}
   std::string first;
   ConfigValue second;
 };
@@ -129,7 +130,8 @@ class ConfigMap {
   std::vector<std::string> Keys() const;
   double Number(const std::string& key, double default_value, const Range& range = Range::Any());
   double RequiredNumber(const std::string& key, const Range& range = Range::Any());
-  long Integer(const std::string& key, long default_value, long min = std::numeric_limits<long>::min(),
+  long Integer(const std::string& key, long default_value,
+               long min = std::numeric_limits<long>::min(),
                long max = std::numeric_limits<long>::max());
   bool Bool(const std::string& key, bool default_value);
   std::string String(const std::string& key, const std::string& default_value);
@@ -140,8 +142,9 @@ class ConfigMap {
   std::vector<double> Numbers(const std::string& key, const std::vector<double>& default_value,
                               size_t length = 0, const Range& range = Range::Any());
   // A number or a list of `length` numbers; a number is repeated.
-  std::vector<double> NumberOrNumbers(const std::string& key, const std::vector<double>& default_value,
-                                      size_t length, const Range& range = Range::Any());
+  std::vector<double> NumberOrNumbers(const std::string& key,
+                                      const std::vector<double>& default_value, size_t length,
+                                      const Range& range = Range::Any());
   // A sub-map; absent gives an empty view (all defaults).
   ConfigMap Map(const std::string& key);
   // A list of maps (absent: empty).

@@ -25,10 +25,10 @@ StepStatistics MetricsStatistics(const RunConfig& rc);
 // Controller-specific keys for metrics.json (merged at top level), from the
 // run's result and its `stats` (MetricsStatistics(rc), observed during the
 // run): properties of the run, whatever simulation.record_every is.
-nlohmann::ordered_json RoacMetrics(const RunConfig& rc, const RoacSpec& spec, const SimulationResult& r,
-                                   const StepStatistics& stats);
-nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, const SimulationResult& r,
-                                  const StepStatistics& stats);
+nlohmann::ordered_json RoacMetrics(const RunConfig& rc, const RoacSpec& spec,
+                                   const SimulationResult& r, const StepStatistics& stats);
+nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec,
+                                  const SimulationResult& r, const StepStatistics& stats);
 
 // The regulated output names each controller reports (for settling bands).
 std::vector<std::string> ControllerOutputNames(const ControllerSpec& spec);

@@ -7,10 +7,12 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Distribution ReadDistribution(ConfigMap& parent, const std::string& key, double fixed, double scale) {
+Distribution ReadDistribution(ConfigMap& parent, const std::string& key, double fixed,
+                              double scale) {
   if (!parent.IsMap(key)) return Distribution::Fixed(parent.Number(key, fixed / scale) * scale);
   ConfigMap m = parent.Map(key);
-  if (m.Has("uniform") == m.Has("normal")) m.Fail("uniform", "give exactly one of uniform: [lo, hi] or normal: [mean, std]");
+  if (m.Has("uniform") == m.Has("normal"))
+    m.Fail("uniform", "give exactly one of uniform: [lo, hi] or normal: [mean, std]");
   Distribution d;
   if (m.Has("uniform")) {
     const std::vector<double> v = m.Numbers("uniform", {}, 2);
@@ -41,7 +43,8 @@ MeasurementNoise ReadNoise(ConfigMap& m, bool with_seed) {
 
 }  // namespace
 
-CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs, std::vector<SettlingBand>* bands) {
+CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs,
+                     std::vector<SettlingBand>* bands) {
   CostOptions o;
   const std::string kind = m.Choice("kind", "thesis", {"thesis", "itae"});
   o.kind = kind == "thesis" ? CostKind::kThesis : CostKind::kItae;
@@ -81,7 +84,8 @@ void ReadScenarioSampling(ConfigMap m, ScenarioSampling* s, AggregationOptions* 
   s->samples = static_cast<int>(m.Integer("samples", 0, 0, kMaxScenarioSamples));
   s->seed = static_cast<uint64_t>(m.Integer("seed", 1, 0));
   s->include_nominal = m.Bool("include_nominal", true);
-  if (s->samples == 0 && !s->include_nominal) m.Fail("include_nominal", "must be true when samples is 0");
+  if (s->samples == 0 && !s->include_nominal)
+    m.Fail("include_nominal", "must be true when samples is 0");
   s->mass_factor = ReadDistribution(m, "mass_factor", 1.0, 1.0);
   s->inertia_factor = ReadDistribution(m, "inertia_factor", 1.0, 1.0);
   s->disturbance_amplitude = ReadDistribution(m, "disturbance_amplitude", 1.0, 1.0);
@@ -90,8 +94,8 @@ void ReadScenarioSampling(ConfigMap m, ScenarioSampling* s, AggregationOptions* 
   ConfigMap noise = m.Map("noise");
   s->noise = ReadNoise(noise, false);
   const std::string rule = m.Choice("aggregation", "mean", {"mean", "max", "cvar", "weighted_sum"});
-  a->rule = rule == "mean" ? Aggregation::kMean
-            : rule == "max" ? Aggregation::kMax
+  a->rule = rule == "mean"   ? Aggregation::kMean
+            : rule == "max"  ? Aggregation::kMax
             : rule == "cvar" ? Aggregation::kCvar
                              : Aggregation::kWeightedSum;
   a->cvar_level = m.Number("cvar_level", 0.8, {0.0, 1.0, true, false});

@@ -7,11 +7,11 @@
 //     references: {sivcl: 1, sst: 1, slrs: 1}         # each term is divided by its reference
 //     unsettled_penalty: 1.0           # s, added to T for an output that never settles
 //     settling: {relative: 0.02, floor_position: 0.01, floor_angle_deg: 0.5}
-//   measurement: {position_std, velocity_std, attitude_std_deg, body_rate_std_deg, delay_steps, seed}
-//   scenarios:
+//   measurement: {position_std, velocity_std, attitude_std_deg, body_rate_std_deg, delay_steps,
+//   seed} scenarios:
 //     samples: 0, seed: 1, include_nominal: true
-//     mass_factor / inertia_factor / disturbance_amplitude: a number, {uniform: [lo, hi]} or {normal: [mean, std]}
-//     disturbance_phase_deg / initial_euler_offset_deg: likewise, in degrees
+//     mass_factor / inertia_factor / disturbance_amplitude: a number, {uniform: [lo, hi]} or
+//     {normal: [mean, std]} disturbance_phase_deg / initial_euler_offset_deg: likewise, in degrees
 //     noise: {as measurement:, without seed}
 //     aggregation: mean | max | cvar | weighted_sum; cvar_level: 0.8; weights: [...]
 #pragma once
@@ -33,8 +33,10 @@ inline constexpr int kMaxScenarioSamples = 100000;
 
 // Also fills one settling band per output (positions get floor_position,
 // angles floor_angle_deg).
-CostOptions ReadCost(ConfigMap map, const std::vector<std::string>& outputs, std::vector<SettlingBand>* bands);
+CostOptions ReadCost(ConfigMap map, const std::vector<std::string>& outputs,
+                     std::vector<SettlingBand>* bands);
 MeasurementNoise ReadMeasurementNoise(ConfigMap map);
-void ReadScenarioSampling(ConfigMap map, ScenarioSampling* sampling, AggregationOptions* aggregation);
+void ReadScenarioSampling(ConfigMap map, ScenarioSampling* sampling,
+                          AggregationOptions* aggregation);
 
 }  // namespace quadtune::cli

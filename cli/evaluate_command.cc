@@ -24,8 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 bool AllFixed(const ScenarioSampling& s) {
-  for (const Distribution* d : {&s.mass_factor, &s.inertia_factor, &s.disturbance_amplitude, &s.disturbance_phase,
-                                &s.initial_euler_offset})
+  for (const Distribution* d : {&s.mass_factor, &s.inertia_factor, &s.disturbance_amplitude,
+                                &s.disturbance_phase, &s.initial_euler_offset})
     if (d->kind != Distribution::Kind::kFixed) return false;
   return s.noise.IsIdentity();
 }
@@ -112,10 +112,12 @@ EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) 
     sampling.mass_factor = {Distribution::Kind::kUniform, 0.8, 1.2};
     sampling.inertia_factor = {Distribution::Kind::kUniform, 0.8, 1.2};
     sampling.disturbance_phase = {Distribution::Kind::kUniform, -M_PI, M_PI};
-    sampling.initial_euler_offset = {Distribution::Kind::kUniform, -5.0 * M_PI / 180.0, 5.0 * M_PI / 180.0};
+    sampling.initial_euler_offset = {Distribution::Kind::kUniform, -5.0 * M_PI / 180.0,
+                                     5.0 * M_PI / 180.0};
     out.default_distributions = true;
   }
-  const int threads = args.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const int threads =
+      args.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   optim::ThreadPool pool(threads);
   AggregationOptions mean;  // members are read individually below
   nlohmann::ordered_json j;
@@ -133,15 +135,17 @@ EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) 
     if (sampled) nominal.simulation.control_mode = ControlMode::kSampled;
     const CostEvaluator evaluator = CostEvaluator::FromSampling(nominal, sampling, rc.cost, mean);
     AggregatedCost a;
-    evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1), std::span<AggregatedCost>(&a, 1), &pool);
+    evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
+                       std::span<AggregatedCost>(&a, 1), &pool);
     const Summary s = Summarise(a, args.cvar_level);
     const std::string mode = sampled ? "sampled" : "continuous";
-    nlohmann::ordered_json m = {{"mean_J", s.mean}, {"worst_J", s.worst}, {"cvar_J", s.cvar}, {"diverged", s.diverged}};
+    nlohmann::ordered_json m = {
+        {"mean_J", s.mean}, {"worst_J", s.worst}, {"cvar_J", s.cvar}, {"diverged", s.diverged}};
     if (sampled) m["control_rate_hz"] = nominal.simulation.control_rate_hz;
     j[mode] = m;
     for (size_t i = 0; i < s.costs.size(); ++i)
-      csv << mode << "," << i + 1 << "," << FormatDouble(s.costs[i]) << "," << (a.members[i].diverged ? "true" : "false")
-          << "\n";
+      csv << mode << "," << i + 1 << "," << FormatDouble(s.costs[i]) << ","
+          << (a.members[i].diverged ? "true" : "false") << "\n";
   }
   out.json = j;
   out.csv = csv.str();
@@ -149,7 +153,8 @@ EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) 
 }
 
 int RunEvaluate(const EvaluateArgs& args) {
-  if (args.samples < 1) throw ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
+  if (args.samples < 1)
+    throw ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
   if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
     throw ConfigError("--cvar-level: must be in [0, 1)");
   if (args.threads && *args.threads < 1)
@@ -174,13 +179,14 @@ int RunEvaluate(const EvaluateArgs& args) {
   WriteFileAtomic(dir / "evaluate.json", out.json.dump(2) + "\n");
   WriteFileAtomic(dir / "evaluate.csv", out.csv);
   const auto& j = out.json;
-  std::cout << "evaluated " << (args.gains.empty() ? "the config's gains" : args.gains) << " on " << args.samples
-            << " held-out scenarios (seed " << j["seed"] << (out.default_distributions ? ", default distributions" : "")
-            << ")\n";
+  std::cout << "evaluated " << (args.gains.empty() ? "the config's gains" : args.gains) << " on "
+            << args.samples << " held-out scenarios (seed " << j["seed"]
+            << (out.default_distributions ? ", default distributions" : "") << ")\n";
   for (const char* mode : {"continuous", "sampled"}) {
-    std::cout << "  " << mode << ": mean J " << FormatDouble(j[mode]["mean_J"].get<double>()) << ", worst "
-              << FormatDouble(j[mode]["worst_J"].get<double>()) << ", CVaR(" << args.cvar_level << ") "
-              << FormatDouble(j[mode]["cvar_J"].get<double>()) << ", diverged " << j[mode]["diverged"] << "\n";
+    std::cout << "  " << mode << ": mean J " << FormatDouble(j[mode]["mean_J"].get<double>())
+              << ", worst " << FormatDouble(j[mode]["worst_J"].get<double>()) << ", CVaR("
+              << args.cvar_level << ") " << FormatDouble(j[mode]["cvar_J"].get<double>())
+              << ", diverged " << j[mode]["diverged"] << "\n";
   }
   std::cout << "results in " << dir.string() << "/\n";
   return 0;

@@ -64,7 +64,8 @@ Mat3<double> ReadMatrix(ConfigMap& m, const std::string& key, const Mat3<double>
 Mat3<double> ReadDesiredAttitude(ConfigMap m) {
   int given = 0;
   for (const char* k : {"euler_deg", "euler", "axis", "matrix"}) given += m.Has(k) ? 1 : 0;
-  if (given > 1) m.Fail("matrix", "give one of euler_deg, euler, axis (with angle_deg or angle) or matrix");
+  if (given > 1)
+    m.Fail("matrix", "give one of euler_deg, euler, axis (with angle_deg or angle) or matrix");
   Mat3<double> r = Mat3<double>::Identity();
   if (m.Has("euler_deg") || m.Has("euler")) {
     const bool deg = m.Has("euler_deg");
@@ -73,8 +74,10 @@ Mat3<double> ReadDesiredAttitude(ConfigMap m) {
     r = RotationFromEuler(e[0] * s, e[1] * s, e[2] * s);
   } else if (m.Has("axis")) {
     const Vec3<double> axis = ReadUnitVector(m, "axis", {0, 0, 1});
-    if (m.Has("angle_deg") == m.Has("angle")) m.Fail("axis", "needs exactly one of angle_deg or angle");
-    const double angle = m.Has("angle_deg") ? m.Number("angle_deg", 0.0) * kDeg : m.Number("angle", 0.0);
+    if (m.Has("angle_deg") == m.Has("angle"))
+      m.Fail("axis", "needs exactly one of angle_deg or angle");
+    const double angle =
+        m.Has("angle_deg") ? m.Number("angle_deg", 0.0) * kDeg : m.Number("angle", 0.0);
     r = Exp(angle * axis);
   } else if (m.Has("matrix")) {
     r = ReadMatrix(m, "matrix", r);
@@ -100,7 +103,8 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   g.k_Delta = map.Number("k_Delta", g.k_Delta, Range::NonNegative());
 
   GacGeometry& geo = spec.settings.geometry;
-  const std::vector<double> gv = map.Numbers("G", {geo.G.x, geo.G.y, geo.G.z}, 3, Range::Positive());
+  const std::vector<double> gv =
+      map.Numbers("G", {geo.G.x, geo.G.y, geo.G.z}, 3, Range::Positive());
   geo.G = {gv[0], gv[1], gv[2]};
   if (gv[0] == gv[1] || gv[1] == gv[2] || gv[0] == gv[2])
     map.Fail("G", "entries must be distinct (so that R_d is the only minimum of A)");
@@ -134,23 +138,26 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   const double h1 = std::min({geo.G.x + geo.G.y, geo.G.y + geo.G.z, geo.G.z + geo.G.x});
   ConfigMap dom = map.Map("domain");
   spec.domain.psi_bar = dom.Number("psi_bar", 0.9 * h1, {0.0, h1, false, false});
-  if (dom.Has("beta") && dom.Has("beta_margin_deg")) dom.Fail("beta", "give either beta or beta_margin_deg, not both");
+  if (dom.Has("beta") && dom.Has("beta_margin_deg"))
+    dom.Fail("beta", "give either beta or beta_margin_deg, not both");
   if (dom.Has("beta")) {
     dom.Ignore("beta_margin_deg");
     spec.domain.beta = dom.Numbers("beta", {}, static_cast<size_t>(geo.num_cones));
-    if (geo.num_cones == 0 && !spec.domain.beta.empty()) dom.Fail("beta", "must be empty without constraints");
+    if (geo.num_cones == 0 && !spec.domain.beta.empty())
+      dom.Fail("beta", "must be empty without constraints");
     for (int i = 0; i < geo.num_cones; ++i) {
       const double cos_theta = std::cos(geo.cones[i].theta);
       if (!(spec.domain.beta[i] > -1.0 && spec.domain.beta[i] < cos_theta))
-        dom.Fail("beta", "beta[" + std::to_string(i) + "] must be in (-1, cos theta_" + std::to_string(i + 1) +
-                             " = " + FormatDouble(cos_theta) + ")");
+        dom.Fail("beta", "beta[" + std::to_string(i) + "] must be in (-1, cos theta_" +
+                             std::to_string(i + 1) + " = " + FormatDouble(cos_theta) + ")");
     }
   } else {
     dom.Ignore("beta");
     std::vector<double> margins_deg;
     if (geo.num_cones > 0) {
       double max_theta_deg = 0.0;
-      for (int i = 0; i < geo.num_cones; ++i) max_theta_deg = std::max(max_theta_deg, geo.cones[i].theta / kDeg);
+      for (int i = 0; i < geo.num_cones; ++i)
+        max_theta_deg = std::max(max_theta_deg, geo.cones[i].theta / kDeg);
       margins_deg = dom.NumberOrNumbers("beta_margin_deg", std::vector<double>(geo.num_cones, 1.0),
                                         static_cast<size_t>(geo.num_cones),
                                         {0.0, 180.0 - max_theta_deg, false, false});
@@ -167,10 +174,12 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
 
   const bool rigid = scenario.plant_model == PlantModel::kRigidBody;
   if (map.Has("torque_limit") && !rigid)
-    map.Fail("torque_limit", "applies to plant.model = rigid_body only (the full plant has rotor limits)");
+    map.Fail("torque_limit",
+             "applies to plant.model = rigid_body only (the full plant has rotor limits)");
   const double inf = std::numeric_limits<double>::infinity();
   if (map.Has("torque_limit")) {
-    const std::vector<double> lim = map.NumberOrNumbers("torque_limit", {inf, inf, inf}, 3, Range::Positive());
+    const std::vector<double> lim =
+        map.NumberOrNumbers("torque_limit", {inf, inf, inf}, 3, Range::Positive());
     spec.rigid_body.torque_limit = {lim[0], lim[1], lim[2]};
   } else {
     map.Ignore("torque_limit");
@@ -190,7 +199,8 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   map.Finish();
 
   if (rigid && !scenario.disturbance.channels[0].IsZero())
-    throw ConfigError(scenario.name + ": disturbance.d1 must be zero on plant.model = rigid_body (no translation)");
+    throw ConfigError(scenario.name +
+                      ": disturbance.d1 must be zero on plant.model = rigid_body (no translation)");
   try {
     spec.Validate();
   } catch (const std::invalid_argument& e) {
@@ -212,8 +222,8 @@ nlohmann::ordered_json Finite(double v) {
 // first, final_Psi and final_disturbance_estimate the last (the final time,
 // or a diverged run's last good state), max_Psi and the minimum constraint
 // angles over all of them.
-nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, const SimulationResult& r,
-                                  const StepStatistics& stats) {
+nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec,
+                                  const SimulationResult& r, const StepStatistics& stats) {
   nlohmann::ordered_json j;
   const int n = spec.settings.geometry.num_cones;
   StepStatistics::Summary psi;
@@ -229,14 +239,18 @@ nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, cons
     max_psi = psi.max;
     for (int i = 0; i < n; ++i) {
       StepStatistics::Summary angle;
-      if (stats.Find("constraint_angle_deg_" + std::to_string(i + 1), &angle)) min_angle[i] = angle.min;
+      if (stats.Find("constraint_angle_deg_" + std::to_string(i + 1), &angle))
+        min_angle[i] = angle.min;
     }
     for (int i = 0; i < n; ++i)
-      min_margin_deg = std::fmin(min_margin_deg, min_angle[i] - spec.settings.geometry.cones[i].theta / kDeg);
+      min_margin_deg =
+          std::fmin(min_margin_deg, min_angle[i] - spec.settings.geometry.cones[i].theta / kDeg);
     estimate = nlohmann::ordered_json::array();
     for (int i = 1; i <= 3; ++i) {
       StepStatistics::Summary d;
-      estimate.push_back(stats.Find("Delta_bar" + std::to_string(i), &d) ? Finite(d.last) : nlohmann::ordered_json(nullptr));
+      estimate.push_back(stats.Find("Delta_bar" + std::to_string(i), &d)
+                             ? Finite(d.last)
+                             : nlohmann::ordered_json(nullptr));
     }
   }
   j["final_Psi"] = Finite(final_psi);
@@ -273,10 +287,12 @@ nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec, cons
   ly["in_domain"] = in_domain;
   ly["certificate"] = in_domain && b.Satisfied();
   ly["limits_included"] = b.limits_included;
-  ly["note"] = in_domain
-                   ? (b.Satisfied() ? "the trajectory (every step) stays in D and c < c_max: the margin certifies it"
-                                    : "the trajectory (every step) stays in D but c >= c_max: not certified")
-                   : "the trajectory leaves D: the margin is NOT a certificate";
+  ly["note"] =
+      in_domain
+          ? (b.Satisfied()
+                 ? "the trajectory (every step) stays in D and c < c_max: the margin certifies it"
+                 : "the trajectory (every step) stays in D but c >= c_max: not certified")
+          : "the trajectory leaves D: the margin is NOT a certificate";
   ly["c_max_M"] = Finite(b.c_max_M);
   ly["c_max_V"] = Finite(b.c_max_V);
   nlohmann::ordered_json k;

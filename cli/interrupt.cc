@@ -12,7 +12,8 @@ volatile std::sig_atomic_t g_signal = 0;
 extern "C" void HandleSignal(int sig) {
   if (g_signal != 0) _exit(128 + sig);  // second signal: leave now
   g_signal = sig;
-  static const char kMessage[] = "\nquadtune: stopping at the next batch boundary (signal again to exit at once)\n";
+  static const char kMessage[] =
+      "\nquadtune: stopping at the next batch boundary (signal again to exit at once)\n";
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
 }
 

@@ -3,7 +3,6 @@
 // Exit status: 0 success, 2 bad usage or a bad config (the message names the
 // file, line and key), 1 an internal failure.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <iostream>
 #include <limits>
@@ -11,10 +10,10 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/config_tree.h"
-#include "cli/mpi_context.h"
 #include "cli/compare.h"
+#include "cli/config_tree.h"
 #include "cli/evaluate.h"
+#include "cli/mpi_context.h"
 #include "cli/plot.h"
 #include "cli/sweep.h"
 
@@ -32,7 +31,8 @@ std::string Who() {
 CLI::Validator NonNegativeInteger() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
         if (!digits) return "must be a whole number >= 0, got '" + text + "'";
         return "";
       },
@@ -45,7 +45,8 @@ size_t EditDistance(const std::string& a, const std::string& b) {
   for (size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
     std::swap(prev, cur);
   }
   return prev[b.size()];
@@ -65,7 +66,8 @@ bool ReportUnknownSubcommand(CLI::App& app, int argc, char** argv) {
     if (d < best_distance) best_distance = d, best = sub->get_name();
   }
   std::cerr << "quadtune: unknown subcommand '" << word << "'";
-  if (best_distance <= std::max<size_t>(2, word.size() / 3)) std::cerr << " (did you mean '" << best << "'?)";
+  if (best_distance <= std::max<size_t>(2, word.size() / 3))
+    std::cerr << " (did you mean '" << best << "'?)";
   std::cerr << "; the subcommands are: " << names << "\nRun with --help for more information.\n";
   return true;
 }
@@ -77,73 +79,103 @@ int Main(int argc, char** argv) {
   app.require_subcommand(1);
 
   SimulateArgs simulate;
-  CLI::App* sim = app.add_subcommand("simulate", "Simulate one config and write trajectory.csv, metrics.json and config.resolved.yaml");
+  CLI::App* sim = app.add_subcommand(
+      "simulate",
+      "Simulate one config and write trajectory.csv, metrics.json and config.resolved.yaml");
   sim->add_option("config", simulate.config, "YAML config")->required();
-  sim->add_option("--out", simulate.out, "Output folder (default: a new folder under results/runs/)");
-  sim->add_option("--set", simulate.overrides, "Override a config key: key.path=value (repeatable)");
+  sim->add_option("--out", simulate.out,
+                  "Output folder (default: a new folder under results/runs/)");
+  sim->add_option("--set", simulate.overrides,
+                  "Override a config key: key.path=value (repeatable)");
   sim->add_flag("--force", simulate.force, "Write into an existing, non-empty output folder");
 
   TuneArgs tune;
-  CLI::App* tun = app.add_subcommand("tune", "Tune a config's gains and write result.json, history.csv, gains.csv, config.resolved.yaml");
+  CLI::App* tun = app.add_subcommand(
+      "tune",
+      "Tune a config's gains and write result.json, history.csv, gains.csv, config.resolved.yaml");
   tun->add_option("config", tune.config, "YAML config with a tuning: section");
-  tun->add_option("--checkpoint-every", tune.checkpoint_every, "PSO: write DIR/checkpoint.json every K generations")
+  tun->add_option("--checkpoint-every", tune.checkpoint_every,
+                  "PSO: write DIR/checkpoint.json every K generations")
       ->check(NonNegativeInteger());
-  tun->add_option("--resume", tune.resume, "Continue the interrupted run in DIR (needs its checkpoint.json)");
-  tun->add_option("--optimizer", tune.optimizer, "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)");
-  tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)")->check(NonNegativeInteger());
-  tun->add_option("--threads", tune.threads, "Threads for batch evaluation; 0 = all (overrides tuning.threads)");
-  tun->add_option("--max-evals", tune.max_evals, "Evaluation budget (overrides tuning.max_evaluations)");
-  tun->add_option("--lanes", tune.lanes, "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)");
+  tun->add_option("--resume", tune.resume,
+                  "Continue the interrupted run in DIR (needs its checkpoint.json)");
+  tun->add_option("--optimizer", tune.optimizer,
+                  "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)");
+  tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)")
+      ->check(NonNegativeInteger());
+  tun->add_option("--threads", tune.threads,
+                  "Threads for batch evaluation; 0 = all (overrides tuning.threads)");
+  tun->add_option("--max-evals", tune.max_evals,
+                  "Evaluation budget (overrides tuning.max_evaluations)");
+  tun->add_option("--lanes", tune.lanes,
+                  "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)");
   tun->add_option("--out", tune.out, "Output folder (default: a new folder under results/runs/)");
   tun->add_option("--set", tune.overrides, "Override a config key: key.path=value (repeatable)");
   tun->add_flag("--force", tune.force, "Write into an existing, non-empty output folder");
   tun->add_flag("--quiet", tune.quiet, "No progress on stderr");
 
   SweepArgs sweep;
-  CLI::App* swp = app.add_subcommand("sweep", "Run a tuning per point of a sweep's axes; write table.csv, table.md, table.json");
+  CLI::App* swp = app.add_subcommand(
+      "sweep", "Run a tuning per point of a sweep's axes; write table.csv, table.md, table.json");
   swp->add_option("config", sweep.config, "Sweep YAML config (sweep: base, set, axes)");
   swp->add_option("--out", sweep.out, "Output folder (default: a new folder under results/runs/)");
   swp->add_option("--resume", sweep.resume, "Finish the sweep in DIR, skipping finished points");
-  swp->add_option("--set", sweep.overrides, "Override a key of every point's config: key.path=value");
+  swp->add_option("--set", sweep.overrides,
+                  "Override a key of every point's config: key.path=value");
   swp->add_option("--threads", sweep.threads, "Threads for each tuning's batches (0 = all)");
-  swp->add_option("--lanes", sweep.lanes, "SIMD lanes per batch (default: the widest; 1: the scalar path)");
+  swp->add_option("--lanes", sweep.lanes,
+                  "SIMD lanes per batch (default: the widest; 1: the scalar path)");
   swp->add_flag("--force", sweep.force, "Write into an existing, non-empty output folder");
   swp->add_flag("--quiet", sweep.quiet, "No progress on stderr");
 
   CompareArgs compare;
-  CLI::App* cmp = app.add_subcommand("compare", "Compare optimisers (or controllers) on one cost; write compare.csv and compare.md");
+  CLI::App* cmp = app.add_subcommand(
+      "compare",
+      "Compare optimisers (or controllers) on one cost; write compare.csv and compare.md");
   cmp->add_option("config", compare.config, "Compare YAML config (compare: ...)")->required();
-  cmp->add_option("--out", compare.out, "Output folder (default: a new folder under results/runs/)");
-  cmp->add_option("--set", compare.overrides, "Override a key of every run's config: key.path=value");
+  cmp->add_option("--out", compare.out,
+                  "Output folder (default: a new folder under results/runs/)");
+  cmp->add_option("--set", compare.overrides,
+                  "Override a key of every run's config: key.path=value");
   cmp->add_option("--threads", compare.threads, "Threads for each tuning's batches (0 = all)");
-  cmp->add_option("--lanes", compare.lanes, "SIMD lanes per batch (default: the widest; 1: the scalar path)");
+  cmp->add_option("--lanes", compare.lanes,
+                  "SIMD lanes per batch (default: the widest; 1: the scalar path)");
   cmp->add_flag("--force", compare.force, "Write into an existing, non-empty output folder");
   cmp->add_flag("--quiet", compare.quiet, "No progress on stderr");
 
   EvaluateArgs evaluate;
-  CLI::App* evl = app.add_subcommand("evaluate", "Evaluate gains on held-out sampled scenarios (continuous and sampled-data)");
+  CLI::App* evl = app.add_subcommand(
+      "evaluate", "Evaluate gains on held-out sampled scenarios (continuous and sampled-data)");
   evl->add_option("config", evaluate.config, "YAML config")->required();
   evl->add_option("--gains", evaluate.gains, "A tune result.json whose best gains to evaluate");
   evl->add_option("--samples", evaluate.samples, "Number of held-out scenarios (default 20)");
-  evl->add_option("--seed", evaluate.seed, "Seed of the held-out samples (default: the tuning's + 1000003)")
+  evl->add_option("--seed", evaluate.seed,
+                  "Seed of the held-out samples (default: the tuning's + 1000003)")
       ->check(NonNegativeInteger());
   evl->add_option("--cvar-level", evaluate.cvar_level, "CVaR level (default 0.8: the worst 20 %)");
-  evl->add_option("--out", evaluate.out, "Output folder (default: a new folder under results/runs/)");
+  evl->add_option("--out", evaluate.out,
+                  "Output folder (default: a new folder under results/runs/)");
   evl->add_option("--set", evaluate.overrides, "Override a config key: key.path=value");
   evl->add_option("--threads", evaluate.threads, "Threads (default: all)");
   evl->add_flag("--force", evaluate.force, "Write into an existing, non-empty output folder");
 
   PlotArgs plot;
-  CLI::App* plt = app.add_subcommand("plot", "Render PNG figures (through gnuplot) for a results folder");
-  plt->add_option("dir", plot.dir, "A folder written by simulate, tune, sweep or compare")->required();
+  CLI::App* plt =
+      app.add_subcommand("plot", "Render PNG figures (through gnuplot) for a results folder");
+  plt->add_option("dir", plot.dir, "A folder written by simulate, tune, sweep or compare")
+      ->required();
 
   BenchArgs bench;
-  CLI::App* ben = app.add_subcommand("bench", "Measure the engine's speed (ns/step, evaluations/s, the reference tuning)");
+  CLI::App* ben = app.add_subcommand(
+      "bench", "Measure the engine's speed (ns/step, evaluations/s, the reference tuning)");
   ben->add_flag("--quick", bench.quick, "Short horizons and a short tuning (seconds)");
   ben->add_option("--json", bench.json, "Write the figures to this JSON file");
   ben->add_option("--lanes", bench.lanes, "SIMD lanes (default: the widest)");
-  ben->add_option("--configs", bench.config_dir, "Folder with roac_setpoint.yaml, gac_tune.yaml, baseline_tune.yaml");
-  ben->add_option("--pagmo", bench.pagmo, "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)");
+  ben->add_option("--configs", bench.config_dir,
+                  "Folder with roac_setpoint.yaml, gac_tune.yaml, baseline_tune.yaml");
+  ben->add_option(
+      "--pagmo", bench.pagmo,
+      "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)");
 
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");
@@ -168,7 +200,8 @@ int Main(int argc, char** argv) {
     if (evl->parsed()) return RunEvaluate(evaluate);
     if (swp->parsed()) {
       if (sweep.config.empty() == sweep.resume.empty()) {
-        std::cerr << "quadtune sweep: give a CONFIG or --resume DIR (one of them)\nRun with --help for more information.\n";
+        std::cerr << "quadtune sweep: give a CONFIG or --resume DIR (one of them)\nRun with --help "
+                     "for more information.\n";
         return 2;
       }
       return RunSweep(sweep);
@@ -177,7 +210,8 @@ int Main(int argc, char** argv) {
     if (ben->parsed()) return RunBench(bench);
     if (tun->parsed()) {
       if (tune.config.empty() == tune.resume.empty()) {
-        std::cerr << "quadtune tune: give a CONFIG or --resume DIR (one of them)\nRun with --help for more information.\n";
+        std::cerr << "quadtune tune: give a CONFIG or --resume DIR (one of them)\nRun with --help "
+                     "for more information.\n";
         return 2;
       }
       return RunTune(tune);

@@ -1,10 +1,9 @@
 // metrics.json of `quadtune simulate`: what one run did, as JSON.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <vector>

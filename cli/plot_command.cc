@@ -21,15 +21,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
-#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <tuple>
-#include <array>
 
 #include "cli/config_tree.h"
 #include "cli/output.h"
@@ -67,8 +67,8 @@ std::string Preamble(const fs::path& png, int width = 1000, int height = 600) {
   return os.str();
 }
 
-bool Render(const fs::path& dir, const std::string& name, const std::string& script, std::vector<std::string>* made,
-            int width = 1000, int height = 600) {
+bool Render(const fs::path& dir, const std::string& name, const std::string& script,
+            std::vector<std::string>* made, int width = 1000, int height = 600) {
   const fs::path plots = dir / "plots";
   fs::create_directories(plots);
   const fs::path tmp = plots / ("." + name + ".tmp.png");
@@ -76,7 +76,8 @@ bool Render(const fs::path& dir, const std::string& name, const std::string& scr
   WriteFileAtomic(gp, Preamble(tmp, width, height) + script);
   const std::string cmd = "gnuplot " + Quote(gp) + " 2>" + Quote(plots / (name + ".log"));
   if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
-    std::cerr << "quadtune plot: gnuplot failed on " << gp.string() << " (see " << name << ".log)\n";
+    std::cerr << "quadtune plot: gnuplot failed on " << gp.string() << " (see " << name
+              << ".log)\n";
     fs::remove(tmp);
     return false;
   }
@@ -111,25 +112,28 @@ double MinimumOfColumns(const fs::path& csv, const std::vector<size_t>& use) {
 // A gap of exactly 0 (the best itself) has no logarithm and is left out.
 // `only`: the one column to draw (history.csv's best_J); empty: every
 // column after the first (one per optimiser).
-std::string ConvergenceScript(const fs::path& csv, const std::string& title, const std::string& ylabel,
-                              const std::string& only = "") {
+std::string ConvergenceScript(const fs::path& csv, const std::string& title,
+                              const std::string& ylabel, const std::string& only = "") {
   const auto cols = Header(csv);
   std::vector<size_t> use;
   for (size_t c = 1; c < cols.size(); ++c)
     if (only.empty() || cols[c] == only) use.push_back(c);
   const double best = MinimumOfColumns(csv, use);
   std::ostringstream s;
-  s << "set multiplot layout 2,1 title '" << title << "'\nset xlabel 'evaluations'\nset ylabel '" << ylabel
-    << "'\nplot ";
+  s << "set multiplot layout 2,1 title '" << title << "'\nset xlabel 'evaluations'\nset ylabel '"
+    << ylabel << "'\nplot ";
   for (size_t c : use)
-    s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:" << c + 1 << " with steps lw 2 title '" << cols[c] << "'";
+    s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:" << c + 1
+      << " with steps lw 2 title '" << cols[c] << "'";
   std::ostringstream shown;
   shown.precision(6);
   shown << best;
-  s << "\nset logscale y\nset format y '%.0e'\nset ylabel 'J - best J (" << shown.str() << ")'\nplot ";
+  s << "\nset logscale y\nset format y '%.0e'\nset ylabel 'J - best J (" << shown.str()
+    << ")'\nplot ";
   for (size_t c : use)
-    s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:(($" << c + 1 << ") - " << FormatDouble(best) << " > 0 ? ($"
-      << c + 1 << ") - " << FormatDouble(best) << " : 1/0) with steps lw 2 title '" << cols[c] << "'";
+    s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:(($" << c + 1 << ") - "
+      << FormatDouble(best) << " > 0 ? ($" << c + 1 << ") - " << FormatDouble(best)
+      << " : 1/0) with steps lw 2 title '" << cols[c] << "'";
   s << "\nunset logscale y\nunset multiplot\n";
   return s.str();
 }
@@ -144,7 +148,8 @@ std::vector<std::pair<std::array<double, 3>, double>> Cones(const fs::path& dir)
     const YAML::Node list = root["controller"]["gac"]["constraints"];
     if (!list || !list.IsSequence()) return cones;
     for (const YAML::Node& c : list) {
-      std::array<double, 3> v = {c["v"][0].as<double>(), c["v"][1].as<double>(), c["v"][2].as<double>()};
+      std::array<double, 3> v = {c["v"][0].as<double>(), c["v"][1].as<double>(),
+                                 c["v"][2].as<double>()};
       const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       if (!(n > 0)) continue;
       for (double& x : v) x /= n;
@@ -175,7 +180,8 @@ std::string CapData(const std::array<double, 3>& a, double theta_deg) {
     for (int j = 0; j <= points; ++j) {
       const double u = 2.0 * M_PI * j / points;
       for (int d = 0; d < 3; ++d)
-        os << (d ? "," : "") << std::cos(v) * a[d] + std::sin(v) * (std::cos(u) * e1[d] + std::sin(u) * e2[d]);
+        os << (d ? "," : "")
+           << std::cos(v) * a[d] + std::sin(v) * (std::cos(u) * e1[d] + std::sin(u) * e2[d]);
       os << "\n";
     }
     os << "\n";
@@ -206,7 +212,8 @@ void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* 
   std::ostringstream w;
   w << "set title 'Applied rotor speeds'\nset xlabel 't (s)'\nset ylabel 'w (rad/s)'\nplot ";
   for (int i = 1; i <= 4; ++i)
-    w << (i > 1 ? ", " : "") << data << " using 1:" << Col(cols, "w" + std::to_string(i)) << " with lines title 'w" << i << "'";
+    w << (i > 1 ? ", " : "") << data << " using 1:" << Col(cols, "w" + std::to_string(i))
+      << " with lines title 'w" << i << "'";
   w << "\n";
   *ok &= Render(dir, "rotors", w.str(), made);
 
@@ -215,46 +222,53 @@ void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* 
     d << "set multiplot layout 2,2 title 'Disturbances and their estimates'\nset xlabel 't (s)'\n";
     for (int i = 1; i <= 4; ++i) {
       const std::string n = "d" + std::to_string(i);
-      d << "plot " << data << " using 1:" << Col(cols, n) << " with lines lw 2 title '" << n << "', '' using 1:"
-        << Col(cols, n + "_hat") << " with lines dt 2 lw 2 title '" << n << " estimate'\n";
+      d << "plot " << data << " using 1:" << Col(cols, n) << " with lines lw 2 title '" << n
+        << "', '' using 1:" << Col(cols, n + "_hat") << " with lines dt 2 lw 2 title '" << n
+        << " estimate'\n";
     }
     d << "unset multiplot\n";
     *ok &= Render(dir, "disturbances", d.str(), made);
   }
   if (Col(cols, "Psi")) {
     std::ostringstream g;
-    g << "set multiplot layout 2,1\nset xlabel 't (s)'\nset ylabel 'Psi'\nset logscale y\nplot " << data
-      << " using 1:" << Col(cols, "Psi") << " with lines lw 2 title 'Psi = A B'\nunset logscale y\n"
+    g << "set multiplot layout 2,1\nset xlabel 't (s)'\nset ylabel 'Psi'\nset logscale y\nplot "
+      << data << " using 1:" << Col(cols, "Psi")
+      << " with lines lw 2 title 'Psi = A B'\nunset logscale y\n"
       << "set ylabel 'angle to cone axis (deg)'\nplot ";
     bool first = true;
     for (int i = 1; Col(cols, "constraint_angle_deg_" + std::to_string(i)); ++i) {
-      g << (first ? "" : ", ") << data << " using 1:" << Col(cols, "constraint_angle_deg_" + std::to_string(i))
+      g << (first ? "" : ", ") << data
+        << " using 1:" << Col(cols, "constraint_angle_deg_" + std::to_string(i))
         << " with lines lw 2 title 'cone " << i << "'";
       first = false;
     }
     const auto cones = Cones(dir);
     for (size_t i = 0; i < cones.size() && !first; ++i)
-      g << ", " << FormatDouble(cones[i].second) << " with lines dt 2 lw 2 lc " << i + 1 << " title 'cone " << i + 1
-        << " half-angle " << FormatDouble(cones[i].second) << " deg (limit)'";
+      g << ", " << FormatDouble(cones[i].second) << " with lines dt 2 lw 2 lc " << i + 1
+        << " title 'cone " << i + 1 << " half-angle " << FormatDouble(cones[i].second)
+        << " deg (limit)'";
     if (first) g << data << " using 1:(0) with lines title 'no cones'";
     g << "\nunset multiplot\n";
     *ok &= Render(dir, "gac", g.str(), made);
   }
   if (Col(cols, "sensor_x")) {
     std::ostringstream s;
-    s << "set title 'Sensor direction R r on the unit sphere'\nset view equal xyz\nset xrange [-1:1]\nset yrange [-1:1]\n"
-      << "set zrange [-1:1]\nset parametric\nset isosamples 18,12\nset urange [0:2*pi]\nset vrange [-pi/2:pi/2]\n"
-      << "splot cos(u)*cos(v),sin(u)*cos(v),sin(v) with lines lc rgb '#dddddd' title '', " << data << " using "
-      << Col(cols, "sensor_x") << ":" << Col(cols, "sensor_y") << ":" << Col(cols, "sensor_z")
-      << " with lines lw 3 lc rgb 'red' title 'sensor path'";
+    s << "set title 'Sensor direction R r on the unit sphere'\nset view equal xyz\nset xrange "
+         "[-1:1]\nset yrange [-1:1]\n"
+      << "set zrange [-1:1]\nset parametric\nset isosamples 18,12\nset urange [0:2*pi]\nset vrange "
+         "[-pi/2:pi/2]\n"
+      << "splot cos(u)*cos(v),sin(u)*cos(v),sin(v) with lines lc rgb '#dddddd' title '', " << data
+      << " using " << Col(cols, "sensor_x") << ":" << Col(cols, "sensor_y") << ":"
+      << Col(cols, "sensor_z") << " with lines lw 3 lc rgb 'red' title 'sensor path'";
     const auto cones = Cones(dir);
     if (!cones.empty()) {
       // Look down the first cone's axis (gnuplot's view: rot_x from the +z
       // axis, rot_z about it; rot_z = azimuth + 90 deg faces the azimuth).
       const auto& a = cones.front().first;
-      const double az = std::atan2(a[1], a[0]) * 180.0 / M_PI, el = std::asin(std::clamp(a[2], -1.0, 1.0)) * 180.0 / M_PI;
-      const std::string view = "set view " + FormatDouble(std::clamp(90.0 - el, 0.0, 180.0)) + ", " +
-                               FormatDouble(std::fmod(az + 90.0 + 720.0, 360.0)) + "\n";
+      const double az = std::atan2(a[1], a[0]) * 180.0 / M_PI,
+                   el = std::asin(std::clamp(a[2], -1.0, 1.0)) * 180.0 / M_PI;
+      const std::string view = "set view " + FormatDouble(std::clamp(90.0 - el, 0.0, 180.0)) +
+                               ", " + FormatDouble(std::fmod(az + 90.0 + 720.0, 360.0)) + "\n";
       const std::string script = s.str();
       s.str("");
       s << view << script;
@@ -263,8 +277,8 @@ void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* 
       const fs::path cap = dir / "plots" / ("cone" + std::to_string(i + 1) + ".dat");
       fs::create_directories(cap.parent_path());
       WriteFileAtomic(cap, CapData(cones[i].first, cones[i].second));
-      s << ", " << Quote(cap) << " using 1:2:3 with lines lw 1 lc rgb '#3060c0' title 'cone " << i + 1
-        << " (forbidden, " << FormatDouble(cones[i].second) << " deg)'";
+      s << ", " << Quote(cap) << " using 1:2:3 with lines lw 1 lc rgb '#3060c0' title 'cone "
+        << i + 1 << " (forbidden, " << FormatDouble(cones[i].second) << " deg)'";
     }
     s << "\n";
     *ok &= Render(dir, "sphere", s.str(), made);
@@ -284,23 +298,30 @@ int RunPlot(const PlotArgs& args) {
   std::vector<std::string> made;
   bool ok = true;
   if (fs::exists(dir / "history.csv")) {
-    ok &= Render(dir, "convergence", ConvergenceScript(dir / "history.csv", "Best cost against evaluations", "best J", "best_J"),
-                 &made, 1000, 800);
+    ok &= Render(
+        dir, "convergence",
+        ConvergenceScript(dir / "history.csv", "Best cost against evaluations", "best J", "best_J"),
+        &made, 1000, 800);
   }
   for (const char* name : {"convergence", "data_profile"}) {
     const fs::path csv = dir / (std::string(name) + ".csv");
     if (!fs::exists(csv)) continue;
     if (std::string(name) == "convergence") {
-      ok &= Render(dir, name, ConvergenceScript(csv, "Median best cost over seeds", "median best J"), &made, 1000, 800);
+      ok &=
+          Render(dir, name, ConvergenceScript(csv, "Median best cost over seeds", "median best J"),
+                 &made, 1000, 800);
       continue;
     }
     const auto cols = Header(csv);
     std::ostringstream s;
-    s << "set title '" << (std::string(name) == "convergence" ? "Median best cost over seeds" : "Data profile")
+    s << "set title '"
+      << (std::string(name) == "convergence" ? "Median best cost over seeds" : "Data profile")
       << "'\nset xlabel 'evaluations'\nset ylabel '"
-      << (std::string(name) == "convergence" ? "median best J" : "share of runs at the target") << "'\nplot ";
+      << (std::string(name) == "convergence" ? "median best J" : "share of runs at the target")
+      << "'\nplot ";
     for (size_t c = 1; c < cols.size(); ++c)
-      s << (c > 1 ? ", " : "") << Quote(csv) << " using 1:" << c + 1 << " with lines lw 2 title '" << cols[c] << "'";
+      s << (c > 1 ? ", " : "") << Quote(csv) << " using 1:" << c + 1 << " with lines lw 2 title '"
+        << cols[c] << "'";
     s << "\n";
     ok &= Render(dir, name, s.str(), &made);
   }
@@ -308,7 +329,8 @@ int RunPlot(const PlotArgs& args) {
   if (fs::exists(dir / "table.csv")) {
     const auto cols = Header(dir / "table.csv");
     ok &= Render(dir, "sweep",
-                 "set title 'Tuned cost per sweep point'\nset style data histograms\nset style fill solid 0.7\n"
+                 "set title 'Tuned cost per sweep point'\nset style data histograms\nset style "
+                 "fill solid 0.7\n"
                  "set xlabel 'point'\nset ylabel 'J'\nset boxwidth 0.8\nplot " +
                      Quote(dir / "table.csv") + " using " + std::to_string(Col(cols, "J")) +
                      ":xtic(1) title 'J'\n",
@@ -317,13 +339,15 @@ int RunPlot(const PlotArgs& args) {
   // The controller comparison against time (Fig. 4.18): z above, the
   // attitude error angle below, one curve per controller.
   for (const auto& [file, name, what] :
-       {std::tuple<const char*, const char*, const char*>{"overlay.csv", "controllers", "tuned gains (best seed)"},
+       {std::tuple<const char*, const char*, const char*>{"overlay.csv", "controllers",
+                                                          "tuned gains (best seed)"},
         {"overlay_published.csv", "controllers_published", "published gains"}}) {
     const fs::path csv = dir / file;
     if (!fs::exists(csv)) continue;
     const auto cols = Header(csv);
     std::ostringstream s;
-    s << "set multiplot layout 2,1 title 'Controllers at their " << what << "'\nset xlabel 't (s)'\nset ylabel 'z (m)'\nplot ";
+    s << "set multiplot layout 2,1 title 'Controllers at their " << what
+      << "'\nset xlabel 't (s)'\nset ylabel 'z (m)'\nplot ";
     bool first = true;
     for (size_t c = 1; c < cols.size(); ++c) {
       const std::string& n = cols[c];
@@ -337,7 +361,9 @@ int RunPlot(const PlotArgs& args) {
     const std::string suffix = "_attitude_error_deg";
     for (size_t c = 1; c < cols.size(); ++c) {
       const std::string& n = cols[c];
-      if (n.size() <= suffix.size() || n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+      if (n.size() <= suffix.size() ||
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0)
+        continue;
       s << (first ? "" : ", ") << Quote(csv) << " using 1:" << c + 1 << " with lines lw 2 title '"
         << n.substr(0, n.size() - suffix.size()) << "'";
       first = false;
@@ -346,8 +372,9 @@ int RunPlot(const PlotArgs& args) {
     ok &= Render(dir, name, s.str(), &made, 1000, 800);
   }
   if (made.empty() && ok) {
-    std::cerr << "quadtune plot: nothing to plot in '" << args.dir
-              << "' (expected history.csv, trajectory.csv, table.csv, convergence.csv or overlay.csv)\n";
+    std::cerr
+        << "quadtune plot: nothing to plot in '" << args.dir
+        << "' (expected history.csv, trajectory.csv, table.csv, convergence.csv or overlay.csv)\n";
     return 2;
   }
   for (const auto& m : made) std::cout << m << "\n";

@@ -8,8 +8,12 @@
 namespace quadtune::cli {
 
 Progress::Progress(bool quiet, int64_t total, std::string label)
-    : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1), total_(total > 0 ? total : 1), label_(std::move(label)),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : quiet_(quiet),
+      tty_(::isatty(STDERR_FILENO) == 1),
+      total_(total > 0 ? total : 1),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::Update(int64_t done, double best) {
   if (quiet_) return;
@@ -23,12 +27,13 @@ void Progress::Update(int64_t done, double best) {
   const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
   if (tty_) {
     const int width = 30, filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3.0f%%  %lld evals  best J %.6g  ETA %.0f s ", label_.c_str(), filled,
-                 "##############################", width - filled, "", 100.0 * fraction,
-                 static_cast<long long>(done), best, eta);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3.0f%%  %lld evals  best J %.6g  ETA %.0f s ",
+                 label_.c_str(), filled, "##############################", width - filled, "",
+                 100.0 * fraction, static_cast<long long>(done), best, eta);
   } else {
-    std::fprintf(stderr, "%s: %lld/%lld evaluations, best J %.6g, elapsed %.1f s, ETA %.0f s\n", label_.c_str(),
-                 static_cast<long long>(done), static_cast<long long>(total_), best, elapsed, eta);
+    std::fprintf(stderr, "%s: %lld/%lld evaluations, best J %.6g, elapsed %.1f s, ETA %.0f s\n",
+                 label_.c_str(), static_cast<long long>(done), static_cast<long long>(total_), best,
+                 elapsed, eta);
   }
   std::fflush(stderr);
   printed_ = true;

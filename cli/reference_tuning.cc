@@ -32,15 +32,18 @@ class TimedProblem : public optim::ForwardingProblem {
 }  // namespace
 
 ReferenceTuningFigures RunReferenceTuning(const RunConfig& rc, int lanes) {
-  CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+  CostEvaluator evaluator =
+      CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   evaluator.set_lanes(lanes);
   const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
   std::vector<optim::Scale> scales;
-  for (const TunedGain& g : rc.tuning.gains) scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
+  for (const TunedGain& g : rc.tuning.gains)
+    scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
   const optim::TransformedProblem search(problem, scales);
   const TimedProblem timed(search);
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.threads == 0)
+    options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
   const optim::Result result = optim::Minimize(timed, options);
   ReferenceTuningFigures f;

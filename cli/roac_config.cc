@@ -163,22 +163,25 @@ StepStatistics MetricsStatistics(const RunConfig& rc) {
   const auto* spec = std::get_if<RoacSpec>(&rc.controller);
   if (spec == nullptr) return stats;  // GAC and the baseline read whole-run summaries only
   const double start = spec->metrics_start;
-  const double end = spec->metrics_end > spec->metrics_start ? spec->metrics_end : rc.scenario.simulation.horizon;
+  const double end =
+      spec->metrics_end > spec->metrics_start ? spec->metrics_end : rc.scenario.simulation.horizon;
   stats.SetWindow(start, end);
   for (const std::string& name : AltitudeAttitudeOutputNames())
-    stats.AddWindowed({name, name + "_ref"}, [](double, std::span<const double> v) { return v[0] - v[1]; });
+    stats.AddWindowed({name, name + "_ref"},
+                      [](double, std::span<const double> v) { return v[0] - v[1]; });
   if (spec->observer.enabled) {
     const Scenario& s = rc.scenario;
     for (int k = 0; k < 4; ++k) {
-      stats.AddWindowed({"d" + std::to_string(k + 1) + "_hat"}, [&s, k](double t, std::span<const double> v) {
-        // The true disturbance in accelerations (m/s^2, rad/s^2), as d_hat is.
-        double d = s.disturbance.Evaluate(t)[k];
-        if (s.disturbance.kind == DisturbanceKind::kForceTorque) {
-          const MassProperties mp = s.schedule.At(s.plant, t);
-          d /= k == 0 ? mp.mass : mp.inertia[k - 1];
-        }
-        return v[0] - d;
-      });
+      stats.AddWindowed({"d" + std::to_string(k + 1) + "_hat"},
+                        [&s, k](double t, std::span<const double> v) {
+                          // The true disturbance in accelerations (m/s^2, rad/s^2), as d_hat is.
+                          double d = s.disturbance.Evaluate(t)[k];
+                          if (s.disturbance.kind == DisturbanceKind::kForceTorque) {
+                            const MassProperties mp = s.schedule.At(s.plant, t);
+                            d /= k == 0 ? mp.mass : mp.inertia[k - 1];
+                          }
+                          return v[0] - d;
+                        });
     }
   }
   return stats;
@@ -189,13 +192,15 @@ StepStatistics MetricsStatistics(const RunConfig& rc) {
 // of the time average of e^2 (each step's start value held over the step),
 // the maximum over the same step starts. A disturbance that switches off at
 // metrics_end is thus averaged while it acts and not at the instant it stops.
-nlohmann::ordered_json RoacMetrics(const RunConfig& rc, const RoacSpec& spec, const SimulationResult& r,
-                                   const StepStatistics& stats) {
+nlohmann::ordered_json RoacMetrics(const RunConfig& rc, const RoacSpec& spec,
+                                   const SimulationResult& r, const StepStatistics& stats) {
   nlohmann::ordered_json j;
   const double start = spec.metrics_start;
   const double end = spec.metrics_end > spec.metrics_start ? spec.metrics_end : r.horizon;
   j["metrics_window_s"] = {start, end};
-  auto finite = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  auto finite = [](double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
 
   nlohmann::ordered_json rms = nlohmann::ordered_json::object(), max_abs = rms;
   int id = kTrackingIds;
@@ -209,7 +214,8 @@ nlohmann::ordered_json RoacMetrics(const RunConfig& rc, const RoacSpec& spec, co
 
   if (spec.observer.enabled) {
     nlohmann::ordered_json d_rms = nlohmann::ordered_json::object();
-    for (int k = 0; k < 4; ++k) d_rms["d" + std::to_string(k + 1)] = finite(stats.Rms(kDisturbanceIds + k));
+    for (int k = 0; k < 4; ++k)
+      d_rms["d" + std::to_string(k + 1)] = finite(stats.Rms(kDisturbanceIds + k));
     j["rms_disturbance_estimate_error"] = d_rms;
   }
 
@@ -221,7 +227,9 @@ nlohmann::ordered_json RoacMetrics(const RunConfig& rc, const RoacSpec& spec, co
   static const char* kParams[4] = {"m", "Ixx", "Iyy", "Izz"};
   for (int i = 0; i < 4; ++i) {
     StepStatistics::Summary s;
-    est[kParams[i]] = stats.Find(std::string(kParams[i]) + "_hat", &s) ? finite(s.last) : nlohmann::ordered_json(nullptr);
+    est[kParams[i]] = stats.Find(std::string(kParams[i]) + "_hat", &s)
+                          ? finite(s.last)
+                          : nlohmann::ordered_json(nullptr);
     tru[kParams[i]] = true_values[i];
   }
   j["final_parameter_estimates"] = est;

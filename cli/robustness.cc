@@ -57,8 +57,10 @@ std::vector<std::string> AtBoundWarnings(const nlohmann::ordered_json& at_bound)
   for (const auto& [name, side] : at_bound.items()) {
     if (side.is_null()) continue;
     const std::string s = side.get<std::string>();
-    w.push_back("gain " + name + " is at its " + s + " bound (within 1 % of the box on its search scale): the box, " +
-                "not the cost, chose it; widen tuning.gains' " + s + " for " + name + " and tune again");
+    w.push_back("gain " + name + " is at its " + s +
+                " bound (within 1 % of the box on its search scale): the box, " +
+                "not the cost, chose it; widen tuning.gains' " + s + " for " + name +
+                " and tune again");
   }
   return w;
 }
@@ -91,14 +93,16 @@ std::vector<Eigen::VectorXd> PerturbationSigns(int d) {
   return signs;
 }
 
-void RecordingProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<optim::Evaluation> out,
+void RecordingProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
+                                     std::span<optim::Evaluation> out,
                                      const optim::EvaluateOptions& options) const {
   inner_.EvaluateBatch(xs, out, options);
   Batch b;
   for (size_t i = 0; i < xs.size(); ++i) {
     b.x.push_back(xs[i]);
     const bool ok = out[i].status == optim::EvaluationStatus::kOk &&
-                    optim::TotalViolation(out[i].constraints) <= tolerance_ && std::isfinite(out[i].cost);
+                    optim::TotalViolation(out[i].constraints) <= tolerance_ &&
+                    std::isfinite(out[i].cost);
     b.cost.push_back(ok ? out[i].cost : std::numeric_limits<double>::infinity());
   }
   std::lock_guard<std::mutex> lock(mutex_);
@@ -107,10 +111,11 @@ void RecordingProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::s
 
 void RecordingProblem::RecordPersonalBests(const optim::PsoState& state) {
   Batch b;
-  for (size_t i = 0; i < state.personal_best_positions.size() && i < state.personal_best.size(); ++i) {
+  for (size_t i = 0; i < state.personal_best_positions.size() && i < state.personal_best.size();
+       ++i) {
     const optim::Evaluation& e = state.personal_best[i];
-    const bool ok = e.status == optim::EvaluationStatus::kOk && optim::TotalViolation(e.constraints) <= tolerance_ &&
-                    std::isfinite(e.cost);
+    const bool ok = e.status == optim::EvaluationStatus::kOk &&
+                    optim::TotalViolation(e.constraints) <= tolerance_ && std::isfinite(e.cost);
     b.x.push_back(state.personal_best_positions[i]);
     b.cost.push_back(ok ? e.cost : std::numeric_limits<double>::infinity());
   }
@@ -118,7 +123,8 @@ void RecordingProblem::RecordPersonalBests(const optim::PsoState& state) {
   batches_.push_back(std::move(b));
 }
 
-std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, int swarm, int count) {
+std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, int swarm,
+                                             int count) {
   std::vector<std::pair<double, Eigen::VectorXd>> pool;
   if (swarm > 0) {
     std::vector<double> best(swarm, std::numeric_limits<double>::infinity());
@@ -135,22 +141,24 @@ std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, i
       for (size_t i = 0; i < b.x.size(); ++i)
         if (std::isfinite(b.cost[i])) pool.emplace_back(b.cost[i], b.x[i]);
   }
-  std::stable_sort(pool.begin(), pool.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(pool.begin(), pool.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Eigen::VectorXd> out;
   // Not a structured binding: clang 14 (the fuzzer's compiler) cannot
   // capture one in a lambda.
   for (const auto& entry : pool) {
     const Eigen::VectorXd& x = entry.second;
     if (static_cast<int>(out.size()) >= count) break;
-    if (std::any_of(out.begin(), out.end(), [&](const Eigen::VectorXd& y) { return y == x; })) continue;
+    if (std::any_of(out.begin(), out.end(), [&](const Eigen::VectorXd& y) { return y == x; }))
+      continue;
     out.push_back(x);
   }
   return out;
 }
 
-Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd& best, double best_J,
-                             const std::vector<Eigen::VectorXd>& candidates_in, const std::string& candidate_source,
-                             int threads) {
+Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd& best,
+                             double best_J, const std::vector<Eigen::VectorXd>& candidates_in,
+                             const std::string& candidate_source, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<TunedGain>& gains = problem.gains();
   const int d = problem.Dimension();
@@ -169,14 +177,17 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
   for (const Eigen::VectorXd& c : candidates) {
     xs.push_back(c);
     for (double level : levels)
-      for (const Eigen::VectorXd& s : signs) xs.push_back(c.cwiseProduct((1.0 + level * s.array()).matrix()));
+      for (const Eigen::VectorXd& s : signs)
+        xs.push_back(c.cwiseProduct((1.0 + level * s.array()).matrix()));
   }
   std::vector<optim::Evaluation> out(xs.size());
   optim::ThreadPool pool(std::max(1, threads));
   optim::EvaluateOptions options;
   options.pool = &pool;
   problem.EvaluateBatch(xs, out, options);
-  auto cost = [&](size_t k) { return out[k].status == optim::EvaluationStatus::kOk ? out[k].cost : INFINITY; };
+  auto cost = [&](size_t k) {
+    return out[k].status == optim::EvaluationStatus::kOk ? out[k].cost : INFINITY;
+  };
 
   struct Scored {
     double nominal = NAN, worst = -INFINITY;
@@ -208,37 +219,42 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
   const double j_printed = cost(0);
   j["printed_digits"] = kPrintedDigits;
   j["printed_gains"] = GainsJson(gains, printed);
-  j["J_printed"] = std::isfinite(j_printed) ? nlohmann::ordered_json(j_printed) : nlohmann::ordered_json();
+  j["J_printed"] =
+      std::isfinite(j_printed) ? nlohmann::ordered_json(j_printed) : nlohmann::ordered_json();
   j["J_printed_relative"] = Relative(j_printed, best_J);
   std::ostringstream dirs;
   if (d < 31 && (1 << d) <= kMaxDirections)
     dirs << "all " << signs.size() << " corners (1 + s_i level), s_i = +-1";
   else
-    dirs << signs.size() << " sign vectors s in {-1, +1}^" << d << " drawn from seed " << kDirectionSeed;
+    dirs << signs.size() << " sign vectors s in {-1, +1}^" << d << " drawn from seed "
+         << kDirectionSeed;
   j["directions"] = dirs.str();
   nlohmann::ordered_json per = nlohmann::ordered_json::array();
   for (size_t l = 0; l < levels.size(); ++l) {
     const double w = scored[0].worst_at[l];
-    per.push_back({{"relative", levels[l]},
-                   {"worst_J", std::isfinite(w) ? nlohmann::ordered_json(w) : nlohmann::ordered_json()},
-                   {"worst_relative", Relative(w, best_J)},
-                   {"worst_gains", GainsJson(gains, xs[scored[0].worst_index[l]])}});
+    per.push_back(
+        {{"relative", levels[l]},
+         {"worst_J", std::isfinite(w) ? nlohmann::ordered_json(w) : nlohmann::ordered_json()},
+         {"worst_relative", Relative(w, best_J)},
+         {"worst_gains", GainsJson(gains, xs[scored[0].worst_index[l]])}});
   }
   j["perturbations"] = per;
   const double limit = best_J + kFragileRelative * std::fabs(best_J);
   bool fragile = false;
   if (!(j_printed <= limit)) {
     fragile = true;
-    r.flags.push_back("J at the gains as printed (" + std::to_string(kPrintedDigits) + " significant digits) is " +
-                      FormatDouble(j_printed) + ", " + Percent(Relative(j_printed, best_J)) +
-                      " % above the best: the optimum sits on a cliff; use the full-precision gains of result.json");
+    r.flags.push_back("J at the gains as printed (" + std::to_string(kPrintedDigits) +
+                      " significant digits) is " + FormatDouble(j_printed) + ", " +
+                      Percent(Relative(j_printed, best_J)) +
+                      " % above the best: the optimum sits on a cliff; use the full-precision "
+                      "gains of result.json");
   }
   for (size_t l = 0; l < levels.size(); ++l) {
     const double w = scored[0].worst_at[l];
     if (w <= limit) continue;
     fragile = true;
-    r.flags.push_back("the worst J with every gain moved by +-" + Percent(levels[l]) + " % is " + FormatDouble(w) +
-                      ", " + Percent(Relative(w, best_J)) + " % above the best");
+    r.flags.push_back("the worst J with every gain moved by +-" + Percent(levels[l]) + " % is " +
+                      FormatDouble(w) + ", " + Percent(Relative(w, best_J)) + " % above the best");
   }
   j["fragile"] = fragile;
   j["fragile_above_relative"] = kFragileRelative;
@@ -261,14 +277,19 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
 
 namespace quadtune::cli {
 
-nlohmann::ordered_json TuneRobustness(const TuningProblem& problem, const optim::ParameterTransform& transform,
-                                      const RecordingProblem& recorder, const optim::OptimizerOptions& options,
-                                      const Eigen::VectorXd& best, double best_J, Eigen::VectorXd* robust_natural) {
+nlohmann::ordered_json TuneRobustness(const TuningProblem& problem,
+                                      const optim::ParameterTransform& transform,
+                                      const RecordingProblem& recorder,
+                                      const optim::OptimizerOptions& options,
+                                      const Eigen::VectorXd& best, double best_J,
+                                      Eigen::VectorXd* robust_natural) {
   const bool pso = options.optimizer == "pso";
   std::vector<Eigen::VectorXd> candidates;
-  for (const Eigen::VectorXd& x : CandidateOptima(recorder, pso ? options.pso.swarm_size : 0, kMaxCandidates))
+  for (const Eigen::VectorXd& x :
+       CandidateOptima(recorder, pso ? options.pso.swarm_size : 0, kMaxCandidates))
     candidates.push_back(transform.ToNatural(x));
-  const std::string source = pso ? "the swarm's personal bests, best first" : "the best distinct points evaluated";
+  const std::string source =
+      pso ? "the swarm's personal bests, best first" : "the best distinct points evaluated";
   Robustness r = MeasureRobustness(problem, best, best_J, candidates, source, options.threads);
   r.json["flags"] = r.flags;
   *robust_natural = r.robust_best;
@@ -280,17 +301,22 @@ namespace {
 std::vector<std::string> ReportLines(const nlohmann::ordered_json& j, bool markdown) {
   std::vector<std::string> lines;
   if (j.contains("best") && j["best"].contains("at_bound"))
-    for (const std::string& w : AtBoundWarnings(j["best"]["at_bound"])) lines.push_back("warning: " + w);
+    for (const std::string& w : AtBoundWarnings(j["best"]["at_bound"]))
+      lines.push_back("warning: " + w);
   if (!j.contains("robustness") || j["robustness"].is_null()) return lines;
   const auto& r = j["robustness"];
-  auto num = [](const nlohmann::ordered_json& v) { return v.is_number() ? FormatDouble(v.get<double>()) : "-"; };
+  auto num = [](const nlohmann::ordered_json& v) {
+    return v.is_number() ? FormatDouble(v.get<double>()) : "-";
+  };
   std::ostringstream printed;
-  printed << "J at the gains as printed (" << r["printed_digits"].get<int>() << " digits): " << num(r["J_printed"]);
+  printed << "J at the gains as printed (" << r["printed_digits"].get<int>()
+          << " digits): " << num(r["J_printed"]);
   std::ostringstream worst;
   worst << "worst J with the gains moved by";
   bool first = true;
   for (const auto& p : r["perturbations"]) {
-    worst << (first ? " +-" : "; +-") << Percent(p["relative"].get<double>()) << " %: " << num(p["worst_J"]);
+    worst << (first ? " +-" : "; +-") << Percent(p["relative"].get<double>())
+          << " %: " << num(p["worst_J"]);
     first = false;
   }
   worst << " (" << r["directions"].get<std::string>() << ")";
@@ -298,12 +324,15 @@ std::vector<std::string> ReportLines(const nlohmann::ordered_json& j, bool markd
   const auto& rb = r["robust_best"];
   if (rb["same_as_best"].get<bool>()) {
     robust << "robust best: the best itself (lowest worst J, " << num(rb["worst_J"]) << ", of "
-           << r["candidates"].get<int>() << " candidates: " << r["candidate_source"].get<std::string>() << ")";
+           << r["candidates"].get<int>()
+           << " candidates: " << r["candidate_source"].get<std::string>() << ")";
   } else {
     robust << "robust best (lowest worst J of " << r["candidates"].get<int>() << " candidates, "
-           << r["candidate_source"].get<std::string>() << "): J " << num(rb["J"]) << ", worst J " << num(rb["worst_J"])
-           << " (the best's worst J: " << num(r["nominal_best"]["worst_J"]) << "); gains";
-    for (const auto& [name, v] : rb["gains"].items()) robust << " " << name << " " << FormatDouble(v.get<double>());
+           << r["candidate_source"].get<std::string>() << "): J " << num(rb["J"]) << ", worst J "
+           << num(rb["worst_J"]) << " (the best's worst J: " << num(r["nominal_best"]["worst_J"])
+           << "); gains";
+    for (const auto& [name, v] : rb["gains"].items())
+      robust << " " << name << " " << FormatDouble(v.get<double>());
   }
   lines.push_back(printed.str());
   lines.push_back(worst.str());

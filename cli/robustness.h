@@ -21,9 +21,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
-
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -84,26 +83,30 @@ class RecordingProblem : public optim::ForwardingProblem {
 // `swarm` > 0 (PSO): element i of every batch of that size is particle i,
 // and each particle's best feasible point is its personal best. Otherwise:
 // the best distinct feasible points of any batch.
-std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, int swarm, int count);
+std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, int swarm,
+                                             int count);
 
 // The robustness block of result.json (see the file comment). `best` and
 // `candidates` are natural gains; candidates[0] should be the best itself.
 // `threads` simulations run at once.
 struct Robustness {
   nlohmann::ordered_json json;
-  Eigen::VectorXd robust_best;  // natural gains of the robust best
+  Eigen::VectorXd robust_best;     // natural gains of the robust best
   std::vector<std::string> flags;  // human sentences for the summary
 };
-Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd& best, double best_J,
-                             const std::vector<Eigen::VectorXd>& candidates, const std::string& candidate_source,
-                             int threads);
+Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd& best,
+                             double best_J, const std::vector<Eigen::VectorXd>& candidates,
+                             const std::string& candidate_source, int threads);
 
 // What RunTuning stores under result.json's "robustness": MeasureRobustness
 // on the run's candidates (read from `recorder`), with the summary's flags
 // under "flags". *robust_natural receives the robust best's gains.
-nlohmann::ordered_json TuneRobustness(const TuningProblem& problem, const optim::ParameterTransform& transform,
-                                      const RecordingProblem& recorder, const optim::OptimizerOptions& options,
-                                      const Eigen::VectorXd& best, double best_J, Eigen::VectorXd* robust_natural);
+nlohmann::ordered_json TuneRobustness(const TuningProblem& problem,
+                                      const optim::ParameterTransform& transform,
+                                      const RecordingProblem& recorder,
+                                      const optim::OptimizerOptions& options,
+                                      const Eigen::VectorXd& best, double best_J,
+                                      Eigen::VectorXd* robust_natural);
 
 // The summary's lines about bounds and robustness (tune's stdout, gains.md),
 // from result.json.

@@ -1,25 +1,27 @@
 #include "cli/run_config.h"
 
+#include <cmath>
+#include <sstream>
+
 #include "cli/controller_configs.h"
 #include "cli/cost_config.h"
 #include "cli/output.h"
-
-#include <cmath>
-#include <sstream>
 
 namespace quadtune::cli {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Vec3<double> ReadVec3(ConfigMap& m, const std::string& key, const Vec3<double>& def, double scale = 1.0) {
+Vec3<double> ReadVec3(ConfigMap& m, const std::string& key, const Vec3<double>& def,
+                      double scale = 1.0) {
   const std::vector<double> v = m.Numbers(key, {def.x / scale, def.y / scale, def.z / scale}, 3);
   return {v[0] * scale, v[1] * scale, v[2] * scale};
 }
 
 // Reads `name` or `name_deg` (exactly one may be given).
 Vec3<double> ReadAngles(ConfigMap& m, const std::string& name, const Vec3<double>& def) {
-  if (m.Has(name) && m.Has(name + "_deg")) m.Fail(name, "give either " + name + " or " + name + "_deg, not both");
+  if (m.Has(name) && m.Has(name + "_deg"))
+    m.Fail(name, "give either " + name + " or " + name + "_deg, not both");
   if (m.Has(name)) {
     m.Ignore(name + "_deg");
     return ReadVec3(m, name, def);
@@ -37,15 +39,20 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
   // (and before NumSteps, whose lround has no answer beyond a long).
   const double steps = std::round(o->horizon / o->time_step);
   if (steps > static_cast<double>(limits.max_steps_per_simulation))
-    m.Fail("horizon", "gives " + FormatDouble(steps) + " steps (horizon / time_step = " + FormatDouble(o->time_step) +
-                          "), " + RaiseLimitHint("max_steps_per_simulation", limits.max_steps_per_simulation));
+    m.Fail("horizon",
+           "gives " + FormatDouble(steps) +
+               " steps (horizon / time_step = " + FormatDouble(o->time_step) + "), " +
+               RaiseLimitHint("max_steps_per_simulation", limits.max_steps_per_simulation));
   if (std::fabs(o->NumSteps() * o->time_step - o->horizon) > 1e-9 * o->horizon)
-    m.Fail("horizon", "must be a whole number of time steps (time_step = " + FormatDouble(o->time_step) + ")");
-  o->record_every = static_cast<int>(m.Integer("record_every", 10, 0, std::numeric_limits<int>::max()));
+    m.Fail("horizon",
+           "must be a whole number of time steps (time_step = " + FormatDouble(o->time_step) + ")");
+  o->record_every =
+      static_cast<int>(m.Integer("record_every", 10, 0, std::numeric_limits<int>::max()));
   if (o->record_every > 0) {
     const double rows = std::floor(steps / o->record_every);  // and the row at t = 0
     if (rows > static_cast<double>(limits.max_recorded_rows))
-      m.Fail("record_every", "records " + FormatDouble(rows) + " trajectory rows (steps / record_every), " +
+      m.Fail("record_every", "records " + FormatDouble(rows) +
+                                 " trajectory rows (steps / record_every), " +
                                  RaiseLimitHint("max_recorded_rows", limits.max_recorded_rows) +
                                  "; or record fewer: a larger record_every, 0 for none");
   }
@@ -54,8 +61,10 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
   ConfigMap cv = m.Map("cvode");
   const std::string method = cv.Choice("method", "bdf", {"bdf", "adams"});
   o->cvode.method = method == "bdf" ? CvodeOptions::Method::kBdf : CvodeOptions::Method::kAdams;
-  o->cvode.relative_tolerance = cv.Number("relative_tolerance", o->cvode.relative_tolerance, Range::Positive());
-  o->cvode.absolute_tolerance = cv.Number("absolute_tolerance", o->cvode.absolute_tolerance, Range::Positive());
+  o->cvode.relative_tolerance =
+      cv.Number("relative_tolerance", o->cvode.relative_tolerance, Range::Positive());
+  o->cvode.absolute_tolerance =
+      cv.Number("absolute_tolerance", o->cvode.absolute_tolerance, Range::Positive());
   o->cvode.max_step = cv.Number("max_step", 0.0, Range::NonNegative());
   cv.Finish();
   ConfigMap control = m.Map("control");
@@ -66,9 +75,12 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
     // The same rule as SimulationOptions::Validate, located at the key.
     const double ratio = 1.0 / (o->control_rate_hz * o->time_step);
     if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6)
-      control.Fail("rate_hz", "its period must be a whole multiple of time_step (" + FormatDouble(o->time_step) + ")");
+      control.Fail("rate_hz", "its period must be a whole multiple of time_step (" +
+                                  FormatDouble(o->time_step) + ")");
     if (o->integrator == IntegratorKind::kCvode)
-      control.Fail("mode", "the CVODE reference integrator runs the continuous closed loop only (use integrator: rk4)");
+      control.Fail("mode",
+                   "the CVODE reference integrator runs the continuous closed loop only (use "
+                   "integrator: rk4)");
   }
   control.Finish();
   ConfigMap env = m.Map("envelope");
@@ -78,7 +90,8 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
   e.min_altitude = env.Number("min_altitude", e.min_altitude);
   e.max_altitude = env.Number("max_altitude", e.max_altitude);
   if (!(e.min_altitude < e.max_altitude))
-    env.Fail("max_altitude", "must be > " + env.KeyPath("min_altitude") + " (" + FormatDouble(e.min_altitude) + ")");
+    env.Fail("max_altitude", "must be > " + env.KeyPath("min_altitude") + " (" +
+                                 FormatDouble(e.min_altitude) + ")");
   e.max_horizontal = env.Number("max_horizontal", e.max_horizontal, Range::Positive());
   env.Finish();
   m.Finish();
@@ -97,7 +110,8 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   ConfigMap root(&tree, "", rc.resolved, Location{source, 1, 1});
   // The limits bound what the sections below may ask for, so they are read
   // first; the resolved form gets them at the end (root.Map below).
-  rc.limits = ReadLimits(ConfigMap(tree.Find("limits"), "limits", YAML::Node(YAML::NodeType::Map), root.location()));
+  rc.limits = ReadLimits(
+      ConfigMap(tree.Find("limits"), "limits", YAML::Node(YAML::NodeType::Map), root.location()));
   Scenario& s = rc.scenario;
   s.name = root.String("name", "unnamed");
   root.String("description", "");
@@ -106,9 +120,12 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
 
   ConfigMap plant = root.Map("plant");
   const std::string model = plant.Choice("model", "full", {"full", "design", "rigid_body"});
-  s.plant_model = model == "full" ? PlantModel::kFull : model == "design" ? PlantModel::kDesign : PlantModel::kRigidBody;
+  s.plant_model = model == "full"     ? PlantModel::kFull
+                  : model == "design" ? PlantModel::kDesign
+                                      : PlantModel::kRigidBody;
   const double mass_factor = plant.Number("mass_factor", 1.0, Range::Positive());
-  const std::vector<double> inertia_factor = plant.NumberOrNumbers("inertia_factor", {1, 1, 1}, 3, Range::Positive());
+  const std::vector<double> inertia_factor =
+      plant.NumberOrNumbers("inertia_factor", {1, 1, 1}, 3, Range::Positive());
   s.plant = s.model;
   s.plant.mass *= mass_factor;
   s.plant.Ixx *= inertia_factor[0];
@@ -118,7 +135,8 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
     ParameterChange change;
     change.time = c.RequiredNumber("time", Range::NonNegative());
     change.mass_factor = c.Number("mass_factor", 1.0, Range::Positive());
-    const std::vector<double> f = c.NumberOrNumbers("inertia_factor", {1, 1, 1}, 3, Range::Positive());
+    const std::vector<double> f =
+        c.NumberOrNumbers("inertia_factor", {1, 1, 1}, 3, Range::Positive());
     change.inertia_factor = {f[0], f[1], f[2]};
     if (!s.schedule.changes.empty() && !(change.time > s.schedule.changes.back().time))
       c.Fail("time", "must be later than the previous change's time (" +
@@ -130,12 +148,15 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
 
   ConfigMap dist = root.Map("disturbance");
   const std::string kind = dist.Choice("kind", "acceleration", {"acceleration", "force_torque"});
-  s.disturbance.kind = kind == "acceleration" ? DisturbanceKind::kAcceleration : DisturbanceKind::kForceTorque;
+  s.disturbance.kind =
+      kind == "acceleration" ? DisturbanceKind::kAcceleration : DisturbanceKind::kForceTorque;
   s.disturbance.start_time = dist.Number("start_time", 0.0, Range::NonNegative());
   s.disturbance.end_time = dist.Number("end_time", 1e300, Range::NonNegative());
   if (!(s.disturbance.end_time > s.disturbance.start_time))
-    dist.Fail("end_time", "must be > disturbance.start_time (" + FormatDouble(s.disturbance.start_time) + ")");
-  for (int i = 0; i < 4; ++i) s.disturbance.channels[i] = ReadSignal(dist, "d" + std::to_string(i + 1), 1.0);
+    dist.Fail("end_time",
+              "must be > disturbance.start_time (" + FormatDouble(s.disturbance.start_time) + ")");
+  for (int i = 0; i < 4; ++i)
+    s.disturbance.channels[i] = ReadSignal(dist, "d" + std::to_string(i + 1), 1.0);
   dist.Finish();
 
   ConfigMap ic = root.Map("initial");
@@ -150,7 +171,8 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   s.references[0] = ReadSignal(ref, "z", 1.0);
   for (int i = 1; i < 4; ++i) {
     const std::string n = names[i];
-    if (ref.Has(n) && ref.Has(n + "_deg")) ref.Fail(n, "give either " + n + " or " + n + "_deg, not both");
+    if (ref.Has(n) && ref.Has(n + "_deg"))
+      ref.Fail(n, "give either " + n + " or " + n + "_deg, not both");
     if (ref.Has(n)) {
       ref.Ignore(n + "_deg");
       s.references[i] = ReadSignal(ref, n, 1.0);
@@ -170,8 +192,9 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
     const double w_hover = std::sqrt(heaviest * s.plant.g / (4.0 * s.plant.thrust_coeff));
     if (!(w_hover < s.plant.w_max)) {
       std::ostringstream rule;
-      rule << "too low to hover: the heaviest true mass " << heaviest << " kg needs a hover rotor speed of "
-           << w_hover << " rad/s, above w_max = " << s.plant.w_max;
+      rule << "too low to hover: the heaviest true mass " << heaviest
+           << " kg needs a hover rotor speed of " << w_hover
+           << " rad/s, above w_max = " << s.plant.w_max;
       vehicle.Fail("w_max", rule.str());
     }
   }
@@ -185,8 +208,10 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   const std::vector<std::string> outputs = ControllerOutputNames(rc.controller);
   rc.cost = ReadCost(root.Map("cost"), outputs, &s.simulation.settling_bands);
   ReadScenarioSampling(root.Map("scenarios"), &rc.sampling, &rc.aggregation);
-  if (root.Has("tuning")) rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits);
-  else root.Ignore("tuning");
+  if (root.Has("tuning"))
+    rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits);
+  else
+    root.Ignore("tuning");
   ReadLimits(root.Map("limits"));
   for (const std::string& extra : extra_sections) root.Ignore(extra);
   root.Finish();
@@ -209,8 +234,10 @@ VehicleParams ReadVehicle(ConfigMap m, const VehicleParams& d) {
   p.drag_coeff = m.Number("drag_coeff", d.drag_coeff, Range::Positive());
   p.w_min = m.Number("w_min", d.w_min, Range::NonNegative());
   p.w_max = m.Number("w_max", d.w_max, Range::Positive());
-  if (!(p.w_min < p.w_max)) m.Fail("w_max", "must be > " + m.KeyPath("w_min") + " (" + FormatDouble(p.w_min) + ")");
-  p.motor_time_constant = m.Number("motor_time_constant", d.motor_time_constant, Range::NonNegative());
+  if (!(p.w_min < p.w_max))
+    m.Fail("w_max", "must be > " + m.KeyPath("w_min") + " (" + FormatDouble(p.w_min) + ")");
+  p.motor_time_constant =
+      m.Number("motor_time_constant", d.motor_time_constant, Range::NonNegative());
   m.Finish();
   return p;
 }
@@ -246,7 +273,9 @@ ControllerSpec ReadController(ConfigMap m, const Scenario& scenario) {
   const std::string type = m.Choice("type", "baseline", {"baseline", "roac", "gac"});
   // Only the chosen type's section may appear.
   for (const char* other : {"baseline", "roac", "gac"}) {
-    if (other != type && m.Has(other)) m.Fail(other, "is a section for controller.type = " + std::string(other) + ", but type is " + type);
+    if (other != type && m.Has(other))
+      m.Fail(other,
+             "is a section for controller.type = " + std::string(other) + ", but type is " + type);
     m.Ignore(other);
   }
   ControllerSpec result;
@@ -260,10 +289,10 @@ ControllerSpec ReadController(ConfigMap m, const Scenario& scenario) {
     BaselineGains& b = spec.gains;
     b.kp_z = g.Number("kp_z", b.kp_z, Range::Positive());
     b.kd_z = g.Number("kd_z", b.kd_z, Range::Positive());
-    const std::vector<double> kp =
-        g.NumberOrNumbers("kp_attitude", {b.kp_attitude.begin(), b.kp_attitude.end()}, 3, Range::Positive());
-    const std::vector<double> kd =
-        g.NumberOrNumbers("kd_attitude", {b.kd_attitude.begin(), b.kd_attitude.end()}, 3, Range::Positive());
+    const std::vector<double> kp = g.NumberOrNumbers(
+        "kp_attitude", {b.kp_attitude.begin(), b.kp_attitude.end()}, 3, Range::Positive());
+    const std::vector<double> kd = g.NumberOrNumbers(
+        "kd_attitude", {b.kd_attitude.begin(), b.kd_attitude.end()}, 3, Range::Positive());
     for (int i = 0; i < 3; ++i) b.kp_attitude[i] = kp[i], b.kd_attitude[i] = kd[i];
     g.Finish();
     result = spec;

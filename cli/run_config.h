@@ -38,7 +38,7 @@
 namespace quadtune::cli {
 
 struct RunConfig {
-  std::string source;        // the file it was read from
+  std::string source;  // the file it was read from
   Scenario scenario;
   ControllerSpec controller;
   CostOptions cost;                // cost:
@@ -46,7 +46,7 @@ struct RunConfig {
   AggregationOptions aggregation;  // scenarios.aggregation
   TuningConfig tuning;             // tuning: (present only in tuning configs)
   WorkloadLimits limits;           // limits:
-  YAML::Node resolved;       // every key in force, defaults included
+  YAML::Node resolved;             // every key in force, defaults included
   // Sections other commands read (tuning, cost, ...) stay in the tree.
   ConfigValue tree;
 };
@@ -62,7 +62,6 @@ RunConfig ReadRunConfigTree(ConfigValue tree, const std::string& source);
 RunConfig ParseRunConfig(const std::string& text, const std::string& name,
                          const std::vector<std::string>& overrides = {},
                          const std::vector<std::string>& extra_sections = {});
-
 
 // Section readers, shared with the other config readers.
 VehicleParams ReadVehicle(ConfigMap map, const VehicleParams& defaults);

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "cli/commands.h"
 #include "cli/controller_configs.h"
@@ -7,9 +9,6 @@
 #include "cli/run_config.h"
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_scenario.h"
-
-#include <algorithm>
-#include <thread>
 
 namespace quadtune::cli {
 namespace {
@@ -20,7 +19,8 @@ nlohmann::ordered_json ScenarioSetMetrics(const RunConfig& rc) {
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   optim::ThreadPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   AggregatedCost agg;
-  evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1), std::span<AggregatedCost>(&agg, 1), &pool);
+  evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
+                     std::span<AggregatedCost>(&agg, 1), &pool);
   nlohmann::ordered_json j;
   j["members"] = evaluator.scenarios().size();
   j["aggregation"] = ToString(rc.aggregation.rule);
@@ -47,7 +47,8 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
   // leaves a folder behind.
   CheckOutputDir(ResolveOutputDir(out, "simulate"), force);
   StepStatistics stats = MetricsStatistics(rc);
-  const SimulationResult result = SimulateScenario(rc.scenario, rc.controller, rc.scenario.simulation, &stats);
+  const SimulationResult result =
+      SimulateScenario(rc.scenario, rc.controller, rc.scenario.simulation, &stats);
   nlohmann::ordered_json metrics;
   metrics["config"] = rc.source;
   metrics["scenario"] = rc.scenario.name;
@@ -58,8 +59,10 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
   const CostBreakdown cost = EvaluateCost(result, rc.cost);
   metrics.update(CostMetrics(cost));
   if (rc.sampling.samples > 0) metrics["scenario_set"] = ScenarioSetMetrics(rc);
-  if (const auto* roac = std::get_if<RoacSpec>(&rc.controller)) metrics.update(RoacMetrics(rc, *roac, result, stats));
-  if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) metrics.update(GacMetrics(rc, *gac, result, stats));
+  if (const auto* roac = std::get_if<RoacSpec>(&rc.controller))
+    metrics.update(RoacMetrics(rc, *roac, result, stats));
+  if (const auto* gac = std::get_if<GacSpec>(&rc.controller))
+    metrics.update(GacMetrics(rc, *gac, result, stats));
   const std::filesystem::path dir = PrepareOutputDir(out, force, "simulate");
   WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
   WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
@@ -67,15 +70,16 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
 
   std::cout << "simulated '" << rc.scenario.name << "' with " << ControllerTypeName(rc.controller)
             << ": " << result.steps << " steps to t = " << result.final_time << " s in "
-            << result.wall_time_s * 1e3 << " ms" << (result.diverged ? " (DIVERGED: " + result.divergence_reason + ")" : "")
-            << "\n";
+            << result.wall_time_s * 1e3 << " ms"
+            << (result.diverged ? " (DIVERGED: " + result.divergence_reason + ")" : "") << "\n";
   std::cout << "  J = " << FormatDouble(cost.J) << " (" << ToString(cost.kind) << " cost: SIVCL "
             << FormatDouble(cost.SIVCL) << ", SST " << FormatDouble(cost.SST) << ", SLRS "
             << FormatDouble(cost.SLRS) << ")\n";
   for (size_t k = 0; k < result.output_names.size(); ++k) {
     const auto& t = result.responses[k];
     std::cout << "  " << result.output_names[k] << ": settling "
-              << (t.settling().settled() ? FormatDouble(t.settling().settling_time()) + " s" : "never")
+              << (t.settling().settled() ? FormatDouble(t.settling().settling_time()) + " s"
+                                         : "never")
               << ", overshoot " << FormatDouble(t.overshoot_percent()) << " %\n";
   }
   std::cout << "results in " << dir.string() << "/\n";

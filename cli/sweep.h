@@ -20,7 +20,6 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -47,7 +46,7 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
 struct SweepArgs {
   std::string config;
   std::string out;
-  std::string resume;  // DIR of an earlier sweep to finish
+  std::string resume;                  // DIR of an earlier sweep to finish
   std::vector<std::string> overrides;  // applied to every point's config
   std::optional<int> threads;
   std::optional<int> lanes;  // SIMD lanes per batch of simulations (default: the widest; 1: scalar)
@@ -62,6 +61,7 @@ struct SweepTables {
   std::string csv, md;
   nlohmann::ordered_json json;
 };
-SweepTables MakeSweepTables(const SweepConfig& sweep, const std::vector<nlohmann::ordered_json>& rows);
+SweepTables MakeSweepTables(const SweepConfig& sweep,
+                            const std::vector<nlohmann::ordered_json>& rows);
 
 }  // namespace quadtune::cli

@@ -1,8 +1,8 @@
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <numeric>
@@ -97,7 +97,8 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
   s.base = (fs::path(path).parent_path() / base).string();
   if (!fs::exists(s.base)) m.Fail("base", "names a file that does not exist: " + s.base);
   if (const ConfigValue* set = m.Raw("set")) {
-    if (set->kind != ConfigValue::Kind::kSequence) m.Fail("set", "must be a list of \"key.path=value\" strings");
+    if (set->kind != ConfigValue::Kind::kSequence)
+      m.Fail("set", "must be a list of \"key.path=value\" strings");
     for (const ConfigValue& item : set->sequence) s.set.push_back(item.scalar);
   }
   s.set.insert(s.set.end(), overrides.begin(), overrides.end());
@@ -107,7 +108,8 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
     if (axis.key.empty()) a.Fail("key", "is required (a config key path, e.g. cost.weights)");
     axis.label = a.String("label", axis.key);
     const ConfigValue* values = a.Raw("values");
-    if (values == nullptr || values->kind != ConfigValue::Kind::kSequence || values->sequence.empty())
+    if (values == nullptr || values->kind != ConfigValue::Kind::kSequence ||
+        values->sequence.empty())
       a.Fail("values", "must be a non-empty list");
     axis.values = values->sequence;
     a.Finish();
@@ -139,23 +141,27 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
   std::vector<std::string> columns = {"point"};
   for (const SweepAxis& a : s.axes) columns.push_back(a.label);
   for (const char* c : {"optimizer", "seed"})
-    if (std::none_of(s.axes.begin(), s.axes.end(), [&](const SweepAxis& a) { return a.label == c; }))
+    if (std::none_of(s.axes.begin(), s.axes.end(),
+                     [&](const SweepAxis& a) { return a.label == c; }))
       columns.push_back(c);
   for (const auto& g : gains) columns.push_back(g);
   columns.push_back("at_bound");  // the CSV's; the Markdown marks the gains instead
-  for (const char* c : {"J", "SIVCL", "SST", "SLRS", "evaluations", "wall_time_s", "status"}) columns.push_back(c);
+  for (const char* c : {"J", "SIVCL", "SST", "SLRS", "evaluations", "wall_time_s", "status"})
+    columns.push_back(c);
   // A gain the box chose (result.json's best.at_bound): "*" after it in the
   // Markdown, named in the CSV's at_bound column ("Gamma1=lower;K_D=upper"),
   // which follows the gains (the last columns stay wall_time_s, status).
   auto at_bound = [](const nlohmann::ordered_json& r, const std::string& gain) -> std::string {
-    if (!r.contains("at_bound") || !r["at_bound"].is_object() || !r["at_bound"].contains(gain)) return "";
+    if (!r.contains("at_bound") || !r["at_bound"].is_object() || !r["at_bound"].contains(gain))
+      return "";
     const auto& v = r["at_bound"][gain];
     return v.is_string() ? v.get<std::string>() : "";
   };
   bool any_at_bound = false;
 
   std::function<std::string(const nlohmann::ordered_json&)> bound_cell;
-  auto cell = [&](const nlohmann::ordered_json& r, const std::string& col, bool full) -> std::string {
+  auto cell = [&](const nlohmann::ordered_json& r, const std::string& col,
+                  bool full) -> std::string {
     if (col == "at_bound") return bound_cell(r);
     if (col == "point") return std::to_string(r["point"].get<int>());
     for (size_t a = 0; a < s.axes.size(); ++a)
@@ -174,7 +180,8 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
   bound_cell = [&](const nlohmann::ordered_json& r) {
     std::string out;
     for (const auto& g : gains)
-      if (const std::string side = at_bound(r, g); !side.empty()) out += (out.empty() ? "" : ";") + g + "=" + side;
+      if (const std::string side = at_bound(r, g); !side.empty())
+        out += (out.empty() ? "" : ";") + g + "=" + side;
     return out;
   };
   std::ostringstream csv, md;
@@ -189,14 +196,16 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
   for (size_t c = 0; c < md_columns.size(); ++c) md << "---|";
   md << "\n";
   for (const auto& r : rows) {
-    for (size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << CsvField(cell(r, columns[c], true));
+    for (size_t c = 0; c < columns.size(); ++c)
+      csv << (c ? "," : "") << CsvField(cell(r, columns[c], true));
     csv << "\n";
     md << "|";
     for (const auto& c : md_columns) md << " " << cell(r, c, false) << " |";
     md << "\n";
   }
   if (any_at_bound)
-    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not the cost, chose "
+    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not "
+          "the cost, chose "
           "it; widen the box.\n";
 
   // Aggregates over the seed axis: group by every other axis value.
@@ -240,7 +249,8 @@ SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::or
       const double med = Median(v), lo = *std::min_element(v.begin(), v.end()),
                    hi = *std::max_element(v.begin(), v.end()), sd = StdDev(v);
       g[q] = {{"median", med}, {"min", lo}, {"max", hi}, {"std", sd}};
-      md << " " << Short(med) << " [" << Short(lo) << ", " << Short(hi) << "] +- " << Short(sd) << " |";
+      md << " " << Short(med) << " [" << Short(lo) << ", " << Short(hi) << "] +- " << Short(sd)
+         << " |";
     }
     md << "\n";
     aggregates.push_back(g);
@@ -283,8 +293,8 @@ int RunSweep(const SweepArgs& args) {
     }
   }
   load = nlohmann::ordered_json::parse(mpi.Broadcast(load.dump()));
-  const SweepConfig sweep =
-      LoadSweepConfig(load["config"].get<std::string>(), load["overrides"].get<std::vector<std::string>>());
+  const SweepConfig sweep = LoadSweepConfig(load["config"].get<std::string>(),
+                                            load["overrides"].get<std::vector<std::string>>());
   {
     // Every point's tuning checks (budget, lanes, ...) before the folder
     // exists: a refusal of point 7 must not leave six points behind.
@@ -305,8 +315,10 @@ int RunSweep(const SweepArgs& args) {
     // must not be taken as this one's.
     fs::remove_all(dir / "points");
     WriteFileAtomic(dir / "sweep.json",
-                    nlohmann::ordered_json{{"config", fs::absolute(args.config).string()}, {"overrides", args.overrides}}
-                            .dump(2) + "\n");
+                    nlohmann::ordered_json{{"config", fs::absolute(args.config).string()},
+                                           {"overrides", args.overrides}}
+                            .dump(2) +
+                        "\n");
   }
   InstallInterruptHandlers();
   const size_t n = sweep.NumPoints();
@@ -368,7 +380,8 @@ int RunSweep(const SweepArgs& args) {
     nlohmann::ordered_json row;
     row["point"] = static_cast<int>(i);
     nlohmann::ordered_json axes = nlohmann::ordered_json::array();
-    for (size_t a = 0; a < sweep.axes.size(); ++a) axes.push_back(RenderFlow(sweep.axes[a].values[idx[a]]));
+    for (size_t a = 0; a < sweep.axes.size(); ++a)
+      axes.push_back(RenderFlow(sweep.axes[a].values[idx[a]]));
     row["axes"] = axes;
     row["optimizer"] = result["optimizer"];
     row["seed"] = result["seed"];

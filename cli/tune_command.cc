@@ -124,12 +124,14 @@ void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoS
   if (!why.str().empty()) throw ConfigError(src + ": " + why.str());
 }
 
-TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::filesystem::path& checkpoint_path,
+TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args,
+                      const std::filesystem::path& checkpoint_path,
                       const std::optional<optim::PsoState>& resume_from) {
   RunConfig rc = rc_in;
   ValidateTuning(rc, args, resume_from ? &*resume_from : nullptr, checkpoint_path.string());
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.threads == 0)
+    options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   rc.cost.kind = ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
   try {
     options.Validate();
@@ -137,11 +139,13 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
     throw ConfigError(rc.source + ": tuning: " + e.what());
   }
 
-  CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+  CostEvaluator evaluator =
+      CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   if (args.lanes) evaluator.set_lanes(*args.lanes);  // default: the widest SIMD register
   const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
   std::vector<optim::Scale> scales;
-  for (const TunedGain& g : rc.tuning.gains) scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
+  for (const TunedGain& g : rc.tuning.gains)
+    scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
   const optim::TransformedProblem search(problem, scales);
   const MpiContext& ranks = batch_ranks ? *batch_ranks : MpiContext::Single();
   const DistributedBatchProblem distributed(search, ranks);
@@ -200,7 +204,9 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   j["best"] = best;
   const std::vector<double> g0 = problem.EvaluateConstraints(x0);
   const bool initial_feasible = optim::TotalViolation(g0) <= options.constraint_tolerance;
-  j["initial"] = {{"gains", GainsJson(problem, x0)}, {"J", Finite(out.initial_cost)}, {"feasible", initial_feasible}};
+  j["initial"] = {{"gains", GainsJson(problem, x0)},
+                  {"J", Finite(out.initial_cost)},
+                  {"feasible", initial_feasible}};
   nlohmann::ordered_json constraints = nlohmann::ordered_json::array();
   const std::vector<GainConstraintValue> details = problem.ConstraintDetails(out.best_natural);
   const std::vector<std::string> names = problem.ConstraintNames();
@@ -213,16 +219,18 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   j["constraints"] = constraints;
   // The tuned loop linearised at hover (GAC: at R_d): what a control
   // engineer checks before trusting a gain set.
-  const ModalSummary modes = SummarizeModes(LinearizeAtHover(rc.scenario, problem.SpecFor(out.best_natural)));
+  const ModalSummary modes =
+      SummarizeModes(LinearizeAtHover(rc.scenario, problem.SpecFor(out.best_natural)));
   nlohmann::ordered_json eig = nlohmann::ordered_json::array();
   for (const auto& l : modes.eigenvalues) eig.push_back({l.real(), l.imag()});
-  j["linearization"] = {{"at", "hover at the z reference, level (GAC: R_d), no disturbance, nominal parameters"},
-                        {"slowest_mode", {{"re", modes.slowest.real()}, {"im", modes.slowest.imag()}}},
-                        {"slowest_damping", modes.slowest_damping},
-                        {"slowest_time_constant_s", modes.slowest_time_constant_s},
-                        {"unstable_modes", modes.unstable_modes},
-                        {"marginal_modes", modes.marginal_modes},
-                        {"eigenvalues", eig}};
+  j["linearization"] = {
+      {"at", "hover at the z reference, level (GAC: R_d), no disturbance, nominal parameters"},
+      {"slowest_mode", {{"re", modes.slowest.real()}, {"im", modes.slowest.imag()}}},
+      {"slowest_damping", modes.slowest_damping},
+      {"slowest_time_constant_s", modes.slowest_time_constant_s},
+      {"unstable_modes", modes.unstable_modes},
+      {"marginal_modes", modes.marginal_modes},
+      {"eigenvalues", eig}};
   j["scenarios"] = evaluator.scenarios().size();
   j["aggregation"] = ToString(rc.aggregation.rule);
   j["diverged_candidates"] = problem.diverged_candidates() + distributed.RemoteCount();
@@ -234,16 +242,16 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   j["quadtune_version"] = kVersion;
   Eigen::VectorXd robust_natural = out.best_natural;
   if (out.result.feasible && std::isfinite(out.result.best_cost) && !out.interrupted) {
-    j["robustness"] = TuneRobustness(problem, search.transform(), recorder, options, out.best_natural,
-                                     out.result.best_cost, &robust_natural);
+    j["robustness"] = TuneRobustness(problem, search.transform(), recorder, options,
+                                     out.best_natural, out.result.best_cost, &robust_natural);
   }
   out.json = j;
 
   std::ostringstream history;
   history << "evaluations,best_J,iteration\n";
   for (const optim::HistoryEntry& h : out.result.history)
-    history << h.evaluations << "," << (std::isfinite(h.best_cost) ? FormatDouble(h.best_cost) : "") << ","
-            << h.iteration << "\n";
+    history << h.evaluations << "," << (std::isfinite(h.best_cost) ? FormatDouble(h.best_cost) : "")
+            << "," << h.iteration << "\n";
   out.history_csv = history.str();
 
   std::ostringstream gains;
@@ -251,16 +259,19 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
   for (int i = 0; i < problem.Dimension(); ++i) {
     const TunedGain& g = problem.gains()[i];
     gains << g.name << "," << FormatDouble(out.best_natural[i]) << "," << FormatDouble(x0[i]) << ","
-          << FormatDouble(g.lower) << "," << FormatDouble(g.upper) << "," << (g.log_scale ? "log" : "linear") << ","
-          << AtBound(g, out.best_natural[i]) << "," << FormatDouble(robust_natural[i]) << "\n";
+          << FormatDouble(g.lower) << "," << FormatDouble(g.upper) << ","
+          << (g.log_scale ? "log" : "linear") << "," << AtBound(g, out.best_natural[i]) << ","
+          << FormatDouble(robust_natural[i]) << "\n";
   }
   out.gains_csv = gains.str();
   std::ostringstream md;
-  md << "# Tuned gains: " << rc.scenario.name << "\n\n| gain | tuned | start | lower | upper | scale |\n|---|---|---|---|---|---|\n";
+  md << "# Tuned gains: " << rc.scenario.name
+     << "\n\n| gain | tuned | start | lower | upper | scale |\n|---|---|---|---|---|---|\n";
   for (int i = 0; i < problem.Dimension(); ++i) {
     const TunedGain& g = problem.gains()[i];
-    md << "| " << g.name << " | " << FormatDouble(out.best_natural[i]) << " | " << FormatDouble(x0[i]) << " | "
-       << FormatDouble(g.lower) << " | " << FormatDouble(g.upper) << " | " << (g.log_scale ? "log" : "linear") << " |\n";
+    md << "| " << g.name << " | " << FormatDouble(out.best_natural[i]) << " | "
+       << FormatDouble(x0[i]) << " | " << FormatDouble(g.lower) << " | " << FormatDouble(g.upper)
+       << " | " << (g.log_scale ? "log" : "linear") << " |\n";
   }
   md << "\nJ = " << CostText(Finite(out.result.best_cost)) << " (" << ToString(rc.cost.kind)
      << " cost), " << out.result.evaluations << " evaluations, " << out.result.optimizer
@@ -275,7 +286,8 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args, const std::f
         "redundant directions).\n";
   for (size_t i = 0; i < details.size(); ++i)
     md << "\nConstraint " << names[i] << ": value " << FormatDouble(details[i].value) << ", limit "
-       << FormatDouble(details[i].limit) << ", margin " << FormatDouble(details[i].limit - details[i].value) << ".\n";
+       << FormatDouble(details[i].limit) << ", margin "
+       << FormatDouble(details[i].limit - details[i].value) << ".\n";
   md << TuneReportMarkdown(j);
   out.gains_md = md.str();
   out.resolved_yaml = resolved;
@@ -290,7 +302,8 @@ int RunTune(const TuneArgs& args) {
   if (!args.optimizer.empty()) overrides.push_back("tuning.optimizer=" + args.optimizer);
   if (args.seed) overrides.push_back("tuning.seed=" + std::to_string(*args.seed));
   if (args.threads) overrides.push_back("tuning.threads=" + std::to_string(*args.threads));
-  if (args.max_evals) overrides.push_back("tuning.max_evaluations=" + std::to_string(*args.max_evals));
+  if (args.max_evals)
+    overrides.push_back("tuning.max_evaluations=" + std::to_string(*args.max_evals));
   std::filesystem::path dir;
   std::optional<optim::PsoState> resume_from;
   RunConfig rc;
@@ -299,7 +312,8 @@ int RunTune(const TuneArgs& args) {
     dir = args.resume;
     const std::filesystem::path checkpoint = dir / "checkpoint.json";
     if (!std::filesystem::exists(checkpoint))
-      throw ConfigError("--resume '" + args.resume + "': no checkpoint.json there (run tune with --checkpoint-every)");
+      throw ConfigError("--resume '" + args.resume +
+                        "': no checkpoint.json there (run tune with --checkpoint-every)");
     rc = LoadRunConfig((dir / "config.resolved.yaml").string(), overrides);
     std::ifstream in(checkpoint);
     try {
@@ -341,30 +355,35 @@ int RunTune(const TuneArgs& args) {
   WriteFileAtomic(dir / "gains.md", out.gains_md);
 
   const auto& j = out.json;
-  std::cout << "tuned '" << rc.scenario.name << "' with " << j["optimizer"].get<std::string>() << " (seed "
-            << j["seed"] << ", " << j["threads"] << " threads, " << j["cost_kind"].get<std::string>() << " cost): "
-            << j["status"].get<std::string>() << " after " << j["evaluations"] << " evaluations in "
-            << std::fixed << std::setprecision(2) << j["wall_time_s"].get<double>() << " s\n";
+  std::cout << "tuned '" << rc.scenario.name << "' with " << j["optimizer"].get<std::string>()
+            << " (seed " << j["seed"] << ", " << j["threads"] << " threads, "
+            << j["cost_kind"].get<std::string>() << " cost): " << j["status"].get<std::string>()
+            << " after " << j["evaluations"] << " evaluations in " << std::fixed
+            << std::setprecision(2) << j["wall_time_s"].get<double>() << " s\n";
   std::cout << std::defaultfloat << "  J: " << CostText(j["initial"]["J"])
             << (j["initial"]["feasible"].get<bool>() ? " (start) -> " : " (start, infeasible) -> ")
             << CostText(j["best"]["J"]) << " (SIVCL " << CostText(j["best"]["SIVCL"]) << ", SST "
             << CostText(j["best"]["SST"]) << ", SLRS " << CostText(j["best"]["SLRS"]) << ")\n\n";
   std::cout << "  gain            tuned         start\n" << std::setprecision(6);
   for (const auto& [name, value] : j["best"]["gains"].items()) {
-    std::cout << "  " << std::left << std::setw(14) << name << "  " << std::setw(12) << value.get<double>() << "  "
-              << j["initial"]["gains"][name].get<double>() << "\n";
+    std::cout << "  " << std::left << std::setw(14) << name << "  " << std::setw(12)
+              << value.get<double>() << "  " << j["initial"]["gains"][name].get<double>() << "\n";
   }
-  std::cout << "  closed loop at hover: slowest mode " << FormatDouble(j["linearization"]["slowest_mode"]["re"].get<double>())
-            << " (damping " << FormatDouble(j["linearization"]["slowest_damping"].get<double>()) << "), "
+  std::cout << "  closed loop at hover: slowest mode "
+            << FormatDouble(j["linearization"]["slowest_mode"]["re"].get<double>()) << " (damping "
+            << FormatDouble(j["linearization"]["slowest_damping"].get<double>()) << "), "
             << j["linearization"]["unstable_modes"] << " unstable modes\n";
   for (const auto& c : j["constraints"])
-    std::cout << "  constraint " << c["name"].get<std::string>() << ": margin " << FormatDouble(c["margin"].get<double>())
-              << "\n";
+    std::cout << "  constraint " << c["name"].get<std::string>() << ": margin "
+              << FormatDouble(c["margin"].get<double>()) << "\n";
   PrintTuneReport(j, std::cout);
   std::cout << std::right << "\nresults in " << dir.string() << "/\n";
   if (out.interrupted) {
     std::cout << "interrupted: the best so far is in result.json"
-              << (args.checkpoint_every > 0 ? "; continue with: quadtune tune --resume " + dir.string() : "") << "\n";
+              << (args.checkpoint_every > 0
+                      ? "; continue with: quadtune tune --resume " + dir.string()
+                      : "")
+              << "\n";
     return InterruptExitCode();
   }
   return 0;

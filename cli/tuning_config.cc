@@ -24,10 +24,12 @@ constexpr long kIntMax = std::numeric_limits<int>::max();
     const size_t begin = scope + 2;
     const size_t end = what.find_first_of(" :", begin);
     const size_t rule = what.find(": ", end == std::string::npos ? begin : end);
-    const std::string field = what.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    const std::string field =
+        what.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
     if (rule != std::string::npos && map.Has(field)) map.Fail(field, what.substr(rule + 2));
   }
-  throw ConfigError(map.location().ToString() + ": " + (map.path().empty() ? "" : map.path() + ": ") + what);
+  throw ConfigError(map.location().ToString() + ": " +
+                    (map.path().empty() ? "" : map.path() + ": ") + what);
 }
 
 template <typename Options>
@@ -64,12 +66,15 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   o.optimizer = m.Choice("optimizer", "pso", optim::OptimizerNames());
   o.seed = static_cast<uint64_t>(m.Integer("seed", 1, 0));
   const long threads = m.Integer("threads", 0, 0);
-  if (threads > limits.max_threads) m.Fail("threads", RaiseLimitHint("max_threads", limits.max_threads));
+  if (threads > limits.max_threads)
+    m.Fail("threads", RaiseLimitHint("max_threads", limits.max_threads));
   o.threads = static_cast<int>(threads);
   o.max_evaluations = m.Integer("max_evaluations", 3000, 1);
   o.max_iterations = m.Integer("max_iterations", 0, 0);
-  if (m.Has("target_cost")) o.target_cost = m.Number("target_cost", 0.0);
-  else m.Ignore("target_cost");
+  if (m.Has("target_cost"))
+    o.target_cost = m.Number("target_cost", 0.0);
+  else
+    m.Ignore("target_cost");
   t.cost_kind = m.Choice("cost_kind", "auto", {"auto", "thesis", "itae"});
 
   const std::vector<std::string> known = GainNames(spec);
@@ -89,8 +94,11 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     // of ROAC and GAC, and a stable PD loop); k_Delta = 0 only switches GAC's
     // adaptation off.
     if (tg.name == "k_Delta" ? tg.lower < 0.0 : !(tg.lower > 0.0))
-      g.Fail("lower", tg.name == "k_Delta" ? "must be >= 0" : "must be > 0: every gain entry stays strictly positive");
-    if (tg.name == "c_fraction" && !(tg.upper < 1.0)) g.Fail("upper", "must be < 1 (c = c_fraction * c_max)");
+      g.Fail("lower", tg.name == "k_Delta"
+                          ? "must be >= 0"
+                          : "must be > 0: every gain entry stays strictly positive");
+    if (tg.name == "c_fraction" && !(tg.upper < 1.0))
+      g.Fail("upper", "must be < 1 (c = c_fraction * c_max)");
     tg.log_scale = g.Choice("scale", "linear", {"linear", "log"}) == "log";
     if (tg.log_scale && !(tg.lower > 0.0)) g.Fail("lower", "must be > 0 for scale: log");
     if (g.Has("initial")) {
@@ -109,34 +117,45 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   optim::PsoOptions& pso = o.pso;
   // Two particles at least, so that they have someone to learn from.
   const long swarm = p.Integer("swarm_size", pso.swarm_size, 2);
-  if (swarm > limits.max_swarm_size) p.Fail("swarm_size", RaiseLimitHint("max_swarm_size", limits.max_swarm_size));
+  if (swarm > limits.max_swarm_size)
+    p.Fail("swarm_size", RaiseLimitHint("max_swarm_size", limits.max_swarm_size));
   pso.swarm_size = static_cast<int>(swarm);
-  pso.velocity_rule = p.Choice("velocity_rule", "constriction", {"constriction", "inertia"}) == "constriction"
-                          ? optim::PsoOptions::VelocityRule::kConstriction
-                          : optim::PsoOptions::VelocityRule::kInertia;
+  pso.velocity_rule =
+      p.Choice("velocity_rule", "constriction", {"constriction", "inertia"}) == "constriction"
+          ? optim::PsoOptions::VelocityRule::kConstriction
+          : optim::PsoOptions::VelocityRule::kInertia;
   // An inertia weight of 1 or more never damps the velocities.
-  const Range inertia = pso.velocity_rule == optim::PsoOptions::VelocityRule::kInertia ? Range{0.0, 1.0, true, false}
-                                                                                      : Range::NonNegative();
+  const Range inertia = pso.velocity_rule == optim::PsoOptions::VelocityRule::kInertia
+                            ? Range{0.0, 1.0, true, false}
+                            : Range::NonNegative();
   pso.inertia_start = p.Number("inertia_start", pso.inertia_start, inertia);
   pso.inertia_end = p.Number("inertia_end", pso.inertia_end, inertia);
   pso.cognitive = p.Number("cognitive", pso.cognitive, Range::NonNegative());
   pso.social = p.Number("social", pso.social, Range::NonNegative());
-  if (pso.velocity_rule == optim::PsoOptions::VelocityRule::kConstriction && !(pso.cognitive + pso.social > 4.0)) {
+  if (pso.velocity_rule == optim::PsoOptions::VelocityRule::kConstriction &&
+      !(pso.cognitive + pso.social > 4.0)) {
     p.Fail(p.Has("social") || !p.Has("cognitive") ? "social" : "cognitive",
            "cognitive + social = " + FormatDouble(pso.cognitive + pso.social) +
                " must be > 4 for velocity_rule: constriction");
   }
-  pso.topology = p.Choice("topology", "global", {"global", "ring"}) == "global" ? optim::PsoOptions::Topology::kGlobal
-                                                                               : optim::PsoOptions::Topology::kRing;
-  pso.ring_neighbours = static_cast<int>(p.Integer("ring_neighbours", pso.ring_neighbours, 1, kIntMax));
-  pso.max_velocity_fraction = p.Number("max_velocity_fraction", pso.max_velocity_fraction, {0.0, 1.0, false, true});
-  pso.boundary = p.Choice("boundary", "reflect", {"reflect", "absorb"}) == "reflect" ? optim::PsoOptions::Boundary::kReflect
-                                                                                  : optim::PsoOptions::Boundary::kAbsorb;
-  pso.initialization = p.Choice("initialization", "latin_hypercube", {"latin_hypercube", "uniform"}) == "uniform"
-                           ? optim::PsoOptions::Initialization::kUniform
-                           : optim::PsoOptions::Initialization::kLatinHypercube;
-  pso.stall_iterations = static_cast<int>(p.Integer("stall_iterations", pso.stall_iterations, 0, kIntMax));
-  pso.stall_relative_tolerance = p.Number("stall_relative_tolerance", pso.stall_relative_tolerance, Range::NonNegative());
+  pso.topology = p.Choice("topology", "global", {"global", "ring"}) == "global"
+                     ? optim::PsoOptions::Topology::kGlobal
+                     : optim::PsoOptions::Topology::kRing;
+  pso.ring_neighbours =
+      static_cast<int>(p.Integer("ring_neighbours", pso.ring_neighbours, 1, kIntMax));
+  pso.max_velocity_fraction =
+      p.Number("max_velocity_fraction", pso.max_velocity_fraction, {0.0, 1.0, false, true});
+  pso.boundary = p.Choice("boundary", "reflect", {"reflect", "absorb"}) == "reflect"
+                     ? optim::PsoOptions::Boundary::kReflect
+                     : optim::PsoOptions::Boundary::kAbsorb;
+  pso.initialization =
+      p.Choice("initialization", "latin_hypercube", {"latin_hypercube", "uniform"}) == "uniform"
+          ? optim::PsoOptions::Initialization::kUniform
+          : optim::PsoOptions::Initialization::kLatinHypercube;
+  pso.stall_iterations =
+      static_cast<int>(p.Integer("stall_iterations", pso.stall_iterations, 0, kIntMax));
+  pso.stall_relative_tolerance =
+      p.Number("stall_relative_tolerance", pso.stall_relative_tolerance, Range::NonNegative());
   p.Finish();
   if (m.Has("pso") || o.optimizer == "pso") ValidateAt(p, pso);
   // The resolved form holds only the chosen optimiser's section (config_tree.h).
@@ -145,9 +164,12 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   ConfigMap n = m.Map("nlopt");
   o.nlopt.local_algorithm = n.String("local_algorithm", o.nlopt.local_algorithm);
   o.nlopt.starts = static_cast<int>(n.Integer("starts", o.nlopt.starts, 1, kIntMax));
-  o.nlopt.x_relative_tolerance = n.Number("x_relative_tolerance", o.nlopt.x_relative_tolerance, Range::NonNegative());
-  o.nlopt.f_relative_tolerance = n.Number("f_relative_tolerance", o.nlopt.f_relative_tolerance, Range::NonNegative());
-  o.nlopt.initial_step_fraction = n.Number("initial_step_fraction", o.nlopt.initial_step_fraction, Range::Closed(0.0, 1.0));
+  o.nlopt.x_relative_tolerance =
+      n.Number("x_relative_tolerance", o.nlopt.x_relative_tolerance, Range::NonNegative());
+  o.nlopt.f_relative_tolerance =
+      n.Number("f_relative_tolerance", o.nlopt.f_relative_tolerance, Range::NonNegative());
+  o.nlopt.initial_step_fraction =
+      n.Number("initial_step_fraction", o.nlopt.initial_step_fraction, Range::Closed(0.0, 1.0));
   o.nlopt.population = static_cast<int>(n.Integer("population", o.nlopt.population, 0, kIntMax));
   n.Finish();
   if (m.Has("nlopt") || o.optimizer.rfind("nlopt:", 0) == 0) {
@@ -159,8 +181,9 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
 
   ConfigMap ip = m.Map("ipopt");
   o.ipopt.starts = static_cast<int>(ip.Integer("starts", o.ipopt.starts, 1, kIntMax));
-  o.ipopt.finite_difference_relative_step = ip.Number(
-      "finite_difference_relative_step", o.ipopt.finite_difference_relative_step, {0.0, 1.0, false, false});
+  o.ipopt.finite_difference_relative_step =
+      ip.Number("finite_difference_relative_step", o.ipopt.finite_difference_relative_step,
+                {0.0, 1.0, false, false});
   o.ipopt.tolerance = ip.Number("tolerance", o.ipopt.tolerance, Range::Positive());
   {
     // Passed to Ipopt as written: integers as integers, other numbers as
@@ -175,8 +198,10 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
         continue;
       }
       const double as_double = std::strtod(text.c_str(), &end);
-      if (!text.empty() && *end == '\0') o.ipopt.ipopt_options[key] = as_double;
-      else o.ipopt.ipopt_options[key] = text;
+      if (!text.empty() && *end == '\0')
+        o.ipopt.ipopt_options[key] = as_double;
+      else
+        o.ipopt.ipopt_options[key] = text;
     }
     opts.Finish();
   }
@@ -187,7 +212,8 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   // Everything above is checked at its key; this is the backstop, so that
   // `quadtune tune` never fails on its options after making its output folder.
   optim::OptimizerOptions resolved = o;
-  if (resolved.threads == 0) resolved.threads = 1;  // 0 = every hardware thread, resolved at run time
+  if (resolved.threads == 0)
+    resolved.threads = 1;  // 0 = every hardware thread, resolved at run time
   try {
     // With the dimension, so that budget rules (Ipopt's starts * (2 n + 1) <=
     // max_evaluations) are refused here, located at the optimiser's section.
@@ -195,7 +221,11 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     auto is = [&](const char* type) { return what.rfind(type, 0) == 0; };
-    FailAt(is("Invalid IpoptOptions::") ? ip : is("Invalid NloptOptions::") ? n : is("Invalid PsoOptions::") ? p : m, e);
+    FailAt(is("Invalid IpoptOptions::")   ? ip
+           : is("Invalid NloptOptions::") ? n
+           : is("Invalid PsoOptions::")   ? p
+                                          : m,
+           e);
   }
   return t;
 }

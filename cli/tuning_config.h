@@ -50,14 +50,15 @@ WorkloadLimits ReadLimits(ConfigMap map);
 std::string RaiseLimitHint(const std::string& limit_key, long limit);
 
 struct TuningConfig {
-  optim::OptimizerOptions optimizer;   // seed, budgets, threads, per-method options
-  std::string cost_kind = "auto";      // as written
+  optim::OptimizerOptions optimizer;  // seed, budgets, threads, per-method options
+  std::string cost_kind = "auto";     // as written
   std::vector<TunedGain> gains;
-  bool present = false;                // the config has a tuning: section
+  bool present = false;  // the config has a tuning: section
 };
 
 // `spec` is the config's controller, for checking gain names.
-TuningConfig ReadTuning(ConfigMap map, const ControllerSpec& spec, const WorkloadLimits& limits = {});
+TuningConfig ReadTuning(ConfigMap map, const ControllerSpec& spec,
+                        const WorkloadLimits& limits = {});
 
 // The cost a run minimises: the config's choice, or for "auto" the thesis
 // cost for population and global methods and the ITAE surrogate for local

@@ -27,8 +27,8 @@ namespace quadtune {
 // The gains, of type T so that a batch of lanes can carry different ones.
 template <typename T = double>
 struct BasicBaselineGains {
-  T kp_z = T(4.0);   // 1/s^2: altitude natural frequency 2 rad/s
-  T kd_z = T(3.6);   // 1/s:   damping 0.9
+  T kp_z = T(4.0);  // 1/s^2: altitude natural frequency 2 rad/s
+  T kd_z = T(3.6);  // 1/s:   damping 0.9
   std::array<T, 3> kp_attitude = {T(16.0), T(16.0), T(16.0)};  // 4 rad/s
   std::array<T, 3> kd_attitude = {T(7.2), T(7.2), T(7.2)};     // damping 0.9
 
@@ -88,8 +88,8 @@ class BaselineController {
     return ev;
   }
 
-  void Derivative(double, const Measurement<T>&, const ReferenceSample&, const T*, const Evaluation&,
-                  const Actuation<T>&, T*) const {}
+  void Derivative(double, const Measurement<T>&, const ReferenceSample&, const T*,
+                  const Evaluation&, const Actuation<T>&, T*) const {}
 
   std::array<T, 4> Outputs(const Measurement<T>& y) const { return AltitudeAttitudeOutputs(y); }
   std::array<double, 4> OutputReferences(const ReferenceSample& r) const {

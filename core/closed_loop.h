@@ -56,7 +56,7 @@ class ClosedLoop {
 
   // Everything computed on the way to X' at one evaluation, for recording.
   struct Stage {
-    Measurement<T> truth;     // the plant's true state, as a measurement
+    Measurement<T> truth;               // the plant's true state, as a measurement
     Measurement<T> offset_measurement;  // with sensor noise/delay, when `offset`
     bool offset = false;
     // What the controller saw (no copy of the truth when there is no offset).
@@ -139,16 +139,17 @@ class ClosedLoop {
     // The cost measures the true response, not what the sensors reported.
     s.outputs = controller_.Outputs(s.truth);
     const auto refs = controller_.OutputReferences(s.reference);
-    RunningCostIntegrands<Controller::kNumOutputs>(
-        t, s.actuation, plant_.ActuatorCost(), plant_.TrimThrust(mp), s.outputs, refs,
-        xdot->data() + kCostOffset);
+    RunningCostIntegrands<Controller::kNumOutputs>(t, s.actuation, plant_.ActuatorCost(),
+                                                   plant_.TrimThrust(mp), s.outputs, refs,
+                                                   xdot->data() + kCostOffset);
   }
 
   // Evaluates the controller once for a sampled-data hold.
   Hold Sample(double t, const State& x, const DiscreteState& d) const {
     Hold h;
     const Measurement<T> truth = plant_.Measure(x.data(), d.psi_previous, d.held_rotor_speeds);
-    const Measurement<T> y = d.measurement_offset.active ? ApplyOffset(truth, d.measurement_offset) : truth;
+    const Measurement<T> y =
+        d.measurement_offset.active ? ApplyOffset(truth, d.measurement_offset) : truth;
     const ReferenceSample r = SampleReference(t);
     const T* xc = x.data() + kControllerOffset;
     h.evaluation = controller_.Evaluate(t, y, r, xc);

@@ -44,7 +44,9 @@ namespace quadtune {
 
 // The regulated outputs shared by the Euler-angle controllers: z and the
 // three ZYX angles, against the z, phi, theta, psi references.
-inline std::vector<std::string> AltitudeAttitudeOutputNames() { return {"z", "phi", "theta", "psi"}; }
+inline std::vector<std::string> AltitudeAttitudeOutputNames() {
+  return {"z", "phi", "theta", "psi"};
+}
 
 template <typename T>
 std::array<T, 4> AltitudeAttitudeOutputs(const Measurement<T>& y) {

@@ -12,7 +12,8 @@ namespace {
 void CheckWeights(const char* name, const std::vector<double>& w, size_t expected) {
   if (!w.empty() && w.size() != expected) {
     std::ostringstream os;
-    os << "Invalid CostOptions::" << name << ": has " << w.size() << " entries, expected " << expected;
+    os << "Invalid CostOptions::" << name << ": has " << w.size() << " entries, expected "
+       << expected;
     throw std::invalid_argument(os.str());
   }
   for (size_t i = 0; i < w.size(); ++i) {

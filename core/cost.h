@@ -67,7 +67,7 @@ struct CostBreakdown {
   CostKind kind = CostKind::kThesis;
   double J = 0.0;
   double SIVCL = 0.0;
-  double SST = 0.0;   // the settling term, or the ITAE term for the surrogate
+  double SST = 0.0;  // the settling term, or the ITAE term for the surrogate
   double SLRS = 0.0;
   bool diverged = false;
   std::vector<std::string> output_names;

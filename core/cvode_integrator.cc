@@ -35,8 +35,10 @@ bool IsConvergenceFailure(int flag) {
     case CV_FIRST_RHSFUNC_ERR:
     case CV_REPTD_RHSFUNC_ERR:
     case CV_NLS_SETUP_FAIL:
-    case CV_NLS_FAIL: return true;
-    default: return false;
+    case CV_NLS_FAIL:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -133,7 +135,8 @@ void CvodeIntegrator::Reset(double t0, const double* x0) {
   if (!impl_->initialised) {
     Check(CVodeInit(mem, &Impl::Callback, t0, impl_->y), "CVodeInit");
     Check(CVodeSetUserData(mem, impl_.get()), "CVodeSetUserData");
-    Check(CVodeSStolerances(mem, impl_->options.relative_tolerance, impl_->options.absolute_tolerance),
+    Check(CVodeSStolerances(mem, impl_->options.relative_tolerance,
+                            impl_->options.absolute_tolerance),
           "CVodeSStolerances");
     Check(CVodeSetLinearSolver(mem, impl_->solver, impl_->matrix), "CVodeSetLinearSolver");
     Check(CVodeSetMaxNumSteps(mem, impl_->options.max_steps_per_call), "CVodeSetMaxNumSteps");

@@ -22,7 +22,8 @@ namespace quadtune {
 // non-finite), CV_NLS_SETUP_FAIL or CV_NLS_FAIL. flag() is the CVODE flag.
 class CvodeConvergenceError : public std::runtime_error {
  public:
-  CvodeConvergenceError(const std::string& what, int flag) : std::runtime_error(what), flag_(flag) {}
+  CvodeConvergenceError(const std::string& what, int flag)
+      : std::runtime_error(what), flag_(flag) {}
   int flag() const { return flag_; }
 
  private:
@@ -34,7 +35,7 @@ struct CvodeOptions {
   Method method = Method::kBdf;  // BDF (stiff-safe) or Adams-Moulton (non-stiff)
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
-  double max_step = 0.0;         // 0: no limit
+  double max_step = 0.0;  // 0: no limit
   long max_steps_per_call = 100000;
 
   void Validate() const;

@@ -48,8 +48,8 @@ struct GacCone {
 
 // Everything about the error function that is configuration, not state.
 struct GacGeometry {
-  Vec3<double> G{0.9, 1.1, 1.0};     // diag(G): distinct positive (thesis 4.3)
-  double alpha = 15.0;               // barrier shape: larger is a thinner barrier
+  Vec3<double> G{0.9, 1.1, 1.0};       // diag(G): distinct positive (thesis 4.3)
+  double alpha = 15.0;                 // barrier shape: larger is a thinner barrier
   Vec3<double> sensor{1.0, 0.0, 0.0};  // r, body frame, unit
   int num_cones = 0;
   std::array<GacCone, kMaxGacCones> cones{};
@@ -76,11 +76,14 @@ struct GacGeometry {
     // isolated critical points (rotations by pi about the body axes).
     if (G.x == G.y || G.y == G.z || G.x == G.z) fail("G", G.x, "entries must be distinct");
     if (!(alpha > 0.0)) fail("alpha", alpha, "must be > 0");
-    if (!(std::abs(Norm(sensor) - 1.0) < 1e-9)) fail("sensor (norm)", Norm(sensor), "must be a unit vector");
-    if (num_cones < 0 || num_cones > kMaxGacCones) fail("num_cones", num_cones, "must be in [0, 8]");
+    if (!(std::abs(Norm(sensor) - 1.0) < 1e-9))
+      fail("sensor (norm)", Norm(sensor), "must be a unit vector");
+    if (num_cones < 0 || num_cones > kMaxGacCones)
+      fail("num_cones", num_cones, "must be in [0, 8]");
     for (int i = 0; i < num_cones; ++i) {
       const std::string name = "cones[" + std::to_string(i) + "]";
-      if (!(std::abs(Norm(cones[i].v) - 1.0) < 1e-9)) fail(name + ".v (norm)", Norm(cones[i].v), "must be a unit vector");
+      if (!(std::abs(Norm(cones[i].v) - 1.0) < 1e-9))
+        fail(name + ".v (norm)", Norm(cones[i].v), "must be a unit vector");
       if (!(cones[i].theta > 0.0 && cones[i].theta <= 0.5 * M_PI))
         fail(name + ".theta", cones[i].theta, "must be in (0, pi/2]");
     }
@@ -110,7 +113,8 @@ inline std::array<double, kMaxGacCones> GacConeCosines(const GacGeometry& g) {
 
 // Evaluates (3.55)-(3.61) at R; `cone_cosines` = GacConeCosines(g).
 template <typename T>
-GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const std::array<double, kMaxGacCones>& cone_cosines,
+GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g,
+                                             const std::array<double, kMaxGacCones>& cone_cosines,
                                              const Mat3<T>& R);
 
 template <typename T>
@@ -119,7 +123,8 @@ GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const Mat3<T>
 }
 
 template <typename T>
-GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const std::array<double, kMaxGacCones>& cone_cosines,
+GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g,
+                                             const std::array<double, kMaxGacCones>& cone_cosines,
                                              const Mat3<T>& R) {
   GacAttitudeError<T> e;
   const Vec3<T> G{T(g.G.x), T(g.G.y), T(g.G.z)};
@@ -128,7 +133,7 @@ GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const std::ar
     for (int k = 0; k < 9; ++k) m.m[k] = T(g.R_d.Transpose().m[k]);
     return m;
   }();
-  const Mat3<T> q = rd_t * R;        // R_d^T R
+  const Mat3<T> q = rd_t * R;         // R_d^T R
   const Mat3<T> k = DiagTimes(G, q);  // G R_d^T R
   // (3.58) A = 1/2 tr[G (I - R_d^T R)].
   e.A = T(0.5) * ((G.x + G.y + G.z) - k.Trace());

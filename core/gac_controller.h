@@ -48,8 +48,8 @@ struct GacGains {
     auto check = [](const std::string& name, const T& v, bool allow_zero) {
       const bool ok = allow_zero ? AllTrue(v >= T(0)) : AllTrue(v > T(0));
       if (!ok)
-        throw std::invalid_argument("Invalid GacGains::" + name + " = " + GacValueText(v) + ": must be " +
-                                    (allow_zero ? ">= 0" : "> 0"));
+        throw std::invalid_argument("Invalid GacGains::" + name + " = " + GacValueText(v) +
+                                    ": must be " + (allow_zero ? ">= 0" : "> 0"));
     };
     check("k_R", k_R, false);
     check("k_Omega", k_Omega, false);
@@ -67,8 +67,9 @@ struct GacAltitudeGains {
   void Validate() const {
     auto check = [](const std::string& name, double v, double lo, double hi) {
       if (!(v > lo && v <= hi))
-        throw std::invalid_argument("Invalid GacAltitudeGains::" + name + " = " + std::to_string(v) +
-                                    ": must be in (" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        throw std::invalid_argument("Invalid GacAltitudeGains::" + name + " = " +
+                                    std::to_string(v) + ": must be in (" + std::to_string(lo) +
+                                    ", " + std::to_string(hi) + "]");
     };
     check("kp_z", kp_z, 0.0, 1e300);
     check("kd_z", kd_z, 0.0, 1e300);
@@ -89,8 +90,8 @@ struct GacSettings {
     altitude.Validate();
     for (int k = 0; k < 9; ++k)
       if (!std::isfinite(W.m[k]))
-        throw std::invalid_argument("Invalid GacSettings::W[" + std::to_string(k) + "] = " +
-                                    std::to_string(W.m[k]) + ": must be finite");
+        throw std::invalid_argument("Invalid GacSettings::W[" + std::to_string(k) +
+                                    "] = " + std::to_string(W.m[k]) + ": must be finite");
   }
 };
 
@@ -124,9 +125,11 @@ class GacController {
     for (int i = 0; i < 3; ++i) xc[i] = T(settings_.initial_estimate[i]);
   }
 
-  Evaluation Evaluate(double, const Measurement<T>& y, const ReferenceSample& r, const T* xc) const {
+  Evaluation Evaluate(double, const Measurement<T>& y, const ReferenceSample& r,
+                      const T* xc) const {
     Evaluation ev;
-    const GacAttitudeError<T> err = EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
+    const GacAttitudeError<T> err =
+        EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
     ev.e_R = err.e_R;
     const Vec3<T>& omega = y.body_rates;  // e_Omega = Omega (Omega_d = 0)
     const Vec3<T> j_omega = CwiseProduct(Inertia(), omega);
@@ -140,18 +143,20 @@ class GacController {
     if (settings_.thrust_from_altitude_loop) {
       const SignalSample& z = r.channel[0];
       const GacAltitudeGains& a = settings_.altitude;
-      const T az = z.acceleration + a.kp_z * (z.value - y.position.z) + a.kd_z * (z.rate - y.velocity.z);
+      const T az =
+          z.acceleration + a.kp_z * (z.value - y.position.z) + a.kd_z * (z.rate - y.velocity.z);
       ev.command[0] = model_.mass * (model_.g + az) / Max(y.rotation(2, 2), T(a.tilt_guard));
     }
     return ev;
   }
 
-  void Derivative(double, const Measurement<T>& y, const ReferenceSample&, const T*, const Evaluation& ev,
-                  const Actuation<T>&, T* xc_dot) const {
+  void Derivative(double, const Measurement<T>& y, const ReferenceSample&, const T*,
+                  const Evaluation& ev, const Actuation<T>&, T* xc_dot) const {
     // (3.95) Delta_bar' = k_Delta W^T (e_Omega + c e_R).
     const Vec3<T> s = y.body_rates + gains_.c * ev.e_R;
     const Mat3<double>& w = settings_.W;
-    for (int j = 0; j < 3; ++j) xc_dot[j] = gains_.k_Delta * (w(0, j) * s.x + w(1, j) * s.y + w(2, j) * s.z);
+    for (int j = 0; j < 3; ++j)
+      xc_dot[j] = gains_.k_Delta * (w(0, j) * s.x + w(1, j) * s.y + w(2, j) * s.z);
   }
 
   std::array<T, 1> Outputs(const Measurement<T>& y) const {
@@ -161,15 +166,18 @@ class GacController {
   std::vector<std::string> OutputNames() const { return {"attitude_error"}; }
 
   std::vector<std::string> ColumnNames() const {
-    std::vector<std::string> c = {"Psi", "A", "B", "eR1", "eR2", "eR3", "eOmega1", "eOmega2", "eOmega3",
-                                  "Delta_bar1", "Delta_bar2", "Delta_bar3"};
-    for (int i = 0; i < settings_.geometry.num_cones; ++i) c.push_back("constraint_angle_deg_" + std::to_string(i + 1));
+    std::vector<std::string> c = {"Psi",     "A",          "B",          "eR1",
+                                  "eR2",     "eR3",        "eOmega1",    "eOmega2",
+                                  "eOmega3", "Delta_bar1", "Delta_bar2", "Delta_bar3"};
+    for (int i = 0; i < settings_.geometry.num_cones; ++i)
+      c.push_back("constraint_angle_deg_" + std::to_string(i + 1));
     for (const char* s : {"sensor_x", "sensor_y", "sensor_z"}) c.push_back(s);
     return c;
   }
   void Columns(const Measurement<T>& y, const ReferenceSample&, const T* xc, const Evaluation&,
                std::vector<double>* out) const {
-    const GacAttitudeError<T> err = EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
+    const GacAttitudeError<T> err =
+        EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
     out->push_back(err.Psi);
     out->push_back(err.A);
     out->push_back(err.B);
@@ -178,8 +186,9 @@ class GacController {
     for (int i = 0; i < 3; ++i) out->push_back(xc[i]);
     for (int i = 0; i < settings_.geometry.num_cones; ++i)
       out->push_back(std::acos(Clamp(err.cos_to_cone[i], -1.0, 1.0)) * 180.0 / M_PI);
-    const Vec3<T> sensor = y.rotation * Vec3<T>{settings_.geometry.sensor.x, settings_.geometry.sensor.y,
-                                                settings_.geometry.sensor.z};
+    const Vec3<T> sensor =
+        y.rotation * Vec3<T>{settings_.geometry.sensor.x, settings_.geometry.sensor.y,
+                             settings_.geometry.sensor.z};
     for (int i = 0; i < 3; ++i) out->push_back(sensor[i]);
   }
 
@@ -187,7 +196,8 @@ class GacController {
   Vec3<T> Inertia() const { return {T(model_.Ixx), T(model_.Iyy), T(model_.Izz)}; }
   Vec3<T> WTimes(const Vec3<T>& v) const {
     const Mat3<double>& w = settings_.W;
-    return {w(0, 0) * v.x + w(0, 1) * v.y + w(0, 2) * v.z, w(1, 0) * v.x + w(1, 1) * v.y + w(1, 2) * v.z,
+    return {w(0, 0) * v.x + w(0, 1) * v.y + w(0, 2) * v.z,
+            w(1, 0) * v.x + w(1, 1) * v.y + w(1, 2) * v.z,
             w(2, 0) * v.x + w(2, 1) * v.y + w(2, 2) * v.z};
   }
 

@@ -21,15 +21,18 @@ namespace {
 GacDomain GacDomain::FromMargins(double psi_bar, std::span<const GacCone> cones,
                                  const std::vector<double>& margins_rad) {
   if (margins_rad.size() != cones.size())
-    Fail("beta margins (count)", static_cast<double>(margins_rad.size()), "must equal the number of cones");
+    Fail("beta margins (count)", static_cast<double>(margins_rad.size()),
+         "must equal the number of cones");
   GacDomain d;
   d.psi_bar = psi_bar;
-  for (size_t i = 0; i < cones.size(); ++i) d.beta.push_back(std::cos(cones[i].theta + margins_rad[i]));
+  for (size_t i = 0; i < cones.size(); ++i)
+    d.beta.push_back(std::cos(cones[i].theta + margins_rad[i]));
   return d;
 }
 
-GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c, const Mat3<double>& inertia,
-                                         const Vec3<double>& G, std::span<const GacCone> cones, double alpha,
+GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c,
+                                         const Mat3<double>& inertia, const Vec3<double>& G,
+                                         std::span<const GacCone> cones, double alpha,
                                          const GacDomain& domain, const GacBoundOptions& options) {
   if (!(k_R > 0.0)) Fail("k_R", k_R, "must be > 0");
   if (!(k_Omega > 0.0)) Fail("k_Omega", k_Omega, "must be > 0");
@@ -49,7 +52,8 @@ GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c, c
   b.beta = domain.beta;
 
   const Eigen::Matrix3d j = ToEigen(inertia);
-  if (!((j - j.transpose()).norm() <= 1e-12 * j.norm())) Fail("inertia (asymmetry)", (j - j.transpose()).norm(), "must be symmetric");
+  if (!((j - j.transpose()).norm() <= 1e-12 * j.norm()))
+    Fail("inertia (asymmetry)", (j - j.transpose()).norm(), "must be symmetric");
   const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(j).eigenvalues();
   b.lambda_m = eig.minCoeff();
   b.lambda_M = eig.maxCoeff();
@@ -70,7 +74,8 @@ GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c, c
   // (3.84): the domain must exclude the other critical points of A, which
   // sit at A >= h1 (rotations by pi about the body axes).
   if (!(domain.psi_bar > 0.0 && domain.psi_bar < b.h1))
-    Fail("psi_bar", domain.psi_bar, "must be in (0, h1) with h1 = min(g_i + g_j) = " + std::to_string(b.h1));
+    Fail("psi_bar", domain.psi_bar,
+         "must be in (0, h1) with h1 = min(g_i + g_j) = " + std::to_string(b.h1));
 
   b.E_bound = (G.x + G.y + G.z) / std::sqrt(2.0);   // (3.87)
   b.e_RA_bound = std::sqrt(domain.psi_bar / b.b1);  // (3.90)
@@ -88,9 +93,11 @@ GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c, c
     const double e_rb = std::sqrt(1.0 - beta * beta) / (alpha * d);
     // ||F_i||_F^2 = (d^2 + (1 - x cos theta)^2) / (alpha^2 d^4) exactly (docs/gac.md),
     // increasing in x; the printed (3.89) bounds the square and is exceeded for beta < 0.
-    const double exact_f = std::sqrt(d * d + (1.0 - beta * cos_theta) * (1.0 - beta * cos_theta)) / (alpha * d * d);
-    const double printed_f2 = ((beta * beta + 1.0) * d * d + 1.0 + beta * beta * (beta * beta - 2.0)) /
-                              (alpha * alpha * d * d * d * d);
+    const double exact_f =
+        std::sqrt(d * d + (1.0 - beta * cos_theta) * (1.0 - beta * cos_theta)) / (alpha * d * d);
+    const double printed_f2 =
+        ((beta * beta + 1.0) * d * d + 1.0 + beta * beta * (beta * beta - 2.0)) /
+        (alpha * alpha * d * d * d * d);
     const double f = std::max(std::sqrt(printed_f2), exact_f);
     b.e_RB_bound_per_cone.push_back(e_rb);
     b.F_bound_per_cone.push_back(f);
@@ -129,8 +136,10 @@ void GacLyapunovBound::Validate() const {
   if (!(psi_bar > 0.0 && psi_bar < h1)) Fail("psi_bar", psi_bar, "must be in (0, h1)");
   positive("E_bound", E_bound);
   positive("e_RA_bound", e_RA_bound);
-  if (!(e_RB_bound >= 0.0 && std::isfinite(e_RB_bound))) Fail("e_RB_bound", e_RB_bound, "must be finite and >= 0");
-  if (!(F_bound >= 0.0 && std::isfinite(F_bound))) Fail("F_bound", F_bound, "must be finite and >= 0");
+  if (!(e_RB_bound >= 0.0 && std::isfinite(e_RB_bound)))
+    Fail("e_RB_bound", e_RB_bound, "must be finite and >= 0");
+  if (!(F_bound >= 0.0 && std::isfinite(F_bound)))
+    Fail("F_bound", F_bound, "must be finite and >= 0");
   positive("c_A", c_A);
   if (!(c_B >= 1.0 && std::isfinite(c_B))) Fail("c_B", c_B, "must be finite and >= 1");
   positive("H", H);

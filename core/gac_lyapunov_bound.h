@@ -43,8 +43,8 @@ namespace quadtune {
 
 // The domain (3.84): Psi < psi_bar and r^T R^T v_i < beta_i.
 struct GacDomain {
-  double psi_bar = 0.0;        // must lie in (0, h1)
-  std::vector<double> beta;    // one per cone, each in (-1, cos theta_i)
+  double psi_bar = 0.0;      // must lie in (0, h1)
+  std::vector<double> beta;  // one per cone, each in (-1, cos theta_i)
 
   // beta_i = cos(theta_i + margin_i): the domain stops margin_i short of cone i.
   static GacDomain FromMargins(double psi_bar, std::span<const GacCone> cones,
@@ -72,12 +72,12 @@ struct GacLyapunovBound {
   double e_RB_bound = 0.0;  // sum of the per-cone bounds
   double F_bound = 0.0;
   double c_A = 0.0, c_B = 0.0;
-  double H = 0.0;           // (3.93)
-  double c_max_M = 0.0;     // M positive definite (3.102, corrected)
-  double b_Psi = 0.0;       // Psi >= b_Psi ||e_R||^2 on D
-  double c_max_V = 0.0;     // V positive definite
-  double c_max = 0.0;       // the smallest of the included limits
-  double margin = 0.0;      // c_max - c: > 0 means c satisfies every included limit
+  double H = 0.0;        // (3.93)
+  double c_max_M = 0.0;  // M positive definite (3.102, corrected)
+  double b_Psi = 0.0;    // Psi >= b_Psi ||e_R||^2 on D
+  double c_max_V = 0.0;  // V positive definite
+  double c_max = 0.0;    // the smallest of the included limits
+  double margin = 0.0;   // c_max - c: > 0 means c satisfies every included limit
   std::vector<std::string> limits_included;  // names of the limits in c_max
 
   bool Satisfied() const { return margin > 0.0; }
@@ -91,8 +91,10 @@ struct GacLyapunovBound {
 // the cones, alpha and the domain. Throws std::invalid_argument for
 // non-positive gains, psi_bar outside (0, h1), a beta_i outside
 // (-1, cos theta_i), or a beta count that differs from the cone count.
-GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c, const Mat3<double>& inertia,
-                                         const Vec3<double>& G, std::span<const GacCone> cones, double alpha,
-                                         const GacDomain& domain, const GacBoundOptions& options = {});
+GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c,
+                                         const Mat3<double>& inertia, const Vec3<double>& G,
+                                         std::span<const GacCone> cones, double alpha,
+                                         const GacDomain& domain,
+                                         const GacBoundOptions& options = {});
 
 }  // namespace quadtune

@@ -25,8 +25,18 @@ struct Vec3 {
   friend Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
   friend Vec3 operator*(const T& s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
   friend Vec3 operator*(const Vec3& a, const T& s) { return {a.x * s, a.y * s, a.z * s}; }
-  Vec3& operator+=(const Vec3& b) { x += b.x; y += b.y; z += b.z; return *this; }
-  Vec3& operator-=(const Vec3& b) { x -= b.x; y -= b.y; z -= b.z; return *this; }
+  Vec3& operator+=(const Vec3& b) {
+    x += b.x;
+    y += b.y;
+    z += b.z;
+    return *this;
+  }
+  Vec3& operator-=(const Vec3& b) {
+    x -= b.x;
+    y -= b.y;
+    z -= b.z;
+    return *this;
+  }
 };
 
 template <typename T>
@@ -38,9 +48,13 @@ inline Vec3<T> Cross(const Vec3<T>& a, const Vec3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <typename T>
-inline T SquaredNorm(const Vec3<T>& a) { return Dot(a, a); }
+inline T SquaredNorm(const Vec3<T>& a) {
+  return Dot(a, a);
+}
 template <typename T>
-inline T Norm(const Vec3<T>& a) { return Sqrt(Dot(a, a)); }
+inline T Norm(const Vec3<T>& a) {
+  return Sqrt(Dot(a, a));
+}
 // Element-wise product (diagonal matrix times vector).
 template <typename T>
 inline Vec3<T> CwiseProduct(const Vec3<T>& a, const Vec3<T>& b) {
@@ -54,12 +68,18 @@ struct Mat3 {
 
   static Mat3 Identity() {
     Mat3 r;
-    r(0, 0) = T(1); r(1, 1) = T(1); r(2, 2) = T(1);
+    r(0, 0) = T(1);
+    r(1, 1) = T(1);
+    r(2, 2) = T(1);
     return r;
   }
   static Mat3 FromColumns(const Vec3<T>& c0, const Vec3<T>& c1, const Vec3<T>& c2) {
     Mat3 r;
-    for (int i = 0; i < 3; ++i) { r(i, 0) = c0[i]; r(i, 1) = c1[i]; r(i, 2) = c2[i]; }
+    for (int i = 0; i < 3; ++i) {
+      r(i, 0) = c0[i];
+      r(i, 1) = c1[i];
+      r(i, 2) = c2[i];
+    }
     return r;
   }
   T& operator()(int i, int j) { return m[3 * i + j]; }

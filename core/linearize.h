@@ -23,7 +23,8 @@ namespace quadtune {
 // their range.
 template <class Plant, class Controller, class Initial>
 Eigen::MatrixXd LinearizeClosedLoop(const Plant& plant, const Controller& controller,
-                                    const std::array<Signal, 4>& references, const Initial& initial) {
+                                    const std::array<Signal, 4>& references,
+                                    const Initial& initial) {
   using Loop = ClosedLoop<Plant, Controller>;
   const Loop loop(plant, controller, references);
   typename Loop::State x, xp, xm, fp, fm;
@@ -57,16 +58,17 @@ Eigen::MatrixXd LinearizeClosedLoop(const Plant& plant, const Controller& contro
 struct ModalSummary {
   std::vector<std::complex<double>> eigenvalues;  // sorted by real part, largest first
   int marginal_modes = 0;
-  int unstable_modes = 0;               // Re > marginal_tolerance
-  std::complex<double> slowest;         // the decaying mode with the largest real part
-  double slowest_damping = 0.0;         // zeta = -Re / |lambda|
-  double slowest_time_constant_s = 0.0; // tau = -1 / Re
+  int unstable_modes = 0;                // Re > marginal_tolerance
+  std::complex<double> slowest;          // the decaying mode with the largest real part
+  double slowest_damping = 0.0;          // zeta = -Re / |lambda|
+  double slowest_time_constant_s = 0.0;  // tau = -1 / Re
 };
 
 inline ModalSummary SummarizeModes(const Eigen::MatrixXd& a, double marginal_tolerance = 1e-3) {
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
   ModalSummary m;
-  for (Eigen::Index i = 0; i < solver.eigenvalues().size(); ++i) m.eigenvalues.push_back(solver.eigenvalues()[i]);
+  for (Eigen::Index i = 0; i < solver.eigenvalues().size(); ++i)
+    m.eigenvalues.push_back(solver.eigenvalues()[i]);
   std::sort(m.eigenvalues.begin(), m.eigenvalues.end(),
             [](const auto& p, const auto& q) { return p.real() > q.real(); });
   bool found = false;

@@ -153,7 +153,7 @@ T Asin(const T& x) {
                                   -1.471791292232726029859E2, 1.395105614657485689735E2,
                                   -4.918853881490881290097E1};
   static constexpr double kR[] = {2.967721961301243206100E-3, -5.634242780008963776856E-1,
-                                  6.968710824104713396794E0,  -2.556901049652824852289E1,
+                                  6.968710824104713396794E0, -2.556901049652824852289E1,
                                   2.853665548261061424989E1};
   static constexpr double kS[] = {-2.194779531642920639778E1, 1.470656354026814941758E2,
                                   -3.838770957603691357202E2, 3.424398657913078477438E2};
@@ -205,8 +205,8 @@ T Exp(const T& x_in) {
   const T e = T(1) + 2.0 * (px / (Polynomial(rr, kQ) - px));
   // e 2^k, with 2^k split so that both factors are normal: exact scaling.
   const auto up = k > T(0);
-  const T scaled = (e * Ops<T>::Pow2(Ops<T>::Select(up, k - 1.0, k + 1.0))) *
-                   Ops<T>::Select(up, T(2), T(0.5));
+  const T scaled =
+      (e * Ops<T>::Pow2(Ops<T>::Select(up, k - 1.0, k + 1.0))) * Ops<T>::Select(up, T(2), T(0.5));
   T out = Ops<T>::Select(x_in > T(kMaxLog), T(INFINITY), scaled);
   out = Ops<T>::Select(x_in < T(kMinLog), T(0), out);
   return Ops<T>::Select(x_in != x_in, x_in, out);
@@ -247,20 +247,36 @@ T Log(const T& x_in) {
 }  // namespace kernels
 
 template <typename T>
-inline T Sin(const T& x) { return kernels::Sin(x); }
+inline T Sin(const T& x) {
+  return kernels::Sin(x);
+}
 template <typename T>
-inline T Cos(const T& x) { return kernels::Cos(x); }
+inline T Cos(const T& x) {
+  return kernels::Cos(x);
+}
 template <typename T>
-inline T Tan(const T& x) { return kernels::Tan(x); }
+inline T Tan(const T& x) {
+  return kernels::Tan(x);
+}
 template <typename T>
-inline T Atan2(const T& y, const T& x) { return kernels::Atan2(y, x); }
+inline T Atan2(const T& y, const T& x) {
+  return kernels::Atan2(y, x);
+}
 template <typename T>
-inline T Asin(const T& x) { return kernels::Asin(x); }
+inline T Asin(const T& x) {
+  return kernels::Asin(x);
+}
 template <typename T>
-inline T Acos(const T& x) { return kernels::Acos(x); }
+inline T Acos(const T& x) {
+  return kernels::Acos(x);
+}
 template <typename T>
-inline T Exp(const T& x) { return kernels::Exp(x); }
+inline T Exp(const T& x) {
+  return kernels::Exp(x);
+}
 template <typename T>
-inline T Log(const T& x) { return kernels::Log(x); }
+inline T Log(const T& x) {
+  return kernels::Log(x);
+}
 
 }  // namespace quadtune

@@ -6,8 +6,8 @@
 #include <array>
 
 #include "core/linalg.h"
-#include "core/so3.h"
 #include "core/signal.h"
+#include "core/so3.h"
 
 namespace quadtune {
 

@@ -17,8 +17,8 @@ void MeasurementNoise::Validate() const {
                                   std::to_string(v) + ": must be >= 0");
   }
   if (delay_steps < 0 || delay_steps > 100000)
-    throw std::invalid_argument("Invalid MeasurementNoise::delay_steps = " + std::to_string(delay_steps) +
-                                ": must be in [0, 100000]");
+    throw std::invalid_argument("Invalid MeasurementNoise::delay_steps = " +
+                                std::to_string(delay_steps) + ": must be in [0, 100000]");
 }
 
 }  // namespace quadtune

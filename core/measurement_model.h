@@ -28,8 +28,8 @@ struct MeasurementNoise {
   uint64_t seed = 1;
 
   bool IsIdentity() const {
-    return position_std == 0.0 && velocity_std == 0.0 && attitude_std == 0.0 && body_rate_std == 0.0 &&
-           delay_steps == 0;
+    return position_std == 0.0 && velocity_std == 0.0 && attitude_std == 0.0 &&
+           body_rate_std == 0.0 && delay_steps == 0;
   }
   void Validate() const;
 };

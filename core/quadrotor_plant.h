@@ -119,7 +119,8 @@ class QuadrotorPlant {
     }
 
     // Translation (2.22).
-    const double force_scale = disturbance_.kind == DisturbanceKind::kAcceleration ? 1.0 : 1.0 / mass.mass;
+    const double force_scale =
+        disturbance_.kind == DisturbanceKind::kAcceleration ? 1.0 : 1.0 / mass.mass;
     const T thrust_per_mass = u[0] * (1.0 / mass.mass);
     for (int i = 0; i < 3; ++i) {
       xdot[kPosition + i] = x[kVelocity + i];

@@ -50,8 +50,10 @@ class BasicResponseTracker {
         f_prev_ = Select(active, f, f_prev_);  // = (y_prev_ - initial_) / step_ next time
       }
     }
-    max_overshoot_ = Select(active, FMax(max_overshoot_, direction_ * (y - final_reference_)), max_overshoot_);
-    peak_abs_error_ = Select(active, FMax(peak_abs_error_, Abs(y - final_reference_)), peak_abs_error_);
+    max_overshoot_ =
+        Select(active, FMax(max_overshoot_, direction_ * (y - final_reference_)), max_overshoot_);
+    peak_abs_error_ =
+        Select(active, FMax(peak_abs_error_, Abs(y - final_reference_)), peak_abs_error_);
     t_prev_ = Select(active, T(t), t_prev_);
     y_prev_ = Select(active, y, y_prev_);
   }
@@ -61,7 +63,9 @@ class BasicResponseTracker {
   Mask<T> HasStepMask() const { return Abs(step_) > T(1e-9); }
   bool HasStep() const { return HasStepMask(); }
   double step() const { return step_; }
-  double overshoot_percent() const { return HasStep() ? 100.0 * max_overshoot_ / std::fabs(step_) : 0.0; }
+  double overshoot_percent() const {
+    return HasStep() ? 100.0 * max_overshoot_ / std::fabs(step_) : 0.0;
+  }
   bool rose() const { return !HasStep() || rise_end_found_; }
   // 10-90 % rise time; the elapsed horizon if the output never reached 90 %.
   double rise_time(double horizon) const {

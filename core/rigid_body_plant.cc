@@ -9,7 +9,8 @@ void RigidBodyOptions::Validate() const {
   for (int k = 0; k < 3; ++k)
     if (!(torque_limit[k] > 0.0))
       throw std::invalid_argument("Invalid RigidBodyOptions::torque_limit[" + std::to_string(k) +
-                                  "] = " + std::to_string(torque_limit[k]) + ": must be > 0 (infinity: unlimited)");
+                                  "] = " + std::to_string(torque_limit[k]) +
+                                  ": must be > 0 (infinity: unlimited)");
 }
 
 RigidBodyPlant::RigidBodyPlant(const VehicleParams& true_params, const ParameterSchedule& schedule,
@@ -20,7 +21,8 @@ RigidBodyPlant::RigidBodyPlant(const VehicleParams& true_params, const Parameter
   options_.Validate();
   if (!disturbance_.channels[0].IsZero())
     throw std::invalid_argument(
-        "Invalid RigidBodyPlant disturbance d1: must be zero (the attitude-only rigid body has no translation)");
+        "Invalid RigidBodyPlant disturbance d1: must be zero (the attitude-only rigid body has no "
+        "translation)");
 }
 
 }  // namespace quadtune

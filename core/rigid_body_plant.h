@@ -34,7 +34,8 @@ namespace quadtune {
 struct RigidBodyOptions {
   // |u_k| <= torque_limit[k], N m, about each body axis; infinity = unlimited
   // (the papers' case).
-  Vec3<double> torque_limit{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+  Vec3<double> torque_limit{std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::infinity()};
   void Validate() const;
 };

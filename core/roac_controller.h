@@ -309,8 +309,8 @@ class RoacController {
     // the law without the option.
     const Vec4<double> a0 = NominalParameters();
     for (int i = 0; i < 4; ++i)
-      adaptation_gain_[i] = options_.normalised_adaptation ? gains_.gamma1[i] * T(a0[i] * a0[i])
-                                                           : gains_.gamma1[i];
+      adaptation_gain_[i] =
+          options_.normalised_adaptation ? gains_.gamma1[i] * T(a0[i] * a0[i]) : gains_.gamma1[i];
   }
 
   const RoacGains<T>& gains() const { return gains_; }
@@ -526,7 +526,8 @@ class RoacController {
     // 1/H: from the nominal model's constants (formed in double, so a
     // multiply instead of a SIMD division) or from the estimates.
     Vec4<T> inv_a;
-    for (int k = 0; k < 4; ++k) inv_a[k] = o.use_estimates ? T(1) / a[k] : T(1.0 / NominalParameters()[k]);
+    for (int k = 0; k < 4; ++k)
+      inv_a[k] = o.use_estimates ? T(1) / a[k] : T(1.0 / NominalParameters()[k]);
     const Vec4<T> f = {
         y.rotation(2, 2) * u[0] * inv_a[0] - model_.g,  // c_phi c_theta = R22
         ((a[2] - a[3]) * q * r - jr * q * omega_r + u[1]) * inv_a[1],

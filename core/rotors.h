@@ -31,10 +31,10 @@ using RotorSquares = std::array<T, 4>;
 // What the actuators did with one command.
 template <typename T>
 struct Actuation {
-  Wrench<T> commanded{};            // U the controller asked for
-  RotorSquares<T> w2_commanded{};   // allocation of `commanded` (may be outside limits)
-  RotorSquares<T> w2_applied{};     // clipped to [w_min^2, w_max^2]
-  Wrench<T> applied{};              // mixer of w2_applied: what the plant receives
+  Wrench<T> commanded{};           // U the controller asked for
+  RotorSquares<T> w2_commanded{};  // allocation of `commanded` (may be outside limits)
+  RotorSquares<T> w2_applied{};    // clipped to [w_min^2, w_max^2]
+  Wrench<T> applied{};             // mixer of w2_applied: what the plant receives
 };
 
 class RotorModel {

@@ -31,9 +31,9 @@ struct ActuatorCostConstants {
 
 template <int kOutputs>
 struct RunningCostLayout {
-  static constexpr int kSivcl = 0;             // 4 rotors
-  static constexpr int kSlrs = 4;              // 4 inputs
-  static constexpr int kIae = 8;               // kOutputs
+  static constexpr int kSivcl = 0;  // 4 rotors
+  static constexpr int kSlrs = 4;   // 4 inputs
+  static constexpr int kIae = 8;    // kOutputs
   static constexpr int kIse = kIae + kOutputs;
   static constexpr int kItae = kIse + kOutputs;
   static constexpr int kSaturated = kItae + kOutputs;

@@ -78,21 +78,35 @@ inline bool AllTrue(const M& mask) {
 }
 
 template <typename T>
-inline T Abs(const T& x) { return LaneOps<T>::Abs(x); }
+inline T Abs(const T& x) {
+  return LaneOps<T>::Abs(x);
+}
 template <typename T>
-inline T Sqrt(const T& x) { return LaneOps<T>::Sqrt(x); }
+inline T Sqrt(const T& x) {
+  return LaneOps<T>::Sqrt(x);
+}
 template <typename T>
-inline T Round(const T& x) { return LaneOps<T>::Round(x); }
+inline T Round(const T& x) {
+  return LaneOps<T>::Round(x);
+}
 template <typename T>
-inline Mask<T> IsFinite(const T& x) { return LaneOps<T>::IsFinite(x); }
+inline Mask<T> IsFinite(const T& x) {
+  return LaneOps<T>::IsFinite(x);
+}
 // As `a < b ? a : b` (so Min(NaN, b) = b and Min(a, NaN) = NaN).
 template <typename T>
-inline T Min(const T& a, const T& b) { return Select(a < b, a, b); }
+inline T Min(const T& a, const T& b) {
+  return Select(a < b, a, b);
+}
 template <typename T>
-inline T Max(const T& a, const T& b) { return Select(a > b, a, b); }
+inline T Max(const T& a, const T& b) {
+  return Select(a > b, a, b);
+}
 // std::fmax's rule: a NaN argument loses to a number.
 template <typename T>
-inline T FMax(const T& a, const T& b) { return Select((b > a) || (a != a), b, a); }
+inline T FMax(const T& a, const T& b) {
+  return Select((b > a) || (a != a), b, a);
+}
 // True where x's sign bit is set: negative numbers, -0 and negative NaNs
 // (a bit test: no arithmetic, in particular no division).
 template <typename T>

@@ -18,23 +18,23 @@ namespace quadtune {
 
 // Which plant integrates the scenario.
 enum class PlantModel {
-  kFull,    // the 6-DOF validation model (MODEL.md section 2), the default
-  kDesign,  // the thesis's simplified model (3.2), for exact controller tests (ROAC)
+  kFull,       // the 6-DOF validation model (MODEL.md section 2), the default
+  kDesign,     // the thesis's simplified model (3.2), for exact controller tests (ROAC)
   kRigidBody,  // attitude-only rigid body on SO(3), as in the GAC papers
 };
 std::string ToString(PlantModel model);
 
 struct Scenario {
   std::string name;
-  VehicleParams model;            // what the controller believes
-  VehicleParams plant;            // the true vehicle (nominal values before the schedule)
+  VehicleParams model;  // what the controller believes
+  VehicleParams plant;  // the true vehicle (nominal values before the schedule)
   PlantModel plant_model = PlantModel::kFull;
-  ParameterSchedule schedule;     // changes of the true mass and inertia over time
+  ParameterSchedule schedule;  // changes of the true mass and inertia over time
   Disturbance disturbance;
   InitialCondition initial;
   std::array<Signal, 4> references;  // z (m), phi, theta, psi (rad)
   SimulationOptions simulation;
-  MeasurementNoise measurement;      // identity unless noise or delay is configured
+  MeasurementNoise measurement;  // identity unless noise or delay is configured
 
   // Throws std::invalid_argument if the parts are inconsistent (for example
   // a true mass the rotors cannot hold in hover).

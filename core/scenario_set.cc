@@ -23,7 +23,8 @@ void Distribution::Validate(const std::string& name) const {
   if (!std::isfinite(a) || !std::isfinite(b))
     throw std::invalid_argument("Invalid " + name + ": parameters must be finite");
   if (kind == Kind::kUniform && !(a <= b))
-    throw std::invalid_argument("Invalid " + name + ": uniform lower end must not exceed the upper end");
+    throw std::invalid_argument("Invalid " + name +
+                                ": uniform lower end must not exceed the upper end");
   if (kind == Kind::kNormal && !(b >= 0.0))
     throw std::invalid_argument("Invalid " + name + ": normal standard deviation must be >= 0");
 }
@@ -31,7 +32,8 @@ void Distribution::Validate(const std::string& name) const {
 void ScenarioSampling::Validate() const {
   if (samples < 0) throw std::invalid_argument("Invalid ScenarioSampling::samples: must be >= 0");
   if (samples == 0 && !include_nominal)
-    throw std::invalid_argument("Invalid ScenarioSampling: no samples and no nominal scenario leaves an empty set");
+    throw std::invalid_argument(
+        "Invalid ScenarioSampling: no samples and no nominal scenario leaves an empty set");
   mass_factor.Validate("ScenarioSampling::mass_factor");
   inertia_factor.Validate("ScenarioSampling::inertia_factor");
   disturbance_amplitude.Validate("ScenarioSampling::disturbance_amplitude");
@@ -42,21 +44,26 @@ void ScenarioSampling::Validate() const {
 
 std::string ToString(Aggregation a) {
   switch (a) {
-    case Aggregation::kMean: return "mean";
-    case Aggregation::kMax: return "max";
-    case Aggregation::kCvar: return "cvar";
-    case Aggregation::kWeightedSum: return "weighted_sum";
+    case Aggregation::kMean:
+      return "mean";
+    case Aggregation::kMax:
+      return "max";
+    case Aggregation::kCvar:
+      return "cvar";
+    case Aggregation::kWeightedSum:
+      return "weighted_sum";
   }
   return "?";
 }
 
 void AggregationOptions::Validate(size_t n) const {
   if (rule == Aggregation::kCvar && !(cvar_level >= 0.0 && cvar_level < 1.0))
-    throw std::invalid_argument("Invalid AggregationOptions::cvar_level = " + std::to_string(cvar_level) +
-                                ": must be in [0, 1)");
+    throw std::invalid_argument("Invalid AggregationOptions::cvar_level = " +
+                                std::to_string(cvar_level) + ": must be in [0, 1)");
   if (!weights.empty() && weights.size() != n)
-    throw std::invalid_argument("Invalid AggregationOptions::weights: " + std::to_string(weights.size()) +
-                                " entries for " + std::to_string(n) + " scenarios");
+    throw std::invalid_argument(
+        "Invalid AggregationOptions::weights: " + std::to_string(weights.size()) + " entries for " +
+        std::to_string(n) + " scenarios");
   for (double w : weights)
     if (!(w >= 0.0) || !std::isfinite(w))
       throw std::invalid_argument("Invalid AggregationOptions::weights: every weight must be >= 0");
@@ -80,8 +87,9 @@ std::vector<Scenario> SampleScenarios(const Scenario& nominal, const ScenarioSam
     for (int k = 0; k < 3; ++k) euler_offset[k] = s.initial_euler_offset.Sample(rng);
     const uint64_t noise_seed = rng();
     if (!(mass > 0.0) || !(inertia > 0.0))
-      throw std::invalid_argument("SampleScenarios: sample " + std::to_string(i + 1) +
-                                  " drew a non-positive mass or inertia factor; narrow the distribution");
+      throw std::invalid_argument(
+          "SampleScenarios: sample " + std::to_string(i + 1) +
+          " drew a non-positive mass or inertia factor; narrow the distribution");
     v.plant.mass *= mass;
     v.plant.Ixx *= inertia;
     v.plant.Iyy *= inertia;
@@ -102,14 +110,16 @@ std::vector<Scenario> SampleScenarios(const Scenario& nominal, const ScenarioSam
     try {
       v.Validate();
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("SampleScenarios: sample " + std::to_string(i + 1) + ": " + e.what());
+      throw std::invalid_argument("SampleScenarios: sample " + std::to_string(i + 1) + ": " +
+                                  e.what());
     }
     out.push_back(std::move(v));
   }
   return out;
 }
 
-std::vector<double> AggregationShares(const std::vector<double>& costs, const AggregationOptions& o) {
+std::vector<double> AggregationShares(const std::vector<double>& costs,
+                                      const AggregationOptions& o) {
   const size_t n = costs.size();
   o.Validate(n);
   std::vector<double> shares(n, 0.0);
@@ -126,10 +136,13 @@ std::vector<double> AggregationShares(const std::vector<double>& costs, const Ag
       // Worst first; ties broken by index so the result is deterministic.
       std::vector<size_t> order(n);
       std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return costs[a] > costs[b]; });
-      const size_t k = o.rule == Aggregation::kMax
-                           ? 1
-                           : std::max<size_t>(1, static_cast<size_t>(std::ceil((1.0 - o.cvar_level) * n - 1e-12)));
+      std::stable_sort(order.begin(), order.end(),
+                       [&](size_t a, size_t b) { return costs[a] > costs[b]; });
+      const size_t k =
+          o.rule == Aggregation::kMax
+              ? 1
+              : std::max<size_t>(1,
+                                 static_cast<size_t>(std::ceil((1.0 - o.cvar_level) * n - 1e-12)));
       for (size_t i = 0; i < k; ++i) shares[order[i]] = 1.0 / k;
       break;
     }

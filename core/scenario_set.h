@@ -25,11 +25,11 @@ struct Distribution {
 };
 
 struct ScenarioSampling {
-  int samples = 0;              // variants besides the nominal scenario
-  uint64_t seed = 1;            // fixes every sample
-  bool include_nominal = true;  // the nominal scenario is the first member
-  Distribution mass_factor = Distribution::Fixed(1.0);     // multiplies the true mass
-  Distribution inertia_factor = Distribution::Fixed(1.0);  // multiplies Ixx, Iyy, Izz
+  int samples = 0;                                      // variants besides the nominal scenario
+  uint64_t seed = 1;                                    // fixes every sample
+  bool include_nominal = true;                          // the nominal scenario is the first member
+  Distribution mass_factor = Distribution::Fixed(1.0);  // multiplies the true mass
+  Distribution inertia_factor = Distribution::Fixed(1.0);         // multiplies Ixx, Iyy, Izz
   Distribution disturbance_amplitude = Distribution::Fixed(1.0);  // multiplies every channel
   Distribution disturbance_phase = Distribution::Fixed(0.0);      // rad, added to every sinusoid
   Distribution initial_euler_offset = Distribution::Fixed(0.0);   // rad, each axis
@@ -59,6 +59,7 @@ std::vector<Scenario> SampleScenarios(const Scenario& nominal, const ScenarioSam
 // one-hot on the worst (lowest index on ties); CVaR 1/k on the k = ceil((1 -
 // level) N) worst; weighted sum the weights. Aggregating every component with
 // the same shares keeps J = SIVCL + SST + SLRS for the aggregate.
-std::vector<double> AggregationShares(const std::vector<double>& costs, const AggregationOptions& options);
+std::vector<double> AggregationShares(const std::vector<double>& costs,
+                                      const AggregationOptions& options);
 
 }  // namespace quadtune

@@ -8,12 +8,11 @@
 // each lane's numbers equal the scalar run's bit for bit.
 #pragma once
 
-#include <xsimd/xsimd.hpp>
-
 #include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include <xsimd/xsimd.hpp>
 
 #include "core/scalar.h"
 
@@ -105,8 +104,10 @@ decltype(auto) DispatchLaneWidth(int width, F&& f) {
   if constexpr (HasLaneWidth<8>::value)
     if (width == 8) return f.template operator()<8>();
   std::string supported;
-  for (int w : SupportedLaneWidths()) supported += (supported.empty() ? "" : ", ") + std::to_string(w);
-  throw std::invalid_argument("Invalid lanes = " + std::to_string(width) + ": this build supports " + supported);
+  for (int w : SupportedLaneWidths())
+    supported += (supported.empty() ? "" : ", ") + std::to_string(w);
+  throw std::invalid_argument("Invalid lanes = " + std::to_string(width) +
+                              ": this build supports " + supported);
 }
 
 // Lane l of a batch made from per-lane values get(l) (l < n; the lanes

@@ -11,11 +11,11 @@ namespace quadtune {
 
 // Leaving this envelope counts as divergence and stops the run.
 struct Envelope {
-  double max_tilt_deg = 85.0;      // angle between body z and inertial z
-  double max_body_rate = 40.0;     // rad/s, any axis (about 2300 deg/s)
-  double min_altitude = -50.0;     // m
-  double max_altitude = 50.0;      // m
-  double max_horizontal = 100.0;   // m, |x| and |y|
+  double max_tilt_deg = 85.0;     // angle between body z and inertial z
+  double max_body_rate = 40.0;    // rad/s, any axis (about 2300 deg/s)
+  double min_altitude = -50.0;    // m
+  double max_altitude = 50.0;     // m
+  double max_horizontal = 100.0;  // m, |x| and |y|
   void Validate() const;
 };
 
@@ -25,8 +25,8 @@ std::string ToString(IntegratorKind kind);
 std::string ToString(ControlMode mode);
 
 struct SimulationOptions {
-  double time_step = 1e-3;   // s: the RK4 step, and CVODE's output interval
-  double horizon = 10.0;     // s
+  double time_step = 1e-3;  // s: the RK4 step, and CVODE's output interval
+  double horizon = 10.0;    // s
   // Record every N-th step into the trajectory (plus the final state);
   // 0 records nothing (tuning runs need no trajectory).
   int record_every = 0;
@@ -58,17 +58,17 @@ struct Trajectory {
 
 struct SimulationResult {
   bool diverged = false;
-  double divergence_time = 0.0;       // valid when diverged
-  std::string divergence_reason;      // "non-finite state", "tilt beyond 85 deg", ...
-  long steps = 0;                     // integration steps taken
+  double divergence_time = 0.0;   // valid when diverged
+  std::string divergence_reason;  // "non-finite state", "tilt beyond 85 deg", ...
+  long steps = 0;                 // integration steps taken
   double final_time = 0.0;
   double horizon = 0.0;
   long rhs_evaluations = 0;
   std::vector<std::string> integral_names;  // RunningCostLayout::Names
   std::vector<double> integrals;            // their values at final_time
   std::vector<std::string> output_names;
-  std::vector<ResponseTracker> responses;   // one per regulated output
-  double peak_rotor_speed = 0.0;            // largest commanded |w|, rad/s
+  std::vector<ResponseTracker> responses;  // one per regulated output
+  double peak_rotor_speed = 0.0;           // largest commanded |w|, rad/s
   Trajectory trajectory;
   std::vector<double> final_state;
   double wall_time_s = 0.0;

@@ -10,9 +10,9 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <memory>
-#include <cmath>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -47,9 +47,10 @@ namespace internal {
 
 template <class Loop>
 std::vector<std::string> TrajectoryColumns(const Loop& loop) {
-  std::vector<std::string> c = {"t",  "x",   "y",     "z",   "vx", "vy", "vz", "phi", "theta",
-                                "psi", "p",  "q",     "r",   "u1", "u2", "u3", "u4",  "w1",
-                                "w2",  "w3", "w4",    "z_ref", "phi_ref", "theta_ref", "psi_ref"};
+  std::vector<std::string> c = {"t",     "x",       "y",         "z",      "vx", "vy", "vz",
+                                "phi",   "theta",   "psi",       "p",      "q",  "r",  "u1",
+                                "u2",    "u3",      "u4",        "w1",     "w2", "w3", "w4",
+                                "z_ref", "phi_ref", "theta_ref", "psi_ref"};
   if (!loop.plant().disturbance().IsZero())
     for (const char* d : {"d1", "d2", "d3", "d4"}) c.push_back(d);
   for (const std::string& name : loop.controller().ColumnNames()) c.push_back(name);
@@ -62,10 +63,18 @@ std::vector<double> TrajectoryRow(const Loop& loop, double t, const typename Loo
   const auto& plant = loop.plant();
   const auto& y = s.truth;
   std::vector<double> row = {t,
-                             y.position.x, y.position.y, y.position.z,
-                             y.velocity.x, y.velocity.y, y.velocity.z,
-                             y.euler.x, y.euler.y, y.euler.z,
-                             y.body_rates.x, y.body_rates.y, y.body_rates.z};
+                             y.position.x,
+                             y.position.y,
+                             y.position.z,
+                             y.velocity.x,
+                             y.velocity.y,
+                             y.velocity.z,
+                             y.euler.x,
+                             y.euler.y,
+                             y.euler.z,
+                             y.body_rates.x,
+                             y.body_rates.y,
+                             y.body_rates.z};
   for (int i = 0; i < 4; ++i) row.push_back(s.actuation.commanded[i]);
   for (int i = 0; i < 4; ++i) {
     row.push_back(plant.has_motor_lag() ? y.rotor_speeds[i] : std::sqrt(s.actuation.w2_applied[i]));
@@ -74,7 +83,8 @@ std::vector<double> TrajectoryRow(const Loop& loop, double t, const typename Loo
   if (!plant.disturbance().IsZero()) {
     for (double d : plant.disturbance().Evaluate(t)) row.push_back(d);
   }
-  loop.controller().Columns(s.measurement(), s.reference, x.data() + Loop::kControllerOffset, s.evaluation, &row);
+  loop.controller().Columns(s.measurement(), s.reference, x.data() + Loop::kControllerOffset,
+                            s.evaluation, &row);
   return row;
 }
 
@@ -87,12 +97,14 @@ struct EnvelopeViolation {
 };
 
 template <typename T>
-EnvelopeViolation<T> CheckEnvelope(const Measurement<T>& y, const Envelope& env, double cos_max_tilt) {
+EnvelopeViolation<T> CheckEnvelope(const Measurement<T>& y, const Envelope& env,
+                                   double cos_max_tilt) {
   EnvelopeViolation<T> v;
   // Tilt beyond max_tilt_deg is R22 = cos(tilt) below cos(max_tilt_deg).
   v.tilt = y.rotation(2, 2) < T(cos_max_tilt);
   const T rate = T(env.max_body_rate);
-  v.body_rate = (Abs(y.body_rates.x) > rate) || (Abs(y.body_rates.y) > rate) || (Abs(y.body_rates.z) > rate);
+  v.body_rate =
+      (Abs(y.body_rates.x) > rate) || (Abs(y.body_rates.y) > rate) || (Abs(y.body_rates.z) > rate);
   v.altitude = (y.position.z < T(env.min_altitude)) || (y.position.z > T(env.max_altitude));
   const T h = T(env.max_horizontal);
   v.horizontal = (Abs(y.position.x) > h) || (Abs(y.position.y) > h);
@@ -137,19 +149,23 @@ Mat3<T> Broadcast(const Mat3<double>& m) {
 // when every lane has diverged or at the horizon. `results` has one entry
 // per lane.
 template <class Plant, class Controller, class Initial>
-void SimulateLoop(const Plant& plant, const Controller& controller, const std::array<Signal, 4>& references,
-                  const Initial& initial, const SimulationOptions& options, const MeasurementNoise& noise,
+void SimulateLoop(const Plant& plant, const Controller& controller,
+                  const std::array<Signal, 4>& references, const Initial& initial,
+                  const SimulationOptions& options, const MeasurementNoise& noise,
                   SimulationResult* results, StepObserver* observer = nullptr) {
   using T = typename Controller::Scalar;
   constexpr bool kScalar = std::is_same_v<T, double>;
   constexpr int kLanes = kLaneWidth<T>;
   options.Validate();
   if constexpr (!kScalar) {
-    if (observer != nullptr) throw std::invalid_argument("SimulateLanes: SIMD lanes take no StepObserver");
+    if (observer != nullptr)
+      throw std::invalid_argument("SimulateLanes: SIMD lanes take no StepObserver");
     if (options.integrator != IntegratorKind::kRk4)
-      throw std::invalid_argument("SimulateLanes: SIMD lanes integrate with RK4 only (CVODE runs one lane)");
+      throw std::invalid_argument(
+          "SimulateLanes: SIMD lanes integrate with RK4 only (CVODE runs one lane)");
     if (options.record_every > 0)
-      throw std::invalid_argument("SimulateLanes: SIMD lanes record no trajectory (record_every must be 0)");
+      throw std::invalid_argument(
+          "SimulateLanes: SIMD lanes record no trajectory (record_every must be 0)");
   }
   using Loop = ClosedLoop<Plant, Controller>;
   using State = typename Loop::State;
@@ -167,10 +183,12 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
   typename Loop::DiscreteState disc;
   loop.SetInitialState(initial, &x, &disc);
 
-  const std::array<double, kOut> final_refs = controller.OutputReferences(loop.SampleReference(options.horizon));
+  const std::array<double, kOut> final_refs =
+      controller.OutputReferences(loop.SampleReference(options.horizon));
   std::array<BasicResponseTracker<T>, kOut> responses;
   for (int k = 0; k < kOut; ++k) {
-    const SettlingBand band = options.settling_bands.empty() ? SettlingBand{} : options.settling_bands.at(k);
+    const SettlingBand band =
+        options.settling_bands.empty() ? SettlingBand{} : options.settling_bands.at(k);
     responses[k] = BasicResponseTracker<T>(final_refs[k], band);
   }
   T peak_rotor_speed = T(0);
@@ -189,18 +207,21 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
 
   const double dt = options.time_step;
   const long n_steps = options.NumSteps();
-  const long per_sample = options.control_mode == ControlMode::kSampled ? options.StepsPerControlSample() : 0;
+  const long per_sample =
+      options.control_mode == ControlMode::kSampled ? options.StepsPerControlSample() : 0;
   std::optional<typename Loop::Hold> hold;
   typename Loop::Stage stage0, scratch;
   State last_good = x;
   M active = M(true);
   long cvode_rhs = 0;
-  bool cvode_failed = false;  // CVODE gave up on this step (CvodeConvergenceError)
+  bool cvode_failed = false;     // CVODE gave up on this step (CvodeConvergenceError)
   bool cvode_projected = false;  // the controller's Project moved the state: restart CVODE
 
   // Called after the first evaluation of each step (at the step's start).
-  auto observe = [&](long k, double t, const State& state, const typename Loop::Stage& s, const M& on) {
-    for (int j = 0; j < kOut; ++j) responses[j].Add(t, s.outputs[j], on);  // Outputs(s.truth), computed once
+  auto observe = [&](long k, double t, const State& state, const typename Loop::Stage& s,
+                     const M& on) {
+    for (int j = 0; j < kOut; ++j)
+      responses[j].Add(t, s.outputs[j], on);  // Outputs(s.truth), computed once
     T peak = peak_rotor_speed;
     for (int i = 0; i < 4; ++i) peak = FMax(peak, Sqrt(Abs(s.actuation.w2_commanded[i])));
     peak_rotor_speed = Select(on, peak, peak_rotor_speed);
@@ -220,7 +241,8 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
       if constexpr (requires { plant.UnwrappedYaw(state.data(), disc.psi_previous); })
         disc.psi_previous = plant.UnwrappedYaw(state.data(), disc.psi_previous);
       else
-        disc.psi_previous = plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
+        disc.psi_previous =
+            plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
     }
     for (int i = 0; i < 4; ++i) disc.held_rotor_speeds[i] = Sqrt(s0.actuation.w2_applied[i]);
   };
@@ -263,7 +285,8 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
     o.position = then.position - now.position + Broadcast<T>(draw(noise.position_std));
     o.velocity = then.velocity - now.velocity + Broadcast<T>(draw(noise.velocity_std));
     o.body_rates = then.body_rates - now.body_rates + Broadcast<T>(draw(noise.body_rate_std));
-    o.rotation = now.rotation.Transpose() * then.rotation * Broadcast<T>(Exp(draw(noise.attitude_std)));
+    o.rotation =
+        now.rotation.Transpose() * then.rotation * Broadcast<T>(Exp(draw(noise.attitude_std)));
   };
 
   // A lane that diverged at step k: its result, from the last good state.
@@ -301,8 +324,9 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
     } else if constexpr (kScalar) {
       State xd;
       loop.Derivative(t, x, disc, mass, &xd, &stage0);
-      const bool restart = k == 0 || mass.mass != cvode_mass.mass || mass.inertia != cvode_mass.inertia ||
-                           (Controller::kUsesRotorSpeeds && !plant.has_motor_lag()) || cvode_projected;
+      const bool restart =
+          k == 0 || mass.mass != cvode_mass.mass || mass.inertia != cvode_mass.inertia ||
+          (Controller::kUsesRotorSpeeds && !plant.has_motor_lag()) || cvode_projected;
       cvode_projected = false;
       cvode_mass = mass;
       if (restart) cvode->Reset(t, x.data());
@@ -318,14 +342,16 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
         // A state put back on a bound is a new initial value for CVODE.
         const State before = x;
         controller.Project(x.data() + Loop::kControllerOffset);
-        for (int i = 0; i < Loop::kSize; ++i) cvode_projected = cvode_projected || !(x[i] == before[i]);
+        for (int i = 0; i < Loop::kSize; ++i)
+          cvode_projected = cvode_projected || !(x[i] == before[i]);
       }
     }
     observe(k, t, last_good, stage0, active);
     // The envelope is checked on the state at t (its measurement is at hand),
     // finiteness on the state at t + dt; either way the run keeps the state
     // at t, the last one known good.
-    const EnvelopeViolation<T> envelope = CheckEnvelope(stage0.truth, options.envelope, cos_max_tilt);
+    const EnvelopeViolation<T> envelope =
+        CheckEnvelope(stage0.truth, options.envelope, cos_max_tilt);
     const M outside = envelope.Any();
     const M not_finite = !AllFinite(x);
     const M stopped = active && (outside || not_finite);
@@ -356,7 +382,8 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
     after_step(x, stage0);
     if constexpr (!kScalar) {
       disc.psi_previous = Select(active, disc.psi_previous, psi_before);
-      for (int i = 0; i < 4; ++i) disc.held_rotor_speeds[i] = Select(active, disc.held_rotor_speeds[i], held_before[i]);
+      for (int i = 0; i < 4; ++i)
+        disc.held_rotor_speeds[i] = Select(active, disc.held_rotor_speeds[i], held_before[i]);
     }
     last_good = x;
   }
@@ -377,7 +404,8 @@ void SimulateLoop(const Plant& plant, const Controller& controller, const std::a
       r.integrals.assign(r.final_state.begin() + Loop::kCostOffset, r.final_state.end());
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (int l = 0; l < kLanes; ++l) {
     SimulationResult& r = results[l];
     for (int j = 0; j < kOut; ++j) r.responses.push_back(responses[j].Lane(l));

@@ -18,9 +18,12 @@ namespace quadtune {
 template <typename T>
 inline Mat3<T> Hat(const Vec3<T>& w) {
   Mat3<T> s;
-  s(0, 1) = -w.z; s(0, 2) = w.y;
-  s(1, 0) = w.z;  s(1, 2) = -w.x;
-  s(2, 0) = -w.y; s(2, 1) = w.x;
+  s(0, 1) = -w.z;
+  s(0, 2) = w.y;
+  s(1, 0) = w.z;
+  s(1, 2) = -w.x;
+  s(2, 0) = -w.y;
+  s(2, 1) = w.x;
   return s;
 }
 
@@ -76,7 +79,8 @@ Vec3<T> Log(const Mat3<T>& r) {
   const auto pick0 = (diag[0] >= diag[1]) && (diag[0] >= diag[2]);
   const auto pick1 = (!pick0) && (diag[1] >= diag[2]);
   Vec3<T> axis;
-  for (int i = 0; i < 3; ++i) axis[i] = Select(pick0, col[0][i], Select(pick1, col[1][i], col[2][i]));
+  for (int i = 0; i < 3; ++i)
+    axis[i] = Select(pick0, col[0][i], Select(pick1, col[1][i], col[2][i]));
   const T axis_diag = Select(pick0, diag[0], Select(pick1, diag[1], diag[2]));
   axis = (1.0 / Sqrt(Max(axis_diag, T(1e-300)))) * axis;
   const T sign = Select(Dot(axis, skew) < T(0), T(-1), T(1));
@@ -104,9 +108,15 @@ Mat3<T> RotationFromEuler(const T& phi, const T& theta, const T& psi) {
   const T cf = Cos(phi), sf = Sin(phi), ct = Cos(theta), st = Sin(theta), cp = Cos(psi),
           sp = Sin(psi);
   Mat3<T> r;
-  r(0, 0) = cp * ct; r(0, 1) = cp * st * sf - sp * cf; r(0, 2) = cp * st * cf + sp * sf;
-  r(1, 0) = sp * ct; r(1, 1) = sp * st * sf + cp * cf; r(1, 2) = sp * st * cf - cp * sf;
-  r(2, 0) = -st;     r(2, 1) = ct * sf;                r(2, 2) = ct * cf;
+  r(0, 0) = cp * ct;
+  r(0, 1) = cp * st * sf - sp * cf;
+  r(0, 2) = cp * st * cf + sp * sf;
+  r(1, 0) = sp * ct;
+  r(1, 1) = sp * st * sf + cp * cf;
+  r(1, 2) = sp * st * cf - cp * sf;
+  r(2, 0) = -st;
+  r(2, 1) = ct * sf;
+  r(2, 2) = ct * cf;
   return r;
 }
 

@@ -35,8 +35,8 @@ void VehicleParams::Validate() const {
   }
   if (!(w_min >= 0.0) || !(w_min < w_max)) {
     std::ostringstream os;
-    os << "Invalid VehicleParams::w_min = " << w_min << ": must satisfy 0 <= w_min < w_max = "
-       << w_max;
+    os << "Invalid VehicleParams::w_min = " << w_min
+       << ": must satisfy 0 <= w_min < w_max = " << w_max;
     throw std::invalid_argument(os.str());
   }
   if (!(motor_time_constant >= 0.0) || !std::isfinite(motor_time_constant)) {

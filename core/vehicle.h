@@ -7,15 +7,15 @@
 namespace quadtune {
 
 struct VehicleParams {
-  double g = 9.81;        // gravity, m/s^2 (the thesis prints "9.8°": a typo for 9.81)
-  double mass = 0.650;    // kg
-  double Ixx = 7.5e-3;    // kg m^2
-  double Iyy = 7.5e-3;    // kg m^2
-  double Izz = 1.3e-2;    // kg m^2
-  double Jr = 6e-5;       // rotor inertia, kg m^2
-  double arm_length = 0.23;         // L, m
-  double thrust_coeff = 3.13e-5;    // b, N s^2 (f_i = b w_i^2)
-  double drag_coeff = 7.5e-7;       // d, N m s^2 (yaw reaction d w_i^2)
+  double g = 9.81;                // gravity, m/s^2 (the thesis prints "9.8°": a typo for 9.81)
+  double mass = 0.650;            // kg
+  double Ixx = 7.5e-3;            // kg m^2
+  double Iyy = 7.5e-3;            // kg m^2
+  double Izz = 1.3e-2;            // kg m^2
+  double Jr = 6e-5;               // rotor inertia, kg m^2
+  double arm_length = 0.23;       // L, m
+  double thrust_coeff = 3.13e-5;  // b, N s^2 (f_i = b w_i^2)
+  double drag_coeff = 7.5e-7;     // d, N m s^2 (yaw reaction d w_i^2)
   // Rotor-speed limits, rad/s. The thesis gives none. The default maximum
   // leaves headroom for hover at twice the nominal mass (w_h(2m) = 319 rad/s)
   // and for the set-point manoeuvre; the minimum keeps the motors spinning.

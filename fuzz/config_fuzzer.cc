@@ -31,13 +31,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   size_t at = 0;
   while (text.compare(at, marker.size(), marker) == 0) {
     const size_t end = text.find('\n', at);
-    overrides.push_back(text.substr(at + marker.size(), end == std::string::npos ? end : end - at - marker.size()));
+    overrides.push_back(
+        text.substr(at + marker.size(), end == std::string::npos ? end : end - at - marker.size()));
     if (end == std::string::npos) break;
     at = end + 1;
   }
   std::string resolved;
   try {
-    resolved = quadtune::cli::EmitYaml(quadtune::cli::ParseRunConfig(text, "fuzz.yaml", overrides).resolved);
+    resolved = quadtune::cli::EmitYaml(
+        quadtune::cli::ParseRunConfig(text, "fuzz.yaml", overrides).resolved);
   } catch (const quadtune::cli::ConfigError&) {
     return 0;
   } catch (const std::invalid_argument&) {
@@ -45,14 +47,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   std::string again;
   try {
-    again = quadtune::cli::EmitYaml(quadtune::cli::ParseRunConfig(resolved, "fuzz.resolved.yaml").resolved);
+    again = quadtune::cli::EmitYaml(
+        quadtune::cli::ParseRunConfig(resolved, "fuzz.resolved.yaml").resolved);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "the resolved form of a config that loads is refused: %s\n--- resolved:\n%s", e.what(),
-                 resolved.c_str());
+    std::fprintf(stderr,
+                 "the resolved form of a config that loads is refused: %s\n--- resolved:\n%s",
+                 e.what(), resolved.c_str());
     std::abort();
   }
   if (again != resolved) {
-    std::fprintf(stderr, "the resolved form resolves differently\n--- resolved:\n%s--- resolved again:\n%s",
+    std::fprintf(stderr,
+                 "the resolved form resolves differently\n--- resolved:\n%s--- resolved again:\n%s",
                  resolved.c_str(), again.c_str());
     std::abort();
   }

@@ -11,10 +11,14 @@ namespace {
 double HalfWidth(BenchmarkFunction f) {
   switch (f) {
     case BenchmarkFunction::kSphere:
-    case BenchmarkFunction::kRastrigin: return 5.12;
-    case BenchmarkFunction::kAckley: return 32.768;
-    case BenchmarkFunction::kGriewank: return 600.0;
-    case BenchmarkFunction::kRosenbrock: return 0.0;  // asymmetric box, handled below
+    case BenchmarkFunction::kRastrigin:
+      return 5.12;
+    case BenchmarkFunction::kAckley:
+      return 32.768;
+    case BenchmarkFunction::kGriewank:
+      return 600.0;
+    case BenchmarkFunction::kRosenbrock:
+      return 0.0;  // asymmetric box, handled below
   }
   return 0.0;
 }
@@ -30,20 +34,25 @@ Eigen::VectorXd Upper(BenchmarkFunction f, int n) {
 
 double (*FunctionOf(BenchmarkFunction f))(const Eigen::VectorXd&) {
   switch (f) {
-    case BenchmarkFunction::kSphere: return &Sphere;
-    case BenchmarkFunction::kRosenbrock: return &Rosenbrock;
-    case BenchmarkFunction::kRastrigin: return &Rastrigin;
-    case BenchmarkFunction::kAckley: return &Ackley;
-    case BenchmarkFunction::kGriewank: return &Griewank;
+    case BenchmarkFunction::kSphere:
+      return &Sphere;
+    case BenchmarkFunction::kRosenbrock:
+      return &Rosenbrock;
+    case BenchmarkFunction::kRastrigin:
+      return &Rastrigin;
+    case BenchmarkFunction::kAckley:
+      return &Ackley;
+    case BenchmarkFunction::kGriewank:
+      return &Griewank;
   }
   return &Sphere;
 }
 
 Eigen::VectorXd CheckedShift(BenchmarkFunction f, int n, Eigen::VectorXd shift) {
   if (n < 1 || (f == BenchmarkFunction::kRosenbrock && n < 2)) {
-    throw std::invalid_argument("Invalid BenchmarkProblem dimension = " + std::to_string(n) +
-                                " for " + ToString(f) + ": must be >= " +
-                                (f == BenchmarkFunction::kRosenbrock ? "2" : "1"));
+    throw std::invalid_argument(
+        "Invalid BenchmarkProblem dimension = " + std::to_string(n) + " for " + ToString(f) +
+        ": must be >= " + (f == BenchmarkFunction::kRosenbrock ? "2" : "1"));
   }
   if (shift.size() == 0) shift = Eigen::VectorXd::Zero(n);
   if (shift.size() != n) {
@@ -57,11 +66,16 @@ Eigen::VectorXd CheckedShift(BenchmarkFunction f, int n, Eigen::VectorXd shift) 
 
 std::string ToString(BenchmarkFunction function) {
   switch (function) {
-    case BenchmarkFunction::kSphere: return "sphere";
-    case BenchmarkFunction::kRosenbrock: return "rosenbrock";
-    case BenchmarkFunction::kRastrigin: return "rastrigin";
-    case BenchmarkFunction::kAckley: return "ackley";
-    case BenchmarkFunction::kGriewank: return "griewank";
+    case BenchmarkFunction::kSphere:
+      return "sphere";
+    case BenchmarkFunction::kRosenbrock:
+      return "rosenbrock";
+    case BenchmarkFunction::kRastrigin:
+      return "rastrigin";
+    case BenchmarkFunction::kAckley:
+      return "ackley";
+    case BenchmarkFunction::kGriewank:
+      return "griewank";
   }
   return "unknown";
 }
@@ -102,9 +116,9 @@ double Griewank(const Eigen::VectorXd& z) {
   return 1.0 + z.squaredNorm() / 4000.0 - product;
 }
 
-BenchmarkProblem::BenchmarkProblem(BenchmarkFunction function, int dimension,
-                                   Eigen::VectorXd shift)
-    : FunctionProblem(Lower(function, std::max(dimension, 1)), Upper(function, std::max(dimension, 1)),
+BenchmarkProblem::BenchmarkProblem(BenchmarkFunction function, int dimension, Eigen::VectorXd shift)
+    : FunctionProblem(Lower(function, std::max(dimension, 1)),
+                      Upper(function, std::max(dimension, 1)),
                       [f = FunctionOf(function), s = CheckedShift(function, dimension, shift)](
                           const Eigen::VectorXd& x) { return f(x - s); }),
       function_(function) {

@@ -2,7 +2,6 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -255,37 +254,62 @@ Status MapStatus(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level:
-    case Ipopt::Feasible_Point_Found: return Status::kConverged;
-    case Ipopt::Infeasible_Problem_Detected: return Status::kInfeasible;
-    case Ipopt::Search_Direction_Becomes_Too_Small: return Status::kStalled;
-    case Ipopt::Maximum_Iterations_Exceeded: return Status::kMaxIterations;
+    case Ipopt::Feasible_Point_Found:
+      return Status::kConverged;
+    case Ipopt::Infeasible_Problem_Detected:
+      return Status::kInfeasible;
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return Status::kStalled;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return Status::kMaxIterations;
     case Ipopt::Maximum_CpuTime_Exceeded:
-    case Ipopt::User_Requested_Stop: return Status::kInterrupted;
-    default: return Status::kFailure;
+    case Ipopt::User_Requested_Stop:
+      return Status::kInterrupted;
+    default:
+      return Status::kFailure;
   }
 }
 
 std::string StatusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return "Unknown(" + std::to_string(static_cast<int>(status)) + ")";
 }
@@ -295,9 +319,12 @@ void SetOption(Ipopt::OptionsList& list, const std::string& key,
   const bool ok = std::visit(
       [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::string>) return list.SetStringValue(key, v);
-        else if constexpr (std::is_same_v<T, int>) return list.SetIntegerValue(key, v);
-        else return list.SetNumericValue(key, v);
+        if constexpr (std::is_same_v<T, std::string>)
+          return list.SetStringValue(key, v);
+        else if constexpr (std::is_same_v<T, int>)
+          return list.SetIntegerValue(key, v);
+        else
+          return list.SetNumericValue(key, v);
       },
       value);
   if (!ok) {
@@ -332,22 +359,20 @@ void IpoptOptions::Validate(int64_t max_evaluations, int dimension) const {
   // points) before it can take a step; fewer would run nothing at all.
   const int64_t per_start = 2 * static_cast<int64_t>(dimension) + 1;
   if (max_evaluations < per_start) {
-    throw std::invalid_argument("Invalid RunOptions::max_evaluations = " +
-                                std::to_string(max_evaluations) + ": Ipopt needs >= 2 n + 1 = " +
-                                std::to_string(per_start) + " for n = " +
-                                std::to_string(dimension) +
-                                " (one point and one finite-difference gradient)");
+    throw std::invalid_argument(
+        "Invalid RunOptions::max_evaluations = " + std::to_string(max_evaluations) +
+        ": Ipopt needs >= 2 n + 1 = " + std::to_string(per_start) + " for n = " +
+        std::to_string(dimension) + " (one point and one finite-difference gradient)");
   }
   if (static_cast<int64_t>(starts) * per_start > max_evaluations) {
     throw std::invalid_argument(
-        "Invalid IpoptOptions::starts = " + std::to_string(starts) + ": " +
-        std::to_string(starts) + " starts need at least starts * (2 n + 1) = " +
-        std::to_string(starts) + " * " + std::to_string(per_start) + " = " +
+        "Invalid IpoptOptions::starts = " + std::to_string(starts) + ": " + std::to_string(starts) +
+        " starts need at least starts * (2 n + 1) = " + std::to_string(starts) + " * " +
+        std::to_string(per_start) + " = " +
         std::to_string(static_cast<int64_t>(starts) * per_start) +
-        " evaluations for n = " + std::to_string(dimension) +
-        ", more than max_evaluations = " + std::to_string(max_evaluations) +
-        "; lower starts to at most " + std::to_string(max_evaluations / per_start) +
-        " or raise max_evaluations");
+        " evaluations for n = " + std::to_string(dimension) + ", more than max_evaluations = " +
+        std::to_string(max_evaluations) + "; lower starts to at most " +
+        std::to_string(max_evaluations / per_start) + " or raise max_evaluations");
   }
 }
 
@@ -371,9 +396,9 @@ Result MinimizeIpopt(const Problem& problem, const RunOptions& run, const IpoptO
   for (int k = 0; k < options.starts && !run_wide; ++k) {
     const int64_t share = tracker.RemainingEvaluations() / (options.starts - k);
     if (share < 2 * n + 1) break;
-    Ipopt::SmartPtr<Adapter> adapter = new Adapter(problem, tracker, evaluate_options, starts[k],
-                                                   options.finite_difference_relative_step,
-                                                   tracker.evaluations() + share);
+    Ipopt::SmartPtr<Adapter> adapter =
+        new Adapter(problem, tracker, evaluate_options, starts[k],
+                    options.finite_difference_relative_step, tracker.evaluations() + share);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(false);
     Ipopt::OptionsList& list = *app->Options();

@@ -34,12 +34,11 @@ void OptimizerOptions::Validate(int dimension) const {
   if (optimizer == "pso") {
     pso.Validate();
     if (max_evaluations < pso.swarm_size) {
-      throw std::invalid_argument("Invalid PsoOptions::swarm_size = " +
-                                  std::to_string(pso.swarm_size) +
-                                  ": larger than max_evaluations = " +
-                                  std::to_string(max_evaluations) +
-                                  " (the first generation alone would exceed the budget); lower "
-                                  "swarm_size or raise max_evaluations");
+      throw std::invalid_argument(
+          "Invalid PsoOptions::swarm_size = " + std::to_string(pso.swarm_size) +
+          ": larger than max_evaluations = " + std::to_string(max_evaluations) +
+          " (the first generation alone would exceed the budget); lower "
+          "swarm_size or raise max_evaluations");
     }
   } else if (optimizer == "random") {
     random.Validate();

@@ -26,7 +26,8 @@ using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, NloptDestr
 
 bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Derivative-free algorithms compiled into this NLopt. Equality-only
@@ -132,20 +133,27 @@ Status MapResult(nlopt_result code) {
   switch (code) {
     case NLOPT_SUCCESS:
     case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED: return Status::kConverged;
-    case NLOPT_STOPVAL_REACHED: return Status::kTargetReached;
-    case NLOPT_MAXEVAL_REACHED: return Status::kMaxEvaluations;
-    case NLOPT_MAXTIME_REACHED: return Status::kInterrupted;
-    case NLOPT_ROUNDOFF_LIMITED: return Status::kStalled;
-    case NLOPT_FORCED_STOP: return Status::kInterrupted;
-    default: return Status::kFailure;
+    case NLOPT_XTOL_REACHED:
+      return Status::kConverged;
+    case NLOPT_STOPVAL_REACHED:
+      return Status::kTargetReached;
+    case NLOPT_MAXEVAL_REACHED:
+      return Status::kMaxEvaluations;
+    case NLOPT_MAXTIME_REACHED:
+      return Status::kInterrupted;
+    case NLOPT_ROUNDOFF_LIMITED:
+      return Status::kStalled;
+    case NLOPT_FORCED_STOP:
+      return Status::kInterrupted;
+    default:
+      return Status::kFailure;
   }
 }
 
 void Check(nlopt_result code, const char* what) {
   if (code < 0) {
-    throw std::runtime_error(std::string("NLopt ") + what + " failed: " +
-                             nlopt_result_to_string(code));
+    throw std::runtime_error(std::string("NLopt ") + what +
+                             " failed: " + nlopt_result_to_string(code));
   }
 }
 
@@ -209,11 +217,11 @@ void NloptOptions::Validate() const {
 void NloptOptions::Validate(int64_t max_evaluations) const {
   Validate();
   if (starts > max_evaluations) {
-    throw std::invalid_argument("Invalid NloptOptions::starts = " + std::to_string(starts) +
-                                ": more starts than max_evaluations = " +
-                                std::to_string(max_evaluations) +
-                                " (each start needs at least one evaluation); lower starts or "
-                                "raise max_evaluations");
+    throw std::invalid_argument(
+        "Invalid NloptOptions::starts = " + std::to_string(starts) +
+        ": more starts than max_evaluations = " + std::to_string(max_evaluations) +
+        " (each start needs at least one evaluation); lower starts or "
+        "raise max_evaluations");
   }
 }
 
@@ -233,8 +241,11 @@ Result MinimizeNlopt(const Problem& problem, const RunOptions& run, const NloptO
   const bool via_auglag = m > 0 && !TakesInequalities(algorithm);
   if (via_auglag && IsMlsl(algorithm)) {
     throw std::invalid_argument(
-        "Invalid NloptOptions::algorithm = '" + options.algorithm + "': it cannot handle the "
-        "problem's " + std::to_string(m) + " inequality constraint(s), neither itself nor as "
+        "Invalid NloptOptions::algorithm = '" + options.algorithm +
+        "': it cannot handle the "
+        "problem's " +
+        std::to_string(m) +
+        " inequality constraint(s), neither itself nor as "
         "AUGLAG's subsidiary; use LN_COBYLA, GN_ISRES or a local algorithm (via AUGLAG)");
   }
 
@@ -307,7 +318,8 @@ Result MinimizeNlopt(const Problem& problem, const RunOptions& run, const NloptO
     if (tracker.RemainingEvaluations() <= 0) status = Status::kMaxEvaluations;
     std::ostringstream os;
     os << (via_auglag ? "AUGLAG with " + options.algorithm : options.algorithm) << " ("
-       << options.starts << " start(s), " << tracker.evaluations() << " evaluations): " << log.str();
+       << options.starts << " start(s), " << tracker.evaluations()
+       << " evaluations): " << log.str();
     message = os.str();
   }
   return tracker.Finish(status, message);

@@ -56,13 +56,12 @@ std::vector<std::string> NloptAlgorithmNames();
 // Runs NLopt. The evaluation budget is hard: start k gets remaining /
 // (starts - k) evaluations (NLopt's maxeval), and the run-wide budget is
 // checked after every evaluation, so no algorithm (population methods, MLSL's
-// local searches, AUGLAG's subproblems) can exceed it. Inequality constraints go to the algorithm when it supports
-// them (LN_COBYLA, GN_ISRES, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, GN_AGS),
-// otherwise through AUGLAG with the algorithm as its subsidiary optimiser;
-// MLSL cannot take constraints either way and throws std::invalid_argument.
-// An exception thrown by the problem stops NLopt and is rethrown here.
-// NLopt's random generator (global to the process) is reseeded for each
-// start from the run's seed, so concurrent NLopt runs are not reproducible.
+// local searches, AUGLAG's subproblems) can exceed it. Inequality constraints go to the algorithm
+// when it supports them (LN_COBYLA, GN_ISRES, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, GN_AGS), otherwise
+// through AUGLAG with the algorithm as its subsidiary optimiser; MLSL cannot take constraints
+// either way and throws std::invalid_argument. An exception thrown by the problem stops NLopt and
+// is rethrown here. NLopt's random generator (global to the process) is reseeded for each start
+// from the run's seed, so concurrent NLopt runs are not reproducible.
 Result MinimizeNlopt(const Problem& problem, const RunOptions& run, const NloptOptions& options,
                      const std::string& optimizer_name = "");
 

@@ -40,10 +40,14 @@ void CheckBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
 
 std::string ToString(EvaluationStatus status) {
   switch (status) {
-    case EvaluationStatus::kNotEvaluated: return "not_evaluated";
-    case EvaluationStatus::kOk: return "ok";
-    case EvaluationStatus::kSkippedInfeasible: return "skipped_infeasible";
-    case EvaluationStatus::kDiverged: return "diverged";
+    case EvaluationStatus::kNotEvaluated:
+      return "not_evaluated";
+    case EvaluationStatus::kOk:
+      return "ok";
+    case EvaluationStatus::kSkippedInfeasible:
+      return "skipped_infeasible";
+    case EvaluationStatus::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }
@@ -58,9 +62,7 @@ double TotalViolation(std::span<const double> constraints) {
   return violation;
 }
 
-std::vector<std::string> Problem::ParameterNames() const {
-  return NumberedNames("x", Dimension());
-}
+std::vector<std::string> Problem::ParameterNames() const { return NumberedNames("x", Dimension()); }
 
 std::vector<std::string> Problem::ConstraintNames() const {
   return NumberedNames("g", NumConstraints());
@@ -90,15 +92,15 @@ void ValidateProblem(const Problem& problem) {
   }
   CheckBounds(lower, upper, "Problem");
   if (problem.ParameterNames().size() != static_cast<size_t>(n)) {
-    throw std::invalid_argument("Invalid Problem::ParameterNames(): " +
-                                std::to_string(problem.ParameterNames().size()) +
-                                " names for dimension " + std::to_string(n));
+    throw std::invalid_argument(
+        "Invalid Problem::ParameterNames(): " + std::to_string(problem.ParameterNames().size()) +
+        " names for dimension " + std::to_string(n));
   }
   const int m = problem.NumConstraints();
   if (m < 0 || problem.ConstraintNames().size() != static_cast<size_t>(m)) {
-    throw std::invalid_argument("Invalid Problem::ConstraintNames(): " +
-                                std::to_string(problem.ConstraintNames().size()) + " names for " +
-                                std::to_string(m) + " constraints");
+    throw std::invalid_argument(
+        "Invalid Problem::ConstraintNames(): " + std::to_string(problem.ConstraintNames().size()) +
+        " names for " + std::to_string(m) + " constraints");
   }
 }
 
@@ -120,9 +122,9 @@ FunctionProblem& FunctionProblem::AddConstraint(std::string name, Function const
 
 FunctionProblem& FunctionProblem::SetParameterNames(std::vector<std::string> names) {
   if (names.size() != static_cast<size_t>(Dimension())) {
-    throw std::invalid_argument("Invalid FunctionProblem parameter names: " +
-                                std::to_string(names.size()) + " names for dimension " +
-                                std::to_string(Dimension()));
+    throw std::invalid_argument(
+        "Invalid FunctionProblem parameter names: " + std::to_string(names.size()) +
+        " names for dimension " + std::to_string(Dimension()));
   }
   parameter_names_ = std::move(names);
   return *this;

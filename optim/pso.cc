@@ -85,14 +85,14 @@ Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptio
   const int n = problem.Dimension();
   const int swarm = options.swarm_size;
   if (run.max_evaluations < swarm) {
-    throw std::invalid_argument("Invalid RunOptions::max_evaluations = " +
-                                std::to_string(run.max_evaluations) +
-                                ": must be >= PsoOptions::swarm_size = " + std::to_string(swarm));
+    throw std::invalid_argument(
+        "Invalid RunOptions::max_evaluations = " + std::to_string(run.max_evaluations) +
+        ": must be >= PsoOptions::swarm_size = " + std::to_string(swarm));
   }
   if (run.initial_points.size() > static_cast<size_t>(swarm)) {
-    throw std::invalid_argument("Invalid RunOptions::initial_points: " +
-                                std::to_string(run.initial_points.size()) +
-                                " points exceed PsoOptions::swarm_size = " + std::to_string(swarm));
+    throw std::invalid_argument(
+        "Invalid RunOptions::initial_points: " + std::to_string(run.initial_points.size()) +
+        " points exceed PsoOptions::swarm_size = " + std::to_string(swarm));
   }
 
   const Eigen::VectorXd lower = problem.LowerBounds();
@@ -140,7 +140,8 @@ Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptio
     }
     std::istringstream rng_in(s.rng_state);
     rng_in >> rng;
-    if (!rng_in) throw std::invalid_argument("Invalid PsoOptions::resume_from.rng_state: unreadable");
+    if (!rng_in)
+      throw std::invalid_argument("Invalid PsoOptions::resume_from.rng_state: unreadable");
     x = s.positions;
     v = s.velocities;
     pbest_x = s.personal_best_positions;
@@ -194,7 +195,8 @@ Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptio
     first_pass = false;
 
     // Leaders: the best personal best in each particle's neighbourhood.
-    if (options.topology == PsoOptions::Topology::kGlobal || 2 * options.ring_neighbours + 1 >= swarm) {
+    if (options.topology == PsoOptions::Topology::kGlobal ||
+        2 * options.ring_neighbours + 1 >= swarm) {
       int best = 0;
       for (int i = 1; i < swarm; ++i) {
         if (DebBetter(pbest[i], pbest[best], tol)) best = i;
@@ -217,7 +219,8 @@ Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptio
     const int64_t t = tracker.iterations() - 1;
     const double progress =
         generations > 2 ? std::min(1.0, static_cast<double>(t) / (generations - 2)) : 1.0;
-    const double w = options.inertia_start + (options.inertia_end - options.inertia_start) * progress;
+    const double w =
+        options.inertia_start + (options.inertia_end - options.inertia_start) * progress;
 
     for (int i = 0; i < swarm; ++i) {
       const Eigen::VectorXd& p = pbest_x[i];
@@ -225,8 +228,8 @@ Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptio
       for (int d = 0; d < n; ++d) {
         const double r1 = Uniform01(rng);
         const double r2 = Uniform01(rng);
-        const double pull = options.cognitive * r1 * (p[d] - x[i][d]) +
-                            options.social * r2 * (l[d] - x[i][d]);
+        const double pull =
+            options.cognitive * r1 * (p[d] - x[i][d]) + options.social * r2 * (l[d] - x[i][d]);
         double vd = options.velocity_rule == PsoOptions::VelocityRule::kConstriction
                         ? chi * (v[i][d] + pull)
                         : w * v[i][d] + pull;

@@ -45,7 +45,8 @@ inline std::vector<Eigen::VectorXd> DrawStartPoints(std::mt19937_64& rng,
   std::vector<Eigen::VectorXd> points;
   points.reserve(starts);
   for (int k = 0; k < starts; ++k) {
-    points.push_back(k < static_cast<int>(given.size()) ? given[k] : UniformInBox(rng, lower, upper));
+    points.push_back(k < static_cast<int>(given.size()) ? given[k]
+                                                        : UniformInBox(rng, lower, upper));
   }
   return points;
 }

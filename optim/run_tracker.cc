@@ -11,13 +11,12 @@ namespace quadtune::optim {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double CostOrInf(const Evaluation& e) {
-  return e.status == EvaluationStatus::kOk ? e.cost : kInf;
-}
+double CostOrInf(const Evaluation& e) { return e.status == EvaluationStatus::kOk ? e.cost : kInf; }
 }  // namespace
 
 bool DebBetter(const Evaluation& a, const Evaluation& b, double tolerance) {
-  if (b.status == EvaluationStatus::kNotEvaluated) return a.status != EvaluationStatus::kNotEvaluated;
+  if (b.status == EvaluationStatus::kNotEvaluated)
+    return a.status != EvaluationStatus::kNotEvaluated;
   if (a.status == EvaluationStatus::kNotEvaluated) return false;
   const double va = TotalViolation(a.constraints);
   const double vb = TotalViolation(b.constraints);

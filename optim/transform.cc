@@ -71,8 +71,8 @@ TransformedProblem::TransformedProblem(const Problem& inner, ParameterTransform 
 }
 
 TransformedProblem::TransformedProblem(const Problem& inner, std::vector<Scale> scales)
-    : TransformedProblem(inner,
-                         ParameterTransform(inner.LowerBounds(), inner.UpperBounds(), std::move(scales))) {}
+    : TransformedProblem(
+          inner, ParameterTransform(inner.LowerBounds(), inner.UpperBounds(), std::move(scales))) {}
 
 std::vector<double> TransformedProblem::EvaluateConstraints(const Eigen::VectorXd& search) const {
   return inner_.EvaluateConstraints(transform_.ToNatural(search));

@@ -3,13 +3,15 @@
 #include <stdexcept>
 
 #include "core/simd.h"
-
 #include "problems/simulate_scenario.h"
 
 namespace quadtune {
 
-CostEvaluator::CostEvaluator(std::vector<Scenario> scenarios, CostOptions cost, AggregationOptions aggregation)
-    : scenarios_(std::move(scenarios)), cost_(std::move(cost)), aggregation_(std::move(aggregation)) {
+CostEvaluator::CostEvaluator(std::vector<Scenario> scenarios, CostOptions cost,
+                             AggregationOptions aggregation)
+    : scenarios_(std::move(scenarios)),
+      cost_(std::move(cost)),
+      aggregation_(std::move(aggregation)) {
   if (scenarios_.empty()) throw std::invalid_argument("CostEvaluator: the scenario set is empty");
   aggregation_.Validate(scenarios_.size());
   for (const Scenario& s : scenarios_) s.Validate();
@@ -17,7 +19,8 @@ CostEvaluator::CostEvaluator(std::vector<Scenario> scenarios, CostOptions cost, 
 }
 
 void CostEvaluator::set_lanes(int lanes) {
-  if (!IsSupportedLaneWidth(lanes)) DispatchLaneWidth(lanes, [&]<int W>() {});  // throws, naming the widths
+  if (!IsSupportedLaneWidth(lanes))
+    DispatchLaneWidth(lanes, [&]<int W>() {});  // throws, naming the widths
   lanes_ = lanes;
 }
 
@@ -28,7 +31,8 @@ CostEvaluator CostEvaluator::FromSampling(const Scenario& nominal, const Scenari
 
 void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
                              optim::ThreadPool* pool) const {
-  if (specs.size() != out.size()) throw std::invalid_argument("CostEvaluator::Evaluate: size mismatch");
+  if (specs.size() != out.size())
+    throw std::invalid_argument("CostEvaluator::Evaluate: size mismatch");
   const size_t n_scen = scenarios_.size();
   std::vector<CostBreakdown> pair_costs(specs.size() * n_scen);
   // Packs of consecutive specs that may share a batch (at most lanes_ each).
@@ -38,7 +42,9 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
   std::vector<Pack> packs;
   for (size_t i = 0; i < specs.size();) {
     size_t j = i + 1;
-    while (j < specs.size() && j - i < static_cast<size_t>(lanes_) && CanShareLanes(specs[i], specs[j])) ++j;
+    while (j < specs.size() && j - i < static_cast<size_t>(lanes_) &&
+           CanShareLanes(specs[i], specs[j]))
+      ++j;
     packs.push_back({i, j});
     i = j;
   }
@@ -53,13 +59,16 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     const size_t n = pack.end - pack.begin;
     if (n == 1 || options.integrator != IntegratorKind::kRk4) {
       for (size_t i = pack.begin; i < pack.end; ++i)
-        pair_costs[i * n_scen + s] = EvaluateCost(SimulateScenario(scenario, specs[i], options), cost_);
+        pair_costs[i * n_scen + s] =
+            EvaluateCost(SimulateScenario(scenario, specs[i], options), cost_);
       return;
     }
     std::vector<const ControllerSpec*> members;
     for (size_t i = pack.begin; i < pack.end; ++i) members.push_back(&specs[i]);
-    const std::vector<SimulationResult> results = SimulateScenarioLanes(scenario, members, options, lanes_);
-    for (size_t m = 0; m < n; ++m) pair_costs[(pack.begin + m) * n_scen + s] = EvaluateCost(results[m], cost_);
+    const std::vector<SimulationResult> results =
+        SimulateScenarioLanes(scenario, members, options, lanes_);
+    for (size_t m = 0; m < n; ++m)
+      pair_costs[(pack.begin + m) * n_scen + s] = EvaluateCost(results[m], cost_);
   });
   for (size_t i = 0; i < specs.size(); ++i) {
     AggregatedCost& a = out[i];

@@ -81,9 +81,11 @@ std::vector<SimulationResult> SimulateScenarioLanes(const Scenario& scenario,
 namespace internal {
 bool RoacSpecsShareLanes(const RoacSpec& a, const RoacSpec& b);
 bool GacSpecsShareLanes(const GacSpec& a, const GacSpec& b);
-std::vector<SimulationResult> SimulateRoacLanes(const Scenario& scenario, std::span<const RoacSpec* const> specs,
+std::vector<SimulationResult> SimulateRoacLanes(const Scenario& scenario,
+                                                std::span<const RoacSpec* const> specs,
                                                 const SimulationOptions& options, int width);
-std::vector<SimulationResult> SimulateGacLanes(const Scenario& scenario, std::span<const GacSpec* const> specs,
+std::vector<SimulationResult> SimulateGacLanes(const Scenario& scenario,
+                                               std::span<const GacSpec* const> specs,
                                                const SimulationOptions& options, int width);
 std::vector<SimulationResult> SimulateBaselineLanes(const Scenario& scenario,
                                                     std::span<const BaselineSpec* const> specs,

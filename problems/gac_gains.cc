@@ -35,12 +35,18 @@ GainConstraintValue LyapunovConstraint(const ControllerSpec& spec, const Vehicle
 std::vector<std::string> GacGainNames() { return {"k_R", "k_Omega", "c", "k_Delta", "c_fraction"}; }
 
 void SetGacGain(GacSpec* spec, const std::string& name, double value) {
-  if (name == "k_R") spec->gains.k_R = value;
-  else if (name == "k_Omega") spec->gains.k_Omega = value;
-  else if (name == "c") spec->gains.c = value;
-  else if (name == "k_Delta") spec->gains.k_Delta = value;
-  else if (name == "c_fraction") spec->c_fraction = value;
-  else Unknown(name);
+  if (name == "k_R")
+    spec->gains.k_R = value;
+  else if (name == "k_Omega")
+    spec->gains.k_Omega = value;
+  else if (name == "c")
+    spec->gains.c = value;
+  else if (name == "k_Delta")
+    spec->gains.k_Delta = value;
+  else if (name == "c_fraction")
+    spec->c_fraction = value;
+  else
+    Unknown(name);
 }
 
 double GetGacGain(const GacSpec& spec, const std::string& name) {
@@ -52,6 +58,8 @@ double GetGacGain(const GacSpec& spec, const std::string& name) {
   Unknown(name);
 }
 
-std::vector<GainConstraint> GacGainConstraints(const GacSpec&) { return {{"lyapunov_c", &LyapunovConstraint}}; }
+std::vector<GainConstraint> GacGainConstraints(const GacSpec&) {
+  return {{"lyapunov_c", &LyapunovConstraint}};
+}
 
 }  // namespace quadtune

@@ -3,11 +3,10 @@
 // limit and the altitude loop used inside the full plant (core/gac_controller.h).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
-
-#include <limits>
 
 #include "core/gac_controller.h"
 #include "core/gac_lyapunov_bound.h"
@@ -16,8 +15,8 @@
 namespace quadtune {
 
 struct GacSpec {
-  GacGains<double> gains;       // k_R, k_Omega, c, k_Delta
-  GacSettings settings;         // geometry, W, Delta_bar(0), altitude loop
+  GacGains<double> gains;  // k_R, k_Omega, c, k_Delta
+  GacSettings settings;    // geometry, W, Delta_bar(0), altitude loop
   // The domain D of the Lyapunov bound (3.84): psi_bar and beta_i. Only
   // reports and the tuner's constraint use it; the control law does not.
   GacDomain domain;
@@ -32,7 +31,8 @@ struct GacSpec {
   // The bound for this spec's gains and domain with inertia J.
   GacLyapunovBound LyapunovBound(const Mat3<double>& inertia) const {
     return ComputeGacLyapunovBound(gains.k_R, gains.k_Omega, gains.c, inertia, settings.geometry.G,
-                                   settings.geometry.Cones(), settings.geometry.alpha, domain, bound_options);
+                                   settings.geometry.Cones(), settings.geometry.alpha, domain,
+                                   bound_options);
   }
 
   // The gains in force: gains.c, or c_fraction * c_max for the model's inertia.
@@ -48,7 +48,8 @@ struct GacSpec {
 
   void Validate() const {
     if (c_fraction && !(*c_fraction > 0.0 && *c_fraction < 1.0))
-      throw std::invalid_argument("Invalid GacSpec::c_fraction = " + std::to_string(*c_fraction) + ": must be in (0, 1)");
+      throw std::invalid_argument("Invalid GacSpec::c_fraction = " + std::to_string(*c_fraction) +
+                                  ": must be in (0, 1)");
     gains.Validate();
     settings.Validate();
     rigid_body.Validate();

@@ -6,8 +6,8 @@ namespace quadtune {
 namespace {
 
 std::vector<std::string> BaselineGainNames() {
-  return {"kp_z", "kd_z", "kp_attitude", "kd_attitude", "kp_phi", "kp_theta",
-          "kp_psi", "kd_phi", "kd_theta", "kd_psi"};
+  return {"kp_z",     "kd_z",   "kp_attitude", "kd_attitude", "kp_phi",
+          "kp_theta", "kp_psi", "kd_phi",      "kd_theta",    "kd_psi"};
 }
 
 double* BaselineGain(BaselineGains* g, const std::string& name) {
@@ -21,7 +21,8 @@ double* BaselineGain(BaselineGains* g, const std::string& name) {
   return nullptr;
 }
 
-[[noreturn]] void Unknown(const std::string& type, const std::string& name, const std::vector<std::string>& known) {
+[[noreturn]] void Unknown(const std::string& type, const std::string& name,
+                          const std::vector<std::string>& known) {
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
   throw std::invalid_argument("unknown " + type + " gain '" + name + "'; known gains: " + list);

@@ -27,7 +27,8 @@ Vec4<double>* Matrix(RoacSpec* spec, const std::string& name) {
 std::pair<std::string, int> Split(const std::string& name) {
   for (int a = 0; a < 4; ++a) {
     const std::string suffix = std::string("_") + kAxes[a];
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       return {name.substr(0, name.size() - suffix.size()), a};
   }
   return {name, -1};
@@ -52,8 +53,10 @@ void SetRoacGain(RoacSpec* spec, const std::string& name, double value) {
   const auto [matrix, axis] = Split(name);
   Vec4<double>* m = Matrix(spec, matrix);
   if (m == nullptr) Unknown(name);
-  if (axis < 0) m->fill(value);
-  else (*m)[axis] = value;
+  if (axis < 0)
+    m->fill(value);
+  else
+    (*m)[axis] = value;
 }
 
 double GetRoacGain(const RoacSpec& spec, const std::string& name) {

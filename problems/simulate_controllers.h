@@ -17,11 +17,11 @@ class StepObserver;  // core/simulator.h
 Eigen::MatrixXd LinearizeRoac(const Scenario& scenario, const RoacSpec& spec);
 Eigen::MatrixXd LinearizeGac(const Scenario& scenario, const GacSpec& spec);
 
-SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec, const SimulationOptions& options,
-                              StepObserver* observer = nullptr);
+SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec,
+                              const SimulationOptions& options, StepObserver* observer = nullptr);
 // The controller's nominal inertia diag(Ixx, Iyy, Izz), as GAC's bound uses it.
 Mat3<double> DiagonalInertia(const VehicleParams& p);
-SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec, const SimulationOptions& options,
-                             StepObserver* observer = nullptr);
+SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec,
+                             const SimulationOptions& options, StepObserver* observer = nullptr);
 
 }  // namespace quadtune

@@ -14,7 +14,8 @@ namespace quadtune {
 namespace {
 
 template <int W>
-std::vector<SimulationResult> GacLanes(const Scenario& scenario, std::span<const GacSpec* const> specs,
+std::vector<SimulationResult> GacLanes(const Scenario& scenario,
+                                       std::span<const GacSpec* const> specs,
                                        const SimulationOptions& options) {
   using T = Lane<W>;
   const Mat3<double> inertia = DiagonalInertia(scenario.model);
@@ -33,13 +34,15 @@ std::vector<SimulationResult> GacLanes(const Scenario& scenario, std::span<const
   GacSettings settings = specs[0]->settings;
   auto run = [&](const auto& plant) {
     const GacController<T> controller(scenario.model, gains, settings);
-    const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options, scenario.measurement);
+    const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
+                                 scenario.measurement);
     return std::vector<SimulationResult>(r.begin(), r.begin() + n);
   };
   switch (scenario.plant_model) {
     case PlantModel::kRigidBody:
       settings.thrust_from_altitude_loop = false;
-      return run(RigidBodyPlant(scenario.plant, scenario.schedule, scenario.disturbance, specs[0]->rigid_body));
+      return run(RigidBodyPlant(scenario.plant, scenario.schedule, scenario.disturbance,
+                                specs[0]->rigid_body));
     case PlantModel::kFull:
       settings.thrust_from_altitude_loop = true;
       return run(QuadrotorPlant(scenario.plant, scenario.schedule, scenario.disturbance));
@@ -49,7 +52,9 @@ std::vector<SimulationResult> GacLanes(const Scenario& scenario, std::span<const
   return {SimulateGac(scenario, *specs[0], options)};  // throws the scalar path's message
 }
 
-bool SameVec(const Vec3<double>& a, const Vec3<double>& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+bool SameVec(const Vec3<double>& a, const Vec3<double>& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 
 }  // namespace
 
@@ -64,13 +69,16 @@ bool GacSpecsShareLanes(const GacSpec& a, const GacSpec& b) {
         ga.num_cones == gb.num_cones && ga.R_d.m == gb.R_d.m))
     return false;
   for (int i = 0; i < ga.num_cones; ++i)
-    if (!(SameVec(ga.cones[i].v, gb.cones[i].v) && ga.cones[i].theta == gb.cones[i].theta)) return false;
+    if (!(SameVec(ga.cones[i].v, gb.cones[i].v) && ga.cones[i].theta == gb.cones[i].theta))
+      return false;
   return sa.W.m == sb.W.m && SameVec(sa.initial_estimate, sb.initial_estimate) &&
          sa.altitude.kp_z == sb.altitude.kp_z && sa.altitude.kd_z == sb.altitude.kd_z &&
-         sa.altitude.tilt_guard == sb.altitude.tilt_guard && SameVec(a.rigid_body.torque_limit, b.rigid_body.torque_limit);
+         sa.altitude.tilt_guard == sb.altitude.tilt_guard &&
+         SameVec(a.rigid_body.torque_limit, b.rigid_body.torque_limit);
 }
 
-std::vector<SimulationResult> SimulateGacLanes(const Scenario& scenario, std::span<const GacSpec* const> specs,
+std::vector<SimulationResult> SimulateGacLanes(const Scenario& scenario,
+                                               std::span<const GacSpec* const> specs,
                                                const SimulationOptions& options, int width) {
   return DispatchLaneWidth(width, [&]<int W>() { return GacLanes<W>(scenario, specs, options); });
 }
@@ -97,7 +105,8 @@ auto WithGacLoop(const Scenario& scenario, const GacSpec& spec, F&& f) {
   switch (scenario.plant_model) {
     case PlantModel::kRigidBody: {
       settings.thrust_from_altitude_loop = false;
-      const RigidBodyPlant plant(scenario.plant, scenario.schedule, scenario.disturbance, spec.rigid_body);
+      const RigidBodyPlant plant(scenario.plant, scenario.schedule, scenario.disturbance,
+                                 spec.rigid_body);
       const GacController<double> controller(scenario.model, gains, settings);
       return f(plant, controller);
     }
@@ -112,16 +121,17 @@ auto WithGacLoop(const Scenario& scenario, const GacSpec& spec, F&& f) {
   }
   throw std::invalid_argument("Scenario '" + scenario.name +
                               "': the gac controller runs on plant.model rigid_body or full, not " +
-                              ToString(scenario.plant_model) + " (the design model has Euler-angle torques)");
+                              ToString(scenario.plant_model) +
+                              " (the design model has Euler-angle torques)");
 }
 
 }  // namespace
 
-SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec, const SimulationOptions& options,
-                             StepObserver* observer) {
+SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec,
+                             const SimulationOptions& options, StepObserver* observer) {
   return WithGacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return Simulate(plant, controller, scenario.references, scenario.initial, options, scenario.measurement,
-                    observer);
+    return Simulate(plant, controller, scenario.references, scenario.initial, options,
+                    scenario.measurement, observer);
   });
 }
 

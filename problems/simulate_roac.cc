@@ -7,8 +7,8 @@
 #include "core/roac_controller.h"
 #include "core/simd.h"
 #include "core/simulator.h"
-#include "problems/cost_evaluator.h"
 #include "core/so3.h"
+#include "problems/cost_evaluator.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune {
@@ -30,7 +30,8 @@ RoacOptions OptionsFor(const Scenario& scenario, const RoacSpec& spec) {
 }
 
 template <int W>
-std::vector<SimulationResult> RoacLanes(const Scenario& scenario, std::span<const RoacSpec* const> specs,
+std::vector<SimulationResult> RoacLanes(const Scenario& scenario,
+                                        std::span<const RoacSpec* const> specs,
                                         const SimulationOptions& options) {
   using T = Lane<W>;
   const RoacOptions roac_options = OptionsFor(scenario, *specs[0]);
@@ -46,7 +47,8 @@ std::vector<SimulationResult> RoacLanes(const Scenario& scenario, std::span<cons
   }
   const RoacController<T> controller(scenario.model, gains, roac_options);
   auto run = [&](const auto& plant) {
-    const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options, scenario.measurement);
+    const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
+                                 scenario.measurement);
     return std::vector<SimulationResult>(r.begin(), r.begin() + n);
   };
   switch (scenario.plant_model) {
@@ -67,13 +69,15 @@ namespace internal {
 bool RoacSpecsShareLanes(const RoacSpec& a, const RoacSpec& b) {
   // Everything SimulateRoac reads apart from the gains.
   const RoacObserverOptions &oa = a.observer, &ob = b.observer;
-  return a.lower_factor == b.lower_factor && a.upper_factor == b.upper_factor && a.d_max == b.d_max &&
-         oa.enabled == ob.enabled && oa.frequency == ob.frequency && oa.l1 == ob.l1 && oa.l2 == ob.l2 &&
-         oa.use_estimates == ob.use_estimates && a.anti_windup == b.anti_windup &&
-         a.min_tilt_cosine == b.min_tilt_cosine && a.normalised_adaptation == b.normalised_adaptation;
+  return a.lower_factor == b.lower_factor && a.upper_factor == b.upper_factor &&
+         a.d_max == b.d_max && oa.enabled == ob.enabled && oa.frequency == ob.frequency &&
+         oa.l1 == ob.l1 && oa.l2 == ob.l2 && oa.use_estimates == ob.use_estimates &&
+         a.anti_windup == b.anti_windup && a.min_tilt_cosine == b.min_tilt_cosine &&
+         a.normalised_adaptation == b.normalised_adaptation;
 }
 
-std::vector<SimulationResult> SimulateRoacLanes(const Scenario& scenario, std::span<const RoacSpec* const> specs,
+std::vector<SimulationResult> SimulateRoacLanes(const Scenario& scenario,
+                                                std::span<const RoacSpec* const> specs,
                                                 const SimulationOptions& options, int width) {
   return DispatchLaneWidth(width, [&]<int W>() { return RoacLanes<W>(scenario, specs, options); });
 }
@@ -132,8 +136,8 @@ auto WithRoacLoop(const Scenario& scenario, const RoacSpec& spec, F&& f) {
 SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec,
                               const SimulationOptions& options, StepObserver* observer) {
   return WithRoacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return Simulate(plant, controller, scenario.references, scenario.initial, options, scenario.measurement,
-                    observer);
+    return Simulate(plant, controller, scenario.references, scenario.initial, options,
+                    scenario.measurement, observer);
   });
 }
 

@@ -12,10 +12,12 @@ namespace quadtune {
 namespace {
 
 template <int W>
-std::vector<SimulationResult> BaselineLanes(const Scenario& scenario, std::span<const BaselineSpec* const> specs,
+std::vector<SimulationResult> BaselineLanes(const Scenario& scenario,
+                                            std::span<const BaselineSpec* const> specs,
                                             const SimulationOptions& options) {
   using T = Lane<W>;
-  if (scenario.plant_model != PlantModel::kFull) return {SimulateScenario(scenario, *specs[0], options)};  // throws
+  if (scenario.plant_model != PlantModel::kFull)
+    return {SimulateScenario(scenario, *specs[0], options)};  // throws
   for (const BaselineSpec* s : specs) s->gains.Validate();
   const int n = static_cast<int>(specs.size());
   BasicBaselineGains<T> gains;
@@ -27,7 +29,8 @@ std::vector<SimulationResult> BaselineLanes(const Scenario& scenario, std::span<
   }
   const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
   const BaselineController<T> controller(scenario.model, gains);
-  const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options, scenario.measurement);
+  const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
+                               scenario.measurement);
   return std::vector<SimulationResult>(r.begin(), r.begin() + n);
 }
 
@@ -38,15 +41,18 @@ namespace internal {
 std::vector<SimulationResult> SimulateBaselineLanes(const Scenario& scenario,
                                                     std::span<const BaselineSpec* const> specs,
                                                     const SimulationOptions& options, int width) {
-  return DispatchLaneWidth(width, [&]<int W>() { return BaselineLanes<W>(scenario, specs, options); });
+  return DispatchLaneWidth(width,
+                           [&]<int W>() { return BaselineLanes<W>(scenario, specs, options); });
 }
 
 }  // namespace internal
 
 bool CanShareLanes(const ControllerSpec& a, const ControllerSpec& b) {
   if (a.index() != b.index()) return false;
-  if (const auto* r = std::get_if<RoacSpec>(&a)) return internal::RoacSpecsShareLanes(*r, std::get<RoacSpec>(b));
-  if (const auto* g = std::get_if<GacSpec>(&a)) return internal::GacSpecsShareLanes(*g, std::get<GacSpec>(b));
+  if (const auto* r = std::get_if<RoacSpec>(&a))
+    return internal::RoacSpecsShareLanes(*r, std::get<RoacSpec>(b));
+  if (const auto* g = std::get_if<GacSpec>(&a))
+    return internal::GacSpecsShareLanes(*g, std::get<GacSpec>(b));
   return true;  // the baseline has nothing but gains
 }
 
@@ -57,7 +63,8 @@ std::vector<SimulationResult> SimulateScenarioLanes(const Scenario& scenario,
     throw std::invalid_argument("SimulateScenarioLanes: between 1 and `width` specs");
   for (const ControllerSpec* s : specs)
     if (!CanShareLanes(*specs[0], *s))
-      throw std::invalid_argument("SimulateScenarioLanes: the specs differ in more than their gains");
+      throw std::invalid_argument(
+          "SimulateScenarioLanes: the specs differ in more than their gains");
   auto unpack = [&](auto tag) {
     using Spec = typename decltype(tag)::type;
     std::vector<const Spec*> v;
@@ -101,15 +108,20 @@ Eigen::MatrixXd LinearizeAtHover(const Scenario& scenario_in, const ControllerSp
 
 SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec& controller,
                                   const SimulationOptions& options, StepObserver* observer) {
-  if (const auto* s = std::get_if<RoacSpec>(&controller)) return SimulateRoac(scenario, *s, options, observer);
-  if (const auto* s = std::get_if<GacSpec>(&controller)) return SimulateGac(scenario, *s, options, observer);
+  if (const auto* s = std::get_if<RoacSpec>(&controller))
+    return SimulateRoac(scenario, *s, options, observer);
+  if (const auto* s = std::get_if<GacSpec>(&controller))
+    return SimulateGac(scenario, *s, options, observer);
   const auto& baseline = std::get<BaselineSpec>(controller);
   if (scenario.plant_model != PlantModel::kFull)
-    throw std::invalid_argument("Scenario '" + scenario.name + "': the baseline controller runs on the full plant only (plant.model = " +
-                                ToString(scenario.plant_model) + ")");
+    throw std::invalid_argument(
+        "Scenario '" + scenario.name +
+        "': the baseline controller runs on the full plant only (plant.model = " +
+        ToString(scenario.plant_model) + ")");
   const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
   const BaselineController<double> c(scenario.model, baseline.gains);
-  return Simulate(plant, c, scenario.references, scenario.initial, options, scenario.measurement, observer);
+  return Simulate(plant, c, scenario.references, scenario.initial, options, scenario.measurement,
+                  observer);
 }
 
 }  // namespace quadtune

@@ -16,13 +16,15 @@ class StepObserver;  // core/simulator.h
 // or shorten the horizon without copying the scenario). `observer`, when
 // given, sees every step's trajectory row (core/simulator.h StepObserver).
 SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec& controller,
-                                  const SimulationOptions& options, StepObserver* observer = nullptr);
+                                  const SimulationOptions& options,
+                                  StepObserver* observer = nullptr);
 // The closed-loop Jacobian (plant + controller states) at `at`, the
 // scenario with its initial condition replaced: hover at the z reference with
 // level attitude and no disturbance, for gain tables (core/linearize.h).
 Eigen::MatrixXd LinearizeAtHover(const Scenario& scenario, const ControllerSpec& controller);
 
-inline SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec& controller) {
+inline SimulationResult SimulateScenario(const Scenario& scenario,
+                                         const ControllerSpec& controller) {
   return SimulateScenario(scenario, controller, scenario.simulation);
 }
 

@@ -6,7 +6,8 @@
 
 namespace quadtune {
 
-TuningProblem::TuningProblem(const CostEvaluator& evaluator, ControllerSpec base, std::vector<TunedGain> gains)
+TuningProblem::TuningProblem(const CostEvaluator& evaluator, ControllerSpec base,
+                             std::vector<TunedGain> gains)
     : evaluator_(evaluator), base_(std::move(base)), gains_(std::move(gains)) {
   if (gains_.empty()) throw std::invalid_argument("TuningProblem: no gains to tune");
   for (size_t i = 0; i < gains_.size(); ++i) {
@@ -78,9 +79,11 @@ Eigen::VectorXd TuningProblem::InitialPoint() const {
   return x;
 }
 
-void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<optim::Evaluation> out,
+void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
+                                  std::span<optim::Evaluation> out,
                                   const optim::EvaluateOptions& options) const {
-  if (xs.size() != out.size()) throw std::invalid_argument("TuningProblem::EvaluateBatch: size mismatch");
+  if (xs.size() != out.size())
+    throw std::invalid_argument("TuningProblem::EvaluateBatch: size mismatch");
   // Cheap constraints first; only the points that need a cost are simulated.
   std::vector<ControllerSpec> specs;
   std::vector<size_t> simulated;

@@ -20,10 +20,10 @@
 namespace quadtune {
 
 struct TunedGain {
-  std::string name;            // as understood by SetGain
-  double lower = 0.0;          // in the gain's units
+  std::string name;    // as understood by SetGain
+  double lower = 0.0;  // in the gain's units
   double upper = 0.0;
-  bool log_scale = false;      // search log10(gain) (gains spanning decades)
+  bool log_scale = false;         // search log10(gain) (gains spanning decades)
   std::optional<double> initial;  // a starting point (PSO seeds its swarm with it)
 };
 

@@ -12,7 +12,6 @@
 // ConfigError; a few are also run through the real binary, which must exit
 // with status 2 and write nothing.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -76,7 +75,8 @@ std::vector<std::string> ExpectedPatterns(const fs::path& file) {
 std::vector<std::string> CorpusCaseNames() {
   std::vector<std::string> names;
   for (const fs::directory_entry& entry : fs::directory_iterator(kCorpus))
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+      names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -117,20 +117,23 @@ TEST_P(BadConfig, IsRejectedWithTheMessageItsHeaderStates) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadConfig, ::testing::ValuesIn(CorpusCaseNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 TEST(BadConfigCorpus, HoldsACaseForEveryFailureTheLoaderMustCatch) {
   const std::vector<std::string> names = CorpusCaseNames();
   // One representative per rule the issue lists; the corpus holds more.
   for (const char* required :
-       {"unknown_key_gets_a_suggestion", "text_where_a_number_is_expected", "mass_of_zero", "negative_inertia",
-        "time_step_of_zero", "time_step_longer_than_the_horizon", "gain_lower_bound_not_below_upper",
-        "not_a_number", "infinite_horizon", "empty_swarm", "negative_cost_weight", "missing_required_key",
-        "missing_extends_file", "extends_cycle", "unknown_optimizer", "yaml_syntax_error", "duplicate_key",
+       {"unknown_key_gets_a_suggestion", "text_where_a_number_is_expected", "mass_of_zero",
+        "negative_inertia", "time_step_of_zero", "time_step_longer_than_the_horizon",
+        "gain_lower_bound_not_below_upper", "not_a_number", "infinite_horizon", "empty_swarm",
+        "negative_cost_weight", "missing_required_key", "missing_extends_file", "extends_cycle",
+        "unknown_optimizer", "yaml_syntax_error", "duplicate_key",
         // issue 14: encoding, nesting past the YAML parser's guard, workload limits
         "non_utf8_byte_in_the_name", "nesting_deeper_than_the_yaml_parser_allows",
-        "steps_per_simulation_above_the_limit", "recorded_rows_above_the_limit", "swarm_above_the_limit",
-        "threads_above_the_limit", "limit_that_is_not_a_count"}) {
+        "steps_per_simulation_above_the_limit", "recorded_rows_above_the_limit",
+        "swarm_above_the_limit", "threads_above_the_limit", "limit_that_is_not_a_count"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
   }
 }
@@ -138,8 +141,9 @@ TEST(BadConfigCorpus, HoldsACaseForEveryFailureTheLoaderMustCatch) {
 // Files that cannot be configs: these need no corpus entry of their own.
 TEST(ConfigFile, AMissingFileIsReportedAsMissing) {
   const fs::path missing = kCorpus / "no_such_config.yaml";
-  EXPECT_THROW_MESSAGE(LoadRunConfig(missing.string(), {}),
-                       "^cannot read config file '" + RegexEscape(missing.string()) + "' \\(no such file\\)$");
+  EXPECT_THROW_MESSAGE(
+      LoadRunConfig(missing.string(), {}),
+      "^cannot read config file '" + RegexEscape(missing.string()) + "' \\(no such file\\)$");
 }
 
 TEST(ConfigFile, AFolderIsNotReadAsAnEmptyConfig) {
@@ -153,13 +157,12 @@ TEST(ConfigFile, AFolderIsNotReadAsAnEmptyConfig) {
 // ---------------------------------------------------------------------------
 // The binary: exit status 2, the message on stderr, nothing written.
 
-
 fs::path Scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("quadtune_bad_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("quadtune_bad_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }
-
 
 std::string Quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
@@ -191,12 +194,13 @@ TEST_P(BadConfigThroughTheBinary, SimulateAndTuneExitWithStatusTwoAndWriteNothin
 // tuning errors that used to surface only after the output folder was made,
 // a non-UTF-8 name that used to fail in the JSON writer after the whole run
 // (exit 1, partial output), and a workload over its limit.
-INSTANTIATE_TEST_SUITE_P(Cases, BadConfigThroughTheBinary,
-                         ::testing::Values("yaml_syntax_error", "error_in_a_base_file", "extends_cycle",
-                                           "unknown_optimizer", "swarm_of_one_particle", "non_utf8_byte_in_the_name",
-                                           "steps_per_simulation_above_the_limit", "swarm_above_the_limit",
-                                           "nesting_deeper_than_the_yaml_parser_allows"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadConfigThroughTheBinary,
+    ::testing::Values("yaml_syntax_error", "error_in_a_base_file", "extends_cycle",
+                      "unknown_optimizer", "swarm_of_one_particle", "non_utf8_byte_in_the_name",
+                      "steps_per_simulation_above_the_limit", "swarm_above_the_limit",
+                      "nesting_deeper_than_the_yaml_parser_allows"),
+    [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 // ---------------------------------------------------------------------------
 // Command-line misuse: exit status 2 and a hint on how to get it right.
@@ -227,7 +231,8 @@ TEST(QuadtuneCommandLine, AMissingConfigArgumentExitsWithStatusTwoAndPointsToHel
 TEST(QuadtuneCommandLine, ASetWithoutAnEqualsSignExitsWithStatusTwoAndShowsTheForm) {
   const Outcome o = RunQuadtune("check " + kHover + " --set simulation.horizon");
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("--set 'simulation.horizon': expected key.path=value"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("--set 'simulation.horizon': expected key.path=value"), std::string::npos)
+      << o.err;
   EXPECT_NE(o.err.find("for example --set simulation.horizon=2"), std::string::npos) << o.err;
 }
 
@@ -253,21 +258,25 @@ TEST(QuadtuneCommandLine, ASetWithUnparsableYamlExitsWithStatusTwo) {
 TEST(QuadtuneCommandLine, ASetOfAnUnknownKeyExitsWithStatusTwoAndSuggestsTheKnownOne) {
   const Outcome o = RunQuadtune("check " + kHover + " --set simulation.horizont=2");
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("unknown key 'simulation.horizont' (did you mean 'horizon'?)"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("unknown key 'simulation.horizont' (did you mean 'horizon'?)"),
+            std::string::npos)
+      << o.err;
 }
 
 TEST(QuadtuneCommandLine, AnUnknownOptimizerExitsWithStatusTwoListsTheValidOnesAndWritesNothing) {
   const fs::path out = Scratch("unknown_optimizer");
   const Outcome o = RunQuadtune("tune " + kTune + " --optimizer psoo --quiet --out " + Quoted(out));
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("tuning.optimizer = psoo: must be one of: pso, random, ipopt, nlopt:"), std::string::npos)
+  EXPECT_NE(o.err.find("tuning.optimizer = psoo: must be one of: pso, random, ipopt, nlopt:"),
+            std::string::npos)
       << o.err;
   EXPECT_FALSE(fs::exists(out));
   fs::remove_all(out);
 }
 
 TEST(QuadtuneCommandLine, ANonNumericSeedExitsWithStatusTwo) {
-  const Outcome o = RunQuadtune("tune " + kTune + " --seed one --quiet --out " + Quoted(Scratch("seed")));
+  const Outcome o =
+      RunQuadtune("tune " + kTune + " --seed one --quiet --out " + Quoted(Scratch("seed")));
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("--seed"), std::string::npos) << o.err;
 }

@@ -1,11 +1,11 @@
 // quadtune bench --quick runs and writes every figure the issue asks for.
 // No speed is asserted: only that the figures exist and are sane numbers.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -13,10 +13,12 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
-  const fs::path json = fs::temp_directory_path() / ("quadtune_bench_" + std::to_string(::getpid()) + ".json");
+  const fs::path json =
+      fs::temp_directory_path() / ("quadtune_bench_" + std::to_string(::getpid()) + ".json");
   fs::remove(json);
-  const std::string command = std::string(QUADTUNE_BINARY_DIR) + "/quadtune bench --quick --configs " +
-                              QUADTUNE_SOURCE_DIR + "/configs --json " + json.string() + " > /dev/null";
+  const std::string command = std::string(QUADTUNE_BINARY_DIR) +
+                              "/quadtune bench --quick --configs " + QUADTUNE_SOURCE_DIR +
+                              "/configs --json " + json.string() + " > /dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -24,14 +26,16 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
     ASSERT_TRUE(j["ns_per_step"].contains(k)) << k;
     EXPECT_GT(j["ns_per_step"][k].get<double>(), 0.0) << k;
   }
-  for (const char* k : {"threads_1", "threads_2"}) EXPECT_GT(j["evals_per_s"][k].get<double>(), 0.0) << k;
+  for (const char* k : {"threads_1", "threads_2"})
+    EXPECT_GT(j["evals_per_s"][k].get<double>(), 0.0) << k;
   EXPECT_GT(j["thread_scaling"].get<double>(), 0.0);
   const double overhead = j["pso_overhead_fraction"].get<double>();
   EXPECT_GE(overhead, 0.0);
   EXPECT_LE(overhead, 1.0);  // a fraction of the run
   EXPECT_GT(j["default_tune_wall_s"].get<double>(), 0.0);
   EXPECT_GT(j["default_tune_peak_rss_mib"].get<double>(), 0.0);
-  EXPECT_EQ(j["default_tune"]["evaluations"].get<long>(), 150);  // --quick: 30 particles x 5 generations
+  EXPECT_EQ(j["default_tune"]["evaluations"].get<long>(),
+            150);  // --quick: 30 particles x 5 generations
   EXPECT_GT(j["cvode_vs_rk4_time_ratio"].get<double>(), 0.0);
   // pagmo2's comparison where bench/pagmo_bench was built: the same
   // evaluations on both sides; null (never missing) elsewhere.
@@ -42,7 +46,8 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
     EXPECT_EQ(j["pagmo"]["pagmo_evaluations"].get<long>(), 150);
     EXPECT_EQ(j["pagmo"]["pagmo_batch_evaluations"].get<long>(), 150);
   }
-  for (const char* k : {"cpu", "cores", "instruction_set", "lanes"}) EXPECT_TRUE(j["machine"].contains(k)) << k;
+  for (const char* k : {"cpu", "cores", "instruction_set", "lanes"})
+    EXPECT_TRUE(j["machine"].contains(k)) << k;
   // Counted flops (where bench/flop_count is built): at least RK4's own
   // arithmetic, 12 flops per state a step (three stage sums x + c k at 2
   // each, and the final x + h/6 (k1 + 2 (k2 + k3) + k4) at 6), for the
@@ -57,11 +62,13 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
 }
 
 TEST(BenchCommand, WithoutThePagmoProgramTheRatioIsNull) {
-  const fs::path json = fs::temp_directory_path() / ("quadtune_bench_nopagmo_" + std::to_string(::getpid()) + ".json");
+  const fs::path json = fs::temp_directory_path() /
+                        ("quadtune_bench_nopagmo_" + std::to_string(::getpid()) + ".json");
   fs::remove(json);
-  const std::string command = std::string(QUADTUNE_BINARY_DIR) + "/quadtune bench --quick --configs " +
-                              QUADTUNE_SOURCE_DIR + "/configs --pagmo /nonexistent/pagmo_bench --json " +
-                              json.string() + " > /dev/null";
+  const std::string command = std::string(QUADTUNE_BINARY_DIR) +
+                              "/quadtune bench --quick --configs " + QUADTUNE_SOURCE_DIR +
+                              "/configs --pagmo /nonexistent/pagmo_bench --json " + json.string() +
+                              " > /dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -1,24 +1,21 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
-
-#include <cmath>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "cli/compare.h"
-
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
 namespace quadtune::cli {
 namespace {
 
-using quadtune::testing::FreshDir;
 using quadtune::testing::Captured;
+using quadtune::testing::FreshDir;
 using quadtune::testing::ReadFile;
 
 namespace fs = std::filesystem;
@@ -29,7 +26,6 @@ std::vector<std::string> Lines(const fs::path& p) {
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   return lines;
 }
-
 
 TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   const fs::path dir = FreshDir("compare");
@@ -62,13 +58,13 @@ TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   fs::remove_all(dir);
 }
 
-
 fs::path WriteCompareConfig(const fs::path& dir, const std::string& tune) {
   const std::string configs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
   fs::create_directories(dir);
   const fs::path p = dir / "compare.yaml";
-  std::ofstream(p) << "compare:\n  repetitions: 1\n  set: [\"simulation.horizon=2\"]\n" << tune
-                   << "  controllers:\n    - {name: ROAC, config: " << configs << "roac_setpoint.yaml}\n"
+  std::ofstream(p) << "compare:\n  repetitions: 1\n  set: [\"simulation.horizon=2\"]\n"
+                   << tune << "  controllers:\n    - {name: ROAC, config: " << configs
+                   << "roac_setpoint.yaml}\n"
                    << "    - {name: GAC, config: " << configs << "gac_setpoint_tune.yaml}\n";
   return p;
 }
@@ -122,7 +118,8 @@ TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) 
   const fs::path dir = FreshDir("compare_fair");
   CompareArgs args;
   args.config = WriteCompareConfig(dir / "cfg",
-                                   "  tune: {seeds: [1, 2], max_evaluations: 12, swarm_size: 6}\n").string();
+                                   "  tune: {seeds: [1, 2], max_evaluations: 12, swarm_size: 6}\n")
+                    .string();
   args.out = (dir / "out").string();
   args.quiet = true;
   std::string md;
@@ -138,10 +135,12 @@ TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) 
       EXPECT_EQ(row[1], names[c]);
       EXPECT_EQ(row[2], std::to_string(seed));
       // The tuned row's J is the J its tuning reported, simulated again.
-      const auto r = Json(dir / "out" / "runs" / (std::string(names[c]) + "-seed" + std::to_string(seed)) / "result.json");
+      const auto r = Json(dir / "out" / "runs" /
+                          (std::string(names[c]) + "-seed" + std::to_string(seed)) / "result.json");
       EXPECT_EQ(r["evaluations"].get<int>(), 12);
       EXPECT_EQ(r["seed"].get<int>(), seed);
-      EXPECT_DOUBLE_EQ(std::stod(row[7]), r["best"]["J"].get<double>()) << csv[1 + 2 * c + (seed - 1)];
+      EXPECT_DOUBLE_EQ(std::stod(row[7]), r["best"]["J"].get<double>())
+          << csv[1 + 2 * c + (seed - 1)];
     }
   }
   EXPECT_EQ(csv[5].rfind("published,ROAC,", 0), 0u);

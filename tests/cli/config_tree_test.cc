@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 class TempDir {
  public:
   TempDir() {
-    path_ = fs::temp_directory_path() / ("quadtune_cfg_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    path_ = fs::temp_directory_path() /
+            ("quadtune_cfg_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
     fs::create_directories(path_);
   }
   ~TempDir() { fs::remove_all(path_); }
@@ -33,7 +34,8 @@ class TempDir {
 
 TEST(RunConfig, BadValueErrorNamesFileLineColumnKeyValueAndRule) {
   TempDir dir;
-  const std::string file = dir.Write("bad.yaml", "name: x\nsimulation:\n  horizon: 5\n  time_step: -0.001\n");
+  const std::string file =
+      dir.Write("bad.yaml", "name: x\nsimulation:\n  horizon: 5\n  time_step: -0.001\n");
   EXPECT_THROW_MESSAGE(LoadRunConfig(file, {}),
                        "bad\\.yaml:4:14: simulation\\.time_step = -0\\.001: must be > 0");
 }
@@ -42,24 +44,29 @@ TEST(RunConfig, UnknownKeyIsAnErrorWithASuggestion) {
   TempDir dir;
   const std::string file =
       dir.Write("typo.yaml", "controller:\n  type: baseline\n  baseline:\n    kp_zz: 3\n");
-  EXPECT_THROW_MESSAGE(LoadRunConfig(file, {}),
-                       "typo\\.yaml:4:5: unknown key 'controller\\.baseline\\.kp_zz' \\(did you mean 'kp_z'\\?\\)");
+  EXPECT_THROW_MESSAGE(
+      LoadRunConfig(file, {}),
+      "typo\\.yaml:4:5: unknown key 'controller\\.baseline\\.kp_zz' \\(did you mean 'kp_z'\\?\\)");
 }
 
 TEST(RunConfig, WrongTypeAndWrongLengthAreReported) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig("initial:\n  position: [1, 2]\n", "t.yaml"),
-                       "t\\.yaml:2:13: initial\\.position = \\(a list\\): must be a list of 3 numbers \\(got 2\\)");
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("initial:\n  position: [1, 2]\n", "t.yaml"),
+      "t\\.yaml:2:13: initial\\.position = \\(a list\\): must be a list of 3 numbers \\(got 2\\)");
   EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: heavy\n", "t.yaml"),
                        "t\\.yaml:2:9: vehicle\\.mass = heavy: must be a finite number");
-  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: .nan\n", "t.yaml"), "must be a finite number");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: .nan\n", "t.yaml"),
+                       "must be a finite number");
   EXPECT_THROW_MESSAGE(ParseRunConfig("simulation:\n  integrator: euler\n", "t.yaml"),
                        "simulation\\.integrator = euler: must be one of: rk4, cvode");
 }
 
 TEST(RunConfig, ExtendsMergesMapsAndChildWins) {
   TempDir dir;
-  dir.Write("base.yaml", "name: base\nvehicle:\n  mass: 0.7\n  w_max: 500\nsimulation:\n  horizon: 2\n");
-  const std::string child = dir.Write("child.yaml", "extends: base.yaml\nname: child\nvehicle:\n  mass: 0.8\n");
+  dir.Write("base.yaml",
+            "name: base\nvehicle:\n  mass: 0.7\n  w_max: 500\nsimulation:\n  horizon: 2\n");
+  const std::string child =
+      dir.Write("child.yaml", "extends: base.yaml\nname: child\nvehicle:\n  mass: 0.8\n");
   const RunConfig rc = LoadRunConfig(child, {});
   EXPECT_EQ(rc.scenario.name, "child");
   EXPECT_DOUBLE_EQ(rc.scenario.model.mass, 0.8);     // overridden
@@ -71,7 +78,8 @@ TEST(RunConfig, ErrorsInABaseFileNameTheBaseFile) {
   TempDir dir;
   dir.Write("base.yaml", "vehicle:\n  mass: -1\n");
   const std::string child = dir.Write("child.yaml", "extends: base.yaml\n");
-  EXPECT_THROW_MESSAGE(LoadRunConfig(child, {}), "base\\.yaml:2:9: vehicle\\.mass = -1: must be > 0");
+  EXPECT_THROW_MESSAGE(LoadRunConfig(child, {}),
+                       "base\\.yaml:2:9: vehicle\\.mass = -1: must be > 0");
 }
 
 TEST(RunConfig, CyclicExtendsIsAnError) {
@@ -88,13 +96,15 @@ TEST(RunConfig, SetOverridesAndIsValidatedAsStrictly) {
   EXPECT_NEAR(rc.scenario.initial.euler.x, 5.0 * M_PI / 180.0, 1e-15);
   EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"simulation.horizont=2"}),
                        "unknown key 'simulation\\.horizont' \\(did you mean 'horizon'\\?\\)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"simulation.horizon"}), "expected key.path=value");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"simulation.horizon"}),
+                       "expected key.path=value");
 }
 
 TEST(RunConfig, ResolvedConfigShowsEveryDefault) {
   const RunConfig rc = ParseRunConfig("name: r\n", "t.yaml");
   const std::string text = EmitYaml(rc.resolved);
-  for (const char* key : {"mass: 0.65", "time_step: 0.001", "integrator: rk4", "kp_z: 4", "w_max: 400"})
+  for (const char* key :
+       {"mass: 0.65", "time_step: 0.001", "integrator: rk4", "kp_z: 4", "w_max: 400"})
     EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
   // And reading the resolved form back gives the same scenario.
   const RunConfig again = ParseRunConfig(text, "resolved.yaml");
@@ -108,12 +118,14 @@ TEST(RunConfig, HoverBeyondTheRotorLimitIsRejected) {
 }
 
 TEST(RunConfig, DegreesAndRadiansCannotBothBeGiven) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig("initial:\n  euler: [0, 0, 0]\n  euler_deg: [0, 0, 0]\n", "t.yaml"),
-                       "give either euler or euler_deg");
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("initial:\n  euler: [0, 0, 0]\n  euler_deg: [0, 0, 0]\n", "t.yaml"),
+      "give either euler or euler_deg");
 }
 
 TEST(RunConfig, YamlSyntaxErrorsAreLocated) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: [1, 2\n", "t.yaml"), "t\\.yaml:[0-9]+:[0-9]+: YAML syntax error");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: [1, 2\n", "t.yaml"),
+                       "t\\.yaml:[0-9]+:[0-9]+: YAML syntax error");
 }
 
 // The resolved form writes only the keys that apply (config_tree.h), so
@@ -130,7 +142,8 @@ TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
   const ConditionalKey& c = GetParam();
   const RunConfig rc = ParseRunConfig(c.config, "t.yaml");
   const std::string text = EmitYaml(rc.resolved);
-  if (*c.absent != '\0') EXPECT_EQ(text.find(c.absent), std::string::npos) << c.absent << " in:\n" << text;
+  if (*c.absent != '\0')
+    EXPECT_EQ(text.find(c.absent), std::string::npos) << c.absent << " in:\n" << text;
   RunConfig again;
   ASSERT_NO_THROW(again = ParseRunConfig(text, "resolved.yaml")) << text;
   EXPECT_EQ(EmitYaml(again.resolved), text);
@@ -160,28 +173,39 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         ConditionalKey{"roac_no_disturbance_adaptation",
                        "controller: {type: roac, roac: {adapt_disturbance: false}}\n", "gamma2"},
-        ConditionalKey{"roac_observer_on", "controller: {type: roac, roac: {observer: {enabled: true}}}\n", "gamma2"},
+        ConditionalKey{"roac_observer_on",
+                       "controller: {type: roac, roac: {observer: {enabled: true}}}\n", "gamma2"},
         ConditionalKey{"roac_observer_on_with_gamma2",
-                       "controller: {type: roac, roac: {gamma2: 0.3, observer: {enabled: true}}}\n", ""},
+                       "controller: {type: roac, roac: {gamma2: 0.3, observer: {enabled: true}}}\n",
+                       ""},
         ConditionalKey{"roac_no_parameter_adaptation",
-                       "controller: {type: roac, roac: {adapt_parameters: false, gamma1: 2}}\n", "gamma1"},
+                       "controller: {type: roac, roac: {adapt_parameters: false, gamma1: 2}}\n",
+                       "gamma1"},
         ConditionalKey{"roac_observer_off_with_gains",
-                       "controller: {type: roac, roac: {observer: {enabled: false, gains: [20, 100, 20, 100, 20, 100, "
+                       "controller: {type: roac, roac: {observer: {enabled: false, gains: [20, "
+                       "100, 20, 100, 20, 100, "
                        "20, 100]}}}\n",
                        "gains:"},
-        ConditionalKey{"gac_rigid_body", "plant: {model: rigid_body}\ncontroller: {type: gac}\n", "\n    altitude:"},
-        ConditionalKey{"gac_rigid_body_torque_limit",
-                       "plant: {model: rigid_body}\ncontroller: {type: gac, gac: {torque_limit: 0.5}}\n",
+        ConditionalKey{"gac_rigid_body", "plant: {model: rigid_body}\ncontroller: {type: gac}\n",
                        "\n    altitude:"},
+        ConditionalKey{
+            "gac_rigid_body_torque_limit",
+            "plant: {model: rigid_body}\ncontroller: {type: gac, gac: {torque_limit: 0.5}}\n",
+            "\n    altitude:"},
         ConditionalKey{"gac_full", "controller: {type: gac}\n", ""},
         ConditionalKey{"ipopt_with_a_pso_section",
-                       "tuning:\n  optimizer: ipopt\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n  pso: {swarm_size: "
+                       "tuning:\n  optimizer: ipopt\n  gains: [{name: kp_z, lower: 1, upper: "
+                       "50}]\n  pso: {swarm_size: "
                        "9}\n",
                        "pso:"},
-        ConditionalKey{"nlopt", "tuning:\n  optimizer: nlopt:LN_COBYLA\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n",
-                       "ipopt:"},
+        ConditionalKey{
+            "nlopt",
+            "tuning:\n  optimizer: nlopt:LN_COBYLA\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n",
+            "ipopt:"},
         ConditionalKey{"pso", kTuneKp, "nlopt:"}),
-    [](const ::testing::TestParamInfo<ConditionalKey>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<ConditionalKey>& info) {
+      return std::string(info.param.name);
+    });
 
 }  // namespace
 }  // namespace quadtune::cli

@@ -22,8 +22,8 @@
 #include "cli/config_tree.h"
 #include "cli/run_config.h"
 #include "tests/testing/files.h"
-#include "tests/testing/run_quadtune.h"
 #include "tests/testing/matchers.h"
+#include "tests/testing/run_quadtune.h"
 
 namespace quadtune::cli {
 namespace {
@@ -219,12 +219,11 @@ TEST(WorkloadLimits, ARaisedLimitAdmitsWhatTheDefaultRefuses) {
   const std::string tune = "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n";
   EXPECT_NE(ParseError(tune, {"tuning.pso.swarm_size=20000"}).find("limits.max_swarm_size = 10000"),
             std::string::npos);
-  EXPECT_EQ(
-      ParseRunConfig(tune, "t.yaml",
-                     {"tuning.pso.swarm_size=20000", "tuning.max_evaluations=20000",
-                      "limits.max_swarm_size=20000"})
-          .tuning.optimizer.pso.swarm_size,
-      20000);
+  EXPECT_EQ(ParseRunConfig(tune, "t.yaml",
+                           {"tuning.pso.swarm_size=20000", "tuning.max_evaluations=20000",
+                            "limits.max_swarm_size=20000"})
+                .tuning.optimizer.pso.swarm_size,
+            20000);
   EXPECT_EQ(ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"})
                 .tuning.optimizer.threads,
             2000);
@@ -265,8 +264,6 @@ TEST(GacConfig, AHugeConeAxisIsNormalisedLikeItsDirection) {
 }
 
 // --- The command line --------------------------------------------------------
-
-
 
 TEST(CommandLine, ASetWithAnEmptyValueIsAnErrorNotTheDefault) {
   const Outcome o = RunQuadtune("check " + kHover + " --set simulation.horizon=");

@@ -22,7 +22,8 @@ bool IsPng(const fs::path& p) {
 }
 
 TEST(PlotCommand, RendersValidPngFilesForASimulation) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot not installed";
   const fs::path dir = fs::temp_directory_path() / ("quadtune_plot_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   SimulateArgs sim;
@@ -49,8 +50,10 @@ std::string Slurp(const fs::path& p) {
 }
 
 TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
-  const fs::path dir = fs::temp_directory_path() / ("quadtune_plot_gac_" + std::to_string(::getpid()));
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir =
+      fs::temp_directory_path() / ("quadtune_plot_gac_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   SimulateArgs sim;
   sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml";  // one 12 deg cone
@@ -58,9 +61,11 @@ TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
   sim.overrides = {"simulation.horizon=2"};
   ASSERT_EQ(RunSimulate(sim), 0);
   // A comparison's files beside it: names with underscores, a best J.
-  std::ofstream(dir / "convergence.csv") << "evaluations,pso,nlopt:LN_COBYLA\n10,3.5,4\n20,3.1,3.02\n30,3,3.001\n";
-  std::ofstream(dir / "overlay.csv") << "t,ROAC_z,ROAC_attitude_error_deg,GAC_z,GAC_attitude_error_deg\n"
-                                     << "0,0,17,0,17\n1,0.9,2,0.8,1\n2,1,0.1,1,0\n";
+  std::ofstream(dir / "convergence.csv")
+      << "evaluations,pso,nlopt:LN_COBYLA\n10,3.5,4\n20,3.1,3.02\n30,3,3.001\n";
+  std::ofstream(dir / "overlay.csv")
+      << "t,ROAC_z,ROAC_attitude_error_deg,GAC_z,GAC_attitude_error_deg\n"
+      << "0,0,17,0,17\n1,0.9,2,0.8,1\n2,1,0.1,1,0\n";
   PlotArgs args;
   args.dir = dir.string();
   ASSERT_EQ(RunPlot(args), 0);
@@ -69,7 +74,9 @@ TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
     ASSERT_TRUE(fs::exists(png)) << name;
     EXPECT_TRUE(IsPng(png)) << name;
     EXPECT_GT(fs::file_size(png), 10000u) << name;
-    EXPECT_NE(Slurp(dir / "plots" / (std::string(name) + ".gp")).find("noenhanced"), std::string::npos) << name;
+    EXPECT_NE(Slurp(dir / "plots" / (std::string(name) + ".gp")).find("noenhanced"),
+              std::string::npos)
+        << name;
   }
   // The constraint-angle panel: the cone's half-angle as a limit line.
   EXPECT_NE(Slurp(dir / "plots" / "gac.gp").find(", 12 with lines dt 2"), std::string::npos);
@@ -84,7 +91,8 @@ TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
   char comma1, comma2;
   for (double x, y, z; cap >> x >> comma1 >> y >> comma2 >> z; ++points) {
     EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-9);
-    max_angle = std::max(max_angle, std::acos((x * ax[0] + y * ax[1] + z * ax[2]) / n) * 180.0 / M_PI);
+    max_angle =
+        std::max(max_angle, std::acos((x * ax[0] + y * ax[1] + z * ax[2]) / n) * 180.0 / M_PI);
   }
   EXPECT_GT(points, 100);
   EXPECT_NEAR(max_angle, 12.0, 1e-6);
@@ -101,12 +109,13 @@ TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
 }
 
 TEST(PlotCommand, SaysClearlyWhenGnuplotIsMissing) {
-  const fs::path dir = fs::temp_directory_path() / ("quadtune_plot_missing_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("quadtune_plot_missing_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path err = dir / "stderr.txt";
   // An empty PATH hides gnuplot (the shell's own builtins still work).
-  const std::string cmd = "PATH=/nonexistent " + std::string(QUADTUNE_BINARY_DIR) + "/quadtune plot " + dir.string() +
-                          " 2>" + err.string();
+  const std::string cmd = "PATH=/nonexistent " + std::string(QUADTUNE_BINARY_DIR) +
+                          "/quadtune plot " + dir.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
   std::ifstream in(err);

@@ -31,8 +31,6 @@ const std::string kHover = kConfigs + "hover.yaml";
 const std::string kShort =
     " --set simulation.horizon=0.5 --set tuning.pso.swarm_size=4 --max-evals 8 --quiet";
 
-
-
 // Everything under `dir`, as relative paths (to see that nothing appeared).
 std::vector<std::string> Listing(const fs::path& dir) {
   std::vector<std::string> v;
@@ -162,7 +160,8 @@ TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
       {"sweep_point_budget", "sweep " + sweep + " --quiet",
        "sweep point 1: --set tuning.pso.swarm_size: tuning.pso.swarm_size = 4: larger than "
        "max_evaluations = 3"},
-      {"sweep_lanes", "sweep " + sweep_ok + " --quiet --lanes 3", "--lanes 3: this build supports 1"},
+      {"sweep_lanes", "sweep " + sweep_ok + " --quiet --lanes 3",
+       "--lanes 3: this build supports 1"},
       {"compare_budget", "compare " + compare + " --quiet",
        "tuning.pso.swarm_size = 20: larger than max_evaluations = 3"},
       {"compare_gains_from", "compare " + controllers + " --quiet",

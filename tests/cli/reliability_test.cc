@@ -1,13 +1,13 @@
 // Interruption, resume and atomic writes, through the real binary where the
 // behaviour is a process's (signals, a killed writer).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "cli/output.h"
@@ -46,13 +46,28 @@ int WaitStatus(pid_t pid) {
 
 // A tuning long enough to be interrupted: 20 s horizons, a large budget.
 std::vector<std::string> LongTune(const fs::path& out) {
-  return {"tune", std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", "--out", out.string(),
-          "--quiet", "--checkpoint-every", "1", "--max-evals", "100000", "--set", "simulation.horizon=20",
-          "--set", "tuning.pso.swarm_size=8", "--set", "tuning.threads=1", "--lanes", "1"};
+  return {"tune",
+          std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml",
+          "--out",
+          out.string(),
+          "--quiet",
+          "--checkpoint-every",
+          "1",
+          "--max-evals",
+          "100000",
+          "--set",
+          "simulation.horizon=20",
+          "--set",
+          "tuning.pso.swarm_size=8",
+          "--set",
+          "tuning.threads=1",
+          "--lanes",
+          "1"};
 }
 
 void WaitForFile(const fs::path& p) {
-  for (int i = 0; i < 600 && !fs::exists(p); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; i < 600 && !fs::exists(p); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
 TEST(Interruption, SigintStopsATuneWithValidFilesAndStatusInterrupted) {
@@ -86,11 +101,26 @@ TEST(Interruption, SigtermGivesExitStatus143) {
 
 TEST(Resume, AnInterruptedTuneResumedEndsIdenticalToAnUninterruptedOne) {
   auto args = [](const fs::path& out) {
-    return std::vector<std::string>{"tune", std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml",
-                                    "--out", out.string(), "--quiet", "--checkpoint-every", "1", "--max-evals",
-                                    "480", "--lanes", "1", "--set", "simulation.horizon=0.5", "--set",
-                                    "tuning.pso.swarm_size=8", "--set", "tuning.pso.stall_iterations=0", "--set",
-                                    "tuning.threads=1"};
+    return std::vector<std::string>{
+        "tune",
+        std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml",
+        "--out",
+        out.string(),
+        "--quiet",
+        "--checkpoint-every",
+        "1",
+        "--max-evals",
+        "480",
+        "--lanes",
+        "1",
+        "--set",
+        "simulation.horizon=0.5",
+        "--set",
+        "tuning.pso.swarm_size=8",
+        "--set",
+        "tuning.pso.stall_iterations=0",
+        "--set",
+        "tuning.threads=1"};
   };
   const fs::path whole = FreshDir("resume_whole"), part = FreshDir("resume_part");
   ASSERT_EQ(WaitStatus(Spawn(args(whole))), 0);

@@ -1,11 +1,11 @@
 // Issue 15, items 3 and 6: gains at a bound flagged, and the robustness of
 // a tuned optimum, checked against independent evaluations through the CLI.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -21,8 +21,8 @@ namespace quadtune::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using quadtune::testing::FreshDir;
 using quadtune::testing::Captured;
+using quadtune::testing::FreshDir;
 using quadtune::testing::ReadFile;
 
 nlohmann::json ReadJson(const fs::path& p) {
@@ -70,7 +70,6 @@ TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
   }
 }
 
-
 // The J that `quadtune simulate` gives for the ROAC set-point config at the
 // gains of a result.json map (Lambda, Gamma1, K_D), horizon as tuned.
 double SimulatedJ(const nlohmann::json& gains, const fs::path& dir) {
@@ -97,7 +96,8 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   const fs::path dir = FreshDir("robust_tune");
   TuneArgs args;
   args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
-  args.overrides = {"simulation.horizon=3", "tuning.max_evaluations=60", "tuning.pso.swarm_size=12"};
+  args.overrides = {"simulation.horizon=3", "tuning.max_evaluations=60",
+                    "tuning.pso.swarm_size=12"};
   args.out = (dir / "tune").string();
   args.quiet = true;
   std::string summary;
@@ -110,8 +110,10 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
 
   // J at the printed gains: the gains rounded to 6 digits, simulated anew.
   for (const auto& [name, v] : r["best"]["gains"].items())
-    EXPECT_EQ(rb["printed_gains"][name].get<double>(), RoundSignificant(v.get<double>(), 6)) << name;
-  EXPECT_DOUBLE_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"), rb["J_printed"].get<double>());
+    EXPECT_EQ(rb["printed_gains"][name].get<double>(), RoundSignificant(v.get<double>(), 6))
+        << name;
+  EXPECT_DOUBLE_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"),
+                   rb["J_printed"].get<double>());
   // The best itself reproduces the reported J.
   EXPECT_DOUBLE_EQ(SimulatedJ(r["best"]["gains"], dir / "sim_best"), best);
   // The worst perturbed point of each level: its gains are the best's times
@@ -127,18 +129,23 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
     EXPECT_DOUBLE_EQ(worst, p["worst_J"].get<double>());
   }
   // The robust best is a candidate whose worst J is no worse than the best's.
-  EXPECT_LE(rb["robust_best"]["worst_J"].get<double>(), rb["nominal_best"]["worst_J"].get<double>());
-  EXPECT_DOUBLE_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"), rb["robust_best"]["J"].get<double>());
+  EXPECT_LE(rb["robust_best"]["worst_J"].get<double>(),
+            rb["nominal_best"]["worst_J"].get<double>());
+  EXPECT_DOUBLE_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"),
+                   rb["robust_best"]["J"].get<double>());
   // gains.csv carries both gain sets.
   const std::string csv = ReadFile(dir / "tune" / "gains.csv");
-  EXPECT_EQ(csv.rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\n", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\n", 0), 0u)
+      << csv;
   // The summary prints the J of the gains as shown, and flags fragility
   // exactly when a figure exceeds the best by more than 1 %.
-  EXPECT_NE(summary.find("J at the gains as printed (6 digits): " + FormatDouble(rb["J_printed"].get<double>())),
+  EXPECT_NE(summary.find("J at the gains as printed (6 digits): " +
+                         FormatDouble(rb["J_printed"].get<double>())),
             std::string::npos)
       << summary;
   bool fragile = rb["J_printed"].get<double>() > best + 0.01 * std::fabs(best);
-  for (const auto& p : rb["perturbations"]) fragile = fragile || p["worst_J"].get<double>() > best + 0.01 * std::fabs(best);
+  for (const auto& p : rb["perturbations"])
+    fragile = fragile || p["worst_J"].get<double>() > best + 0.01 * std::fabs(best);
   EXPECT_EQ(rb["fragile"].get<bool>(), fragile);
   EXPECT_EQ(summary.find("% above the best") != std::string::npos, fragile) << summary;
   // at_bound: one entry per gain, and a warning naming each flagged gain.
@@ -147,9 +154,14 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   for (const auto& [name, side] : ab.items()) {
     const double x = r["best"]["gains"][name].get<double>();
     const double lo = std::log10(name == "Gamma1" ? 0.05 : 0.2), hi = std::log10(20.0);
-    const bool low = std::log10(x) - lo <= 0.01 * (hi - lo), high = hi - std::log10(x) <= 0.01 * (hi - lo);
-    EXPECT_EQ(side.is_null() ? "" : side.get<std::string>(), low ? "lower" : high ? "upper" : "") << name;
-    EXPECT_EQ(summary.find("gain " + name + " is at its") != std::string::npos, low || high) << summary;
+    const bool low = std::log10(x) - lo <= 0.01 * (hi - lo),
+               high = hi - std::log10(x) <= 0.01 * (hi - lo);
+    EXPECT_EQ(side.is_null() ? "" : side.get<std::string>(), low    ? "lower"
+                                                             : high ? "upper"
+                                                                    : "")
+        << name;
+    EXPECT_EQ(summary.find("gain " + name + " is at its") != std::string::npos, low || high)
+        << summary;
   }
   fs::remove_all(dir);
 }
@@ -157,10 +169,11 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
 TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
   // A multimodal f on [-1, 1]^2 (Rastrigin-like, minimum at 0.3, 0.3), a
   // PSO run of 10 generations of 6: some particles' bests are found early.
-  const optim::FunctionProblem f(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1), [](const Eigen::VectorXd& x) {
-    const Eigen::ArrayXd d = x.array() - 0.3;
-    return (d.square() + 0.3 * (1.0 - (6.0 * M_PI * d).cos())).sum();
-  });
+  const optim::FunctionProblem f(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1),
+                                 [](const Eigen::VectorXd& x) {
+                                   const Eigen::ArrayXd d = x.array() - 0.3;
+                                   return (d.square() + 0.3 * (1.0 - (6.0 * M_PI * d).cos())).sum();
+                                 });
   optim::OptimizerOptions o;
   o.optimizer = "pso";
   o.seed = 7;
@@ -185,7 +198,8 @@ TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
       if (f.Evaluate(b.x[i]).cost < best) best = f.Evaluate(b.x[i]).cost, at = b.x[i];
     expected.emplace_back(best, at);
   }
-  std::sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(expected.begin(), expected.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   const auto candidates = CandidateOptima(whole, 6, 10);
   ASSERT_EQ(candidates.size(), 6u);
   for (size_t k = 0; k < 6; ++k) EXPECT_EQ(candidates[k], expected[k].second) << k;
@@ -230,8 +244,9 @@ TEST(SweepTables, MarkGainsAtABound) {
     r["status"] = "max_evaluations";
     return r;
   };
-  const SweepTables t = MakeSweepTables(
-      s, {row(0, 0.0500079, {{"Lambda", nullptr}, {"Gamma1", "lower"}}), row(1, 1.5, {{"Lambda", nullptr}, {"Gamma1", nullptr}})});
+  const SweepTables t =
+      MakeSweepTables(s, {row(0, 0.0500079, {{"Lambda", nullptr}, {"Gamma1", "lower"}}),
+                          row(1, 1.5, {{"Lambda", nullptr}, {"Gamma1", nullptr}})});
   EXPECT_NE(t.md.find("| 0.0500079\\* |"), std::string::npos) << t.md;
   EXPECT_NE(t.md.find("| 1.5 |"), std::string::npos) << t.md;
   EXPECT_NE(t.md.find("\\* at a bound of its box"), std::string::npos) << t.md;

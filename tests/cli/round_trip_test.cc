@@ -60,8 +60,6 @@ std::vector<std::string> ShortRunOverrides(const fs::path& file) {
   return o;
 }
 
-
-
 std::vector<std::string> WithSets(std::vector<std::string> args,
                                   const std::vector<std::string>& sets) {
   for (const std::string& s : sets) args.insert(args.end(), {"--set", s});

@@ -1,13 +1,12 @@
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/commands.h"
-
 #include "tests/testing/files.h"
 
 namespace quadtune::cli {
@@ -18,8 +17,6 @@ using quadtune::testing::ReadFile;
 
 namespace fs = std::filesystem;
 
-
-
 TEST(SimulateCommand, HoverWritesTrajectoryMetricsAndResolvedConfig) {
   const fs::path dir = FreshDir("sim");
   SimulateArgs args;
@@ -29,7 +26,8 @@ TEST(SimulateCommand, HoverWritesTrajectoryMetricsAndResolvedConfig) {
 
   const std::string csv = ReadFile(dir / "trajectory.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(header.rfind("t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,u1,u2,u3,u4,w1,w2,w3,w4,", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,u1,u2,u3,u4,w1,w2,w3,w4,", 0), 0u)
+      << header;
   for (const char* ref : {"z_ref", "phi_ref", "theta_ref", "psi_ref"})
     EXPECT_NE(header.find(ref), std::string::npos) << ref;
   // 5 s at 1 ms recorded every 10 steps: rows at 0, 10 ms, ..., 5 s.
@@ -37,7 +35,8 @@ TEST(SimulateCommand, HoverWritesTrajectoryMetricsAndResolvedConfig) {
   EXPECT_EQ(rows, 501);
 
   const nlohmann::json m = nlohmann::json::parse(ReadFile(dir / "metrics.json"));
-  for (const char* key : {"diverged", "steps", "wall_time_s", "settling_time_s", "overshoot_pct", "rise_time_s"})
+  for (const char* key :
+       {"diverged", "steps", "wall_time_s", "settling_time_s", "overshoot_pct", "rise_time_s"})
     EXPECT_TRUE(m.contains(key)) << key;
   EXPECT_FALSE(m["diverged"].get<bool>());
   EXPECT_EQ(m["steps"].get<long>(), 5000);
@@ -54,7 +53,8 @@ TEST(SimulateCommand, HoverWritesTrajectoryMetricsAndResolvedConfig) {
 // The process contract: exit statuses and messages on stderr.
 int RunBinary(const std::string& args, std::string* err) {
   const fs::path log = FreshDir("stderr");
-  const std::string cmd = std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args + " >/dev/null 2>" + log.string();
+  const std::string cmd =
+      std::string(QUADTUNE_BINARY_DIR) + "/quadtune " + args + " >/dev/null 2>" + log.string();
   const int status = std::system(cmd.c_str());
   *err = ReadFile(log);
   fs::remove(log);

@@ -1,14 +1,13 @@
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/sweep.h"
-#include "tests/testing/matchers.h"
-
 #include "tests/testing/files.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -17,7 +16,6 @@ using quadtune::testing::FreshDir;
 using quadtune::testing::ReadFile;
 
 namespace fs = std::filesystem;
-
 
 // The CSV without its wall_time_s column: wall times differ between any two runs.
 std::string WithoutWallTime(const std::string& csv) {
@@ -30,17 +28,20 @@ std::string WithoutWallTime(const std::string& csv) {
     bool quoted = false;
     for (char c : line) {
       if (c == '"') quoted = !quoted;
-      if (c == ',' && !quoted) cells.emplace_back();
-      else cells.back() += c;
+      if (c == ',' && !quoted)
+        cells.emplace_back();
+      else
+        cells.back() += c;
     }
-    if (column < 0) column = static_cast<int>(std::find(cells.begin(), cells.end(), "wall_time_s") - cells.begin());
+    if (column < 0)
+      column =
+          static_cast<int>(std::find(cells.begin(), cells.end(), "wall_time_s") - cells.begin());
     for (size_t i = 0; i < cells.size(); ++i)
       if (static_cast<int>(i) != column) out << cells[i] << ",";
     out << "\n";
   }
   return out.str();
 }
-
 
 TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
   const fs::path dir = FreshDir("sweep");
@@ -49,7 +50,8 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
   args.out = dir.string();
   args.quiet = true;
   ASSERT_EQ(RunSweep(args), 0);
-  for (const char* f : {"table.csv", "table.md", "table.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* f : {"table.csv", "table.md", "table.json"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
   const nlohmann::json t = nlohmann::json::parse(ReadFile(dir / "table.json"));
   ASSERT_EQ(t["rows"].size(), 4u);  // 2 weight sets x 2 seeds
   ASSERT_EQ(t["aggregates"].size(), 2u);
@@ -57,13 +59,15 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
   const double j0 = t["rows"][0]["J"], j1 = t["rows"][1]["J"];
   EXPECT_DOUBLE_EQ(t["aggregates"][0]["J"]["median"].get<double>(), 0.5 * (j0 + j1));
   EXPECT_DOUBLE_EQ(t["aggregates"][0]["J"]["min"].get<double>(), std::min(j0, j1));
-  EXPECT_NEAR(t["aggregates"][0]["J"]["std"].get<double>(), std::fabs(j0 - j1) / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(t["aggregates"][0]["J"]["std"].get<double>(), std::fabs(j0 - j1) / std::sqrt(2.0),
+              1e-12);
   EXPECT_EQ(t["aggregates"][0]["runs"], 2);
   // Doubling the SIVCL weight doubles that term for the same gains (same seed).
   EXPECT_EQ(t["rows"][0]["seed"], t["rows"][2]["seed"]);
   const std::string csv = ReadFile(dir / "table.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 rows
-  for (int p = 0; p < 4; ++p) EXPECT_TRUE(fs::exists(dir / "points" / ("00" + std::to_string(p)) / "result.json"));
+  for (int p = 0; p < 4; ++p)
+    EXPECT_TRUE(fs::exists(dir / "points" / ("00" + std::to_string(p)) / "result.json"));
 
   // Resume: remove the last two points as if the sweep had died there.
   const fs::path partial = FreshDir("sweep_partial");
@@ -105,11 +109,15 @@ TEST(SweepCommand, BadSweepConfigsAreLocatedErrors) {
   const fs::path dir = FreshDir("sweep_bad");
   fs::create_directories(dir);
   std::ofstream(dir / "s.yaml") << "sweep:\n  base: nowhere.yaml\n  axes: []\n";
-  EXPECT_THROW_MESSAGE(LoadSweepConfig((dir / "s.yaml").string(), {}), "s\\.yaml:2:9: sweep\\.base = nowhere\\.yaml: names a file that does not exist");
-  std::ofstream(dir / "t.yaml") << "sweep:\n  base: " << QUADTUNE_SOURCE_DIR
-                                << "/configs/baseline_tune.yaml\n  axes:\n    - {key: tuning.seed, values: []}\n";
+  EXPECT_THROW_MESSAGE(
+      LoadSweepConfig((dir / "s.yaml").string(), {}),
+      "s\\.yaml:2:9: sweep\\.base = nowhere\\.yaml: names a file that does not exist");
+  std::ofstream(dir / "t.yaml")
+      << "sweep:\n  base: " << QUADTUNE_SOURCE_DIR
+      << "/configs/baseline_tune.yaml\n  axes:\n    - {key: tuning.seed, values: []}\n";
   // base is relative to the sweep file, so an absolute path must still work.
-  EXPECT_THROW_MESSAGE(LoadSweepConfig((dir / "t.yaml").string(), {}), "names a file that does not exist|values");
+  EXPECT_THROW_MESSAGE(LoadSweepConfig((dir / "t.yaml").string(), {}),
+                       "names a file that does not exist|values");
   fs::remove_all(dir);
 }
 

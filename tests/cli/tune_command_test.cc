@@ -5,9 +5,8 @@
 #include <sstream>
 
 #include "cli/commands.h"
-#include "tests/testing/matchers.h"
-
 #include "tests/testing/files.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -17,10 +16,10 @@ using quadtune::testing::ReadFile;
 
 namespace fs = std::filesystem;
 
-
 // A short version of configs/baseline_tune.yaml: 2 s horizon, 60 evaluations.
 RunConfig ShortTuning(const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> o = {"simulation.horizon=2", "tuning.max_evaluations=60", "tuning.pso.swarm_size=12"};
+  std::vector<std::string> o = {"simulation.horizon=2", "tuning.max_evaluations=60",
+                                "tuning.pso.swarm_size=12"};
   o.insert(o.end(), extra.begin(), extra.end());
   return LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o);
 }
@@ -32,13 +31,16 @@ TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
   EXPECT_LT(out.result.best_cost, out.initial_cost);
   EXPECT_LE(out.result.evaluations, 60);
   const auto& j = out.json;
-  for (const char* key : {"optimizer", "seed", "threads", "evaluations", "wall_time_s", "status", "message", "best",
-                          "constraints", "config_sha256", "quadtune_version", "cost_kind", "instruction_set", "lanes"})
+  for (const char* key : {"optimizer", "seed", "threads", "evaluations", "wall_time_s", "status",
+                          "message", "best", "constraints", "config_sha256", "quadtune_version",
+                          "cost_kind", "instruction_set", "lanes"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* key : {"gains", "J", "SIVCL", "SST", "SLRS"}) EXPECT_TRUE(j["best"].contains(key)) << key;
+  for (const char* key : {"gains", "J", "SIVCL", "SST", "SLRS"})
+    EXPECT_TRUE(j["best"].contains(key)) << key;
   // J = SIVCL + SST + SLRS for a finished best point.
   EXPECT_NEAR(j["best"]["J"].get<double>(),
-              j["best"]["SIVCL"].get<double>() + j["best"]["SST"].get<double>() + j["best"]["SLRS"].get<double>(),
+              j["best"]["SIVCL"].get<double>() + j["best"]["SST"].get<double>() +
+                  j["best"]["SLRS"].get<double>(),
               1e-12 * j["best"]["J"].get<double>());
   EXPECT_EQ(j["config_sha256"].get<std::string>().size(), 64u);
   // The tuned PD loop linearised at hover: every mode decays or is one of the
@@ -65,16 +67,20 @@ TEST(TuneCommand, WritesItsFilesAndRejectsUnknownGains) {
   fs::remove_all(dir);
   TuneArgs args;
   args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml";
-  args.overrides = {"simulation.horizon=1", "tuning.max_evaluations=24", "tuning.pso.swarm_size=12"};
+  args.overrides = {"simulation.horizon=1", "tuning.max_evaluations=24",
+                    "tuning.pso.swarm_size=12"};
   args.out = dir.string();
   args.quiet = true;
   ASSERT_EQ(RunTune(args), 0);
   for (const char* f : {"result.json", "history.csv", "gains.csv", "config.resolved.yaml"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
-  EXPECT_EQ(ReadFile(dir / "gains.csv").rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\nkp_z,", 0), 0u);
+  EXPECT_EQ(ReadFile(dir / "gains.csv")
+                .rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\nkp_z,", 0),
+            0u);
   fs::remove_all(dir);
-  EXPECT_THROW_MESSAGE(ShortTuning({"tuning.gains=[{name: kp_zz, lower: 1, upper: 2}]"}),
-                       "tuning\\.gains\\[0\\]\\.name = kp_zz: is not a gain of this controller; known gains: kp_z");
+  EXPECT_THROW_MESSAGE(
+      ShortTuning({"tuning.gains=[{name: kp_zz, lower: 1, upper: 2}]"}),
+      "tuning\\.gains\\[0\\]\\.name = kp_zz: is not a gain of this controller; known gains: kp_z");
   EXPECT_THROW_MESSAGE(ShortTuning({"tuning.gains=[{name: kp_z, lower: 3, upper: 2}]"}),
                        "tuning\\.gains\\[0\\]\\.upper = 2: must be > lower");
 }
@@ -88,8 +94,9 @@ namespace {
 TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
   TuneArgs args;
   args.quiet = true;
-  const RunConfig rc = LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-                                     {"simulation.horizon=3", "tuning.max_evaluations=36", "tuning.pso.swarm_size=12"});
+  const RunConfig rc = LoadRunConfig(
+      std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
+      {"simulation.horizon=3", "tuning.max_evaluations=36", "tuning.pso.swarm_size=12"});
   const TuneOutcome out = RunTuning(rc, args);
   // Table 4.2's first-row gains start the swarm; PSO must find lower.
   EXPECT_LT(out.result.best_cost, out.initial_cost);
@@ -98,8 +105,9 @@ TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
 TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
   TuneArgs args;
   args.quiet = true;
-  const RunConfig rc = LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml",
-                                     {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=16"});
+  const RunConfig rc = LoadRunConfig(
+      std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml",
+      {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=16"});
   const TuneOutcome out = RunTuning(rc, args);
   ASSERT_TRUE(out.result.feasible);
   ASSERT_EQ(out.json["constraints"].size(), 1u);
@@ -122,8 +130,8 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
   TuneArgs args;
   args.quiet = true;
   const RunConfig rc = LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
-                                     {"simulation.horizon=1", "tuning.max_evaluations=40", "tuning.pso.swarm_size=10",
-                                      "tuning.optimizer=" + optimizer});
+                                     {"simulation.horizon=1", "tuning.max_evaluations=40",
+                                      "tuning.pso.swarm_size=10", "tuning.optimizer=" + optimizer});
   const TuneOutcome out = RunTuning(rc, args);
   EXPECT_LE(out.result.evaluations, 40);
   EXPECT_TRUE(std::isfinite(out.result.best_cost));
@@ -137,8 +145,9 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
 INSTANTIATE_TEST_SUITE_P(
     ShippedConfigs, EveryOptimizer,
     ::testing::Combine(::testing::Values("roac_setpoint.yaml", "gac_tune.yaml"),
-                       ::testing::Values("pso", "random", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA", "nlopt:LN_SBPLX",
-                                         "nlopt:GN_DIRECT_L", "nlopt:GN_ISRES", "ipopt")),
+                       ::testing::Values("pso", "random", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA",
+                                         "nlopt:LN_SBPLX", "nlopt:GN_DIRECT_L", "nlopt:GN_ISRES",
+                                         "ipopt")),
     [](const auto& info) {
       std::string name = std::get<0>(info.param).substr(0, 4) + "_" + std::get<1>(info.param);
       for (char& c : name)

@@ -31,8 +31,10 @@ TEST(Cost, RotorCommandAboveItsLimitByAKnownAreaGivesThatSivcl) {
   const QuadrotorPlant plant(p, {}, {});
   // Each rotor is asked for w^2 = w_max^2 + delta for the whole run.
   const double delta = 5000.0, horizon = 2.0;
-  const ConstantWrenchController over({4.0 * p.thrust_coeff * (p.w_max * p.w_max + delta), 0.0, 0.0, 0.0});
-  const SimulationResult r = Simulate(plant, over, {}, InitialCondition{}, WideOptions(horizon, 1e-3));
+  const ConstantWrenchController over(
+      {4.0 * p.thrust_coeff * (p.w_max * p.w_max + delta), 0.0, 0.0, 0.0});
+  const SimulationResult r =
+      Simulate(plant, over, {}, InitialCondition{}, WideOptions(horizon, 1e-3));
   const CostBreakdown c = EvaluateCost(r, CostOptions{});
   // Area of the violation in thrust units: b * delta * T per rotor (N s).
   for (double v : c.sivcl_per_rotor) EXPECT_NEAR(v, p.thrust_coeff * delta * horizon, 1e-12);
@@ -132,7 +134,7 @@ TEST(Cost, UnsettledOutputIsChargedTheHorizonPlusThePenalty) {
 TEST(Cost, DivergedRunRanksBelowEveryFinishedRunAndIsNeverNaN) {
   const StepScenario s;
   BaselineGains wild;
-  wild.kd_attitude = {1e-3, 1e-3, 1e-3};  // nearly undamped attitude ...
+  wild.kd_attitude = {1e-3, 1e-3, 1e-3};        // nearly undamped attitude ...
   wild.kp_attitude = {4000.0, 4000.0, 4000.0};  // ... and a stiff loop: rotors saturate, it tumbles
   const SimulationResult bad = s.Run(wild);
   ASSERT_TRUE(bad.diverged) << "expected divergence";
@@ -197,7 +199,8 @@ TEST(ScenarioSet, TheSameSeedGivesTheSameSamplesAndAnotherSeedOthers) {
   EXPECT_EQ(a[0].plant.mass, nominal.plant.mass);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].plant.mass, b[i].plant.mass);
-    EXPECT_EQ(a[i].disturbance.channels[1].sinusoids[0].phase, b[i].disturbance.channels[1].sinusoids[0].phase);
+    EXPECT_EQ(a[i].disturbance.channels[1].sinusoids[0].phase,
+              b[i].disturbance.channels[1].sinusoids[0].phase);
     EXPECT_EQ(a[i].initial.euler.y, b[i].initial.euler.y);
   }
   for (size_t i = 1; i < a.size(); ++i) {
@@ -243,7 +246,8 @@ TEST(MeasurementModel, DelayShowsTheStateOfDStepsBefore) {
     EXPECT_NEAR(r.trajectory.rows[k][seen], r.trajectory.rows[k - 7][phi], 1e-15);
   // The identity model changes nothing at all.
   const SimulationResult plain = Simulate(plant, c, {}, InitialCondition{}, o);
-  const SimulationResult identity = Simulate(plant, c, {}, InitialCondition{}, o, MeasurementNoise{});
+  const SimulationResult identity =
+      Simulate(plant, c, {}, InitialCondition{}, o, MeasurementNoise{});
   EXPECT_EQ(plain.final_state, identity.final_state);
 }
 

@@ -2,13 +2,12 @@
 // dominate at least 1e5 attitudes drawn from its domain D, the thesis's
 // printed constants must not, and c_max must agree with a direct test of the
 // matrices M (V' <= 0) and W1 (V > 0) on random gains.
-#include "core/gac_lyapunov_bound.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <iostream>
 
+#include "core/gac_lyapunov_bound.h"
 #include "tests/core/gac_testing.h"
 #include "tests/testing/matchers.h"
 
@@ -35,8 +34,8 @@ Mat3<double> ThesisInertia() {
 struct Sup {
   long accepted = 0;
   double E = 0, e_RA = 0, e_RB = 0, F = 0, A = 0, B = 0, N = 0;
-  double e_RA2_over_A = 0;     // sup ||e_RA||^2 / A  (1 / b1 must dominate)
-  double e_R2_over_Psi = 0;    // sup ||e_R||^2 / Psi (1 / b_Psi must dominate)
+  double e_RA2_over_A = 0;               // sup ||e_RA||^2 / A  (1 / b1 must dominate)
+  double e_R2_over_Psi = 0;              // sup ||e_R||^2 / Psi (1 / b_Psi must dominate)
   double min_Psi_over_eRJeR = INFINITY;  // inf Psi / (e_R^T J e_R): the exact V > 0 limit
 };
 
@@ -79,7 +78,8 @@ Sup SampleDomain(const GacGeometry& g, const GacDomain& d, long wanted, uint64_t
     if (e.A > 1e-12) s.e_RA2_over_A = std::max(s.e_RA2_over_A, SquaredNorm(e.e_RA) / e.A);
     if (e.Psi > 1e-12) {
       s.e_R2_over_Psi = std::max(s.e_R2_over_Psi, SquaredNorm(e.e_R) / e.Psi);
-      s.min_Psi_over_eRJeR = std::min(s.min_Psi_over_eRJeR, e.Psi / Dot(e.e_R, CwiseProduct(jd, e.e_R)));
+      s.min_Psi_over_eRJeR =
+          std::min(s.min_Psi_over_eRJeR, e.Psi / Dot(e.e_R, CwiseProduct(jd, e.e_R)));
     }
   }
   return s;
@@ -96,10 +96,11 @@ void ExpectBoundsDominate(const GacLyapunovBound& b, const Sup& s) {
   EXPECT_LE(s.N, b.H);  // ||e_R'|| <= H ||Omega|| (3.92)
   EXPECT_LE(s.e_RA2_over_A, 1.0 / b.b1);
   EXPECT_LE(s.e_R2_over_Psi, 1.0 / b.b_Psi);
-  std::cout << "  sampled sup / bound: ||E|| " << s.E << " / " << b.E_bound << ", ||e_RA|| " << s.e_RA << " / "
-            << b.e_RA_bound << ", ||e_RB|| " << s.e_RB << " / " << b.e_RB_bound << ", ||F|| " << s.F << " / "
-            << b.F_bound << ", A " << s.A << " / " << b.c_A << ", B " << s.B << " / " << b.c_B << ", ||N|| " << s.N
-            << " / H " << b.H << ", |e_RA|^2/A " << s.e_RA2_over_A << " / " << 1.0 / b.b1 << "\n";
+  std::cout << "  sampled sup / bound: ||E|| " << s.E << " / " << b.E_bound << ", ||e_RA|| "
+            << s.e_RA << " / " << b.e_RA_bound << ", ||e_RB|| " << s.e_RB << " / " << b.e_RB_bound
+            << ", ||F|| " << s.F << " / " << b.F_bound << ", A " << s.A << " / " << b.c_A << ", B "
+            << s.B << " / " << b.c_B << ", ||N|| " << s.N << " / H " << b.H << ", |e_RA|^2/A "
+            << s.e_RA2_over_A << " / " << 1.0 / b.b1 << "\n";
 }
 
 GacGeometry OneCone(const Vec3<double>& v, double theta_deg) {
@@ -111,7 +112,8 @@ GacGeometry OneCone(const Vec3<double>& v, double theta_deg) {
 TEST(GacLyapunovBound, EveryBoundDominatesSampledAttitudesOfThePublishedDomain) {
   const GacGeometry g = PublishedGeometry();
   const GacDomain d = GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, 2.0 * kDeg));
-  const GacLyapunovBound b = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+  const GacLyapunovBound b =
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
   ExpectBoundsDominate(b, SampleDomain(g, d, 100000, 1));
 }
 
@@ -120,7 +122,8 @@ TEST(GacLyapunovBound, EveryBoundDominatesSampledAttitudesOfATightOneConeDomain)
   // suprema are approached (the sensor gets within 1e-6 rad of the beta edge).
   const GacGeometry g = OneCone({0.2, 1.0, 0.3}, 40.0);
   const GacDomain d = GacDomain::FromMargins(1.8, g.Cones(), {5.0 * kDeg});
-  const GacLyapunovBound b = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+  const GacLyapunovBound b =
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
   const Sup s = SampleDomain(g, d, 100000, 2);
   ExpectBoundsDominate(b, s);
   // The per-cone e_RB and F bounds are suprema: the samples come within 0.1 %.
@@ -135,13 +138,15 @@ TEST(GacLyapunovBound, FBoundHoldsWhereBetaIsNegative) {
   GacDomain d;
   d.psi_bar = 1.8;
   d.beta = {-0.1};
-  const GacLyapunovBound b = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+  const GacLyapunovBound b =
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
   const Sup s = SampleDomain(g, d, 100000, 3);
   ExpectBoundsDominate(b, s);
   const double beta = -0.1, gap = 0.0 - beta;
   const double printed = ((beta * beta + 1) * gap * gap + 1 + beta * beta * (beta * beta - 2)) /
                          (g.alpha * g.alpha * std::pow(gap, 4));
-  EXPECT_GT(s.F, std::sqrt(printed));  // sqrt of (3.89) fails: sampled 1.0049 vs 0.9951 (x 1/(alpha d^2))
+  EXPECT_GT(
+      s.F, std::sqrt(printed));  // sqrt of (3.89) fails: sampled 1.0049 vs 0.9951 (x 1/(alpha d^2))
 }
 
 // The thesis's printed constants, for the failures below.
@@ -165,7 +170,8 @@ TEST(GacLyapunovBound, ThesisPrintedConstantsAreExceededBySampledAttitudes) {
     EXPECT_GT(s.e_RA2_over_A, ThesisInvB1(g.G));
     EXPECT_NEAR(s.e_RA2_over_A, 2.1, 1e-3);  // the analytic sup, approached near R_d
     // ||e_RA|| <= sqrt(psi_bar * 1.905) fails too.
-    const GacLyapunovBound b = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+    const GacLyapunovBound b =
+        ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
     EXPECT_NEAR(1.0 / b.b1, 2.342, 1e-3);  // the corrected max
   }
   // (3.91) with sin(theta): exceeded by sqrt(1 - beta^2) / sin(theta) = 1.10 here.
@@ -197,15 +203,20 @@ TEST(GacLyapunovBound, CMaxMatchesADirectTestOfMOnRandomGains) {
   const GacDomain d = GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, 2.0 * kDeg));
   int below = 0, above = 0;
   for (int trial = 0; trial < 5000; ++trial) {
-    const double k_r = std::pow(10.0, -2.0 + 3.0 * u01(rng)), k_w = std::pow(10.0, -2.0 + 3.0 * u01(rng));
+    const double k_r = std::pow(10.0, -2.0 + 3.0 * u01(rng)),
+                 k_w = std::pow(10.0, -2.0 + 3.0 * u01(rng));
     const double c_probe = 1.0;
-    const GacLyapunovBound b0 = ComputeGacLyapunovBound(k_r, k_w, c_probe, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+    const GacLyapunovBound b0 =
+        ComputeGacLyapunovBound(k_r, k_w, c_probe, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
     const double c = b0.c_max_M * 2.0 * u01(rng);
-    if (std::abs(c / b0.c_max_M - 1.0) < 1e-9 || c <= 0.0) continue;  // on the boundary M is singular
+    if (std::abs(c / b0.c_max_M - 1.0) < 1e-9 || c <= 0.0)
+      continue;  // on the boundary M is singular
     Eigen::Matrix2d m;
     m << k_r * c, -k_w * c / 2, -k_w * c / 2, k_w - c * b0.lambda_M * b0.H;  // (3.101)
-    const bool positive_definite = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(m).eigenvalues().minCoeff() > 0.0;
-    EXPECT_EQ(positive_definite, c < b0.c_max_M) << "k_R " << k_r << " k_Omega " << k_w << " c " << c;
+    const bool positive_definite =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(m).eigenvalues().minCoeff() > 0.0;
+    EXPECT_EQ(positive_definite, c < b0.c_max_M)
+        << "k_R " << k_r << " k_Omega " << k_w << " c " << c;
     (c < b0.c_max_M ? below : above)++;
     // The same for W1, the lower bound of V: positive definite iff c < c_max_V.
     Eigen::Matrix2d w1;
@@ -213,10 +224,12 @@ TEST(GacLyapunovBound, CMaxMatchesADirectTestOfMOnRandomGains) {
     const double cv = c / b0.c_max_M * b0.c_max_V;  // probe around c_max_V as well
     w1(0, 1) = w1(1, 0) = -cv * b0.lambda_M / 2;
     if (std::abs(cv / b0.c_max_V - 1.0) > 1e-9) {
-      EXPECT_EQ(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(w1).eigenvalues().minCoeff() > 0.0, cv < b0.c_max_V);
+      EXPECT_EQ(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(w1).eigenvalues().minCoeff() > 0.0,
+                cv < b0.c_max_V);
     }
     // c_max is the smaller limit, and the margin is c_max - c.
-    const GacLyapunovBound b = ComputeGacLyapunovBound(k_r, k_w, c, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+    const GacLyapunovBound b =
+        ComputeGacLyapunovBound(k_r, k_w, c, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
     EXPECT_DOUBLE_EQ(b.c_max, std::min(b.c_max_M, b.c_max_V));
     EXPECT_DOUBLE_EQ(b.margin, b.c_max - c);
   }
@@ -232,20 +245,23 @@ TEST(GacLyapunovBound, PositivityLimitKeepsTheLyapunovFunctionPositiveOnSampledA
   const GacDomain d = GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, 2.0 * kDeg));
   const Sup s = SampleDomain(g, d, 100000, 9);
   for (double k_r : {0.05, 0.4, 3.0}) {
-    const GacLyapunovBound b = ComputeGacLyapunovBound(k_r, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+    const GacLyapunovBound b =
+        ComputeGacLyapunovBound(k_r, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
     const double exact = std::sqrt(2.0 * k_r * s.min_Psi_over_eRJeR);
     EXPECT_LT(b.c_max_V, exact);
-    std::cout << "  k_R " << k_r << ": c_max_V " << b.c_max_V << " < sampled exact limit " << exact << "\n";
+    std::cout << "  k_R " << k_r << ": c_max_V " << b.c_max_V << " < sampled exact limit " << exact
+              << "\n";
   }
 }
 
 TEST(GacLyapunovBound, PublishedCaseFiguresAndLimitNames) {
   const GacGeometry g = PublishedGeometry();
   const GacDomain d = GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, 2.0 * kDeg));
-  const GacLyapunovBound b = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
+  const GacLyapunovBound b =
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d);
   EXPECT_DOUBLE_EQ(b.h1, 1.9);
-  EXPECT_NEAR(b.h2, 0.04, 1e-12);   // max (g_i - g_j)^2 = 0.2^2
-  EXPECT_NEAR(b.h3, 4.41, 1e-12);   // max (g_i + g_j)^2 = 2.1^2
+  EXPECT_NEAR(b.h2, 0.04, 1e-12);  // max (g_i - g_j)^2 = 0.2^2
+  EXPECT_NEAR(b.h3, 4.41, 1e-12);  // max (g_i + g_j)^2 = 2.1^2
   EXPECT_DOUBLE_EQ(b.lambda_M, 1.3e-2);
   EXPECT_DOUBLE_EQ(b.lambda_m, 7.5e-3);
   // MODEL.md: with domain margins of a few degrees c_max falls to about
@@ -254,21 +270,25 @@ TEST(GacLyapunovBound, PublishedCaseFiguresAndLimitNames) {
   EXPECT_LT(b.c_max_M, 0.1);
   EXPECT_LT(b.margin, 0.0);
   for (double margin_deg : {3.0, 5.0, 10.0}) {
-    const GacDomain dm = GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, margin_deg * kDeg));
-    const GacLyapunovBound bm = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, dm);
+    const GacDomain dm =
+        GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, margin_deg * kDeg));
+    const GacLyapunovBound bm =
+        ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, dm);
     EXPECT_GT(bm.c_max, 0.1) << margin_deg;
     EXPECT_LT(bm.c_max, 0.9) << margin_deg;
-    std::cout << "  published, margins " << margin_deg << " deg: H " << bm.H << ", c_max_M " << bm.c_max_M
-              << ", c_max_V " << bm.c_max_V << "\n";
+    std::cout << "  published, margins " << margin_deg << " deg: H " << bm.H << ", c_max_M "
+              << bm.c_max_M << ", c_max_V " << bm.c_max_V << "\n";
   }
-  EXPECT_EQ(b.limits_included, (std::vector<std::string>{"M_positive_definite", "V_positive_definite"}));
+  EXPECT_EQ(b.limits_included,
+            (std::vector<std::string>{"M_positive_definite", "V_positive_definite"}));
   GacBoundOptions only_m;
   only_m.include_positivity_limit = false;
-  const GacLyapunovBound bm = ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d, only_m);
+  const GacLyapunovBound bm =
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d, only_m);
   EXPECT_DOUBLE_EQ(bm.c_max, bm.c_max_M);
   EXPECT_EQ(bm.limits_included, (std::vector<std::string>{"M_positive_definite"}));
-  std::cout << "  published, margins 2 deg, psi_bar 1.85: H " << b.H << ", c_max_M " << b.c_max_M << ", c_max_V "
-            << b.c_max_V << "\n";
+  std::cout << "  published, margins 2 deg, psi_bar 1.85: H " << b.H << ", c_max_M " << b.c_max_M
+            << ", c_max_V " << b.c_max_V << "\n";
 }
 
 TEST(GacLyapunovBound, RejectsDomainsOutsideTheirAdmissibleRanges) {
@@ -276,18 +296,22 @@ TEST(GacLyapunovBound, RejectsDomainsOutsideTheirAdmissibleRanges) {
   GacDomain d = GacDomain::FromMargins(1.85, g.Cones(), std::vector<double>(4, 2.0 * kDeg));
   GacDomain high = d;
   high.psi_bar = 1.9;  // = h1
-  EXPECT_THROW_MESSAGE(ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, high),
-                       "psi_bar = 1.9: must be in \\(0, h1\\)");
+  EXPECT_THROW_MESSAGE(
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, high),
+      "psi_bar = 1.9: must be in \\(0, h1\\)");
   GacDomain edge = d;
   edge.beta[3] = std::cos(20.0 * kDeg);  // = cos theta_4
-  EXPECT_THROW_MESSAGE(ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, edge),
-                       "beta\\[3\\] = .*: must be in \\(-1, cos theta_i\\)");
+  EXPECT_THROW_MESSAGE(
+      ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, edge),
+      "beta\\[3\\] = .*: must be in \\(-1, cos theta_i\\)");
   GacDomain short_list = d;
   short_list.beta.pop_back();
-  EXPECT_THROW_MESSAGE(ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, short_list),
+  EXPECT_THROW_MESSAGE(ComputeGacLyapunovBound(0.4, 0.296, 1.0, ThesisInertia(), g.G, g.Cones(),
+                                               g.alpha, short_list),
                        "beta \\(count\\) = 3");
-  EXPECT_THROW_MESSAGE(ComputeGacLyapunovBound(0.4, -1.0, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d),
-                       "k_Omega = -1: must be > 0");
+  EXPECT_THROW_MESSAGE(
+      ComputeGacLyapunovBound(0.4, -1.0, 1.0, ThesisInertia(), g.G, g.Cones(), g.alpha, d),
+      "k_Omega = -1: must be > 0");
 }
 
 }  // namespace

@@ -19,7 +19,9 @@ namespace {
 
 using quadtune::testing::PublishedGeometry;
 
-std::string Config(const std::string& name) { return std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name; }
+std::string Config(const std::string& name) {
+  return std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name;
+}
 
 double Column(const Trajectory& tr, const std::vector<double>& row, const std::string& name) {
   const int c = tr.Column(name);
@@ -50,7 +52,8 @@ TEST(GacController, LyapunovFunctionDoesNotIncreaseWithoutDisturbanceOrAdaptatio
   double previous = INFINITY, v0 = 0.0, largest_rise = 0.0;
   for (const auto& row : tr.rows) {
     const double wx = Column(tr, row, "p"), wy = Column(tr, row, "q"), wz = Column(tr, row, "r");
-    const double v = 0.5 * (p.Ixx * wx * wx + p.Iyy * wy * wy + p.Izz * wz * wz) + gains.k_R * Column(tr, row, "Psi");
+    const double v = 0.5 * (p.Ixx * wx * wx + p.Iyy * wy * wy + p.Izz * wz * wz) +
+                     gains.k_R * Column(tr, row, "Psi");
     if (previous == INFINITY) v0 = v;
     largest_rise = std::max(largest_rise, v - previous);
     previous = v;
@@ -94,10 +97,12 @@ TEST(GacPublishedCase, AvoidsEveryConeConvergesAndEstimatesTheDisturbance) {
   EXPECT_EQ(closest, 0);       // MODEL.md: the smallest margin is to the first cone
   const auto& last = tr.rows.back();
   EXPECT_LT(Column(tr, last, "Psi"), 1e-4);
-  for (int i = 1; i <= 3; ++i) EXPECT_NEAR(Column(tr, last, "Delta_bar" + std::to_string(i)), 0.2, 0.002);  // 1 %
-  std::cout << "  published: min margin " << min_margin << " deg (cone " << closest + 1 << "), Psi(10) "
-            << Column(tr, last, "Psi") << ", Delta_bar(10) [" << Column(tr, last, "Delta_bar1") << ", "
-            << Column(tr, last, "Delta_bar2") << ", " << Column(tr, last, "Delta_bar3") << "]\n";
+  for (int i = 1; i <= 3; ++i)
+    EXPECT_NEAR(Column(tr, last, "Delta_bar" + std::to_string(i)), 0.2, 0.002);  // 1 %
+  std::cout << "  published: min margin " << min_margin << " deg (cone " << closest + 1
+            << "), Psi(10) " << Column(tr, last, "Psi") << ", Delta_bar(10) ["
+            << Column(tr, last, "Delta_bar1") << ", " << Column(tr, last, "Delta_bar2") << ", "
+            << Column(tr, last, "Delta_bar3") << "]\n";
 
   // The report: the start is outside D (Psi0 = 2.25 > h1), so no certificate.
   const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), r, run.stats);
@@ -117,8 +122,9 @@ TEST(GacPublishedCase, AvoidsEveryConeConvergesAndEstimatesTheDisturbance) {
   double fine_margin = INFINITY;
   for (const auto& row : fine.result.trajectory.rows)
     for (int i = 0; i < 4; ++i)
-      fine_margin = std::min(fine_margin,
-                             Column(fine.result.trajectory, row, "constraint_angle_deg_" + std::to_string(i + 1)) - theta[i]);
+      fine_margin = std::min(fine_margin, Column(fine.result.trajectory, row,
+                                                 "constraint_angle_deg_" + std::to_string(i + 1)) -
+                                              theta[i]);
   EXPECT_NEAR(every_step, fine_margin, 1e-12);
 }
 
@@ -136,7 +142,8 @@ TEST(GacPublishedCase, WithoutAdaptationTheErrorSettlesAtDeltaOverKR) {
     Eigen::Vector3d e_r(Column(tr, last, "eR1"), Column(tr, last, "eR2"), Column(tr, last, "eR3"));
     EXPECT_NEAR(e_r.norm(), 0.866, 1e-3);
     EXPECT_GT(Column(tr, last, "Psi"), 0.1);  // Psi does not go to zero
-    std::cout << "  no adaptation, 10 s: e_R = " << e_r.transpose() << ", ||e_R|| = " << e_r.norm() << "\n";
+    std::cout << "  no adaptation, 10 s: e_R = " << e_r.transpose() << ", ||e_R|| = " << e_r.norm()
+              << "\n";
   }
   const ConfigRun run = RunConfigFile("gac_no_adapt.yaml", {"simulation.horizon=20"});
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
@@ -149,7 +156,8 @@ TEST(GacPublishedCase, WithoutAdaptationTheErrorSettlesAtDeltaOverKR) {
 TEST(GacTuneCase, StartsAndStaysInsideTheBoundsDomain) {
   const ConfigRun run = RunConfigFile("gac_tune.yaml");
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
-  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
+  const auto metrics =
+      cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   const auto& ly = metrics.at("lyapunov");
   EXPECT_LT(ly.at("Psi0").get<double>(), ly.at("psi_bar").get<double>());
   EXPECT_TRUE(ly.at("in_domain").get<bool>());
@@ -181,7 +189,8 @@ TEST(GacTuneCase, CertifiedGainsMakeTheAdaptiveLyapunovFunctionNonIncreasing) {
       const std::string k = std::to_string(i + 1);
       const double w = Column(tr, row, "eOmega" + k), e = Column(tr, row, "eR" + k);
       const double e_delta = 0.2 - Column(tr, row, "Delta_bar" + k);
-      v += 0.5 * j[i] * w * w + spec.gains.c * e * j[i] * w + e_delta * e_delta / (2.0 * spec.gains.k_Delta);
+      v += 0.5 * j[i] * w * w + spec.gains.c * e * j[i] * w +
+           e_delta * e_delta / (2.0 * spec.gains.k_Delta);
     }
     if (previous == INFINITY) v0 = v;
     largest_rise = std::max(largest_rise, v - previous);
@@ -195,47 +204,68 @@ TEST(GacTuneCase, CertifiedGainsMakeTheAdaptiveLyapunovFunctionNonIncreasing) {
 TEST(GacPublishedCase, TrajectoryAndMetricsCarryTheColumnsAndKeysOfTheIssue) {
   const ConfigRun run = RunConfigFile("gac_published.yaml");
   const std::vector<std::string>& c = run.result.trajectory.columns;
-  const std::vector<std::string> expected = {
-      "Psi", "A", "B", "eR1", "eR2", "eR3", "eOmega1", "eOmega2", "eOmega3", "Delta_bar1", "Delta_bar2", "Delta_bar3",
-      "constraint_angle_deg_1", "constraint_angle_deg_2", "constraint_angle_deg_3", "constraint_angle_deg_4",
-      "sensor_x", "sensor_y", "sensor_z"};
+  const std::vector<std::string> expected = {"Psi",
+                                             "A",
+                                             "B",
+                                             "eR1",
+                                             "eR2",
+                                             "eR3",
+                                             "eOmega1",
+                                             "eOmega2",
+                                             "eOmega3",
+                                             "Delta_bar1",
+                                             "Delta_bar2",
+                                             "Delta_bar3",
+                                             "constraint_angle_deg_1",
+                                             "constraint_angle_deg_2",
+                                             "constraint_angle_deg_3",
+                                             "constraint_angle_deg_4",
+                                             "sensor_x",
+                                             "sensor_y",
+                                             "sensor_z"};
   ASSERT_GE(c.size(), expected.size());
   EXPECT_EQ(std::vector<std::string>(c.end() - expected.size(), c.end()), expected);
   // The sensor path lies on the unit sphere.
   for (const auto& row : run.result.trajectory.rows) {
-    const double x = row[run.result.trajectory.Column("sensor_x")], y = row[run.result.trajectory.Column("sensor_y")],
+    const double x = row[run.result.trajectory.Column("sensor_x")],
+                 y = row[run.result.trajectory.Column("sensor_y")],
                  z = row[run.result.trajectory.Column("sensor_z")];
     EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-9);  // R stays on SO(3) to ~1e-12
   }
-  const auto m = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
+  const auto m =
+      cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   for (const char* key : {"final_Psi", "min_constraint_angle_deg", "min_constraint_margin_deg",
                           "final_disturbance_estimate", "lyapunov"})
     EXPECT_TRUE(m.contains(key)) << key;
-  for (const char* key : {"H", "c_max", "c", "margin", "psi_bar", "beta", "Psi0", "max_Psi", "max_cos_to_constraint",
-                          "in_domain", "certificate", "limits_included"})
+  for (const char* key : {"H", "c_max", "c", "margin", "psi_bar", "beta", "Psi0", "max_Psi",
+                          "max_cos_to_constraint", "in_domain", "certificate", "limits_included"})
     EXPECT_TRUE(m.at("lyapunov").contains(key)) << key;
 }
 
 TEST(GacThesisCase, RunsInsideTheFullPlantWithoutEnteringACone) {
   const ConfigRun run = RunConfigFile("gac_thesis.yaml");
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
-  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
+  const auto metrics =
+      cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   EXPECT_GT(metrics.at("min_constraint_margin_deg").get<double>(), 0.0);
-  std::cout << "  thesis (full plant): min margin " << metrics.at("min_constraint_margin_deg") << " deg, final_Psi "
-            << metrics.at("final_Psi") << "\n";
+  std::cout << "  thesis (full plant): min margin " << metrics.at("min_constraint_margin_deg")
+            << " deg, final_Psi " << metrics.at("final_Psi") << "\n";
 }
 
 cli::RunConfig Parse(const std::string& gac_section, const std::string& plant = "rigid_body") {
   const std::string text = "name: t\nplant:\n  model: " + plant +
-                           "\nsimulation:\n  horizon: 1.0\ncontroller:\n  type: gac\n  gac:\n" + gac_section;
+                           "\nsimulation:\n  horizon: 1.0\ncontroller:\n  type: gac\n  gac:\n" +
+                           gac_section;
   return cli::ParseRunConfig(text, "test.yaml");
 }
 
 TEST(GacConfig, NormalisesConeAxesAndWarnsWhenTheNormIsOff) {
   ::testing::internal::CaptureStderr();
-  const cli::RunConfig rc = Parse("    constraints:\n      - {v: [0.174, -0.934, -0.034], theta_deg: 40}\n");
+  const cli::RunConfig rc =
+      Parse("    constraints:\n      - {v: [0.174, -0.934, -0.034], theta_deg: 40}\n");
   const std::string warning = ::testing::internal::GetCapturedStderr();
-  EXPECT_NE(warning.find("controller.gac.constraints[0].v has norm 0.950"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("controller.gac.constraints[0].v has norm 0.950"), std::string::npos)
+      << warning;
   const GacCone& cone = std::get<GacSpec>(rc.controller).settings.geometry.cones[0];
   EXPECT_NEAR(Norm(cone.v), 1.0, 1e-15);
   ::testing::internal::CaptureStderr();
@@ -244,13 +274,16 @@ TEST(GacConfig, NormalisesConeAxesAndWarnsWhenTheNormIsOff) {
 }
 
 TEST(GacConfig, RejectsZeroAxesBadAnglesAndDomainsOutsideTheirRanges) {
-  EXPECT_THROW_MESSAGE(Parse("    constraints:\n      - {v: [0, 0, 0], theta_deg: 40}\n"),
-                       "test.yaml:\\d+:\\d+: controller.gac.constraints\\[0\\].v = .*must not be the zero vector");
+  EXPECT_THROW_MESSAGE(
+      Parse("    constraints:\n      - {v: [0, 0, 0], theta_deg: 40}\n"),
+      "test.yaml:\\d+:\\d+: controller.gac.constraints\\[0\\].v = .*must not be the zero vector");
   EXPECT_THROW_MESSAGE(Parse("    constraints:\n      - {v: [0, 1, 0], theta_deg: 95}\n"),
                        "controller.gac.constraints\\[0\\].theta_deg = 95: must be in \\(0, 90\\]");
-  EXPECT_THROW_MESSAGE(Parse("    domain: {psi_bar: 1.9}\n"), "controller.gac.domain.psi_bar = 1.9: must be in \\(0, 1.9\\)");
-  EXPECT_THROW_MESSAGE(Parse("    constraints:\n      - {v: [0, 1, 0], theta_deg: 40}\n    domain: {beta: [0.8]}\n"),
-                       "controller.gac.domain.beta .*must be in \\(-1, cos theta_1");
+  EXPECT_THROW_MESSAGE(Parse("    domain: {psi_bar: 1.9}\n"),
+                       "controller.gac.domain.psi_bar = 1.9: must be in \\(0, 1.9\\)");
+  EXPECT_THROW_MESSAGE(
+      Parse("    constraints:\n      - {v: [0, 1, 0], theta_deg: 40}\n    domain: {beta: [0.8]}\n"),
+      "controller.gac.domain.beta .*must be in \\(-1, cos theta_1");
   EXPECT_THROW_MESSAGE(Parse("    k_R: 0\n"), "controller.gac.k_R = 0: must be > 0");
   EXPECT_THROW_MESSAGE(Parse("    G: [1, 1, 0.5]\n"), "controller.gac.G .*distinct");
   EXPECT_THROW_MESSAGE(Parse("    constraints:\n      - {v: [1, 0, 0], theta_deg: 10}\n"),
@@ -261,14 +294,16 @@ TEST(GacConfig, RejectsZeroAxesBadAnglesAndDomainsOutsideTheirRanges) {
 
 TEST(GacConfig, ReadsTheDesiredAttitudeInEachForm) {
   const Mat3<double> expected = Exp(Vec3<double>{0.0, 0.0, M_PI / 2});
-  for (const std::string& form : {std::string("{euler_deg: [0, 0, 90]}"), std::string("{axis: [0, 0, 2], angle_deg: 90}"),
-                                  std::string("{matrix: [0, -1, 0, 1, 0, 0, 0, 0, 1]}")}) {
+  for (const std::string& form :
+       {std::string("{euler_deg: [0, 0, 90]}"), std::string("{axis: [0, 0, 2], angle_deg: 90}"),
+        std::string("{matrix: [0, -1, 0, 1, 0, 0, 0, 0, 1]}")}) {
     const cli::RunConfig rc = Parse("    desired_attitude: " + form + "\n");
-    EXPECT_TRUE(quadtune::testing::CompareMatrices(ToEigen(std::get<GacSpec>(rc.controller).settings.geometry.R_d),
-                                                   ToEigen(expected), 1e-12))
+    EXPECT_TRUE(quadtune::testing::CompareMatrices(
+        ToEigen(std::get<GacSpec>(rc.controller).settings.geometry.R_d), ToEigen(expected), 1e-12))
         << form;
   }
-  EXPECT_THROW_MESSAGE(Parse("    desired_attitude: {matrix: [1, 0, 0, 0, 1, 0, 0, 0, 2]}\n"), "must be a rotation matrix");
+  EXPECT_THROW_MESSAGE(Parse("    desired_attitude: {matrix: [1, 0, 0, 0, 1, 0, 0, 0, 2]}\n"),
+                       "must be a rotation matrix");
 }
 
 }  // namespace

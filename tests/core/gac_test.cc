@@ -1,12 +1,11 @@
 // GAC's error function against independent truths: central finite
 // differences along R exp(eps hat(eta)), the properties of Psi, and the
 // barrier's growth at a cone's edge. Also the rigid body plant's actuation.
-#include "core/gac_attitude_error.h"
-
 #include <gtest/gtest.h>
 
 #include <limits>
 
+#include "core/gac_attitude_error.h"
 #include "core/rigid_body_plant.h"
 #include "tests/core/gac_testing.h"
 #include "tests/testing/matchers.h"
@@ -27,7 +26,8 @@ Mat3<double> FeasibleAttitude(const GacGeometry& g, std::mt19937_64* rng) {
     const Mat3<double> r = RandomRotation(rng);
     const GacAttitudeError<double> e = EvaluateGacAttitudeError(g, r);
     bool ok = true;
-    for (int i = 0; i < g.num_cones; ++i) ok = ok && e.cos_to_cone[i] < std::cos(g.cones[i].theta) - 0.05;
+    for (int i = 0; i < g.num_cones; ++i)
+      ok = ok && e.cos_to_cone[i] < std::cos(g.cones[i].theta) - 0.05;
     if (ok) return r;
   }
 }
@@ -37,8 +37,9 @@ Mat3<double> FeasibleAttitude(const GacGeometry& g, std::mt19937_64* rng) {
 ::testing::AssertionResult CloseRelative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const double err = (a - b).norm(), tol = 1e-6 * b.norm() + 1e-12;
   if (err <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "error " << err << " > " << tol << "\n fd = " << a.transpose()
-                                       << "\n analytic = " << b.transpose();
+  return ::testing::AssertionFailure()
+         << "error " << err << " > " << tol << "\n fd = " << a.transpose()
+         << "\n analytic = " << b.transpose();
 }
 
 Eigen::VectorXd V(const Vec3<double>& v) { return ToEigen(v); }
@@ -82,7 +83,8 @@ TEST(GacAttitudeError, ErrorVectorIsTheFullGradientOfPsi) {
       Vec3<double> eta{};
       eta[k] = 1.0;
       grad[k] = (EvaluateGacAttitudeError(g, r * Exp(eps * eta)).Psi -
-                 EvaluateGacAttitudeError(g, r * Exp(-eps * eta)).Psi) / (2.0 * eps);
+                 EvaluateGacAttitudeError(g, r * Exp(-eps * eta)).Psi) /
+                (2.0 * eps);
     }
     EXPECT_TRUE(CloseRelative(V(grad), V(EvaluateGacAttitudeError(g, r).e_R)));
   }
@@ -114,12 +116,14 @@ TEST(GacAttitudeError, BarrierGrowsWithoutBoundAtAConeEdge) {
   Mat3<double> base = FeasibleAttitude(g, &rng);
   double previous = 0.0;
   for (double gap : {1e-1, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10}) {
-    const Mat3<double> r = quadtune::testing::WithSensorAngle(base, g.sensor, cone.v, cone.theta + gap);
+    const Mat3<double> r =
+        quadtune::testing::WithSensorAngle(base, g.sensor, cone.v, cone.theta + gap);
     const auto e = EvaluateGacAttitudeError(g, r);
     if (!std::isfinite(e.B)) continue;  // the rotation may have crossed another cone
     // B_2 alone: 1 - ln((cos th - cos(th + gap)) / (1 + cos th)) / alpha ~ -ln(gap sin th) / alpha.
     const double x = e.cos_to_cone[1];
-    const double b2 = 1.0 - std::log((std::cos(cone.theta) - x) / (1.0 + std::cos(cone.theta))) / g.alpha;
+    const double b2 =
+        1.0 - std::log((std::cos(cone.theta) - x) / (1.0 + std::cos(cone.theta))) / g.alpha;
     EXPECT_GE(e.B, b2 - 1e-12);  // the other cones only add
     EXPECT_GT(b2, previous);
     previous = b2;

@@ -17,7 +17,9 @@ inline GacGeometry PublishedGeometry() {
   g.alpha = 15.0;
   g.sensor = {1.0, 0.0, 0.0};
   const double deg = M_PI / 180.0;
-  const double axes[4][3] = {{0.174, -0.934, -0.034}, {0.0, 0.7071, 0.7071}, {-0.853, 0.436, -0.286},
+  const double axes[4][3] = {{0.174, -0.934, -0.034},
+                             {0.0, 0.7071, 0.7071},
+                             {-0.853, 0.436, -0.286},
                              {-0.122, -0.140, -0.983}};
   const double theta[4] = {40.0, 40.0, 40.0, 20.0};
   for (int i = 0; i < 4; ++i) {
@@ -39,9 +41,15 @@ inline Mat3<double> RandomRotation(std::mt19937_64* rng) {
   s = std::sqrt(s);
   const double w = q[0] / s, x = q[1] / s, y = q[2] / s, z = q[3] / s;
   Mat3<double> r;
-  r(0, 0) = 1 - 2 * (y * y + z * z); r(0, 1) = 2 * (x * y - w * z);     r(0, 2) = 2 * (x * z + w * y);
-  r(1, 0) = 2 * (x * y + w * z);     r(1, 1) = 1 - 2 * (x * x + z * z); r(1, 2) = 2 * (y * z - w * x);
-  r(2, 0) = 2 * (x * z - w * y);     r(2, 1) = 2 * (y * z + w * x);     r(2, 2) = 1 - 2 * (x * x + y * y);
+  r(0, 0) = 1 - 2 * (y * y + z * z);
+  r(0, 1) = 2 * (x * y - w * z);
+  r(0, 2) = 2 * (x * z + w * y);
+  r(1, 0) = 2 * (x * y + w * z);
+  r(1, 1) = 1 - 2 * (x * x + z * z);
+  r(1, 2) = 2 * (y * z - w * x);
+  r(2, 0) = 2 * (x * z - w * y);
+  r(2, 1) = 2 * (y * z + w * x);
+  r(2, 2) = 1 - 2 * (x * x + y * y);
   return r;
 }
 
@@ -54,8 +62,8 @@ inline Vec3<double> RandomUnitVector(std::mt19937_64* rng) {
 // Rotates R (in the inertial frame) so that the sensor R r makes the angle
 // `angle` with the cone axis v: samples the neighbourhood of a cone's edge,
 // where the barrier's bounds are tight.
-inline Mat3<double> WithSensorAngle(const Mat3<double>& R, const Vec3<double>& r, const Vec3<double>& v,
-                                    double angle) {
+inline Mat3<double> WithSensorAngle(const Mat3<double>& R, const Vec3<double>& r,
+                                    const Vec3<double>& v, double angle) {
   const Vec3<double> s = R * r;
   Vec3<double> axis = Cross(v, s);
   const double sin_now = Norm(axis);

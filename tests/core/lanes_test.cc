@@ -87,8 +87,8 @@ void ExpectLanesEqualScalarKernels() {
     double x[W], y[W], u[W];
     for (int l = 0; l < W; ++l) x[l] = angle(rng), y[l] = angle(rng), u[l] = unit(rng);
     const T bx = PackLanes<T>(x), by = PackLanes<T>(y), bu = PackLanes<T>(u);
-    const T sin = Sin(bx), cos = Cos(bx), tan = Tan(bx), atan2 = Atan2(by, bx), asin = Asin(bu), acos = Acos(bu),
-            exp = Exp(bx), log = Log(Abs(by));
+    const T sin = Sin(bx), cos = Cos(bx), tan = Tan(bx), atan2 = Atan2(by, bx), asin = Asin(bu),
+            acos = Acos(bu), exp = Exp(bx), log = Log(Abs(by));
     for (int l = 0; l < W; ++l) {
       ASSERT_EQ(LaneValue(sin, l), Sin(x[l]));
       ASSERT_EQ(LaneValue(cos, l), Cos(x[l]));
@@ -103,11 +103,13 @@ void ExpectLanesEqualScalarKernels() {
 }
 
 TEST(MathKernels, EveryLaneEqualsTheScalarKernelBitForBit) {
-  for (int w : BatchWidths()) DispatchLaneWidth(w, []<int W>() { ExpectLanesEqualScalarKernels<W>(); });
+  for (int w : BatchWidths())
+    DispatchLaneWidth(w, []<int W>() { ExpectLanesEqualScalarKernels<W>(); });
 }
 
 // Bitwise equality of everything a simulation reports (the wall time aside).
-void ExpectSameResult(const SimulationResult& lane, const SimulationResult& scalar, const std::string& what) {
+void ExpectSameResult(const SimulationResult& lane, const SimulationResult& scalar,
+                      const std::string& what) {
   SCOPED_TRACE(what);
   EXPECT_EQ(lane.diverged, scalar.diverged);
   EXPECT_EQ(lane.divergence_time, scalar.divergence_time);
@@ -144,10 +146,13 @@ int ExpectLanesMatchScalar(const Scenario& scenario, const std::vector<Controlle
   for (int width : BatchWidths()) {
     for (size_t begin = 0; begin < specs.size(); begin += width) {
       std::vector<const ControllerSpec*> pack;
-      for (size_t i = begin; i < std::min(specs.size(), begin + width); ++i) pack.push_back(&specs[i]);
-      const std::vector<SimulationResult> lanes = SimulateScenarioLanes(scenario, pack, options, width);
+      for (size_t i = begin; i < std::min(specs.size(), begin + width); ++i)
+        pack.push_back(&specs[i]);
+      const std::vector<SimulationResult> lanes =
+          SimulateScenarioLanes(scenario, pack, options, width);
       if (lanes.size() != pack.size()) {
-        ADD_FAILURE() << "SimulateScenarioLanes returned " << lanes.size() << " results for " << pack.size();
+        ADD_FAILURE() << "SimulateScenarioLanes returned " << lanes.size() << " results for "
+                      << pack.size();
         return diverged;
       }
       for (size_t m = 0; m < pack.size(); ++m)
@@ -164,7 +169,8 @@ cli::RunConfig Config(const std::string& name, std::vector<std::string> override
 
 // Gains from tame to wild: the wild ones leave the envelope early, at
 // different times, so frozen lanes sit beside running ones.
-std::vector<ControllerSpec> Spread(const ControllerSpec& base, const std::vector<std::string>& names,
+std::vector<ControllerSpec> Spread(const ControllerSpec& base,
+                                   const std::vector<std::string>& names,
                                    const std::vector<std::vector<double>>& values) {
   std::vector<ControllerSpec> specs;
   for (const std::vector<double>& v : values) {
@@ -178,13 +184,21 @@ std::vector<ControllerSpec> Spread(const ControllerSpec& base, const std::vector
 TEST(Lanes, RoacLanesEqualTheScalarPathIncludingLanesThatDivergeEarly) {
   // A tight envelope (the start is at 10 deg of tilt) so that the gains that
   // swing wide leave it, each at its own time.
-  const cli::RunConfig rc = Config("roac_setpoint.yaml", {"simulation.horizon=1.5", "simulation.envelope.max_tilt_deg=16",
-                                                          "simulation.envelope.max_body_rate=0.8"});
-  const std::vector<ControllerSpec> specs =
-      Spread(rc.controller, {"Lambda", "Gamma1", "K_D"},
-             {{1.5, 1.3, 1.2}, {20.0, 20.0, 0.2}, {4.0, 2.0, 1.5}, {0.2, 0.05, 20.0}, {8.0, 4.8, 1.8},
-              {20.0, 0.05, 0.2}, {2.5, 1.0, 3.0}, {12.0, 20.0, 0.3}, {1.0, 0.5, 0.8}, {6.0, 3.0, 2.0},
-              {15.0, 15.0, 15.0}});
+  const cli::RunConfig rc =
+      Config("roac_setpoint.yaml", {"simulation.horizon=1.5", "simulation.envelope.max_tilt_deg=16",
+                                    "simulation.envelope.max_body_rate=0.8"});
+  const std::vector<ControllerSpec> specs = Spread(rc.controller, {"Lambda", "Gamma1", "K_D"},
+                                                   {{1.5, 1.3, 1.2},
+                                                    {20.0, 20.0, 0.2},
+                                                    {4.0, 2.0, 1.5},
+                                                    {0.2, 0.05, 20.0},
+                                                    {8.0, 4.8, 1.8},
+                                                    {20.0, 0.05, 0.2},
+                                                    {2.5, 1.0, 3.0},
+                                                    {12.0, 20.0, 0.3},
+                                                    {1.0, 0.5, 0.8},
+                                                    {6.0, 3.0, 2.0},
+                                                    {15.0, 15.0, 15.0}});
   const int diverged = ExpectLanesMatchScalar(rc.scenario, specs);
   std::cout << diverged << " of " << specs.size() << " ROAC runs diverged\n";
   EXPECT_GE(diverged, 2) << "the wild gains are meant to leave the envelope";
@@ -192,19 +206,23 @@ TEST(Lanes, RoacLanesEqualTheScalarPathIncludingLanesThatDivergeEarly) {
 }
 
 TEST(Lanes, RoacLanesEqualTheScalarPathOnTheDesignModelWithNoiseAndDelay) {
-  const cli::RunConfig rc = Config("roac_setpoint.yaml", {"simulation.horizon=0.6", "plant.model=design",
-                                                     "measurement.attitude_std_deg=0.1", "measurement.delay_steps=2"});
-  ExpectLanesMatchScalar(rc.scenario, Spread(rc.controller, {"Lambda", "K_D"},
-                                             {{1.5, 1.2}, {3.0, 2.0}, {0.5, 0.8}, {20.0, 0.2}, {5.0, 5.0}}));
+  const cli::RunConfig rc = Config(
+      "roac_setpoint.yaml", {"simulation.horizon=0.6", "plant.model=design",
+                             "measurement.attitude_std_deg=0.1", "measurement.delay_steps=2"});
+  ExpectLanesMatchScalar(rc.scenario,
+                         Spread(rc.controller, {"Lambda", "K_D"},
+                                {{1.5, 1.2}, {3.0, 2.0}, {0.5, 0.8}, {20.0, 0.2}, {5.0, 5.0}}));
 }
 
 TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) {
   const cli::RunConfig rigid = Config("gac_tune.yaml", {"simulation.horizon=2.0"});
-  const std::vector<std::vector<double>> gains = {{0.4, 0.296, 1.0}, {5.0, 0.05, 0.01}, {0.05, 5.0, 2.0},
-                                                  {1.0, 1.0, 0.5},   {3.0, 0.1, 1.5},   {0.2, 0.2, 0.2}};
+  const std::vector<std::vector<double>> gains = {{0.4, 0.296, 1.0}, {5.0, 0.05, 0.01},
+                                                  {0.05, 5.0, 2.0},  {1.0, 1.0, 0.5},
+                                                  {3.0, 0.1, 1.5},   {0.2, 0.2, 0.2}};
   ExpectLanesMatchScalar(rigid.scenario, Spread(rigid.controller, {"k_R", "k_Omega", "c"}, gains));
-  const cli::RunConfig full = Config("gac_tune.yaml", {"simulation.horizon=1.0", "plant.model=full",
-                                                  "simulation.envelope.max_tilt_deg=85", "disturbance.kind=acceleration"});
+  const cli::RunConfig full = Config(
+      "gac_tune.yaml", {"simulation.horizon=1.0", "plant.model=full",
+                        "simulation.envelope.max_tilt_deg=85", "disturbance.kind=acceleration"});
   ExpectLanesMatchScalar(full.scenario, Spread(full.controller, {"k_R", "k_Omega", "c"}, gains));
 }
 
@@ -224,11 +242,15 @@ TEST(Lanes, RecordingATrajectoryChangesNoResultForGacOrRoac) {
 }
 
 TEST(Lanes, BaselineLanesEqualTheScalarPathInSampledModeIncludingDivergence) {
-  const cli::RunConfig rc = Config("baseline_tune.yaml", {"simulation.horizon=1.0", "simulation.control.mode=sampled"});
+  const cli::RunConfig rc =
+      Config("baseline_tune.yaml", {"simulation.horizon=1.0", "simulation.control.mode=sampled"});
   const int diverged = ExpectLanesMatchScalar(
       rc.scenario, Spread(rc.controller, {"kp_z", "kd_z", "kp_attitude", "kd_attitude"},
-                          {{4.0, 3.6, 16.0, 7.2}, {40.0, 0.1, 400.0, 0.05}, {1.0, 1.0, 4.0, 3.0},
-                           {9.0, 5.0, 36.0, 12.0}, {100.0, 0.01, 900.0, 0.01}}));
+                          {{4.0, 3.6, 16.0, 7.2},
+                           {40.0, 0.1, 400.0, 0.05},
+                           {1.0, 1.0, 4.0, 3.0},
+                           {9.0, 5.0, 36.0, 12.0},
+                           {100.0, 0.01, 900.0, 0.01}}));
   EXPECT_GE(diverged, 1);
 }
 
@@ -238,7 +260,8 @@ TEST(Lanes, CostEvaluatorIsBitIdenticalForAnyLaneWidthAndThreadCount) {
   sampling.samples = 2;
   sampling.seed = 5;
   sampling.mass_factor = {Distribution::Kind::kUniform, 0.9, 1.1};
-  CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, sampling, rc.cost, rc.aggregation);
+  CostEvaluator evaluator =
+      CostEvaluator::FromSampling(rc.scenario, sampling, rc.cost, rc.aggregation);
   std::vector<ControllerSpec> specs;
   for (int i = 0; i < 11; ++i) {  // 11: a partial pack at every width
     ControllerSpec s = rc.controller;
@@ -278,7 +301,9 @@ TEST(Lanes, AnUnsupportedWidthIsRejectedWithTheSupportedOnes) {
     evaluator.set_lanes(3);
     FAIL() << "lanes = 3 accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("Invalid lanes = 3: this build supports 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Invalid lanes = 3: this build supports 1"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,10 +1,9 @@
-#include "core/quadrotor_plant.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "core/baseline_controller.h"
+#include "core/quadrotor_plant.h"
 #include "core/rigid_body_plant.h"
 #include "core/simulator.h"
 #include "tests/core/test_controllers.h"
@@ -45,8 +44,8 @@ TEST(QuadrotorPlant, TorqueFreeRigidBodyConservesEnergyAndAngularMomentum) {
   const Eigen::Vector3d inertia(p.Ixx, p.Iyy, p.Izz);
   auto energy_and_momentum = [&](const std::vector<double>& row, const Trajectory& tr) {
     const Eigen::Vector3d w(row[tr.Column("p")], row[tr.Column("q")], row[tr.Column("r")]);
-    const Mat3<double> rot = RotationFromEuler(row[tr.Column("phi")], row[tr.Column("theta")],
-                                               row[tr.Column("psi")]);
+    const Mat3<double> rot =
+        RotationFromEuler(row[tr.Column("phi")], row[tr.Column("theta")], row[tr.Column("psi")]);
     const Eigen::Vector3d jw = inertia.cwiseProduct(w);
     return std::make_pair(0.5 * w.dot(jw), Eigen::Vector3d(ToEigen(rot) * jw));
   };
@@ -76,12 +75,14 @@ TEST(QuadrotorPlant, UnwrappedYawIsTheMeasuredYawBitForBit) {
     const Mat3<double> r = RotationFromEuler(angle(rng), 0.5 * angle(rng), angle(rng));
     for (int k = 0; k < 9; ++k) x[QuadrotorPlant::kRotation + k] = r.m[k];
     const double psi_previous = turns(rng);
-    EXPECT_EQ(plant.UnwrappedYaw(x.data(), psi_previous), plant.Measure(x.data(), psi_previous, held).euler.z)
+    EXPECT_EQ(plant.UnwrappedYaw(x.data(), psi_previous),
+              plant.Measure(x.data(), psi_previous, held).euler.z)
         << "trial " << trial;
     // The attitude-only plant (GAC's) holds R at another offset.
     std::array<double, RigidBodyPlant::kStateSize> xr{};
     for (int k = 0; k < 9; ++k) xr[RigidBodyPlant::kRotation + k] = r.m[k];
-    EXPECT_EQ(rigid.UnwrappedYaw(xr.data(), psi_previous), rigid.Measure(xr.data(), psi_previous, held).euler.z)
+    EXPECT_EQ(rigid.UnwrappedYaw(xr.data(), psi_previous),
+              rigid.Measure(xr.data(), psi_previous, held).euler.z)
         << "trial " << trial;
   }
 }
@@ -134,8 +135,10 @@ TEST(QuadrotorPlant, GyroscopicTorqueMatchesModelMd) {
   const double omega_r = 300.0 - 200.0 + 300.0 - 200.0;  // s = [+1 -1 +1 -1]
   const double q = -0.7, pr = 0.5;
   // Omega x J Omega vanishes here only if r = 0 and Ixx = Iyy: both hold.
-  EXPECT_NEAR(xdot[QuadrotorPlant::kBodyRates + 0] * p.Ixx, act.applied[1] - p.Jr * omega_r * q, 1e-15);
-  EXPECT_NEAR(xdot[QuadrotorPlant::kBodyRates + 1] * p.Iyy, act.applied[2] + p.Jr * omega_r * pr, 1e-15);
+  EXPECT_NEAR(xdot[QuadrotorPlant::kBodyRates + 0] * p.Ixx, act.applied[1] - p.Jr * omega_r * q,
+              1e-15);
+  EXPECT_NEAR(xdot[QuadrotorPlant::kBodyRates + 1] * p.Iyy, act.applied[2] + p.Jr * omega_r * pr,
+              1e-15);
 }
 
 TEST(QuadrotorPlant, ParameterScheduleChangesMassAtTheStatedTime) {
@@ -160,7 +163,8 @@ TEST(QuadrotorPlant, AccelerationDisturbanceEntersAsMassTimesAcceleration) {
   d.channels[0] = Signal::Constant(0.5);  // m/s^2 upwards
   const QuadrotorPlant plant(p, {}, d);
   const ConstantWrenchController hover({p.mass * p.g, 0.0, 0.0, 0.0});
-  const SimulationResult r = Simulate(plant, hover, ZeroReferences(), InitialCondition{}, Options(2.0, 1e-3));
+  const SimulationResult r =
+      Simulate(plant, hover, ZeroReferences(), InitialCondition{}, Options(2.0, 1e-3));
   EXPECT_NEAR(r.final_state[2], 0.5 * 0.5 * 4.0, 1e-9);
 }
 

@@ -99,7 +99,8 @@ struct NdoRun {
 NdoRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {}) {
   NdoRun run{LoadRunConfig(ConfigPath(name), overrides), {}, {}};
   cli::StepStatistics stats = cli::MetricsStatistics(run.rc);
-  run.result = SimulateScenario(run.rc.scenario, run.rc.controller, run.rc.scenario.simulation, &stats);
+  run.result =
+      SimulateScenario(run.rc.scenario, run.rc.controller, run.rc.scenario.simulation, &stats);
   run.metrics = cli::RoacMetrics(run.rc, std::get<RoacSpec>(run.rc.controller), run.result, stats);
   return run;
 }

@@ -76,7 +76,8 @@ TEST(VehicleParams, ValidateNamesTheField) {
     p.Validate();
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("VehicleParams::mass = -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("VehicleParams::mass = -1"), std::string::npos)
+        << e.what();
   }
 }
 

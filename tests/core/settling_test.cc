@@ -1,8 +1,8 @@
-#include "core/response.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "core/response.h"
 
 namespace quadtune {
 namespace {
@@ -31,7 +31,8 @@ TEST(SettlingTracker, UnderdampedResponseReportsOvershootAndLastExit) {
                        (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
   }
   // Overshoot of a second-order system: exp(-pi zeta / sqrt(1 - zeta^2)).
-  EXPECT_NEAR(r.overshoot_percent(), 100.0 * std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)), 1e-4);
+  EXPECT_NEAR(r.overshoot_percent(), 100.0 * std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)),
+              1e-4);
   EXPECT_TRUE(r.settling().settled());
   // The classical estimate 4 / (zeta wn) bounds it from above.
   EXPECT_LT(r.settling().settling_time(), 4.0 / (zeta * wn) + 0.5);
@@ -48,8 +49,8 @@ TEST(SettlingTracker, AbsoluteFloorGivesABandForZeroSteps) {
   // Regulated to zero from zero: 2 % of a zero step is no band; the floor is.
   ResponseTracker r(0.0, SettlingBand{0.02, 0.01});
   r.Add(0.0, 0.0);
-  r.Add(1.0, 0.02);   // outside the 0.01 floor
-  r.Add(2.0, 0.0);    // back inside: crossing of +0.01 at t = 1.5
+  r.Add(1.0, 0.02);  // outside the 0.01 floor
+  r.Add(2.0, 0.0);   // back inside: crossing of +0.01 at t = 1.5
   EXPECT_TRUE(r.settling().settled());
   EXPECT_NEAR(r.settling().settling_time(), 1.5, 1e-12);
 }

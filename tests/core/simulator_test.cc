@@ -40,8 +40,8 @@ double MaxRelativeDifference(const std::vector<double>& a, const std::vector<dou
   return diff / scale;
 }
 
-SimulationResult RunScenario(const SmoothScenario& s, IntegratorKind kind, double dt, double horizon,
-                             double cvode_rtol = 1e-10) {
+SimulationResult RunScenario(const SmoothScenario& s, IntegratorKind kind, double dt,
+                             double horizon, double cvode_rtol = 1e-10) {
   const QuadrotorPlant plant(s.params, {}, {});
   const BaselineController<double> controller(s.params, BaselineGains{});
   SimulationOptions o;
@@ -70,7 +70,8 @@ TEST(Simulator, Rk4ErrorShrinksSixteenfoldWhenTheStepHalves) {
   const std::vector<double> truth =
       PlantState(RunScenario(s, IntegratorKind::kCvode, 0.01, horizon, 1e-12));
   auto error = [&](double dt) {
-    return MaxRelativeDifference(PlantState(RunScenario(s, IntegratorKind::kRk4, dt, horizon)), truth);
+    return MaxRelativeDifference(PlantState(RunScenario(s, IntegratorKind::kRk4, dt, horizon)),
+                                 truth);
   };
   const double e1 = error(0.04), e2 = error(0.02), e3 = error(0.01);
   // Fourth order: each halving divides the error by 2^4 = 16; allow 12..20
@@ -148,13 +149,15 @@ TEST(Simulator, AnExceptionInsideCvodesRightHandSidePropagatesWithItsMessage) {
   const SmoothScenario s;
   const QuadrotorPlant plant(s.params, {}, {});
   const testing::ThrowingController<BaselineController<double>> controller(
-      BaselineController<double>(s.params, BaselineGains{}), 0.05, "controller failed at its gain table");
+      BaselineController<double>(s.params, BaselineGains{}), 0.05,
+      "controller failed at its gain table");
   SimulationOptions o;
   o.horizon = 0.2;
   for (const IntegratorKind kind : {IntegratorKind::kCvode, IntegratorKind::kRk4}) {
     SCOPED_TRACE(ToString(kind));
     o.integrator = kind;
-    EXPECT_THROW_MESSAGE(Simulate(plant, controller, s.refs, s.ic, o), "controller failed at its gain table");
+    EXPECT_THROW_MESSAGE(Simulate(plant, controller, s.refs, s.ic, o),
+                         "controller failed at its gain table");
   }
 }
 

@@ -20,8 +20,8 @@ Vec3<double> RandomUnit(std::mt19937_64& rng) {
 
 // Angles from tiny to just below pi, where Log switches branches.
 std::vector<double> TestAngles() {
-  return {0.0, 1e-12, 1e-8, 1e-5, 9.9e-5, 1.01e-4, 1e-3, 0.1, 1.0, 2.0, 2.9, 3.0, 3.1,
-          M_PI - 1e-4, M_PI - 1e-6};
+  return {0.0, 1e-12, 1e-8, 1e-5, 9.9e-5, 1.01e-4,     1e-3,       0.1,
+          1.0, 2.0,   2.9,  3.0,  3.1,    M_PI - 1e-4, M_PI - 1e-6};
 }
 
 TEST(So3, VeeInvertsHat) {
@@ -45,7 +45,8 @@ TEST(So3, ExpIsARotationAndMatchesEigenAngleAxis) {
       // Independent truth: Eigen's AngleAxis.
       const Eigen::Matrix3d expected = Eigen::AngleAxisd(angle, ToEigen(axis)).toRotationMatrix();
       EXPECT_TRUE(CompareMatrices(ToEigen(r), expected, 1e-15, 0.0)) << "angle " << angle;
-      EXPECT_TRUE(CompareMatrices(ToEigen(r.Transpose() * r), Eigen::Matrix3d::Identity(), 4e-15));  // a few ulps of 1
+      EXPECT_TRUE(CompareMatrices(ToEigen(r.Transpose() * r), Eigen::Matrix3d::Identity(),
+                                  4e-15));  // a few ulps of 1
     }
   }
 }
@@ -111,7 +112,8 @@ TEST(So3, ReorthonormalizeRestoresOrthogonality) {
   Mat3<double> r = Exp(Vec3<double>{0.3, -0.2, 1.0});
   r(0, 1) += 1e-6;  // a drift far larger than one RK4 step makes
   const Mat3<double> q = Reorthonormalize(Reorthonormalize(r));
-  EXPECT_TRUE(CompareMatrices(ToEigen(q.Transpose() * q), Eigen::Matrix3d::Identity(), 4e-15));  // a few ulps of 1
+  EXPECT_TRUE(CompareMatrices(ToEigen(q.Transpose() * q), Eigen::Matrix3d::Identity(),
+                              4e-15));  // a few ulps of 1
 }
 
 TEST(Scalar, WrapToPiKeepsAnglesInRange) {

@@ -2,13 +2,13 @@
 // wrench, so that the closed loop reduces to a known open-loop motion.
 #pragma once
 
-#include "core/controller.h"
-#include "core/rotors.h"
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "core/controller.h"
+#include "core/rotors.h"
 
 namespace quadtune::testing {
 
@@ -23,12 +23,15 @@ class ConstantWrenchController {
   };
   explicit ConstantWrenchController(const Wrench<double>& u) : u_(u) {}
   void SetInitialState(double*) const {}
-  Evaluation Evaluate(double, const Measurement<double>&, const ReferenceSample&, const double*) const {
+  Evaluation Evaluate(double, const Measurement<double>&, const ReferenceSample&,
+                      const double*) const {
     return {u_};
   }
   void Derivative(double, const Measurement<double>&, const ReferenceSample&, const double*,
                   const Evaluation&, const Actuation<double>&, double*) const {}
-  std::array<double, 4> Outputs(const Measurement<double>& y) const { return AltitudeAttitudeOutputs(y); }
+  std::array<double, 4> Outputs(const Measurement<double>& y) const {
+    return AltitudeAttitudeOutputs(y);
+  }
   std::array<double, 4> OutputReferences(const ReferenceSample& r) const {
     return AltitudeAttitudeReferences(r);
   }
@@ -60,19 +63,22 @@ class SinusoidalTorqueController {
   SinusoidalTorqueController(double thrust, double amplitude, double frequency)
       : thrust_(thrust), amplitude_(amplitude), frequency_(frequency) {}
   void SetInitialState(double*) const {}
-  Evaluation Evaluate(double t, const Measurement<double>& y, const ReferenceSample&, const double*) const {
+  Evaluation Evaluate(double t, const Measurement<double>& y, const ReferenceSample&,
+                      const double*) const {
     return {{thrust_, amplitude_ * std::sin(frequency_ * t), 0.0, 0.0}, y.euler.x};
   }
   void Derivative(double, const Measurement<double>&, const ReferenceSample&, const double*,
                   const Evaluation&, const Actuation<double>&, double*) const {}
-  std::array<double, 4> Outputs(const Measurement<double>& y) const { return AltitudeAttitudeOutputs(y); }
+  std::array<double, 4> Outputs(const Measurement<double>& y) const {
+    return AltitudeAttitudeOutputs(y);
+  }
   std::array<double, 4> OutputReferences(const ReferenceSample& r) const {
     return AltitudeAttitudeReferences(r);
   }
   std::vector<std::string> OutputNames() const { return AltitudeAttitudeOutputNames(); }
   std::vector<std::string> ColumnNames() const { return {"measured_phi"}; }
-  void Columns(const Measurement<double>&, const ReferenceSample&, const double*, const Evaluation& ev,
-               std::vector<double>* out) const {
+  void Columns(const Measurement<double>&, const ReferenceSample&, const double*,
+               const Evaluation& ev, std::vector<double>* out) const {
     out->push_back(ev.measured_phi);
   }
 

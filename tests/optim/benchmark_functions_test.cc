@@ -12,9 +12,9 @@ namespace {
 
 TEST(BenchmarkFunctions, VanishAtTheirOptima) {
   const Eigen::Vector3d shift(0.3, -1.2, 2.0);
-  for (BenchmarkFunction f : {BenchmarkFunction::kSphere, BenchmarkFunction::kRosenbrock,
-                              BenchmarkFunction::kRastrigin, BenchmarkFunction::kAckley,
-                              BenchmarkFunction::kGriewank}) {
+  for (BenchmarkFunction f :
+       {BenchmarkFunction::kSphere, BenchmarkFunction::kRosenbrock, BenchmarkFunction::kRastrigin,
+        BenchmarkFunction::kAckley, BenchmarkFunction::kGriewank}) {
     const BenchmarkProblem p(f, 3, shift);
     // Ackley's 20 + e - 20 - e leaves a rounding residue of a few ulps of 20.
     EXPECT_NEAR(p.Evaluate(p.Optimum()).cost, 0.0, 1e-14) << ToString(f);
@@ -48,10 +48,12 @@ TEST(BenchmarkProblem, ShiftsTheOptimumButNotTheBox) {
 TEST(BenchmarkProblem, RejectsBadDimensionsAndShifts) {
   OPTIM_EXPECT_THROW_MESSAGE(BenchmarkProblem(BenchmarkFunction::kRosenbrock, 1),
                              "dimension = 1 for rosenbrock: must be >= 2");
-  OPTIM_EXPECT_THROW_MESSAGE(BenchmarkProblem(BenchmarkFunction::kSphere, 2, Eigen::Vector3d(0, 0, 0)),
-                             "shift: 3 entries for dimension 2");
-  OPTIM_EXPECT_THROW_MESSAGE(BenchmarkProblem(BenchmarkFunction::kSphere, 1, Eigen::VectorXd::Constant(1, 9.0)),
-                             "optimum 9 leaves the box");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      BenchmarkProblem(BenchmarkFunction::kSphere, 2, Eigen::Vector3d(0, 0, 0)),
+      "shift: 3 entries for dimension 2");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      BenchmarkProblem(BenchmarkFunction::kSphere, 1, Eigen::VectorXd::Constant(1, 9.0)),
+      "optimum 9 leaves the box");
 }
 
 }  // namespace

@@ -48,14 +48,16 @@ TEST(Ipopt, EvaluatesEachGradientAsOneBatchOfTwoNPoints) {
   class Recorder : public FunctionProblem {
    public:
     explicit Recorder(std::vector<size_t>* sizes)
-        : FunctionProblem(Eigen::VectorXd::Constant(3, -2.0), Eigen::VectorXd::Constant(3, 2.0),
-                          [](const Eigen::VectorXd& x) { return (x.array() - 0.5).square().sum(); }),
+        : FunctionProblem(
+              Eigen::VectorXd::Constant(3, -2.0), Eigen::VectorXd::Constant(3, 2.0),
+              [](const Eigen::VectorXd& x) { return (x.array() - 0.5).square().sum(); }),
           sizes_(sizes) {}
     void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<Evaluation> out,
                        const EvaluateOptions& o) const override {
       sizes_->push_back(xs.size());
       FunctionProblem::EvaluateBatch(xs, out, o);
     }
+
    private:
     std::vector<size_t>* sizes_;
   } recorder(&batch_sizes);
@@ -99,10 +101,12 @@ TEST(Ipopt, MultiStartFindsTheDeeperOfTwoWells) {
   const auto f = [](const Eigen::VectorXd& x) {
     return (x[0] * x[0] - 4.0) * (x[0] * x[0] - 4.0) + x[0];
   };
-  const FunctionProblem wells(Eigen::VectorXd::Constant(1, -4.0), Eigen::VectorXd::Constant(1, 4.0), f);
+  const FunctionProblem wells(Eigen::VectorXd::Constant(1, -4.0), Eigen::VectorXd::Constant(1, 4.0),
+                              f);
   // Truth by a fine grid (spacing 1e-5: the minimum value is within 1e-9).
   double truth = INFINITY;
-  for (double x = -4.0; x <= 4.0; x += 1e-5) truth = std::min(truth, f(Eigen::VectorXd::Constant(1, x)));
+  for (double x = -4.0; x <= 4.0; x += 1e-5)
+    truth = std::min(truth, f(Eigen::VectorXd::Constant(1, x)));
   RunOptions run = Budget(3, 2000);
   run.initial_points = {Eigen::VectorXd::Constant(1, 2.0)};  // at the bottom of the shallow well
   const Result one = MinimizeIpopt(wells, run, IpoptOptions{});

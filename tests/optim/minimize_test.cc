@@ -116,7 +116,8 @@ TEST(Minimize, ValidatesTheChosenOptimizersOptions) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
   OptimizerOptions o = Options("pso", 1, 100);
   o.pso.swarm_size = 0;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid PsoOptions::swarm_size = 0: must be > 0");
+  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o),
+                             "Invalid PsoOptions::swarm_size = 0: must be > 0");
   o = Options("random", 1, 100);
   o.random.batch_size = -1;
   OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RandomSearchOptions::batch_size = -1");
@@ -124,7 +125,8 @@ TEST(Minimize, ValidatesTheChosenOptimizersOptions) {
   o.ipopt.starts = 0;
   OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid IpoptOptions::starts = 0");
   o = Options("pso", 1, 0);
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::max_evaluations = 0: must be > 0");
+  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o),
+                             "Invalid RunOptions::max_evaluations = 0: must be > 0");
   o = Options("pso", 1, 100);
   o.threads = 0;
   OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::threads = 0: must be >= 1");

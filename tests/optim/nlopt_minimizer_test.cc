@@ -109,8 +109,9 @@ TEST(Nlopt, ExceptionInTheObjectivePropagatesCleanly) {
 
 TEST(Nlopt, RejectsInvalidOptionsNamingThem) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), Algorithm("LN_COBYLAA")),
-                             "Invalid NloptOptions::algorithm = 'LN_COBYLAA': must be one of .*LN_COBYLA");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      MinimizeNlopt(sphere, Budget(1, 100), Algorithm("LN_COBYLAA")),
+      "Invalid NloptOptions::algorithm = 'LN_COBYLAA': must be one of .*LN_COBYLA");
   OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), Algorithm("LD_LBFGS")),
                              "algorithm = 'LD_LBFGS'");
   NloptOptions local = Algorithm("G_MLSL_LDS");

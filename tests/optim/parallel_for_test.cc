@@ -53,7 +53,8 @@ TEST(ThreadPool, RethrowsAWorkersExceptionOnTheCaller) {
   ThreadPool pool(2);
   OPTIM_EXPECT_THROW_MESSAGE(pool.ParallelFor(100,
                                               [](int64_t i) {
-                                                if (i == 63) throw std::runtime_error("index 63 failed");
+                                                if (i == 63)
+                                                  throw std::runtime_error("index 63 failed");
                                               }),
                              "index 63 failed");
   // The pool is still usable afterwards.
@@ -65,9 +66,8 @@ TEST(ThreadPool, RethrowsAWorkersExceptionOnTheCaller) {
 TEST(ThreadPool, NestedCallsRunInlineInsteadOfDeadlocking) {
   ThreadPool pool(2);
   std::vector<int> out(16, 0);
-  pool.ParallelFor(4, [&](int64_t i) {
-    pool.ParallelFor(4, [&](int64_t j) { out[4 * i + j] = 1; });
-  });
+  pool.ParallelFor(4,
+                   [&](int64_t i) { pool.ParallelFor(4, [&](int64_t j) { out[4 * i + j] = 1; }); });
   EXPECT_EQ(out, std::vector<int>(16, 1));
 }
 

@@ -155,27 +155,26 @@ PsoOptions Variant(auto edit) {
 
 INSTANTIATE_TEST_SUITE_P(
     Variants, PsoVariant,
-    ::testing::Values(
-        VariantCase{"ConstrictionGlobalReflect", PsoOptions{}},
-        VariantCase{"InertiaDecreasing", Variant([](PsoOptions& o) {
-                      o.velocity_rule = PsoOptions::VelocityRule::kInertia;
-                      o.cognitive = o.social = 1.49445;
-                    })},
-        VariantCase{"InertiaConstant", Variant([](PsoOptions& o) {
-                      o.velocity_rule = PsoOptions::VelocityRule::kInertia;
-                      o.inertia_start = o.inertia_end = 0.7298;
-                      o.cognitive = o.social = 1.49618;
-                    })},
-        VariantCase{"RingTopology", Variant([](PsoOptions& o) {
-                      o.topology = PsoOptions::Topology::kRing;
-                      o.ring_neighbours = 2;
-                    })},
-        VariantCase{"Absorbing", Variant([](PsoOptions& o) {
-                      o.boundary = PsoOptions::Boundary::kAbsorb;
-                    })},
-        VariantCase{"UniformInitialisation", Variant([](PsoOptions& o) {
-                      o.initialization = PsoOptions::Initialization::kUniform;
-                    })}),
+    ::testing::Values(VariantCase{"ConstrictionGlobalReflect", PsoOptions{}},
+                      VariantCase{"InertiaDecreasing", Variant([](PsoOptions& o) {
+                                    o.velocity_rule = PsoOptions::VelocityRule::kInertia;
+                                    o.cognitive = o.social = 1.49445;
+                                  })},
+                      VariantCase{"InertiaConstant", Variant([](PsoOptions& o) {
+                                    o.velocity_rule = PsoOptions::VelocityRule::kInertia;
+                                    o.inertia_start = o.inertia_end = 0.7298;
+                                    o.cognitive = o.social = 1.49618;
+                                  })},
+                      VariantCase{"RingTopology", Variant([](PsoOptions& o) {
+                                    o.topology = PsoOptions::Topology::kRing;
+                                    o.ring_neighbours = 2;
+                                  })},
+                      VariantCase{"Absorbing", Variant([](PsoOptions& o) {
+                                    o.boundary = PsoOptions::Boundary::kAbsorb;
+                                  })},
+                      VariantCase{"UniformInitialisation", Variant([](PsoOptions& o) {
+                                    o.initialization = PsoOptions::Initialization::kUniform;
+                                  })}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Pso, LatinHypercubePutsOneParticlePerStratumInEveryDimension) {
@@ -193,6 +192,7 @@ TEST(Pso, LatinHypercubePutsOneParticlePerStratumInEveryDimension) {
       if (first_->empty()) first_->assign(xs.begin(), xs.end());
       FunctionProblem::EvaluateBatch(xs, out, o);
     }
+
    private:
     std::vector<Eigen::VectorXd>* first_;
   } recorder(&first);
@@ -267,8 +267,9 @@ TEST(Pso, RejectsInvalidOptionsNamingTheField) {
     edit(o);
     return o;
   };
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.swarm_size = 0; })),
-                       "Invalid PsoOptions::swarm_size = 0: must be > 0");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.swarm_size = 0; })),
+      "Invalid PsoOptions::swarm_size = 0: must be > 0");
   OPTIM_EXPECT_THROW_MESSAGE(
       MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.cognitive = o.social = 1.5; })),
       "PsoOptions::cognitive \\+ social = 3: must be > 4");
@@ -276,29 +277,32 @@ TEST(Pso, RejectsInvalidOptionsNamingTheField) {
       MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.max_velocity_fraction = 0; })),
       "PsoOptions::max_velocity_fraction = 0");
   OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) {
-                         o.topology = PsoOptions::Topology::kRing;
-                         o.ring_neighbours = 0;
-                       })),
-                       "PsoOptions::ring_neighbours = 0");
+                                           o.topology = PsoOptions::Topology::kRing;
+                                           o.ring_neighbours = 0;
+                                         })),
+                             "PsoOptions::ring_neighbours = 0");
   OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) {
-                         o.velocity_rule = PsoOptions::VelocityRule::kInertia;
-                         o.inertia_start = 1.2;
-                       })),
-                       "PsoOptions::inertia_start = 1.2");
+                                           o.velocity_rule = PsoOptions::VelocityRule::kInertia;
+                                           o.inertia_start = 1.2;
+                                         })),
+                             "PsoOptions::inertia_start = 1.2");
   OPTIM_EXPECT_THROW_MESSAGE(
       MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.checkpoint_every = 5; })),
       "PsoOptions::checkpoint_callback");
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 10), PsoOptions{}),
-                       "RunOptions::max_evaluations = 10: must be >= PsoOptions::swarm_size = 40");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      MinimizePso(sphere, Budget(1, 10), PsoOptions{}),
+      "RunOptions::max_evaluations = 10: must be >= PsoOptions::swarm_size = 40");
   RunOptions unseeded;
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, unseeded, PsoOptions{}), "RunOptions::seed = unset");
+  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, unseeded, PsoOptions{}),
+                             "RunOptions::seed = unset");
   RunOptions outside = Budget(1, 100);
   outside.initial_points = {Eigen::Vector2d(0.0, 9.0)};
   OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, outside, PsoOptions{}),
-                       "initial_points\\[0\\]\\[1\\] = 9: must lie within the bounds");
+                             "initial_points\\[0\\]\\[1\\] = 9: must lie within the bounds");
   PsoOptions bad_state;
   bad_state.resume_from = PsoState{};
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), bad_state), "PsoOptions::resume_from");
+  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), bad_state),
+                             "PsoOptions::resume_from");
 }
 
 }  // namespace

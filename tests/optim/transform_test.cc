@@ -30,8 +30,9 @@ TEST(ParameterTransform, RoundTripsNaturalAndSearchCoordinates) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < 200; ++k) {
-    const Eigen::Vector3d s = t.SearchLower() + (t.SearchUpper() - t.SearchLower()).cwiseProduct(
-                                                    Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    const Eigen::Vector3d s =
+        t.SearchLower() +
+        (t.SearchUpper() - t.SearchLower()).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
     const Eigen::VectorXd x = t.ToNatural(s);
     // pow and log10 are each within an ulp or two: 1e-14 relative is ample.
     EXPECT_TRUE(testing::CompareMatrices(t.ToSearch(x), s, 1e-14, 1e-14));
@@ -47,18 +48,19 @@ TEST(ParameterTransform, RejectsBadBoundsNamingTheIndex) {
       ParameterTransform(Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(2.0, 1.0),
                          {Scale::kLinear, Scale::kLog10}),
       "bounds\\[1\\] lower = 0: a log10 parameter needs lower > 0");
-  OPTIM_EXPECT_THROW_MESSAGE(ParameterTransform(Eigen::Vector2d(0.0, 3.0), Eigen::Vector2d(1.0, 2.0),
-                                                {Scale::kLinear, Scale::kLinear}),
-                             "bounds\\[1\\] = \\[3, 2\\]");
-  OPTIM_EXPECT_THROW_MESSAGE(ParameterTransform(Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 2.0),
-                                                {Scale::kLinear}),
-                             "1 scales but bounds of sizes 2 and 2");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      ParameterTransform(Eigen::Vector2d(0.0, 3.0), Eigen::Vector2d(1.0, 2.0),
+                         {Scale::kLinear, Scale::kLinear}),
+      "bounds\\[1\\] = \\[3, 2\\]");
+  OPTIM_EXPECT_THROW_MESSAGE(
+      ParameterTransform(Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 2.0), {Scale::kLinear}),
+      "1 scales but bounds of sizes 2 and 2");
 }
 
 TEST(TransformedProblem, EvaluatesTheInnerProblemAtNaturalCoordinates) {
   // Cost in natural units: (log10 k - log10 3)^2, minimum at k = 3.
-  const FunctionProblem natural(Eigen::VectorXd::Constant(1, 0.01), Eigen::VectorXd::Constant(1, 100.0),
-                                [](const Eigen::VectorXd& k) {
+  const FunctionProblem natural(Eigen::VectorXd::Constant(1, 0.01),
+                                Eigen::VectorXd::Constant(1, 100.0), [](const Eigen::VectorXd& k) {
                                   const double d = std::log10(k[0] / 3.0);
                                   return d * d;
                                 });

@@ -70,7 +70,8 @@ TEST(CostEvaluator, AggregateMatchesIndependentSimulationsOfEachMember) {
   ASSERT_EQ(agg.members.size(), 4u);
   // Recompute each member directly and the CVaR(0.5) of 4 = mean of the worst 2.
   std::vector<double> js;
-  for (const Scenario& s : evaluator.scenarios()) js.push_back(EvaluateCost(SimulateScenario(s, spec), CostOptions{}).J);
+  for (const Scenario& s : evaluator.scenarios())
+    js.push_back(EvaluateCost(SimulateScenario(s, spec), CostOptions{}).J);
   std::vector<double> sorted = js;
   std::sort(sorted.rbegin(), sorted.rend());
   EXPECT_DOUBLE_EQ(agg.J, 0.5 * (sorted[0] + sorted[1]));

@@ -20,8 +20,8 @@ inline std::string ReadFile(const std::filesystem::path& p) {
 
 // <tmp>/quadtune_<name>_<pid>, removed first if it exists (not created).
 inline std::filesystem::path FreshDir(const std::string& name) {
-  const std::filesystem::path d =
-      std::filesystem::temp_directory_path() / ("quadtune_" + name + "_" + std::to_string(::getpid()));
+  const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                  ("quadtune_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d;
 }

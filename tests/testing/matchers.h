@@ -15,8 +15,8 @@ namespace quadtune::testing {
 // Passes when every |a_ij - b_ij| <= abs_tol + rel_tol * max(|a_ij|, |b_ij|).
 template <typename DerivedA, typename DerivedB>
 ::testing::AssertionResult CompareMatrices(const Eigen::MatrixBase<DerivedA>& a,
-                                           const Eigen::MatrixBase<DerivedB>& b,
-                                           double abs_tol, double rel_tol = 0.0) {
+                                           const Eigen::MatrixBase<DerivedB>& b, double abs_tol,
+                                           double rel_tol = 0.0) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) {
     return ::testing::AssertionFailure() << "size mismatch: " << a.rows() << "x" << a.cols()
                                          << " vs " << b.rows() << "x" << b.cols();
@@ -42,15 +42,15 @@ template <typename DerivedA, typename DerivedB>
 
 // Expects `statement` to throw a std::exception whose what() matches `regex`
 // `pattern` (ECMAScript, searched anywhere in the message).
-#define EXPECT_THROW_MESSAGE(statement, pattern)                                        \
-  do {                                                                                \
-    bool quadtune_thrown = false;                                                     \
-    try {                                                                             \
-      statement;                                                                      \
-    } catch (const std::exception& quadtune_e) {                                      \
-      quadtune_thrown = true;                                                         \
+#define EXPECT_THROW_MESSAGE(statement, pattern)                                          \
+  do {                                                                                    \
+    bool quadtune_thrown = false;                                                         \
+    try {                                                                                 \
+      statement;                                                                          \
+    } catch (const std::exception& quadtune_e) {                                          \
+      quadtune_thrown = true;                                                             \
       EXPECT_TRUE(std::regex_search(std::string(quadtune_e.what()), std::regex(pattern))) \
-          << "message: " << quadtune_e.what() << "\nexpected to match: " << pattern;     \
-    }                                                                                 \
-    EXPECT_TRUE(quadtune_thrown) << #statement " did not throw";                      \
+          << "message: " << quadtune_e.what() << "\nexpected to match: " << pattern;      \
+    }                                                                                     \
+    EXPECT_TRUE(quadtune_thrown) << #statement " did not throw";                          \
   } while (0)
