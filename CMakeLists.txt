@@ -6,7 +6,8 @@ project(quadtune VERSION 0.1.0 LANGUAGES CXX)
 #   quadtune::core      plant, SO(3), integrators, controllers, cost (no optimisers, no files)
 #   quadtune::optim     Minimize interface, PSO, NLopt and Ipopt adapters (no quadrotors)
 #   quadtune::problems  tuning problems tying a scenario and a controller to optim
-#   quadtune            the CLI executable (config loading, writers)
+#   quadtune::config    the config readers: YAML, extends and --set to typed specs
+#   quadtune            the CLI executable (commands, writers, MPI)
 
 option(QUADTUNE_NATIVE "Compile with -march=native (off for portable binaries)" ON)
 option(QUADTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -54,6 +55,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(problems)
+add_subdirectory(config)
 add_subdirectory(cli)
 
 if(QUADTUNE_BUILD_TESTS)

@@ -90,7 +90,7 @@ struct LaneOps<counting::Counted> {
 
 }  // namespace quadtune
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "core/gac_controller.h"
 #include "core/quadrotor_plant.h"
 #include "core/rigid_body_plant.h"
@@ -117,7 +117,7 @@ double FlopsPerStep(const Scenario& scenario, const Plant& plant, const Controll
   return static_cast<double>(counting::g_flops) / static_cast<double>(results[0].steps);
 }
 
-double RoacFlops(const cli::RunConfig& rc) {
+double RoacFlops(const config::RunConfig& rc) {
   const Scenario& s = rc.scenario;
   const RoacSpec& spec = std::get<RoacSpec>(rc.controller);
   RoacOptions o;  // as problems/simulate_roac.cc builds them
@@ -138,7 +138,7 @@ double RoacFlops(const cli::RunConfig& rc) {
   return FlopsPerStep(s, QuadrotorPlant(s.plant, s.schedule, s.disturbance), controller);
 }
 
-double GacFlops(const cli::RunConfig& rc) {
+double GacFlops(const config::RunConfig& rc) {
   const Scenario& s = rc.scenario;
   const GacSpec& spec = std::get<GacSpec>(rc.controller);
   GacSettings settings = spec.settings;
@@ -162,9 +162,9 @@ int main(int argc, char** argv) {
   try {
     const std::vector<std::string> horizon = {"simulation.horizon=1.0"};
     const double roac =
-        quadtune::RoacFlops(quadtune::cli::LoadRunConfig(dir + "/roac_setpoint.yaml", horizon));
+        quadtune::RoacFlops(quadtune::config::LoadRunConfig(dir + "/roac_setpoint.yaml", horizon));
     const double gac =
-        quadtune::GacFlops(quadtune::cli::LoadRunConfig(dir + "/gac_tune.yaml", horizon));
+        quadtune::GacFlops(quadtune::config::LoadRunConfig(dir + "/gac_tune.yaml", horizon));
     std::cout << "{\"roac\": " << roac << ", \"gac\": " << gac << "}\n";
     return 0;
   } catch (const std::exception& e) {

@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "cli/reference_tuning.h"
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "core/simd.h"
 #include "optim/parallel_for.h"
 #include "problems/tuning_problem.h"
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   }
   try {
     const std::vector<std::string> overrides(argv + 2, argv + argc);
-    const quadtune::cli::RunConfig rc = quadtune::cli::LoadRunConfig(argv[1], overrides);
+    const quadtune::config::RunConfig rc = quadtune::config::LoadRunConfig(argv[1], overrides);
     quadtune::CostEvaluator evaluator =
         quadtune::CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
     const quadtune::TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "core/simd.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
@@ -17,18 +17,18 @@
 namespace quadtune {
 namespace {
 
-const cli::RunConfig& Config(const std::string& name) {
-  static std::vector<std::pair<std::string, cli::RunConfig>> cache;
+const config::RunConfig& Config(const std::string& name) {
+  static std::vector<std::pair<std::string, config::RunConfig>> cache;
   for (const auto& [n, rc] : cache)
     if (n == name) return rc;
   // 2 s horizons: long enough for a steady per-step cost, short enough to repeat.
-  cache.emplace_back(name,
-                     cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name,
-                                        {"simulation.horizon=2.0", "simulation.record_every=0"}));
+  cache.emplace_back(
+      name, config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name,
+                                  {"simulation.horizon=2.0", "simulation.record_every=0"}));
   return cache.back().second;
 }
 
-std::vector<ControllerSpec> Specs(const cli::RunConfig& rc, int n) {
+std::vector<ControllerSpec> Specs(const config::RunConfig& rc, int n) {
   std::vector<ControllerSpec> specs;
   for (int i = 0; i < n; ++i) {
     ControllerSpec s = rc.controller;
@@ -41,7 +41,7 @@ std::vector<ControllerSpec> Specs(const cli::RunConfig& rc, int n) {
 
 // range(0) = lanes (1: the scalar path). Reports steps per second per lane.
 void Steps(benchmark::State& state, const char* config) {
-  const cli::RunConfig& rc = Config(config);
+  const config::RunConfig& rc = Config(config);
   const int lanes = static_cast<int>(state.range(0));
   if (!IsSupportedLaneWidth(lanes)) {
     state.SkipWithError("lane width not supported by this build");
@@ -70,7 +70,7 @@ BENCHMARK(GacSteps)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecon
 
 // A 30-particle batch; range(0) = threads. Reports evaluations per second.
 void RoacCostEvaluations(benchmark::State& state) {
-  const cli::RunConfig& rc = Config("roac_setpoint.yaml");
+  const config::RunConfig& rc = Config("roac_setpoint.yaml");
   const CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   const std::vector<ControllerSpec> specs = Specs(rc, 30);

@@ -1,12 +1,11 @@
-# The quadtune executable and the library behind it (config loading,
-# commands, writers), which the CLI tests link.
+# The quadtune executable and the library behind it (commands, writers,
+# MPI), which the CLI tests link.
 add_library(quadtune_cli
   bench_command.cc
   reference_tuning.cc
   robustness.cc
   checkpoint.cc
   compare_command.cc
-  config_tree.cc
   interrupt.cc
   mpi_context.cc
   mpi_batch_problem.cc
@@ -16,21 +15,18 @@ add_library(quadtune_cli
   sha256.cc
   sweep_command.cc
   tune_command.cc
-  tuning_config.cc
-  cost_config.cc
   evaluate_command.cc
-  gac_config.cc
-  roac_config.cc
+  gac_metrics.cc
   metrics_json.cc
+  roac_metrics.cc
   output.cc
-  run_config.cc
   simulate_command.cc
 )
 add_library(quadtune::cli ALIAS quadtune_cli)
 target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(bench_command.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_DEFAULT_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\"")
-target_link_libraries(quadtune_cli PUBLIC quadtune::problems yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json)
 # MPI stays inside mpi_context.cc: only that file sees mpi.h.
 if(QUADTUNE_WITH_MPI)
   target_link_libraries(quadtune_cli PRIVATE MPI::MPI_CXX)

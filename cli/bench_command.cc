@@ -77,7 +77,8 @@ double SecondsPerUnit(double budget_s, F&& run) {
 
 // `n` copies of spec with every tuned gain scaled by a factor in [lo, hi]
 // (seeded), as a swarm would spread them.
-std::vector<ControllerSpec> Swarm(const RunConfig& rc, int n, double lo, double hi, uint64_t seed) {
+std::vector<ControllerSpec> Swarm(const config::RunConfig& rc, int n, double lo, double hi,
+                                  uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(std::log(lo), std::log(hi));
   std::vector<ControllerSpec> specs;
@@ -96,7 +97,7 @@ struct StepTimes {
 
 // ns per RK4 step of one simulation on the scalar path, and per lane of a
 // full batch of `lanes`.
-StepTimes TimeSteps(const RunConfig& rc, int lanes, double budget_s) {
+StepTimes TimeSteps(const config::RunConfig& rc, int lanes, double budget_s) {
   SimulationOptions options = rc.scenario.simulation;
   options.record_every = 0;
   const std::vector<ControllerSpec> specs = Swarm(rc, lanes, 0.98, 1.02, 3);
@@ -152,7 +153,7 @@ bool CaptureChild(const std::function<int(int)>& child, std::string* text) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-TuningFigures ReferenceTuningInChild(const RunConfig& rc, int lanes) {
+TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes) {
   std::string text;
   const bool ok = CaptureChild(
       [&](int fd) {
@@ -193,7 +194,7 @@ double FinalStateError(const SimulationResult& a, const SimulationResult& refere
 
 // RK4 at its configured step against CVODE at the loosest tolerance that is
 // as accurate, both measured against RK4 at a tenth of the step.
-CvodeFigures CompareCvode(const RunConfig& rc, double budget_s) {
+CvodeFigures CompareCvode(const config::RunConfig& rc, double budget_s) {
   const Scenario& s = rc.scenario;
   SimulationOptions rk4 = s.simulation;
   rk4.record_every = 0;
@@ -292,12 +293,12 @@ int RunBench(const BenchArgs& args) {
   std::vector<std::string> tune_overrides = {horizon};
   if (quick)
     tune_overrides.push_back("tuning.max_evaluations=150");  // 30 particles x 5 generations
-  const RunConfig roac = LoadRunConfig(dir + "/roac_setpoint.yaml", tune_overrides);
+  const config::RunConfig roac = config::LoadRunConfig(dir + "/roac_setpoint.yaml", tune_overrides);
   const TuningFigures tuning = ReferenceTuningInChild(roac, lanes);
 
   // 2. ns per step.
   const StepTimes roac_steps = TimeSteps(roac, lanes, budget);
-  const RunConfig gac = LoadRunConfig(dir + "/gac_tune.yaml", {horizon});
+  const config::RunConfig gac = config::LoadRunConfig(dir + "/gac_tune.yaml", {horizon});
   const StepTimes gac_steps = TimeSteps(gac, lanes, budget);
 
   // 3. Cost evaluations per second of a 30-particle batch at 1 and 2 threads.
@@ -322,7 +323,7 @@ int RunBench(const BenchArgs& args) {
   const double evals_per_s[2] = {swarm.size() / best_s[0], swarm.size() / best_s[1]};
 
   // 4. RK4 against CVODE on a smooth loop (the baseline's set point).
-  const RunConfig smooth = LoadRunConfig(
+  const config::RunConfig smooth = config::LoadRunConfig(
       dir + "/baseline_tune.yaml", {quick ? "simulation.horizon=1.0" : "simulation.horizon=5.0"});
   const CvodeFigures cvode = CompareCvode(smooth, budget);
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "optim/pso.h"
 #include "optim/result.h"
 
@@ -70,7 +70,7 @@ int RunBench(const BenchArgs& args);
 // generation, the start inside the bounds, ...), ROAC's projection bounds
 // around every sampled plant and, given `resume_from`, the checkpoint
 // (ValidatePsoState), named `checkpoint_file` in messages. Throws ConfigError.
-void ValidateTuning(const RunConfig& rc, const TuneArgs& args,
+void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
                     const optim::PsoState* resume_from = nullptr,
                     const std::string& checkpoint_file = "checkpoint.json");
 
@@ -85,7 +85,7 @@ struct TuneOutcome {
 };
 // `checkpoint_path` (may be empty) receives PSO checkpoints; `resume_from`
 // continues a run. outcome.interrupted is set when a signal stopped it.
-TuneOutcome RunTuning(const RunConfig& rc, const TuneArgs& args,
+TuneOutcome RunTuning(const config::RunConfig& rc, const TuneArgs& args,
                       const std::filesystem::path& checkpoint_path = {},
                       const std::optional<optim::PsoState>& resume_from = std::nullopt);
 

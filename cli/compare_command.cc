@@ -14,7 +14,7 @@
 #include "cli/evaluate.h"
 #include "cli/interrupt.h"
 #include "cli/output.h"
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
 #include "problems/tuning_problem.h"
@@ -76,23 +76,23 @@ std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::
 // been loaded and checked, so that a refusal leaves nothing behind.
 using PrepareDir = std::function<fs::path()>;
 
-int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs& args,
+int CompareOptimizers(config::ConfigMap& m, const std::string& source, const CompareArgs& args,
                       const PrepareDir& prepare) {
   const std::string base = (fs::path(source).parent_path() / m.String("base", "")).string();
   if (!fs::exists(base)) m.Fail("base", "names a file that does not exist: " + base);
   std::vector<std::string> optimizers;
-  if (const ConfigValue* v = m.Raw("optimizers");
-      v != nullptr && v->kind == ConfigValue::Kind::kSequence) {
-    for (const ConfigValue& o : v->sequence) optimizers.push_back(o.scalar);
+  if (const config::ConfigValue* v = m.Raw("optimizers");
+      v != nullptr && v->kind == config::ConfigValue::Kind::kSequence) {
+    for (const config::ConfigValue& o : v->sequence) optimizers.push_back(o.scalar);
   }
   if (optimizers.empty()) m.Fail("optimizers", "must list at least one optimiser");
-  std::vector<double> seeds = m.Numbers("seeds", {1, 2, 3, 4, 5}, 0, Range::NonNegative());
+  std::vector<double> seeds = m.Numbers("seeds", {1, 2, 3, 4, 5}, 0, config::Range::NonNegative());
   const long budget = m.Integer("max_evaluations", 600, 1);
   const std::string cost_kind = m.Choice("cost_kind", "thesis", {"thesis", "itae"});
-  const double target_relative = m.Number("target_relative", 0.01, Range::NonNegative());
+  const double target_relative = m.Number("target_relative", 0.01, config::Range::NonNegative());
   std::vector<std::string> set;
-  if (const ConfigValue* v = m.Raw("set"); v != nullptr) {
-    for (const ConfigValue& o : v->sequence) set.push_back(o.scalar);
+  if (const config::ConfigValue* v = m.Raw("set"); v != nullptr) {
+    for (const config::ConfigValue& o : v->sequence) set.push_back(o.scalar);
   }
   set.insert(set.end(), args.overrides.begin(), args.overrides.end());
   m.Finish();
@@ -101,10 +101,10 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   TuneArgs targs;
   targs.quiet = args.quiet;
   targs.lanes = args.lanes;
-  std::vector<RunConfig> configs;
+  std::vector<config::RunConfig> configs;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
-      configs.push_back(LoadRunConfig(
+      configs.push_back(config::LoadRunConfig(
           base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
       ValidateTuning(configs.back(), targs);
     }
@@ -116,7 +116,7 @@ int CompareOptimizers(ConfigMap& m, const std::string& source, const CompareArgs
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
       if (InterruptRequested()) break;
-      const RunConfig& rc = configs[next_config++];
+      const config::RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
       const fs::path run_dir =
@@ -312,7 +312,7 @@ std::vector<double> AttitudeErrorDeg(const Trajectory& tr) {
   return out;
 }
 
-ControllerMetrics MeasureController(const RunConfig& rc, long repetitions, const Band& band,
+ControllerMetrics MeasureController(const config::RunConfig& rc, long repetitions, const Band& band,
                                     Trajectory* trajectory) {
   ControllerMetrics m;
   // Settling and overshoot are read off the trajectory, so it is recorded at
@@ -392,15 +392,16 @@ std::string Spread(const std::vector<double>& v, int precision) {
   return s;
 }
 
-int CompareControllers(ConfigMap& m, const std::string& source, const CompareArgs& args,
+int CompareControllers(config::ConfigMap& m, const std::string& source, const CompareArgs& args,
                        const PrepareDir& prepare) {
   const long repetitions = m.Integer("repetitions", 5, 1, 1000);
   Band band;
   {
-    ConfigMap b = m.Map("settling");
-    band.relative = b.Number("relative", 0.02, Range::Positive());
-    band.floor_position = b.Number("floor_position", 0.01, Range::NonNegative());
-    band.floor_angle = b.Number("floor_angle_deg", 0.5, Range::NonNegative()) * M_PI / 180.0;
+    config::ConfigMap b = m.Map("settling");
+    band.relative = b.Number("relative", 0.02, config::Range::Positive());
+    band.floor_position = b.Number("floor_position", 0.01, config::Range::NonNegative());
+    band.floor_angle =
+        b.Number("floor_angle_deg", 0.5, config::Range::NonNegative()) * M_PI / 180.0;
     b.Finish();
   }
   // Tuning first (the fair Table 4.4): every controller with the same
@@ -412,8 +413,8 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   std::string optimizer, cost_kind;
   long swarm = 0;
   {
-    ConfigMap t = m.Map("tune");
-    seeds = t.Numbers("seeds", {1, 2, 3, 4, 5}, 0, Range::NonNegative());
+    config::ConfigMap t = m.Map("tune");
+    seeds = t.Numbers("seeds", {1, 2, 3, 4, 5}, 0, config::Range::NonNegative());
     if (tune && seeds.empty()) t.Fail("seeds", "must list at least one seed");
     budget = t.Integer("max_evaluations", 600, 1);
     optimizer = t.String("optimizer", "pso");
@@ -422,22 +423,22 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     t.Finish();
   }
   std::vector<std::string> set;
-  if (const ConfigValue* v = m.Raw("set"); v != nullptr) {
-    for (const ConfigValue& o : v->sequence) set.push_back(o.scalar);
+  if (const config::ConfigValue* v = m.Raw("set"); v != nullptr) {
+    for (const config::ConfigValue& o : v->sequence) set.push_back(o.scalar);
   }
   set.insert(set.end(), args.overrides.begin(), args.overrides.end());
   struct Entry {
     std::string name, config;
-    RunConfig rc;
+    config::RunConfig rc;
   };
   std::vector<Entry> entries;
-  for (ConfigMap& c : m.MapList("controllers")) {
+  for (config::ConfigMap& c : m.MapList("controllers")) {
     Entry e;
     e.name = c.String("name", "");
     if (e.name.empty()) c.Fail("name", "is required");
     e.config = (fs::path(source).parent_path() / c.String("config", "")).string();
     if (!fs::exists(e.config)) c.Fail("config", "names a file that does not exist: " + e.config);
-    e.rc = LoadRunConfig(e.config, set);
+    e.rc = config::LoadRunConfig(e.config, set);
     if (tune && (!e.rc.tuning.present || e.rc.tuning.gains.empty()))
       c.Fail("config",
              "has no tuning: section with gains, which compare's tune: needs: " + e.config);
@@ -517,10 +518,10 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
   TuneArgs targs;
   targs.quiet = args.quiet;
   targs.lanes = args.lanes;
-  std::vector<std::vector<RunConfig>> tune_configs(entries.size());
+  std::vector<std::vector<config::RunConfig>> tune_configs(entries.size());
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {
-      tune_configs[i].push_back(LoadRunConfig(
+      tune_configs[i].push_back(config::LoadRunConfig(
           entries[i].config,
           TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
       ValidateTuning(tune_configs[i].back(), targs);
@@ -535,7 +536,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
     for (size_t k = 0; k < seeds.size(); ++k) {
       if (InterruptRequested()) break;
       const double seed = seeds[k];
-      const RunConfig& rc = tune_configs[i][k];
+      const config::RunConfig& rc = tune_configs[i][k];
       if (!args.quiet)
         std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
       const TuneOutcome out = RunTuning(rc, targs);
@@ -545,7 +546,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
       WriteFileAtomic(run_dir / "result.json", out.json.dump(2) + "\n");
       WriteFileAtomic(run_dir / "history.csv", out.history_csv);
       WriteFileAtomic(run_dir / "gains.csv", out.gains_csv);
-      RunConfig tuned = rc;
+      config::RunConfig tuned = rc;
       for (int i = 0; i < out.best_natural.size(); ++i)
         SetGain(&tuned.controller, rc.tuning.gains[i].name, out.best_natural[i]);
       per_seed.push_back(MeasureController(tuned, repetitions, band, nullptr));
@@ -560,7 +561,7 @@ int CompareControllers(ConfigMap& m, const std::string& source, const CompareArg
       if (results[k]["best"]["J"].get<double>() < results[best_seed]["best"]["J"].get<double>())
         best_seed = k;
     // The figure's trajectory: the best seed's gains, recorded once more.
-    RunConfig best_rc = e.rc;
+    config::RunConfig best_rc = e.rc;
     for (const auto& [name, v] : results[best_seed]["best"]["gains"].items())
       SetGain(&best_rc.controller, name, v.get<double>());
     Trajectory tr;
@@ -638,11 +639,11 @@ std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& val
 }
 
 int RunCompare(const CompareArgs& args) {
-  ConfigValue tree = LoadConfigFile(args.config);
+  config::ConfigValue tree = config::LoadConfigFile(args.config);
   YAML::Node resolved(YAML::NodeType::Map);
-  ConfigMap root(&tree, "", resolved, Location{args.config, 1, 1});
+  config::ConfigMap root(&tree, "", resolved, config::Location{args.config, 1, 1});
   if (!root.IsMap("compare")) root.Fail("compare", "a compare config needs a compare: section");
-  ConfigMap m = root.Map("compare");
+  config::ConfigMap m = root.Map("compare");
   root.Finish();
   const bool controllers = m.Has("controllers");
   if (controllers == m.Has("optimizers"))
@@ -656,7 +657,7 @@ int RunCompare(const CompareArgs& args) {
   try {
     return controllers ? CompareControllers(m, args.config, args, prepare)
                        : CompareOptimizers(m, args.config, args, prepare);
-  } catch (const ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
+  } catch (const config::ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
     DiscardOutputDir(created);
     throw;
   } catch (const std::invalid_argument&) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 
 namespace quadtune::cli {
 
@@ -36,7 +36,7 @@ void ApplyGainsFile(const std::string& path, ControllerSpec* spec,
 // When the config's scenarios: section samples nothing, a default set is
 // used: mass and inertia x U(0.8, 1.2), disturbance phase U(-pi, pi),
 // initial angles +- U(5 deg); the output says so.
-EvaluateOutcome EvaluateGains(const RunConfig& rc, const EvaluateArgs& args);
+EvaluateOutcome EvaluateGains(const config::RunConfig& rc, const EvaluateArgs& args);
 int RunEvaluate(const EvaluateArgs& args);
 
 }  // namespace quadtune::cli

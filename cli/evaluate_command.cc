@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "cli/commands.h"
-#include "cli/cost_config.h"
 #include "cli/evaluate.h"
 #include "cli/output.h"
-#include "cli/run_config.h"
+#include "config/cost_config.h"
+#include "config/run_config.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
 
@@ -58,48 +58,49 @@ void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::st
   const std::string where = label + " '" + path + "'";
   std::error_code ec;
   if (fs::is_directory(path, ec))
-    throw ConfigError(where + ": is a folder, not a tune result.json");
+    throw config::ConfigError(where + ": is a folder, not a tune result.json");
   std::ifstream in(path);
-  if (!in) throw ConfigError(where + ": cannot read the file");
+  if (!in) throw config::ConfigError(where + ": cannot read the file");
   nlohmann::json r;
   try {
     r = nlohmann::json::parse(in);
   } catch (const std::exception& e) {
-    throw ConfigError(where + ": not JSON (" + e.what() + ")");
+    throw config::ConfigError(where + ": not JSON (" + e.what() + ")");
   }
   // The shape of a tune result.json, checked field by field so that the
   // message names what is missing or mistyped.
   if (!r.is_object())
-    throw ConfigError(where + ": expected a tune result.json (a JSON object), got " +
-                      r.type_name());
-  if (!r.contains("best")) throw ConfigError(where + ": no best (expected a tune result.json)");
+    throw config::ConfigError(where + ": expected a tune result.json (a JSON object), got " +
+                              r.type_name());
+  if (!r.contains("best"))
+    throw config::ConfigError(where + ": no best (expected a tune result.json)");
   if (!r["best"].is_object())
-    throw ConfigError(where + ": best: expected an object, got " + r["best"].type_name());
+    throw config::ConfigError(where + ": best: expected an object, got " + r["best"].type_name());
   if (!r["best"].contains("gains"))
-    throw ConfigError(where + ": no best.gains (expected a tune result.json)");
+    throw config::ConfigError(where + ": no best.gains (expected a tune result.json)");
   const nlohmann::json& gains = r["best"]["gains"];
   if (!gains.is_object() || gains.empty())
-    throw ConfigError(
+    throw config::ConfigError(
         where + ": best.gains: expected an object of gain names and numbers, got " +
         (gains.is_object() ? std::string("an empty object") : std::string(gains.type_name())));
   for (const auto& [name, value] : gains.items()) {
     if (!value.is_number())
-      throw ConfigError(where + ": best.gains." + name + " = " + value.dump().substr(0, 40) +
-                        ": must be a number");
+      throw config::ConfigError(where + ": best.gains." + name + " = " +
+                                value.dump().substr(0, 40) + ": must be a number");
     const double v = value.get<double>();
     if (!std::isfinite(v))
-      throw ConfigError(where + ": best.gains." + name + " = " + FormatDouble(v) +
-                        ": must be finite");
+      throw config::ConfigError(where + ": best.gains." + name + " = " + FormatDouble(v) +
+                                ": must be finite");
     try {
       SetGain(spec, name, v);
     } catch (const std::invalid_argument& e) {
-      throw ConfigError(where + ": best.gains." + name + ": " + e.what());
+      throw config::ConfigError(where + ": best.gains." + name + ": " + e.what());
     }
   }
 }
 
-EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) {
-  RunConfig rc = rc_in;
+EvaluateOutcome EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs& args) {
+  config::RunConfig rc = rc_in;
   if (!args.gains.empty()) ApplyGainsFile(args.gains, &rc.controller);
   ScenarioSampling sampling = rc.sampling;
   sampling.samples = args.samples;
@@ -154,19 +155,20 @@ EvaluateOutcome EvaluateGains(const RunConfig& rc_in, const EvaluateArgs& args) 
 
 int RunEvaluate(const EvaluateArgs& args) {
   if (args.samples < 1)
-    throw ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
+    throw config::ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
   if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
-    throw ConfigError("--cvar-level: must be in [0, 1)");
+    throw config::ConfigError("--cvar-level: must be in [0, 1)");
   if (args.threads && *args.threads < 1)
-    throw ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
-  const RunConfig rc = LoadRunConfig(args.config, args.overrides);
+    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
+  const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
   // The same workload caps as a config's (docs/troubleshooting.md, Limits).
   if (args.threads && *args.threads > rc.limits.max_threads)
-    throw ConfigError("--threads " + std::to_string(*args.threads) + ": " +
-                      RaiseLimitHint("max_threads", rc.limits.max_threads));
-  if (args.samples > kMaxScenarioSamples)
-    throw ConfigError("--samples " + std::to_string(args.samples) + ": must be <= " +
-                      std::to_string(kMaxScenarioSamples) + " (the cap of scenarios.samples)");
+    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": " +
+                              config::RaiseLimitHint("max_threads", rc.limits.max_threads));
+  if (args.samples > config::kMaxScenarioSamples)
+    throw config::ConfigError("--samples " + std::to_string(args.samples) +
+                              ": must be <= " + std::to_string(config::kMaxScenarioSamples) +
+                              " (the cap of scenarios.samples)");
   // Every refusal before the folder exists: the gains file (read again by
   // EvaluateGains, cheaply), and --out itself before the work.
   if (!args.gains.empty()) {

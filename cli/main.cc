@@ -11,11 +11,11 @@
 
 #include "cli/commands.h"
 #include "cli/compare.h"
-#include "cli/config_tree.h"
 #include "cli/evaluate.h"
 #include "cli/mpi_context.h"
 #include "cli/plot.h"
 #include "cli/sweep.h"
+#include "config/config_tree.h"
 
 namespace {
 
@@ -216,7 +216,7 @@ int Main(int argc, char** argv) {
       }
       return RunTune(tune);
     }
-  } catch (const ConfigError& e) {
+  } catch (const quadtune::config::ConfigError& e) {
     std::cerr << Who() << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {

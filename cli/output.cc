@@ -11,7 +11,7 @@
 #include <ctime>
 #include <stdexcept>
 
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 
 namespace quadtune::cli {
 
@@ -42,15 +42,6 @@ void WriteFileAtomic(const fs::path& path, const std::string& content) {
     ::unlink(tmp.c_str());
     throw std::runtime_error("cannot write '" + path.string() + "': rename failed");
   }
-}
-
-std::string FormatDouble(double d) {
-  char buf[40];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, d);
-    if (std::strtod(buf, nullptr) == d) break;
-  }
-  return buf;
 }
 
 std::string TrajectoryCsv(const Trajectory& t) {
@@ -86,7 +77,7 @@ fs::path ResolveOutputDir(const std::string& out, const std::string& command) {
 namespace {
 
 [[noreturn]] void Refuse(const fs::path& dir, const std::string& why) {
-  throw ConfigError("--out '" + dir.string() + "': " + why);
+  throw config::ConfigError("--out '" + dir.string() + "': " + why);
 }
 
 // The topmost of `dir` and its ancestors that does not exist yet (empty when

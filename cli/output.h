@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/format.h"
 #include "core/simulation_options.h"
 
 namespace quadtune::cli {
@@ -13,9 +14,6 @@ namespace quadtune::cli {
 // Writes `content` to `path` atomically (temporary file + fsync + rename).
 // Throws std::runtime_error naming the path on failure.
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
-
-// The shortest decimal text that reads back as the same double.
-std::string FormatDouble(double value);
 
 // CSV with a header row; numbers in FormatDouble form.
 std::string TrajectoryCsv(const Trajectory& trajectory);

@@ -31,9 +31,9 @@
 #include <sstream>
 #include <tuple>
 
-#include "cli/config_tree.h"
 #include "cli/output.h"
 #include "cli/plot.h"
+#include "config/config_tree.h"
 
 namespace quadtune::cli {
 namespace {
@@ -289,7 +289,7 @@ void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* 
 
 int RunPlot(const PlotArgs& args) {
   const fs::path dir = args.dir;
-  if (!fs::is_directory(dir)) throw ConfigError("plot: '" + args.dir + "' is not a folder");
+  if (!fs::is_directory(dir)) throw config::ConfigError("plot: '" + args.dir + "' is not a folder");
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     std::cerr << "quadtune plot: gnuplot is not installed; install the Debian package gnuplot-nox "
                  "(scripts/bootstrap does) and run again\n";

@@ -31,7 +31,7 @@ class TimedProblem : public optim::ForwardingProblem {
 
 }  // namespace
 
-ReferenceTuningFigures RunReferenceTuning(const RunConfig& rc, int lanes) {
+ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes) {
   CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   evaluator.set_lanes(lanes);

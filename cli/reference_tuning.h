@@ -4,7 +4,7 @@
 // bench/pagmo_bench.cc runs the very same function beside pagmo2.
 #pragma once
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 
 namespace quadtune::cli {
 
@@ -18,6 +18,6 @@ struct ReferenceTuningFigures {
 
 // Tunes `rc` with its own optimiser settings (threads 0: every core) on
 // SIMD batches of `lanes`. Throws what Minimize throws.
-ReferenceTuningFigures RunReferenceTuning(const RunConfig& rc, int lanes);
+ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes);
 
 }  // namespace quadtune::cli

@@ -3,10 +3,11 @@
 #include <thread>
 
 #include "cli/commands.h"
-#include "cli/controller_configs.h"
+#include "cli/controller_metrics.h"
 #include "cli/metrics_json.h"
 #include "cli/output.h"
-#include "cli/run_config.h"
+#include "config/controller_configs.h"
+#include "config/run_config.h"
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_scenario.h"
 
@@ -14,7 +15,7 @@ namespace quadtune::cli {
 namespace {
 
 // The cost over the whole scenario set (nominal + sampled variants).
-nlohmann::ordered_json ScenarioSetMetrics(const RunConfig& rc) {
+nlohmann::ordered_json ScenarioSetMetrics(const config::RunConfig& rc) {
   const CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   optim::ThreadPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
@@ -40,7 +41,7 @@ nlohmann::ordered_json ScenarioSetMetrics(const RunConfig& rc) {
   return j;
 }
 
-int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
+int SimulateAndWrite(const config::RunConfig& rc, const std::string& out, bool force) {
   // Metrics are sampled at every step, whatever simulation.record_every is.
   // --out is checked before the work and made after it, so that neither an
   // unusable folder nor a refusal found while simulating costs a run or
@@ -66,7 +67,7 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
   const std::filesystem::path dir = PrepareOutputDir(out, force, "simulate");
   WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
   WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
-  WriteFileAtomic(dir / "config.resolved.yaml", EmitYaml(rc.resolved));
+  WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
 
   std::cout << "simulated '" << rc.scenario.name << "' with " << ControllerTypeName(rc.controller)
             << ": " << result.steps << " steps to t = " << result.final_time << " s in "
@@ -89,13 +90,13 @@ int SimulateAndWrite(const RunConfig& rc, const std::string& out, bool force) {
 }  // namespace
 
 int RunSimulate(const SimulateArgs& args) {
-  const RunConfig rc = LoadRunConfig(args.config, args.overrides);
+  const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
   return SimulateAndWrite(rc, args.out, args.force);
 }
 
 int RunCheck(const CheckArgs& args) {
-  const RunConfig rc = LoadRunConfig(args.config, args.overrides);
-  std::cout << "# " << args.config << ": valid\n" << EmitYaml(rc.resolved);
+  const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
+  std::cout << "# " << args.config << ": valid\n" << config::EmitYaml(rc.resolved);
   return 0;
 }
 

@@ -23,14 +23,14 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 
 namespace quadtune::cli {
 
 struct SweepAxis {
   std::string key;
   std::string label;
-  std::vector<ConfigValue> values;
+  std::vector<config::ConfigValue> values;
 };
 
 struct SweepConfig {

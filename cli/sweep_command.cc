@@ -13,8 +13,8 @@
 #include "cli/mpi_context.h"
 #include "cli/mpi_work_queue.h"
 #include "cli/output.h"
-#include "cli/run_config.h"
 #include "cli/sweep.h"
+#include "config/run_config.h"
 
 namespace quadtune::cli {
 namespace {
@@ -66,14 +66,15 @@ nlohmann::ordered_json ReadJson(const fs::path& p) {
 
 // Point `i`'s config: the base, the sweep's set: and --set, the axis values,
 // then --threads.
-RunConfig PointConfig(const SweepConfig& sweep, size_t i, const std::optional<int>& threads) {
-  ConfigValue point = LoadConfigFile(sweep.base);
-  for (const std::string& o : sweep.set) ApplyOverride(o, &point);
+config::RunConfig PointConfig(const SweepConfig& sweep, size_t i,
+                              const std::optional<int>& threads) {
+  config::ConfigValue point = config::LoadConfigFile(sweep.base);
+  for (const std::string& o : sweep.set) config::ApplyOverride(o, &point);
   const std::vector<size_t> idx = PointIndices(sweep, i);
   for (size_t a = 0; a < sweep.axes.size(); ++a)
-    ApplyOverrideValue(sweep.axes[a].key, sweep.axes[a].values[idx[a]], &point);
-  if (threads) ApplyOverride("tuning.threads=" + std::to_string(*threads), &point);
-  return ReadRunConfigTree(std::move(point), sweep.base);
+    config::ApplyOverrideValue(sweep.axes[a].key, sweep.axes[a].values[idx[a]], &point);
+  if (threads) config::ApplyOverride("tuning.threads=" + std::to_string(*threads), &point);
+  return config::ReadRunConfigTree(std::move(point), sweep.base);
 }
 
 }  // namespace
@@ -85,30 +86,30 @@ size_t SweepConfig::NumPoints() const {
 }
 
 SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  ConfigValue tree = LoadConfigFile(path);
+  config::ConfigValue tree = config::LoadConfigFile(path);
   YAML::Node resolved(YAML::NodeType::Map);
-  ConfigMap root(&tree, "", resolved, Location{path, 1, 1});
+  config::ConfigMap root(&tree, "", resolved, config::Location{path, 1, 1});
   if (!root.IsMap("sweep")) root.Fail("sweep", "a sweep config needs a sweep: section");
-  ConfigMap m = root.Map("sweep");
+  config::ConfigMap m = root.Map("sweep");
   SweepConfig s;
   s.source = path;
   const std::string base = m.String("base", "");
   if (base.empty()) m.Fail("base", "is required (the tuning config every point starts from)");
   s.base = (fs::path(path).parent_path() / base).string();
   if (!fs::exists(s.base)) m.Fail("base", "names a file that does not exist: " + s.base);
-  if (const ConfigValue* set = m.Raw("set")) {
-    if (set->kind != ConfigValue::Kind::kSequence)
+  if (const config::ConfigValue* set = m.Raw("set")) {
+    if (set->kind != config::ConfigValue::Kind::kSequence)
       m.Fail("set", "must be a list of \"key.path=value\" strings");
-    for (const ConfigValue& item : set->sequence) s.set.push_back(item.scalar);
+    for (const config::ConfigValue& item : set->sequence) s.set.push_back(item.scalar);
   }
   s.set.insert(s.set.end(), overrides.begin(), overrides.end());
-  for (ConfigMap& a : m.MapList("axes")) {
+  for (config::ConfigMap& a : m.MapList("axes")) {
     SweepAxis axis;
     axis.key = a.String("key", "");
     if (axis.key.empty()) a.Fail("key", "is required (a config key path, e.g. cost.weights)");
     axis.label = a.String("label", axis.key);
-    const ConfigValue* values = a.Raw("values");
-    if (values == nullptr || values->kind != ConfigValue::Kind::kSequence ||
+    const config::ConfigValue* values = a.Raw("values");
+    if (values == nullptr || values->kind != config::ConfigValue::Kind::kSequence ||
         values->sequence.empty())
       a.Fail("values", "must be a non-empty list");
     axis.values = values->sequence;
@@ -124,9 +125,9 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
   for (size_t i = 0; i < s.NumPoints(); ++i) {
     try {
       if (!PointConfig(s, i, std::nullopt).tuning.present)
-        throw ConfigError(s.base + ": the sweep's base config has no tuning: section");
-    } catch (const ConfigError& e) {
-      throw ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
+        throw config::ConfigError(s.base + ": the sweep's base config has no tuning: section");
+    } catch (const config::ConfigError& e) {
+      throw config::ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
     }
   }
   return s;
@@ -276,7 +277,8 @@ int RunSweep(const SweepArgs& args) {
     if (!args.resume.empty()) {
       dir = args.resume;
       if (!fs::exists(dir / "sweep.json"))
-        throw ConfigError("--resume '" + args.resume + "': not a sweep folder (no sweep.json)");
+        throw config::ConfigError("--resume '" + args.resume +
+                                  "': not a sweep folder (no sweep.json)");
       try {
         load = ReadJson(dir / "sweep.json");
         if (!load.is_object() || !load.contains("config") || !load["config"].is_string() ||
@@ -285,8 +287,8 @@ int RunSweep(const SweepArgs& args) {
         for (const auto& o : load["overrides"])
           if (!o.is_string()) throw std::runtime_error("overrides: expected strings");
       } catch (const std::exception& e) {
-        throw ConfigError("--resume '" + args.resume + "': " + (dir / "sweep.json").string() +
-                          ": " + e.what());
+        throw config::ConfigError("--resume '" + args.resume +
+                                  "': " + (dir / "sweep.json").string() + ": " + e.what());
       }
     } else {
       load = {{"config", args.config}, {"overrides", args.overrides}};
@@ -303,8 +305,8 @@ int RunSweep(const SweepArgs& args) {
     for (size_t i = 0; i < sweep.NumPoints(); ++i) {
       try {
         ValidateTuning(PointConfig(sweep, i, args.threads), checks);
-      } catch (const ConfigError& e) {
-        throw ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
+      } catch (const config::ConfigError& e) {
+        throw config::ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
       }
     }
   }
@@ -381,7 +383,7 @@ int RunSweep(const SweepArgs& args) {
     row["point"] = static_cast<int>(i);
     nlohmann::ordered_json axes = nlohmann::ordered_json::array();
     for (size_t a = 0; a < sweep.axes.size(); ++a)
-      axes.push_back(RenderFlow(sweep.axes[a].values[idx[a]]));
+      axes.push_back(config::RenderFlow(sweep.axes[a].values[idx[a]]));
     row["axes"] = axes;
     row["optimizer"] = result["optimizer"];
     row["seed"] = result["seed"];

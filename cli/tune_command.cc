@@ -18,8 +18,8 @@
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/robustness.h"
-#include "cli/run_config.h"
 #include "cli/sha256.h"
+#include "config/run_config.h"
 #include "core/linearize.h"
 #include "core/simd.h"
 #include "optim/transform.h"
@@ -54,20 +54,20 @@ thread_local const MpiContext* batch_ranks = nullptr;
 
 }  // namespace
 
-void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoState* resume_from,
-                    const std::string& checkpoint_file) {
+void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
+                    const optim::PsoState* resume_from, const std::string& checkpoint_file) {
   const std::string& src = rc.source;
   if (!rc.tuning.present || rc.tuning.gains.empty())
-    throw ConfigError(src + ": no tuning: section with gains to tune");
+    throw config::ConfigError(src + ": no tuning: section with gains to tune");
   if (args.checkpoint_every < 0)
-    throw ConfigError("--checkpoint-every " + std::to_string(args.checkpoint_every) +
-                      ": must be >= 0 (0: never)");
+    throw config::ConfigError("--checkpoint-every " + std::to_string(args.checkpoint_every) +
+                              ": must be >= 0 (0: never)");
   if (args.lanes && !IsSupportedLaneWidth(*args.lanes)) {
     std::string supported;
     for (int w : SupportedLaneWidths())
       supported += (supported.empty() ? "" : ", ") + std::to_string(w);
-    throw ConfigError("--lanes " + std::to_string(*args.lanes) + ": this build supports " +
-                      supported);
+    throw config::ConfigError("--lanes " + std::to_string(*args.lanes) + ": this build supports " +
+                              supported);
   }
   optim::OptimizerOptions options = rc.tuning.optimizer;
   if (options.threads == 0)
@@ -77,7 +77,7 @@ void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoS
     // the budget, Ipopt's starts * (2 n + 1), NLopt's starts).
     options.Validate(static_cast<int>(rc.tuning.gains.size()));
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(src + ": tuning: " + e.what());
+    throw config::ConfigError(src + ": tuning: " + e.what());
   }
   // What the optimisers check only once they start, which is after the
   // output folder is made and the start is evaluated.
@@ -101,8 +101,8 @@ void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoS
           << problem.NumConstraints()
           << " gain constraint(s); use nlopt:LN_COBYLA, nlopt:GN_ISRES or pso";
     if (resume_from && options.optimizer != "pso")
-      throw ConfigError(checkpoint_file +
-                        ": a PSO checkpoint, but tuning.optimizer = " + options.optimizer);
+      throw config::ConfigError(checkpoint_file +
+                                ": a PSO checkpoint, but tuning.optimizer = " + options.optimizer);
     if (resume_from) {
       CheckpointShape shape;
       shape.swarm_size = options.pso.swarm_size;
@@ -115,28 +115,28 @@ void ValidateTuning(const RunConfig& rc, const TuneArgs& args, const optim::PsoS
       try {
         ValidatePsoState(*resume_from, shape);
       } catch (const std::invalid_argument& e) {
-        throw ConfigError(checkpoint_file + ": " + e.what());
+        throw config::ConfigError(checkpoint_file + ": " + e.what());
       }
     }
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(src + ": " + e.what());
+    throw config::ConfigError(src + ": " + e.what());
   }
-  if (!why.str().empty()) throw ConfigError(src + ": " + why.str());
+  if (!why.str().empty()) throw config::ConfigError(src + ": " + why.str());
 }
 
-TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args,
+TuneOutcome RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
                       const std::filesystem::path& checkpoint_path,
                       const std::optional<optim::PsoState>& resume_from) {
-  RunConfig rc = rc_in;
+  config::RunConfig rc = rc_in;
   ValidateTuning(rc, args, resume_from ? &*resume_from : nullptr, checkpoint_path.string());
   optim::OptimizerOptions options = rc.tuning.optimizer;
   if (options.threads == 0)
     options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  rc.cost.kind = ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
+  rc.cost.kind = config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
   try {
     options.Validate();
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(rc.source + ": tuning: " + e.what());
+    throw config::ConfigError(rc.source + ": tuning: " + e.what());
   }
 
   CostEvaluator evaluator =
@@ -237,7 +237,7 @@ TuneOutcome RunTuning(const RunConfig& rc_in, const TuneArgs& args,
   j["instruction_set"] = InstructionSetName();
   j["lanes"] = evaluator.lanes();
   j["config"] = rc.source;
-  const std::string resolved = EmitYaml(rc.resolved);
+  const std::string resolved = config::EmitYaml(rc.resolved);
   j["config_sha256"] = Sha256Hex(resolved);
   j["quadtune_version"] = kVersion;
   Eigen::VectorXd robust_natural = out.best_natural;
@@ -306,38 +306,38 @@ int RunTune(const TuneArgs& args) {
     overrides.push_back("tuning.max_evaluations=" + std::to_string(*args.max_evals));
   std::filesystem::path dir;
   std::optional<optim::PsoState> resume_from;
-  RunConfig rc;
+  config::RunConfig rc;
   if (!args.resume.empty()) {
     // The run's own resolved config and checkpoint, so it carries on exactly.
     dir = args.resume;
     const std::filesystem::path checkpoint = dir / "checkpoint.json";
     if (!std::filesystem::exists(checkpoint))
-      throw ConfigError("--resume '" + args.resume +
-                        "': no checkpoint.json there (run tune with --checkpoint-every)");
-    rc = LoadRunConfig((dir / "config.resolved.yaml").string(), overrides);
+      throw config::ConfigError("--resume '" + args.resume +
+                                "': no checkpoint.json there (run tune with --checkpoint-every)");
+    rc = config::LoadRunConfig((dir / "config.resolved.yaml").string(), overrides);
     std::ifstream in(checkpoint);
     try {
       resume_from = PsoStateFromJson(nlohmann::json::parse(in));
     } catch (const std::exception& e) {
-      throw ConfigError(checkpoint.string() + ": " + e.what());
+      throw config::ConfigError(checkpoint.string() + ": " + e.what());
     }
     ValidateTuning(rc, args, &*resume_from, checkpoint.string());
   } else {
-    rc = LoadRunConfig(args.config, overrides);
+    rc = config::LoadRunConfig(args.config, overrides);
     ValidateTuning(rc, args);  // every refusal before the folder exists
   }
   std::filesystem::path created;  // what PrepareOutputDir made, to undo on a late refusal
   if (args.resume.empty() && mpi.root()) {
     dir = PrepareOutputDir(args.out, args.force, "tune", &created);
     // Written first, so that an interrupted run can be resumed from it.
-    WriteFileAtomic(dir / "config.resolved.yaml", EmitYaml(rc.resolved));
+    WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
   }
   InstallInterruptHandlers();
   batch_ranks = &mpi;
   TuneOutcome out;
   try {
     out = RunTuning(rc, args, dir / "checkpoint.json", resume_from);
-  } catch (const ConfigError&) {
+  } catch (const config::ConfigError&) {
     // A refusal (exit 2) that only the run could find: leave nothing behind.
     batch_ranks = nullptr;
     DiscardOutputDir(created);

@@ -5,6 +5,7 @@ add_library(quadtune_core
   cvode_integrator.cc
   design_model_plant.cc
   disturbance.cc
+  format.cc
   gac_lyapunov_bound.cc
   measurement_model.cc
   parameter_schedule.cc

@@ -10,7 +10,7 @@
 // escapes and aborts, and a crash, a leak or undefined behaviour is reported
 // by the sanitizers: each is a finding.
 //
-// An input that loads must round-trip (cli/config_tree.h): its resolved text
+// An input that loads must round-trip (config/config_tree.h): its resolved text
 // loads, and resolves to the same text. A resolved config that is refused, or
 // that resolves differently, aborts: `tune --resume` reads the resolved form.
 #include <cstddef>
@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
-#include "cli/run_config.h"
+#include "config/config_tree.h"
+#include "config/run_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -38,17 +38,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   std::string resolved;
   try {
-    resolved = quadtune::cli::EmitYaml(
-        quadtune::cli::ParseRunConfig(text, "fuzz.yaml", overrides).resolved);
-  } catch (const quadtune::cli::ConfigError&) {
+    resolved = quadtune::config::EmitYaml(
+        quadtune::config::ParseRunConfig(text, "fuzz.yaml", overrides).resolved);
+  } catch (const quadtune::config::ConfigError&) {
     return 0;
   } catch (const std::invalid_argument&) {
     return 0;
   }
   std::string again;
   try {
-    again = quadtune::cli::EmitYaml(
-        quadtune::cli::ParseRunConfig(resolved, "fuzz.resolved.yaml").resolved);
+    again = quadtune::config::EmitYaml(
+        quadtune::config::ParseRunConfig(resolved, "fuzz.resolved.yaml").resolved);
   } catch (const std::exception& e) {
     std::fprintf(stderr,
                  "the resolved form of a config that loads is refused: %s\n--- resolved:\n%s",

@@ -1,5 +1,5 @@
 // ROAC's settings as a value: gains, projection bounds, observer, metrics
-// window (core/roac_controller.h has the mathematics; cli/roac_config.cc
+// window (core/roac_controller.h has the mathematics; config/roac_config.cc
 // reads this from `controller.roac`; docs/roac.md describes every key).
 #pragma once
 

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
-#include "cli/run_config.h"
+#include "config/config_tree.h"
+#include "config/run_config.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 #include "tests/testing/run_quadtune.h"
@@ -87,11 +87,12 @@ fs::path CasePath(const std::string& name) { return kCorpus / (name + ".yaml"); 
 // (a failure is recorded when it throws something other than a ConfigError).
 std::string LoadError(const fs::path& file) {
   try {
-    LoadRunConfig(file.string(), {});
-  } catch (const ConfigError& e) {
+    config::LoadRunConfig(file.string(), {});
+  } catch (const config::ConfigError& e) {
     return e.what();
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw a " << typeid(e).name() << " rather than a ConfigError: " << e.what();
+    ADD_FAILURE() << "threw a " << typeid(e).name()
+                  << " rather than a config::ConfigError: " << e.what();
     return e.what();
   }
   return "";
@@ -142,7 +143,7 @@ TEST(BadConfigCorpus, HoldsACaseForEveryFailureTheLoaderMustCatch) {
 TEST(ConfigFile, AMissingFileIsReportedAsMissing) {
   const fs::path missing = kCorpus / "no_such_config.yaml";
   EXPECT_THROW_MESSAGE(
-      LoadRunConfig(missing.string(), {}),
+      config::LoadRunConfig(missing.string(), {}),
       "^cannot read config file '" + RegexEscape(missing.string()) + "' \\(no such file\\)$");
 }
 
@@ -150,7 +151,7 @@ TEST(ConfigFile, AFolderIsNotReadAsAnEmptyConfig) {
   // An ifstream opens a folder and reads nothing, which used to pass as an
   // empty (all-defaults) config.
   const fs::path folder = kCorpus / "parts";
-  EXPECT_THROW_MESSAGE(LoadRunConfig(folder.string(), {}),
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(folder.string(), {}),
                        "^'" + RegexEscape(folder.string()) + "' is a folder, not a config file$");
 }
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 
@@ -27,10 +27,10 @@ using quadtune::testing::ReadFile;
 const std::vector<std::string> kShort = {"simulation.horizon=0.5", "tuning.max_evaluations=60",
                                          "tuning.pso.swarm_size=6", "tuning.threads=1"};
 
-RunConfig ShortTuning(std::vector<std::string> extra = {}) {
+config::RunConfig ShortTuning(std::vector<std::string> extra = {}) {
   std::vector<std::string> o = kShort;
   o.insert(o.end(), extra.begin(), extra.end());
-  return LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o);
+  return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o);
 }
 
 // The checkpoint a real run writes after its third generation (6 particles,
@@ -61,10 +61,10 @@ std::string Refusal(const nlohmann::json& j, std::vector<std::string> extra = {}
     try {
       state = PsoStateFromJson(j);
     } catch (const std::exception& e) {
-      throw ConfigError(std::string("ck.json: ") + e.what());
+      throw config::ConfigError(std::string("ck.json: ") + e.what());
     }
     ValidateTuning(ShortTuning(extra), TuneArgs{}, &state, "ck.json");
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";

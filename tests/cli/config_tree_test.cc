@@ -1,4 +1,4 @@
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <variant>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::cli {
@@ -36,7 +36,7 @@ TEST(RunConfig, BadValueErrorNamesFileLineColumnKeyValueAndRule) {
   TempDir dir;
   const std::string file =
       dir.Write("bad.yaml", "name: x\nsimulation:\n  horizon: 5\n  time_step: -0.001\n");
-  EXPECT_THROW_MESSAGE(LoadRunConfig(file, {}),
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(file, {}),
                        "bad\\.yaml:4:14: simulation\\.time_step = -0\\.001: must be > 0");
 }
 
@@ -45,19 +45,19 @@ TEST(RunConfig, UnknownKeyIsAnErrorWithASuggestion) {
   const std::string file =
       dir.Write("typo.yaml", "controller:\n  type: baseline\n  baseline:\n    kp_zz: 3\n");
   EXPECT_THROW_MESSAGE(
-      LoadRunConfig(file, {}),
+      config::LoadRunConfig(file, {}),
       "typo\\.yaml:4:5: unknown key 'controller\\.baseline\\.kp_zz' \\(did you mean 'kp_z'\\?\\)");
 }
 
 TEST(RunConfig, WrongTypeAndWrongLengthAreReported) {
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig("initial:\n  position: [1, 2]\n", "t.yaml"),
+      config::ParseRunConfig("initial:\n  position: [1, 2]\n", "t.yaml"),
       "t\\.yaml:2:13: initial\\.position = \\(a list\\): must be a list of 3 numbers \\(got 2\\)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: heavy\n", "t.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("vehicle:\n  mass: heavy\n", "t.yaml"),
                        "t\\.yaml:2:9: vehicle\\.mass = heavy: must be a finite number");
-  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: .nan\n", "t.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("vehicle:\n  mass: .nan\n", "t.yaml"),
                        "must be a finite number");
-  EXPECT_THROW_MESSAGE(ParseRunConfig("simulation:\n  integrator: euler\n", "t.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("simulation:\n  integrator: euler\n", "t.yaml"),
                        "simulation\\.integrator = euler: must be one of: rk4, cvode");
 }
 
@@ -67,7 +67,7 @@ TEST(RunConfig, ExtendsMergesMapsAndChildWins) {
             "name: base\nvehicle:\n  mass: 0.7\n  w_max: 500\nsimulation:\n  horizon: 2\n");
   const std::string child =
       dir.Write("child.yaml", "extends: base.yaml\nname: child\nvehicle:\n  mass: 0.8\n");
-  const RunConfig rc = LoadRunConfig(child, {});
+  const config::RunConfig rc = config::LoadRunConfig(child, {});
   EXPECT_EQ(rc.scenario.name, "child");
   EXPECT_DOUBLE_EQ(rc.scenario.model.mass, 0.8);     // overridden
   EXPECT_DOUBLE_EQ(rc.scenario.model.w_max, 500.0);  // inherited
@@ -78,7 +78,7 @@ TEST(RunConfig, ErrorsInABaseFileNameTheBaseFile) {
   TempDir dir;
   dir.Write("base.yaml", "vehicle:\n  mass: -1\n");
   const std::string child = dir.Write("child.yaml", "extends: base.yaml\n");
-  EXPECT_THROW_MESSAGE(LoadRunConfig(child, {}),
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(child, {}),
                        "base\\.yaml:2:9: vehicle\\.mass = -1: must be > 0");
 }
 
@@ -86,45 +86,46 @@ TEST(RunConfig, CyclicExtendsIsAnError) {
   TempDir dir;
   dir.Write("a.yaml", "extends: b.yaml\n");
   const std::string b = dir.Write("b.yaml", "extends: a.yaml\n");
-  EXPECT_THROW_MESSAGE(LoadRunConfig(b, {}), "extends: cyclic chain");
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(b, {}), "extends: cyclic chain");
 }
 
 TEST(RunConfig, SetOverridesAndIsValidatedAsStrictly) {
-  const RunConfig rc = ParseRunConfig("simulation:\n  horizon: 5\n", "t.yaml",
-                                      {"simulation.horizon=2", "initial.euler_deg=[5, 0, 0]"});
+  const config::RunConfig rc =
+      config::ParseRunConfig("simulation:\n  horizon: 5\n", "t.yaml",
+                             {"simulation.horizon=2", "initial.euler_deg=[5, 0, 0]"});
   EXPECT_DOUBLE_EQ(rc.scenario.simulation.horizon, 2.0);
   EXPECT_NEAR(rc.scenario.initial.euler.x, 5.0 * M_PI / 180.0, 1e-15);
-  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"simulation.horizont=2"}),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("", "t.yaml", {"simulation.horizont=2"}),
                        "unknown key 'simulation\\.horizont' \\(did you mean 'horizon'\\?\\)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"simulation.horizon"}),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("", "t.yaml", {"simulation.horizon"}),
                        "expected key.path=value");
 }
 
 TEST(RunConfig, ResolvedConfigShowsEveryDefault) {
-  const RunConfig rc = ParseRunConfig("name: r\n", "t.yaml");
-  const std::string text = EmitYaml(rc.resolved);
+  const config::RunConfig rc = config::ParseRunConfig("name: r\n", "t.yaml");
+  const std::string text = config::EmitYaml(rc.resolved);
   for (const char* key :
        {"mass: 0.65", "time_step: 0.001", "integrator: rk4", "kp_z: 4", "w_max: 400"})
     EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
   // And reading the resolved form back gives the same scenario.
-  const RunConfig again = ParseRunConfig(text, "resolved.yaml");
+  const config::RunConfig again = config::ParseRunConfig(text, "resolved.yaml");
   EXPECT_EQ(again.scenario.simulation.NumSteps(), rc.scenario.simulation.NumSteps());
   EXPECT_DOUBLE_EQ(again.scenario.model.Izz, rc.scenario.model.Izz);
 }
 
 TEST(RunConfig, HoverBeyondTheRotorLimitIsRejected) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  w_max: 200\n", "t.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("vehicle:\n  w_max: 200\n", "t.yaml"),
                        "needs a hover rotor speed of 225\\.[0-9]+ rad/s, above w_max = 200");
 }
 
 TEST(RunConfig, DegreesAndRadiansCannotBothBeGiven) {
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig("initial:\n  euler: [0, 0, 0]\n  euler_deg: [0, 0, 0]\n", "t.yaml"),
+      config::ParseRunConfig("initial:\n  euler: [0, 0, 0]\n  euler_deg: [0, 0, 0]\n", "t.yaml"),
       "give either euler or euler_deg");
 }
 
 TEST(RunConfig, YamlSyntaxErrorsAreLocated) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: [1, 2\n", "t.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig("vehicle:\n  mass: [1, 2\n", "t.yaml"),
                        "t\\.yaml:[0-9]+:[0-9]+: YAML syntax error");
 }
 
@@ -140,13 +141,13 @@ class ResolvedForm : public ::testing::TestWithParam<ConditionalKey> {};
 
 TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
   const ConditionalKey& c = GetParam();
-  const RunConfig rc = ParseRunConfig(c.config, "t.yaml");
-  const std::string text = EmitYaml(rc.resolved);
+  const config::RunConfig rc = config::ParseRunConfig(c.config, "t.yaml");
+  const std::string text = config::EmitYaml(rc.resolved);
   if (*c.absent != '\0')
     EXPECT_EQ(text.find(c.absent), std::string::npos) << c.absent << " in:\n" << text;
-  RunConfig again;
-  ASSERT_NO_THROW(again = ParseRunConfig(text, "resolved.yaml")) << text;
-  EXPECT_EQ(EmitYaml(again.resolved), text);
+  config::RunConfig again;
+  ASSERT_NO_THROW(again = config::ParseRunConfig(text, "resolved.yaml")) << text;
+  EXPECT_EQ(config::EmitYaml(again.resolved), text);
   // The same controller, number for number (the spec as the engine gets it).
   if (const auto* roac = std::get_if<RoacSpec>(&rc.controller)) {
     const RoacSpec& back = std::get<RoacSpec>(again.controller);

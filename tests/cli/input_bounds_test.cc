@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
-#include "cli/run_config.h"
+#include "config/config_tree.h"
+#include "config/run_config.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 #include "tests/testing/run_quadtune.h"
@@ -39,8 +39,8 @@ const std::string kTune = std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_
 
 std::string LoadError(const std::string& path, const std::vector<std::string>& overrides = {}) {
   try {
-    LoadRunConfig(path, overrides);
-  } catch (const ConfigError& e) {
+    config::LoadRunConfig(path, overrides);
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -48,8 +48,8 @@ std::string LoadError(const std::string& path, const std::vector<std::string>& o
 
 std::string ParseError(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
-    ParseRunConfig(text, "t.yaml", overrides);
-  } catch (const ConfigError& e) {
+    config::ParseRunConfig(text, "t.yaml", overrides);
+  } catch (const config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -65,7 +65,7 @@ TEST(ConfigSize, ADeviceThatNeverEndsIsRefusedOnceItPassesTheCap) {
   // /dev/zero used to be read until memory ran out.
   const std::string message = LoadError("/dev/zero");
   EXPECT_EQ(message, "config file '/dev/zero' is larger than the limit of " +
-                         std::to_string(kMaxConfigBytes) +
+                         std::to_string(config::kMaxConfigBytes) +
                          " bytes (a config is a few KB; is it a device or a stream?)");
 }
 
@@ -78,7 +78,7 @@ TEST(ConfigSize, AnEndlessStreamThroughAFifoIsRefusedOnceItPassesTheCap) {
   ASSERT_EQ(std::system(("yes 'name: x' > '" + fifo.string() + "' 2>/dev/null &").c_str()), 0);
   EXPECT_EQ(LoadError(fifo.string()),
             "config file '" + fifo.string() + "' is larger than the limit of " +
-                std::to_string(kMaxConfigBytes) +
+                std::to_string(config::kMaxConfigBytes) +
                 " bytes (a config is a few KB; is it a device or a stream?)");
   fs::remove_all(dir);
 }
@@ -91,10 +91,10 @@ TEST(ConfigSize, AFiftyMegabyteListFailsFastWithoutBlamingAliases) {
   const auto start = std::chrono::steady_clock::now();
   const std::string message = ParseError(text);
   EXPECT_LT(SecondsSince(start), 2.0);
-  EXPECT_NE(
-      message.find("t.yaml: config: " + std::to_string(text.size()) +
-                   " bytes, more than the limit of " + std::to_string(kMaxConfigBytes) + " bytes"),
-      std::string::npos)
+  EXPECT_NE(message.find("t.yaml: config: " + std::to_string(text.size()) +
+                         " bytes, more than the limit of " +
+                         std::to_string(config::kMaxConfigBytes) + " bytes"),
+            std::string::npos)
       << message;
   EXPECT_EQ(message.find("alias"), std::string::npos) << message;
 }
@@ -102,20 +102,20 @@ TEST(ConfigSize, AFiftyMegabyteListFailsFastWithoutBlamingAliases) {
 TEST(ConfigSize, AListOfMoreValuesThanTheCapIsToldItIsLongNotAliased) {
   // Under the byte cap, over the value cap, with no anchor in the text.
   std::string text = "initial:\n  position: [";
-  for (size_t i = 0; i < kMaxConfigValues + 10; ++i) text += "1,";
+  for (size_t i = 0; i < config::kMaxConfigValues + 10; ++i) text += "1,";
   text += "1]\n";
-  ASSERT_LT(text.size(), kMaxConfigBytes);
+  ASSERT_LT(text.size(), config::kMaxConfigBytes);
   const std::string message = ParseError(text);
-  EXPECT_NE(
-      message.find(": initial.position[" + std::to_string(kMaxConfigValues - 3) +
-                   "]: the config holds more than " + std::to_string(kMaxConfigValues) + " values"),
-      std::string::npos)
+  EXPECT_NE(message.find(": initial.position[" + std::to_string(config::kMaxConfigValues - 3) +
+                         "]: the config holds more than " +
+                         std::to_string(config::kMaxConfigValues) + " values"),
+            std::string::npos)
       << message;
   EXPECT_EQ(message.find("alias"), std::string::npos) << message;
 }
 
 TEST(ConfigSize, AnOverlongSetValueIsRefusedBySize) {
-  const std::string value = "[" + std::string(kMaxConfigBytes, '1') + "]";
+  const std::string value = "[" + std::string(config::kMaxConfigBytes, '1') + "]";
   EXPECT_NE(ParseError("", {"initial.position=" + value}).find("more than the limit of"),
             std::string::npos);
 }
@@ -135,19 +135,21 @@ std::string WriteChain(const fs::path& dir, int n) {
 
 TEST(ExtendsChain, AChainAtTheCapLoadsAndTheTopFileWins) {
   const fs::path dir = FreshDir("chain_at_cap");
-  const RunConfig rc = LoadRunConfig(WriteChain(dir, kMaxExtendsDepth + 1), {});
+  const config::RunConfig rc =
+      config::LoadRunConfig(WriteChain(dir, config::kMaxExtendsDepth + 1), {});
   EXPECT_EQ(rc.scenario.name, "c0");
   fs::remove_all(dir);
 }
 
 TEST(ExtendsChain, AChainLongerThanTheCapIsRefusedWhereTheLastBaseIsNamed) {
   const fs::path dir = FreshDir("chain_over_cap");
-  const std::string top = WriteChain(dir, kMaxExtendsDepth + 2);
-  const std::string last = std::to_string(kMaxExtendsDepth);
-  EXPECT_EQ(LoadError(top), (dir / ("c" + std::to_string(kMaxExtendsDepth) + ".yaml")).string() +
-                                ":1:10: extends = c" + std::to_string(kMaxExtendsDepth + 1) +
-                                ".yaml: the extends: chain is longer than " + last +
-                                " files (c0.yaml and its bases)");
+  const std::string top = WriteChain(dir, config::kMaxExtendsDepth + 2);
+  const std::string last = std::to_string(config::kMaxExtendsDepth);
+  EXPECT_EQ(LoadError(top),
+            (dir / ("c" + std::to_string(config::kMaxExtendsDepth) + ".yaml")).string() +
+                ":1:10: extends = c" + std::to_string(config::kMaxExtendsDepth + 1) +
+                ".yaml: the extends: chain is longer than " + last +
+                " files (c0.yaml and its bases)");
   fs::remove_all(dir);
 }
 
@@ -208,9 +210,10 @@ TEST(Encoding, AnEscapeThatIsNoCharacterIsRefusedAtLoadTime) {
 }
 
 TEST(Encoding, Utf8TextIsAccepted) {
-  EXPECT_EQ(ParseRunConfig("name: \"caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81\"\n", "t.yaml")
-                .scenario.name,
-            "caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81");
+  EXPECT_EQ(
+      config::ParseRunConfig("name: \"caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81\"\n", "t.yaml")
+          .scenario.name,
+      "caf\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81");
 }
 
 // --- Workload limits --------------------------------------------------------
@@ -219,15 +222,16 @@ TEST(WorkloadLimits, ARaisedLimitAdmitsWhatTheDefaultRefuses) {
   const std::string tune = "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n";
   EXPECT_NE(ParseError(tune, {"tuning.pso.swarm_size=20000"}).find("limits.max_swarm_size = 10000"),
             std::string::npos);
-  EXPECT_EQ(ParseRunConfig(tune, "t.yaml",
-                           {"tuning.pso.swarm_size=20000", "tuning.max_evaluations=20000",
-                            "limits.max_swarm_size=20000"})
+  EXPECT_EQ(config::ParseRunConfig(tune, "t.yaml",
+                                   {"tuning.pso.swarm_size=20000", "tuning.max_evaluations=20000",
+                                    "limits.max_swarm_size=20000"})
                 .tuning.optimizer.pso.swarm_size,
             20000);
-  EXPECT_EQ(ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"})
-                .tuning.optimizer.threads,
-            2000);
-  EXPECT_EQ(ParseRunConfig(
+  EXPECT_EQ(
+      config::ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"})
+          .tuning.optimizer.threads,
+      2000);
+  EXPECT_EQ(config::ParseRunConfig(
                 "simulation: {time_step: 1.0e-6, horizon: 20}\n", "t.yaml",
                 {"limits.max_steps_per_simulation=20000000", "limits.max_recorded_rows=2000000"})
                 .scenario.simulation.NumSteps(),
@@ -237,8 +241,8 @@ TEST(WorkloadLimits, ARaisedLimitAdmitsWhatTheDefaultRefuses) {
 TEST(WorkloadLimits, TheLimitsAreInTheResolvedForm) {
   // A raised limit must survive into config.resolved.yaml, or the resolved
   // form of a config that loads would be refused.
-  const RunConfig rc = ParseRunConfig("limits: {max_threads: 4096}\n", "t.yaml");
-  EXPECT_NE(EmitYaml(rc.resolved).find("max_threads: 4096"), std::string::npos);
+  const config::RunConfig rc = config::ParseRunConfig("limits: {max_threads: 4096}\n", "t.yaml");
+  EXPECT_NE(config::EmitYaml(rc.resolved).find("max_threads: 4096"), std::string::npos);
 }
 
 // --- Numbers in messages -----------------------------------------------------
@@ -250,8 +254,10 @@ TEST(GacConfig, AHugeConeAxisIsNormalisedLikeItsDirection) {
     return "plant: {model: rigid_body}\ncontroller:\n  type: gac\n  gac:\n    sensor: " + sensor +
            "\n    constraints: [{v: " + axis + ", theta_deg: 20}]\n";
   };
-  const RunConfig plain = ParseRunConfig(config("[1, 0, 0]", "[0, 1, 1]"), "t.yaml");
-  const RunConfig huge = ParseRunConfig(config("[1e300, 0, 0]", "[0, 1e300, 1e300]"), "t.yaml");
+  const config::RunConfig plain =
+      config::ParseRunConfig(config("[1, 0, 0]", "[0, 1, 1]"), "t.yaml");
+  const config::RunConfig huge =
+      config::ParseRunConfig(config("[1e300, 0, 0]", "[0, 1e300, 1e300]"), "t.yaml");
   const GacGeometry& p = std::get<GacSpec>(plain.controller).settings.geometry;
   const GacGeometry& h = std::get<GacSpec>(huge.controller).settings.geometry;
   EXPECT_EQ(h.sensor.x, 1.0);

@@ -1,4 +1,4 @@
-// The resolved form keeps its promise (cli/config_tree.h): for every config
+// The resolved form keeps its promise (config/config_tree.h): for every config
 // in configs/ (found when the test runs, so a new config is covered the day
 // it is added), `config.resolved.yaml` loads back, resolves to the same text
 // and reproduces the run bit for bit; and an interrupted tuning of every
@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/config_tree.h"
-#include "cli/run_config.h"
+#include "config/config_tree.h"
+#include "config/run_config.h"
 #include "tests/testing/files.h"
 #include "tests/testing/run_quadtune.h"
 
@@ -44,7 +44,7 @@ std::vector<std::string> ShippedConfigs() {
 // Sweep and compare specs are not run configs: their own readers expand them
 // into run configs (tested in sweep_command_test.cc and compare_command_test.cc).
 std::string SpecKind(const fs::path& file) {
-  const ConfigValue tree = LoadConfigFile(file.string());
+  const config::ConfigValue tree = config::LoadConfigFile(file.string());
   for (const char* kind : {"sweep", "compare"})
     if (tree.Find(kind) != nullptr) return kind;
   return "";
@@ -54,7 +54,7 @@ std::string SpecKind(const fs::path& file) {
 // may state its own window, which a shorter horizon would cut).
 std::vector<std::string> ShortRunOverrides(const fs::path& file) {
   std::vector<std::string> o = {"simulation.horizon=1"};
-  const RunConfig rc = LoadRunConfig(file.string(), {});
+  const config::RunConfig rc = config::LoadRunConfig(file.string(), {});
   if (std::holds_alternative<RoacSpec>(rc.controller))
     o.push_back("controller.roac.metrics_window=[0.5, 1]");
   return o;
@@ -156,7 +156,7 @@ TEST_P(ShippedTuningConfig, AnInterruptedTuneResumedEndsIdenticalToAnUninterrupt
   const fs::path config = kConfigs / (GetParam() + ".yaml");
   if (const std::string kind = SpecKind(config); !kind.empty())
     GTEST_SKIP() << "a " << kind << " spec, not a run config";
-  const RunConfig rc = LoadRunConfig(config.string(), {});
+  const config::RunConfig rc = config::LoadRunConfig(config.string(), {});
   if (!rc.tuning.present) GTEST_SKIP() << "no tuning: section";
   if (rc.tuning.optimizer.optimizer != "pso")
     GTEST_SKIP() << "optimizer " << rc.tuning.optimizer.optimizer

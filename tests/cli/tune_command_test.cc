@@ -17,11 +17,11 @@ using quadtune::testing::ReadFile;
 namespace fs = std::filesystem;
 
 // A short version of configs/baseline_tune.yaml: 2 s horizon, 60 evaluations.
-RunConfig ShortTuning(const std::vector<std::string>& extra = {}) {
+config::RunConfig ShortTuning(const std::vector<std::string>& extra = {}) {
   std::vector<std::string> o = {"simulation.horizon=2", "tuning.max_evaluations=60",
                                 "tuning.pso.swarm_size=12"};
   o.insert(o.end(), extra.begin(), extra.end());
-  return LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o);
+  return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o);
 }
 
 TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
@@ -94,7 +94,7 @@ namespace {
 TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
   TuneArgs args;
   args.quiet = true;
-  const RunConfig rc = LoadRunConfig(
+  const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
       {"simulation.horizon=3", "tuning.max_evaluations=36", "tuning.pso.swarm_size=12"});
   const TuneOutcome out = RunTuning(rc, args);
@@ -105,7 +105,7 @@ TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
 TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
   TuneArgs args;
   args.quiet = true;
-  const RunConfig rc = LoadRunConfig(
+  const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml",
       {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=16"});
   const TuneOutcome out = RunTuning(rc, args);
@@ -129,9 +129,10 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
   const auto& [config, optimizer] = GetParam();
   TuneArgs args;
   args.quiet = true;
-  const RunConfig rc = LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
-                                     {"simulation.horizon=1", "tuning.max_evaluations=40",
-                                      "tuning.pso.swarm_size=10", "tuning.optimizer=" + optimizer});
+  const config::RunConfig rc =
+      config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
+                            {"simulation.horizon=1", "tuning.max_evaluations=40",
+                             "tuning.pso.swarm_size=10", "tuning.optimizer=" + optimizer});
   const TuneOutcome out = RunTuning(rc, args);
   EXPECT_LE(out.result.evaluations, 40);
   EXPECT_TRUE(std::isfinite(out.result.best_cost));

@@ -5,8 +5,9 @@
 
 #include <sstream>
 
-#include "cli/controller_configs.h"
-#include "cli/run_config.h"
+#include "cli/controller_metrics.h"
+#include "config/controller_configs.h"
+#include "config/run_config.h"
 #include "core/gac_controller.h"
 #include "core/rigid_body_plant.h"
 #include "core/simulator.h"
@@ -65,14 +66,14 @@ TEST(GacController, LyapunovFunctionDoesNotIncreaseWithoutDisturbanceOrAdaptatio
 }
 
 struct ConfigRun {
-  cli::RunConfig rc;
+  config::RunConfig rc;
   SimulationResult result;
   cli::StepStatistics stats;  // what GacMetrics reads, sampled at every step
 };
 
 ConfigRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {},
                         int record_every = 10) {
-  ConfigRun run{cli::LoadRunConfig(Config(name), overrides), {}, {}};
+  ConfigRun run{config::LoadRunConfig(Config(name), overrides), {}, {}};
   SimulationOptions o = run.rc.scenario.simulation;
   o.record_every = record_every;
   run.stats = cli::MetricsStatistics(run.rc);
@@ -170,7 +171,7 @@ TEST(GacTuneCase, CertifiedGainsMakeTheAdaptiveLyapunovFunctionNonIncreasing) {
   // with c below c_max and the run inside D, V (3.96) = 1/2 Omega^T J Omega +
   // k_R Psi + c e_R^T J Omega + |Delta - Delta_bar|^2 / (2 k_Delta) does not
   // increase (V' <= -xi^T M xi <= 0).
-  ConfigRun run{cli::LoadRunConfig(Config("gac_tune.yaml"), {"controller.gac.c=0.5"}), {}, {}};
+  ConfigRun run{config::LoadRunConfig(Config("gac_tune.yaml"), {"controller.gac.c=0.5"}), {}, {}};
   SimulationOptions o = run.rc.scenario.simulation;
   o.record_every = 1;
   run.stats = cli::MetricsStatistics(run.rc);
@@ -252,16 +253,16 @@ TEST(GacThesisCase, RunsInsideTheFullPlantWithoutEnteringACone) {
             << " deg, final_Psi " << metrics.at("final_Psi") << "\n";
 }
 
-cli::RunConfig Parse(const std::string& gac_section, const std::string& plant = "rigid_body") {
+config::RunConfig Parse(const std::string& gac_section, const std::string& plant = "rigid_body") {
   const std::string text = "name: t\nplant:\n  model: " + plant +
                            "\nsimulation:\n  horizon: 1.0\ncontroller:\n  type: gac\n  gac:\n" +
                            gac_section;
-  return cli::ParseRunConfig(text, "test.yaml");
+  return config::ParseRunConfig(text, "test.yaml");
 }
 
 TEST(GacConfig, NormalisesConeAxesAndWarnsWhenTheNormIsOff) {
   ::testing::internal::CaptureStderr();
-  const cli::RunConfig rc =
+  const config::RunConfig rc =
       Parse("    constraints:\n      - {v: [0.174, -0.934, -0.034], theta_deg: 40}\n");
   const std::string warning = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(warning.find("controller.gac.constraints[0].v has norm 0.950"), std::string::npos)
@@ -297,7 +298,7 @@ TEST(GacConfig, ReadsTheDesiredAttitudeInEachForm) {
   for (const std::string& form :
        {std::string("{euler_deg: [0, 0, 90]}"), std::string("{axis: [0, 0, 2], angle_deg: 90}"),
         std::string("{matrix: [0, -1, 0, 1, 0, 0, 0, 0, 1]}")}) {
-    const cli::RunConfig rc = Parse("    desired_attitude: " + form + "\n");
+    const config::RunConfig rc = Parse("    desired_attitude: " + form + "\n");
     EXPECT_TRUE(quadtune::testing::CompareMatrices(
         ToEigen(std::get<GacSpec>(rc.controller).settings.geometry.R_d), ToEigen(expected), 1e-12))
         << form;

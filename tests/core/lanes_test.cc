@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "core/simd.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
@@ -163,8 +163,8 @@ int ExpectLanesMatchScalar(const Scenario& scenario, const std::vector<Controlle
   return diverged;
 }
 
-cli::RunConfig Config(const std::string& name, std::vector<std::string> overrides) {
-  return cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name, overrides);
+config::RunConfig Config(const std::string& name, std::vector<std::string> overrides) {
+  return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name, overrides);
 }
 
 // Gains from tame to wild: the wild ones leave the envelope early, at
@@ -184,7 +184,7 @@ std::vector<ControllerSpec> Spread(const ControllerSpec& base,
 TEST(Lanes, RoacLanesEqualTheScalarPathIncludingLanesThatDivergeEarly) {
   // A tight envelope (the start is at 10 deg of tilt) so that the gains that
   // swing wide leave it, each at its own time.
-  const cli::RunConfig rc =
+  const config::RunConfig rc =
       Config("roac_setpoint.yaml", {"simulation.horizon=1.5", "simulation.envelope.max_tilt_deg=16",
                                     "simulation.envelope.max_body_rate=0.8"});
   const std::vector<ControllerSpec> specs = Spread(rc.controller, {"Lambda", "Gamma1", "K_D"},
@@ -206,7 +206,7 @@ TEST(Lanes, RoacLanesEqualTheScalarPathIncludingLanesThatDivergeEarly) {
 }
 
 TEST(Lanes, RoacLanesEqualTheScalarPathOnTheDesignModelWithNoiseAndDelay) {
-  const cli::RunConfig rc = Config(
+  const config::RunConfig rc = Config(
       "roac_setpoint.yaml", {"simulation.horizon=0.6", "plant.model=design",
                              "measurement.attitude_std_deg=0.1", "measurement.delay_steps=2"});
   ExpectLanesMatchScalar(rc.scenario,
@@ -215,12 +215,12 @@ TEST(Lanes, RoacLanesEqualTheScalarPathOnTheDesignModelWithNoiseAndDelay) {
 }
 
 TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) {
-  const cli::RunConfig rigid = Config("gac_tune.yaml", {"simulation.horizon=2.0"});
+  const config::RunConfig rigid = Config("gac_tune.yaml", {"simulation.horizon=2.0"});
   const std::vector<std::vector<double>> gains = {{0.4, 0.296, 1.0}, {5.0, 0.05, 0.01},
                                                   {0.05, 5.0, 2.0},  {1.0, 1.0, 0.5},
                                                   {3.0, 0.1, 1.5},   {0.2, 0.2, 0.2}};
   ExpectLanesMatchScalar(rigid.scenario, Spread(rigid.controller, {"k_R", "k_Omega", "c"}, gains));
-  const cli::RunConfig full = Config(
+  const config::RunConfig full = Config(
       "gac_tune.yaml", {"simulation.horizon=1.0", "plant.model=full",
                         "simulation.envelope.max_tilt_deg=85", "disturbance.kind=acceleration"});
   ExpectLanesMatchScalar(full.scenario, Spread(full.controller, {"k_R", "k_Omega", "c"}, gains));
@@ -230,7 +230,7 @@ TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) 
 // tuning runs skip them (GAC never reads them). Neither may change a number.
 TEST(Lanes, RecordingATrajectoryChangesNoResultForGacOrRoac) {
   for (const char* name : {"gac_tune.yaml", "roac_setpoint.yaml"}) {
-    const cli::RunConfig rc = Config(name, {"simulation.horizon=1.0"});
+    const config::RunConfig rc = Config(name, {"simulation.horizon=1.0"});
     SimulationOptions quiet = rc.scenario.simulation, recording = quiet;
     quiet.record_every = 0;
     recording.record_every = 7;
@@ -242,7 +242,7 @@ TEST(Lanes, RecordingATrajectoryChangesNoResultForGacOrRoac) {
 }
 
 TEST(Lanes, BaselineLanesEqualTheScalarPathInSampledModeIncludingDivergence) {
-  const cli::RunConfig rc =
+  const config::RunConfig rc =
       Config("baseline_tune.yaml", {"simulation.horizon=1.0", "simulation.control.mode=sampled"});
   const int diverged = ExpectLanesMatchScalar(
       rc.scenario, Spread(rc.controller, {"kp_z", "kd_z", "kp_attitude", "kd_attitude"},
@@ -255,7 +255,7 @@ TEST(Lanes, BaselineLanesEqualTheScalarPathInSampledModeIncludingDivergence) {
 }
 
 TEST(Lanes, CostEvaluatorIsBitIdenticalForAnyLaneWidthAndThreadCount) {
-  cli::RunConfig rc = Config("roac_setpoint.yaml", {"simulation.horizon=0.5"});
+  config::RunConfig rc = Config("roac_setpoint.yaml", {"simulation.horizon=0.5"});
   ScenarioSampling sampling;
   sampling.samples = 2;
   sampling.seed = 5;
@@ -295,7 +295,7 @@ TEST(Lanes, CostEvaluatorIsBitIdenticalForAnyLaneWidthAndThreadCount) {
 }
 
 TEST(Lanes, AnUnsupportedWidthIsRejectedWithTheSupportedOnes) {
-  cli::RunConfig rc = Config("roac_setpoint.yaml", {});
+  config::RunConfig rc = Config("roac_setpoint.yaml", {});
   CostEvaluator evaluator = CostEvaluator::FromSampling(rc.scenario, {}, rc.cost, rc.aggregation);
   try {
     evaluator.set_lanes(3);

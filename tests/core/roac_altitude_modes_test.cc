@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "core/quadrotor_plant.h"
 #include "problems/simulate_controllers.h"
 #include "problems/simulate_scenario.h"
@@ -54,9 +54,9 @@ AltitudeMode FindAltitudeMode(const Eigen::MatrixXd& a) {
   return m;
 }
 
-cli::RunConfig Setpoint(const std::vector<std::string>& overrides) {
-  return cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-                            overrides);
+config::RunConfig Setpoint(const std::vector<std::string>& overrides) {
+  return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
+                               overrides);
 }
 
 std::string Row(const std::string& label, const AltitudeMode& m) {
@@ -81,11 +81,11 @@ std::string Row(const std::string& label, const AltitudeMode& m) {
 TEST(RoacAltitudeModes, MatchTheReducedAltitudeLoopWithTheObserverOffAndGamma2Zero) {
   for (bool normalised : {false, true}) {
     for (double gamma1 : {0.05, 0.3, 1.2805, 4.8}) {
-      const cli::RunConfig rc = Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1),
-                                          "controller.roac.observer.enabled=false",
-                                          "controller.roac.adapt_disturbance=false",
-                                          std::string("controller.roac.adaptation.normalised=") +
-                                              (normalised ? "true" : "false")});
+      const config::RunConfig rc = Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1),
+                                             "controller.roac.observer.enabled=false",
+                                             "controller.roac.adapt_disturbance=false",
+                                             std::string("controller.roac.adaptation.normalised=") +
+                                                 (normalised ? "true" : "false")});
       const RoacSpec& spec = std::get<RoacSpec>(rc.controller);
       const AltitudeMode mode = FindAltitudeMode(LinearizeAtHover(rc.scenario, rc.controller));
       const double m = rc.scenario.model.mass, g = rc.scenario.model.g, k = spec.gains.k_d[0];
@@ -117,7 +117,7 @@ TEST(RoacAltitudeModes, PrintTheStudyTable) {
       const std::string obs =
           std::string("controller.roac.observer.enabled=") + (observer ? "true" : "false");
       for (double gamma1 : {0.05, 0.3, 1.2805, 4.8}) {
-        const cli::RunConfig rc =
+        const config::RunConfig rc =
             Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1), obs, norm});
         const AltitudeMode m = FindAltitudeMode(LinearizeAtHover(rc.scenario, rc.controller));
         char label[128];
@@ -126,7 +126,8 @@ TEST(RoacAltitudeModes, PrintTheStudyTable) {
         std::printf("%s\n", Row(label, m).c_str());
       }
       if (!normalised) {
-        const cli::RunConfig rc = Setpoint({"controller.roac.adapt_parameters=false", obs, norm});
+        const config::RunConfig rc =
+            Setpoint({"controller.roac.adapt_parameters=false", obs, norm});
         const AltitudeMode m = FindAltitudeMode(LinearizeAtHover(rc.scenario, rc.controller));
         std::printf(
             "%s\n",
@@ -138,7 +139,7 @@ TEST(RoacAltitudeModes, PrintTheStudyTable) {
       // set point; the Jacobian's altitude block does not depend on where
       // m_hat and d_hat sit (their products with s and z_r'' vanish there).
       for (double gamma1 : {0.3, 1.2805, 4.8}) {
-        cli::RunConfig rc =
+        config::RunConfig rc =
             Setpoint({"controller.roac.gamma1=" + std::to_string(gamma1), obs, norm});
         Scenario sc = rc.scenario;
         sc.initial = InitialCondition{};

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_config.h"
+#include "config/run_config.h"
 #include "core/design_model_plant.h"
 #include "core/roac_controller.h"
 #include "core/simd.h"
@@ -217,11 +217,11 @@ TEST(RoacNormalisedAdaptation, LyapunovNeverRisesAndEstimatesStayInTheBox) {
 // rotor limits, observer and disturbance (roac_setpoint), at gains from
 // tame to wild, with m_hat on a tight bound.
 TEST(RoacNormalisedAdaptation, LanesEqualTheScalarPathBitForBit) {
-  const cli::RunConfig rc =
-      cli::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-                         {"simulation.horizon=1.0", "controller.roac.adaptation.normalised=true",
-                          "controller.roac.projection.lower_factor=0.9",
-                          "controller.roac.projection.upper_factor=1.3"});
+  const config::RunConfig rc =
+      config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
+                            {"simulation.horizon=1.0", "controller.roac.adaptation.normalised=true",
+                             "controller.roac.projection.lower_factor=0.9",
+                             "controller.roac.projection.upper_factor=1.3"});
   ASSERT_TRUE(std::get<RoacSpec>(rc.controller).normalised_adaptation);
   SimulationOptions options = rc.scenario.simulation;
   options.record_every = 0;
@@ -267,10 +267,11 @@ TEST(RoacNormalisedAdaptation, LanesEqualTheScalarPathBitForBit) {
 
 TEST(RoacNormalisedAdaptation, ConfigKeyDefaultsToFalseAndRejectsUnknownKeys) {
   const std::string path = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
-  EXPECT_FALSE(std::get<RoacSpec>(cli::LoadRunConfig(path, {}).controller).normalised_adaptation);
-  EXPECT_THROW_MESSAGE(cli::LoadRunConfig(path, {"controller.roac.adaptation.normalized=true"}),
+  EXPECT_FALSE(
+      std::get<RoacSpec>(config::LoadRunConfig(path, {}).controller).normalised_adaptation);
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(path, {"controller.roac.adaptation.normalized=true"}),
                        "normalized");
-  EXPECT_THROW_MESSAGE(cli::LoadRunConfig(path, {"controller.roac.adaptation.normalised=2"}),
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(path, {"controller.roac.adaptation.normalised=2"}),
                        "normalised");
 }
 

@@ -5,17 +5,18 @@
 #include <cmath>
 #include <string>
 
-#include "cli/controller_configs.h"
-#include "cli/run_config.h"
+#include "cli/controller_metrics.h"
+#include "config/controller_configs.h"
+#include "config/run_config.h"
 #include "problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {
 namespace {
 
-using cli::LoadRunConfig;
-using cli::ParseRunConfig;
-using cli::RunConfig;
+using config::LoadRunConfig;
+using config::ParseRunConfig;
+using config::RunConfig;
 
 std::string ConfigPath(const std::string& name) {
   return std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name;
@@ -44,9 +45,9 @@ double MaxError(const Trajectory& tr, const std::string& output, double t0, doub
 // (the truth reaches 4 x) and a lower bound of 0.8 x nominal are both met.
 TEST(RoacUncertaintyConfig,
      ProjectionKeepsEstimatesInsideTheBoundsAndTrackingRecoversAfterEachStep) {
-  const RunConfig rc = LoadRunConfig(ConfigPath("roac_uncertainty.yaml"),
-                                     {"controller.roac.projection.upper_factor=4.2",
-                                      "controller.roac.projection.lower_factor=0.8"});
+  const config::RunConfig rc = config::LoadRunConfig(
+      ConfigPath("roac_uncertainty.yaml"), {"controller.roac.projection.upper_factor=4.2",
+                                            "controller.roac.projection.lower_factor=0.8"});
   const SimulationResult r = SimulateScenario(rc.scenario, rc.controller);
   ASSERT_FALSE(r.diverged) << r.divergence_reason;
   const Trajectory& tr = r.trajectory;
@@ -91,13 +92,13 @@ TEST(RoacUncertaintyConfig,
 }
 
 struct NdoRun {
-  RunConfig rc;
+  config::RunConfig rc;
   SimulationResult result;
   nlohmann::ordered_json metrics;
 };
 
 NdoRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  NdoRun run{LoadRunConfig(ConfigPath(name), overrides), {}, {}};
+  NdoRun run{config::LoadRunConfig(ConfigPath(name), overrides), {}, {}};
   cli::StepStatistics stats = cli::MetricsStatistics(run.rc);
   run.result =
       SimulateScenario(run.rc.scenario, run.rc.controller, run.rc.scenario.simulation, &stats);
@@ -175,10 +176,12 @@ TEST(RoacSetpointConfig, RunsOnTheFullPlantWithLimitsDisturbanceAndUncertainty) 
 }
 
 TEST(RoacOnDesignPlant, RunsFromTheConfigAndRejectsTheRigidBody) {
-  const RunConfig design = LoadRunConfig(ConfigPath("roac_ndo.yaml"), {"plant.model=design"});
+  const config::RunConfig design =
+      config::LoadRunConfig(ConfigPath("roac_ndo.yaml"), {"plant.model=design"});
   const SimulationResult r = SimulateScenario(design.scenario, design.controller);
   ASSERT_FALSE(r.diverged);
-  const RunConfig rigid = LoadRunConfig(ConfigPath("roac_ndo.yaml"), {"plant.model=rigid_body"});
+  const config::RunConfig rigid =
+      config::LoadRunConfig(ConfigPath("roac_ndo.yaml"), {"plant.model=rigid_body"});
   EXPECT_THROW_MESSAGE(SimulateScenario(rigid.scenario, rigid.controller),
                        "full or the design plant");
 }
@@ -191,51 +194,54 @@ std::string RoacText(const std::string& roac_body, const std::string& extra = ""
 }
 
 TEST(RoacConfig, RejectsNonPositiveGainEntriesWithALocatedMessage) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    lambda: -1\n"), "bad.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    lambda: -1\n"), "bad.yaml"),
                        R"(^bad\.yaml:6:\d+: controller\.roac\.lambda = -1: must be > 0)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    gamma1: [1, 0, 1, 1]\n"), "bad.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    gamma1: [1, 0, 1, 1]\n"), "bad.yaml"),
                        R"(^bad\.yaml:6:\d+: controller\.roac\.gamma1\[1\] = 0: must be > 0)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    k_d: 0\n"), "bad.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    k_d: 0\n"), "bad.yaml"),
                        R"(bad\.yaml:6:\d+: controller\.roac\.k_d = 0: must be > 0)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    gamma2: [1, 1, 1, -3]\n"), "bad.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    gamma2: [1, 1, 1, -3]\n"), "bad.yaml"),
                        R"(controller\.roac\.gamma2\[3\] = -3: must be > 0)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    lambda: [1, 2, 3]\n"), "bad.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    lambda: [1, 2, 3]\n"), "bad.yaml"),
                        R"(controller\.roac\.lambda.*list of 4 numbers)");
 }
 
 TEST(RoacConfig, RejectsUnknownKeysAndBrokenCrossFieldRules) {
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    lamda: 1\n"), "bad.yaml"), "lamda");
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    observer: {poles: [-1, 2]}\n"), "bad.yaml"),
-                       R"(controller\.roac\.observer\.poles\[1\] = 2)");
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    lamda: 1\n"), "bad.yaml"), "lamda");
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig(RoacText("    observer: {poles: [-1, -2, -3]}\n"), "bad.yaml"),
+      config::ParseRunConfig(RoacText("    observer: {poles: [-1, 2]}\n"), "bad.yaml"),
+      R"(controller\.roac\.observer\.poles\[1\] = 2)");
+  EXPECT_THROW_MESSAGE(
+      config::ParseRunConfig(RoacText("    observer: {poles: [-1, -2, -3]}\n"), "bad.yaml"),
       R"(observer\.poles.*list of 2 .* or 8)");
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig(RoacText("    observer: {poles: [-1, -2], gains: [1, 1, 1, 1, 1, 1, 1, 1]}\n"),
-                     "bad.yaml"),
+      config::ParseRunConfig(
+          RoacText("    observer: {poles: [-1, -2], gains: [1, 1, 1, 1, 1, 1, 1, 1]}\n"),
+          "bad.yaml"),
       "either observer.poles or observer.gains");
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig(RoacText("    observer: {gains: [1, -5, 1, 1, 1, 1, 1, 1]}\n"), "bad.yaml"),
+      config::ParseRunConfig(RoacText("    observer: {gains: [1, -5, 1, 1, 1, 1, 1, 1]}\n"),
+                             "bad.yaml"),
       R"(observer\.gains.*must be stable.*l2\[0\] = -5)");
-  EXPECT_THROW_MESSAGE(ParseRunConfig(RoacText("    metrics_window: [0, 3]\n"), "bad.yaml"),
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(RoacText("    metrics_window: [0, 3]\n"), "bad.yaml"),
                        R"(metrics_window.*at or before simulation\.horizon)");
   // The true mass (6 x nominal) must lie inside the projection bounds (5 x).
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig(RoacText("    projection: {upper_factor: 5}\n",
-                              "plant: {mass_factor: 6}\nvehicle: {w_max: 2000}\n"),
-                     "bad.yaml"),
+      config::ParseRunConfig(RoacText("    projection: {upper_factor: 5}\n",
+                                      "plant: {mass_factor: 6}\nvehicle: {w_max: 2000}\n"),
+                             "bad.yaml"),
       R"(controller\.roac\.projection\.upper_factor = 5: the projection bounds must contain the true values.*true m = 3\.9)");
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig(RoacText("    projection: {lower_factor: 1.5}\n"), "bad.yaml"),
+      config::ParseRunConfig(RoacText("    projection: {lower_factor: 1.5}\n"), "bad.yaml"),
       "must contain the nominal value");
   EXPECT_THROW_MESSAGE(
-      ParseRunConfig(RoacText("    adapt_disturbance: false\n    gamma2: 1\n"), "bad.yaml"),
+      config::ParseRunConfig(RoacText("    adapt_disturbance: false\n    gamma2: 1\n"), "bad.yaml"),
       "adapt_disturbance is false");
 }
 
 TEST(RoacConfig, Gamma2DefaultsToZeroWithTheObserverOnAndScalarsFillTheDiagonal) {
   auto spec = [](const std::string& body) {
-    return std::get<RoacSpec>(ParseRunConfig(RoacText(body), "t.yaml").controller);
+    return std::get<RoacSpec>(config::ParseRunConfig(RoacText(body), "t.yaml").controller);
   };
   const RoacSpec off = spec("    lambda: 2\n");
   EXPECT_EQ(off.gains.lambda, (Vec4<double>{2, 2, 2, 2}));

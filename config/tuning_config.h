@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 #include "optim/minimize.h"
 #include "problems/tuning_problem.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 
 // Workload caps (the `limits:` section of a run config; docs/troubleshooting.md).
 // Each stops a typo (a time_step of 1e-9, a swarm of 1e9) from asking for
@@ -65,4 +65,4 @@ TuningConfig ReadTuning(ConfigMap map, const ControllerSpec& spec,
 // ones (the thesis cost jumps where settling times do).
 CostKind ResolveCostKind(const std::string& cost_kind, const std::string& optimizer);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

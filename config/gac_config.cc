@@ -19,11 +19,11 @@
 #include <limits>
 #include <sstream>
 
-#include "cli/controller_configs.h"
-#include "cli/output.h"
+#include "config/controller_configs.h"
+#include "core/format.h"
 #include "problems/simulate_controllers.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -209,111 +209,4 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   return spec;
 }
 
-namespace {
-
-nlohmann::ordered_json Finite(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
-
-}  // namespace
-
-// Every value here is over the samples StepStatistics takes at each step
-// start and at the final time, whatever simulation.record_every is: Psi0 the
-// first, final_Psi and final_disturbance_estimate the last (the final time,
-// or a diverged run's last good state), max_Psi and the minimum constraint
-// angles over all of them.
-nlohmann::ordered_json GacMetrics(const RunConfig& rc, const GacSpec& spec,
-                                  const SimulationResult& r, const StepStatistics& stats) {
-  nlohmann::ordered_json j;
-  const int n = spec.settings.geometry.num_cones;
-  StepStatistics::Summary psi;
-  const bool have = stats.Find("Psi", &psi);
-
-  double psi0 = NAN, max_psi = NAN, final_psi = NAN;
-  std::vector<double> min_angle(n, INFINITY);
-  double min_margin_deg = INFINITY;
-  nlohmann::ordered_json estimate = nullptr;
-  if (have) {
-    psi0 = psi.first;
-    final_psi = psi.last;
-    max_psi = psi.max;
-    for (int i = 0; i < n; ++i) {
-      StepStatistics::Summary angle;
-      if (stats.Find("constraint_angle_deg_" + std::to_string(i + 1), &angle))
-        min_angle[i] = angle.min;
-    }
-    for (int i = 0; i < n; ++i)
-      min_margin_deg =
-          std::fmin(min_margin_deg, min_angle[i] - spec.settings.geometry.cones[i].theta / kDeg);
-    estimate = nlohmann::ordered_json::array();
-    for (int i = 1; i <= 3; ++i) {
-      StepStatistics::Summary d;
-      estimate.push_back(stats.Find("Delta_bar" + std::to_string(i), &d)
-                             ? Finite(d.last)
-                             : nlohmann::ordered_json(nullptr));
-    }
-  }
-  j["final_Psi"] = Finite(final_psi);
-  nlohmann::ordered_json angles = nlohmann::ordered_json::array();
-  for (double a : min_angle) angles.push_back(Finite(a));
-  j["min_constraint_angle_deg"] = angles;
-  j["min_constraint_margin_deg"] = Finite(min_margin_deg);
-  j["final_disturbance_estimate"] = estimate;
-
-  // The Lyapunov bound with the controller's nominal inertia (the tuner's view).
-  nlohmann::ordered_json ly;
-  const Mat3<double> inertia = DiagonalInertia(rc.scenario.model);
-  GacSpec resolved = spec;  // c_fraction, if used, resolved into c
-  resolved.gains = spec.ResolvedGains(inertia);
-  resolved.c_fraction.reset();
-  const GacLyapunovBound b = resolved.LyapunovBound(inertia);
-  std::vector<double> max_cos(n, NAN);
-  bool in_domain = have && !r.diverged && psi0 < b.psi_bar && max_psi < b.psi_bar;
-  for (int i = 0; i < n; ++i) {
-    max_cos[i] = std::cos(min_angle[i] * kDeg);
-    in_domain = in_domain && max_cos[i] < b.beta[i];
-  }
-  ly["H"] = Finite(b.H);
-  ly["c_max"] = Finite(b.c_max);
-  ly["c"] = b.c;
-  ly["margin"] = Finite(b.margin);
-  ly["psi_bar"] = b.psi_bar;
-  ly["beta"] = b.beta;
-  ly["Psi0"] = Finite(psi0);
-  ly["max_Psi"] = Finite(max_psi);
-  nlohmann::ordered_json mc = nlohmann::ordered_json::array();
-  for (double x : max_cos) mc.push_back(Finite(x));
-  ly["max_cos_to_constraint"] = mc;
-  ly["in_domain"] = in_domain;
-  ly["certificate"] = in_domain && b.Satisfied();
-  ly["limits_included"] = b.limits_included;
-  ly["note"] =
-      in_domain
-          ? (b.Satisfied()
-                 ? "the trajectory (every step) stays in D and c < c_max: the margin certifies it"
-                 : "the trajectory (every step) stays in D but c >= c_max: not certified")
-          : "the trajectory leaves D: the margin is NOT a certificate";
-  ly["c_max_M"] = Finite(b.c_max_M);
-  ly["c_max_V"] = Finite(b.c_max_V);
-  nlohmann::ordered_json k;
-  k["h1"] = b.h1;
-  k["h2"] = b.h2;
-  k["h3"] = b.h3;
-  k["b1"] = b.b1;
-  k["lambda_M"] = b.lambda_M;
-  k["lambda_m"] = b.lambda_m;
-  k["E_bound"] = b.E_bound;
-  k["e_RA_bound"] = b.e_RA_bound;
-  k["e_RB_bound"] = b.e_RB_bound;
-  k["e_RB_bound_per_constraint"] = b.e_RB_bound_per_cone;
-  k["F_bound"] = b.F_bound;
-  k["F_bound_per_constraint"] = b.F_bound_per_cone;
-  k["c_A"] = b.c_A;
-  k["c_B"] = b.c_B;
-  k["b_Psi"] = b.b_Psi;
-  ly["constants"] = k;
-  j["lyapunov"] = ly;
-  return j;
-}
-
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

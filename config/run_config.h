@@ -13,9 +13,9 @@
 //   cost:        kind, weights, channel_weights, references, unsettled_penalty, settling
 //   measurement: sensor noise and delay of the nominal scenario
 //   scenarios:   sampled variants for robust costs, and their aggregation
-//   tuning:      what `quadtune tune` searches and how (cli/tuning_config.h)
+//   tuning:      what `quadtune tune` searches and how (config/tuning_config.h)
 //   limits:      workload caps: swarm size, steps per simulation, recorded rows,
-//                threads (cli/tuning_config.h, docs/troubleshooting.md)
+//                threads (config/tuning_config.h, docs/troubleshooting.md)
 //
 // A signal is a number (a constant) or a map {constant, steps: [{time,
 // amplitude}], sinusoids: [{amplitude, frequency, phase}]}; in a key ending
@@ -28,14 +28,14 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
-#include "cli/tuning_config.h"
+#include "config/config_tree.h"
+#include "config/tuning_config.h"
 #include "core/cost.h"
 #include "core/scenario.h"
 #include "core/scenario_set.h"
 #include "problems/controller_spec.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 
 struct RunConfig {
   std::string source;  // the file it was read from
@@ -68,4 +68,4 @@ VehicleParams ReadVehicle(ConfigMap map, const VehicleParams& defaults);
 Signal ReadSignal(ConfigMap& parent, const std::string& key, double scale);
 ControllerSpec ReadController(ConfigMap map, const Scenario& scenario);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

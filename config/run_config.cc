@@ -1,13 +1,13 @@
-#include "cli/run_config.h"
+#include "config/run_config.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "cli/controller_configs.h"
-#include "cli/cost_config.h"
-#include "cli/output.h"
+#include "config/controller_configs.h"
+#include "config/cost_config.h"
+#include "core/format.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -325,4 +325,4 @@ RunConfig ParseRunConfig(const std::string& text, const std::string& name,
   return ReadRunConfig(std::move(tree), name, extra_sections);
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

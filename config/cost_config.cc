@@ -1,8 +1,8 @@
-#include "cli/cost_config.h"
+#include "config/cost_config.h"
 
 #include <cmath>
 
-namespace quadtune::cli {
+namespace quadtune::config {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -106,4 +106,4 @@ void ReadScenarioSampling(ConfigMap m, ScenarioSampling* s, AggregationOptions* 
   m.Finish();
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

@@ -1,4 +1,4 @@
-#include "cli/tuning_config.h"
+#include "config/tuning_config.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <limits>
 #include <thread>
 
-#include "cli/output.h"
+#include "core/format.h"
 #include "problems/gains.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 namespace {
 
 constexpr long kIntMax = std::numeric_limits<int>::max();
@@ -237,4 +237,4 @@ CostKind ResolveCostKind(const std::string& cost_kind, const std::string& optimi
   return local ? CostKind::kItae : CostKind::kThesis;
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

@@ -1,4 +1,4 @@
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -15,9 +15,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/output.h"
+#include "core/format.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 namespace {
 
 namespace fs = std::filesystem;
@@ -772,4 +772,4 @@ std::string EmitYaml(const YAML::Node& node) {
   return std::string(out.c_str()) + "\n";
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

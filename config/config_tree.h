@@ -40,7 +40,7 @@
 #include <utility>
 #include <vector>
 
-namespace quadtune::cli {
+namespace quadtune::config {
 
 // Input limits (docs/troubleshooting.md). Configs are a few KB; these only
 // stop a device, a stream or a runaway generator before it costs memory.
@@ -181,4 +181,4 @@ class ConfigMap {
 // Renders the resolved tree as YAML text.
 std::string EmitYaml(const YAML::Node& node);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/config_tree.h"
+#include "config/config_tree.h"
 #include "core/cost.h"
 #include "core/measurement_model.h"
 #include "core/response.h"
 #include "core/scenario_set.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 
 // The most sampled scenarios a config (scenarios.samples) or `evaluate
 // --samples` may ask for: each is a whole simulation per evaluation.
@@ -39,4 +39,4 @@ MeasurementNoise ReadMeasurementNoise(ConfigMap map);
 void ReadScenarioSampling(ConfigMap map, ScenarioSampling* sampling,
                           AggregationOptions* aggregation);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::config

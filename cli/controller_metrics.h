@@ -1,0 +1,26 @@
+// The controller-specific keys of metrics.json (roac_metrics.cc,
+// gac_metrics.cc), for `quadtune simulate` and `evaluate`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "cli/metrics_json.h"
+#include "config/run_config.h"
+#include "problems/controller_spec.h"
+
+namespace quadtune::cli {
+
+// What RoacMetrics and GacMetrics read of a run, sampled at every step:
+// pass it to SimulateScenario as its observer. It keeps references to rc,
+// which must outlive it.
+StepStatistics MetricsStatistics(const config::RunConfig& rc);
+
+// Controller-specific keys for metrics.json (merged at top level), from the
+// run's result and its `stats` (MetricsStatistics(rc), observed during the
+// run): properties of the run, whatever simulation.record_every is.
+nlohmann::ordered_json RoacMetrics(const config::RunConfig& rc, const RoacSpec& spec,
+                                   const SimulationResult& r, const StepStatistics& stats);
+nlohmann::ordered_json GacMetrics(const config::RunConfig& rc, const GacSpec& spec,
+                                  const SimulationResult& r, const StepStatistics& stats);
+
+}  // namespace quadtune::cli
