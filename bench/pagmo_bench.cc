@@ -30,7 +30,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/reference_tuning.h"
+#include "cli/commands/reference_tuning.h"
 #include "config/run_config.h"
 #include "core/simd.h"
 #include "optim/parallel_for.h"

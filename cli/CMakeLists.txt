@@ -1,43 +1,46 @@
 # The quadtune executable and the library behind it (commands, writers,
 # MPI), which the CLI tests link.
 add_library(quadtune_cli
-  bench_command.cc
-  reference_tuning.cc
-  robustness.cc
-  checkpoint.cc
-  compare_command.cc
+  commands/bench.cc
+  commands/check.cc
+  commands/compare.cc
+  commands/evaluate.cc
+  commands/plot.cc
+  commands/reference_tuning.cc
+  commands/robustness.cc
+  commands/simulate.cc
+  commands/sweep.cc
+  commands/tune.cc
   interrupt.cc
-  mpi_context.cc
-  mpi_batch_problem.cc
-  mpi_work_queue.cc
-  plot_command.cc
-  progress.cc
-  sha256.cc
-  sweep_command.cc
-  tune_command.cc
-  evaluate_command.cc
-  gac_metrics.cc
-  metrics_json.cc
-  roac_metrics.cc
-  output.cc
-  simulate_command.cc
+  io/checkpoint.cc
+  io/gac_metrics.cc
+  io/metrics_json.cc
+  io/output.cc
+  io/progress.cc
+  io/roac_metrics.cc
+  io/sha256.cc
+  mpi/batch_problem.cc
+  mpi/context.cc
+  mpi/work_queue.cc
 )
 add_library(quadtune::cli ALIAS quadtune_cli)
 target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})
-set_source_files_properties(bench_command.cc PROPERTIES
+set_source_files_properties(commands/bench.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_DEFAULT_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\"")
 target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json)
-# MPI stays inside mpi_context.cc: only that file sees mpi.h.
+# cli/version.h: the version is written once, in project(VERSION).
+target_compile_definitions(quadtune_cli PUBLIC QUADTUNE_VERSION="${PROJECT_VERSION}")
+# MPI stays inside mpi/context.cc: only that file sees mpi.h.
 if(QUADTUNE_WITH_MPI)
   target_link_libraries(quadtune_cli PRIVATE MPI::MPI_CXX)
-  set_source_files_properties(mpi_context.cc PROPERTIES COMPILE_DEFINITIONS QUADTUNE_WITH_MPI)
+  set_source_files_properties(mpi/context.cc PROPERTIES COMPILE_DEFINITIONS QUADTUNE_WITH_MPI)
 endif()
 
 add_executable(quadtune main.cc)
 if(QUADTUNE_WITH_MPI)
   # MPI first on the link line: Ipopt pulls in MUMPS's sequential build, which
   # exports stub MPI_Init, MPI_Comm_rank and MPI_Finalize, and the library
-  # loaded first wins (mpi_context.cc checks the ranks at start).
+  # loaded first wins (mpi/context.cc checks the ranks at start).
   target_link_libraries(quadtune PRIVATE MPI::MPI_CXX)
 endif()
 target_link_libraries(quadtune PRIVATE quadtune_cli CLI11::CLI11)

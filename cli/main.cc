@@ -9,12 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/compare.h"
-#include "cli/evaluate.h"
-#include "cli/mpi_context.h"
-#include "cli/plot.h"
-#include "cli/sweep.h"
+#include "cli/commands/bench.h"
+#include "cli/commands/check.h"
+#include "cli/commands/compare.h"
+#include "cli/commands/evaluate.h"
+#include "cli/commands/plot.h"
+#include "cli/commands/simulate.h"
+#include "cli/commands/sweep.h"
+#include "cli/commands/tune.h"
+#include "cli/mpi/context.h"
+#include "cli/version.h"
 #include "config/config_tree.h"
 
 namespace {

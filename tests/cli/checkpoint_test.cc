@@ -1,7 +1,7 @@
 // Checkpoints are data from a file: one that parses but holds counts,
 // shapes, values or a best that no run could have written is refused,
 // naming the file and the field, and `tune --resume` then writes nothing.
-#include "cli/checkpoint.h"
+#include "cli/io/checkpoint.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -12,7 +12,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
+#include "cli/commands/tune.h"
 #include "config/config_tree.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/commands.h"
-#include "cli/compare.h"
+#include "cli/commands/compare.h"
+#include "cli/commands/simulate.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 

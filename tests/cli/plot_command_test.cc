@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/commands.h"
-#include "cli/plot.h"
+#include "cli/commands/plot.h"
+#include "cli/commands/simulate.h"
 
 namespace quadtune::cli {
 namespace {

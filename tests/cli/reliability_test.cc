@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "cli/output.h"
+#include "cli/io/output.h"
 #include "tests/testing/files.h"
 #include "tests/testing/sanitizers.h"
 

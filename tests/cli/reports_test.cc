@@ -10,10 +10,11 @@
 #include <set>
 #include <sstream>
 
-#include "cli/commands.h"
-#include "cli/output.h"
-#include "cli/robustness.h"
-#include "cli/sweep.h"
+#include "cli/commands/robustness.h"
+#include "cli/commands/simulate.h"
+#include "cli/commands/sweep.h"
+#include "cli/commands/tune.h"
+#include "cli/io/output.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 

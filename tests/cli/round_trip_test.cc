@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.h"
+#include "cli/commands/tune.h"
 #include "config/config_tree.h"
 #include "config/run_config.h"
 #include "tests/testing/files.h"

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli/commands/simulate.h"
 #include "tests/testing/files.h"
 
 namespace quadtune::cli {

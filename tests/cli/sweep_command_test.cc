@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/sweep.h"
+#include "cli/commands/sweep.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli/commands/tune.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 

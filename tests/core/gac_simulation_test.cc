@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-#include "cli/controller_metrics.h"
+#include "cli/io/controller_metrics.h"
 #include "config/controller_configs.h"
 #include "config/run_config.h"
 #include "core/gac_controller.h"

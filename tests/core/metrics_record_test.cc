@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli/commands.h"
+#include "cli/commands/simulate.h"
 #include "tests/testing/files.h"
 
 namespace quadtune::cli {

@@ -1,4 +1,4 @@
-#include "cli/sha256.h"
+#include "cli/io/sha256.h"
 
 #include <array>
 #include <cstdint>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cli/controller_metrics.h"
+#include "cli/io/controller_metrics.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune::cli {

@@ -1,11 +1,14 @@
-// The subcommands of the quadtune CLI. Each returns the process exit status
-// and throws ConfigError for bad input (exit 2) or another exception for an
+// quadtune tune: minimise a config's cost over its tuning gains. RunTune is
+// the command; RunTuning the tuning itself, shared with sweep and compare.
+// Both throw ConfigError for bad input (exit 2) and another exception for an
 // internal failure (exit 1).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,22 +18,6 @@
 #include "optim/result.h"
 
 namespace quadtune::cli {
-
-inline constexpr const char* kVersion = "0.1.0";
-
-struct SimulateArgs {
-  std::string config;
-  std::string out;
-  std::vector<std::string> overrides;
-  bool force = false;
-};
-int RunSimulate(const SimulateArgs& args);
-
-struct CheckArgs {
-  std::string config;
-  std::vector<std::string> overrides;
-};
-int RunCheck(const CheckArgs& args);
 
 struct TuneArgs {
   std::string config;  // empty with `resume` set
@@ -53,16 +40,6 @@ struct TuneArgs {
   std::function<bool(const optim::Progress&)> stop;
 };
 int RunTune(const TuneArgs& args);
-
-struct BenchArgs {
-  bool quick = false;        // shortened horizons and tuning: seconds, not minutes
-  std::string json;          // write the figures here too
-  std::optional<int> lanes;  // SIMD lanes (default: the widest)
-  std::string
-      config_dir;  // where roac_setpoint.yaml etc. live (default: ./configs or the source tree's)
-  std::string pagmo;  // bench/pagmo_bench (default: next to this executable's build tree)
-};
-int RunBench(const BenchArgs& args);
 
 // Every check a tuning makes before it evaluates anything, so that a command
 // can run them all before it creates its output folder: the tuning: section,

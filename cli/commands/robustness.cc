@@ -1,4 +1,4 @@
-#include "cli/robustness.h"
+#include "cli/commands/robustness.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "cli/output.h"
+#include "cli/io/output.h"
 #include "optim/parallel_for.h"
 
 namespace quadtune::cli {

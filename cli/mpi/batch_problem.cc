@@ -1,4 +1,4 @@
-#include "cli/mpi_batch_problem.h"
+#include "cli/mpi/batch_problem.h"
 
 #include <cstring>
 #include <stdexcept>

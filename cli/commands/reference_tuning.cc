@@ -1,4 +1,4 @@
-#include "cli/reference_tuning.h"
+#include "cli/commands/reference_tuning.h"
 
 #include <algorithm>
 #include <chrono>

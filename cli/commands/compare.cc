@@ -1,3 +1,5 @@
+#include "cli/commands/compare.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -9,11 +11,10 @@
 #include <random>
 #include <sstream>
 
-#include "cli/commands.h"
-#include "cli/compare.h"
-#include "cli/evaluate.h"
+#include "cli/commands/evaluate.h"
+#include "cli/commands/tune.h"
 #include "cli/interrupt.h"
-#include "cli/output.h"
+#include "cli/io/output.h"
 #include "config/run_config.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"

@@ -1,4 +1,4 @@
-// quadtune plot DIR (cli/plot_command.cc documents the figures).
+// quadtune plot DIR (cli/commands/plot.cc documents the figures).
 #pragma once
 
 #include <string>

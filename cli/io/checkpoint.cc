@@ -1,4 +1,4 @@
-#include "cli/checkpoint.h"
+#include "cli/io/checkpoint.h"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli/output.h"
+#include "cli/io/output.h"
 #include "optim/problem.h"
 #include "optim/run_tracker.h"
 

@@ -1,4 +1,6 @@
 // quadtune tune: minimise a config's cost over its tuning gains.
+#include "cli/commands/tune.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,15 +12,15 @@
 #include <sstream>
 #include <thread>
 
-#include "cli/checkpoint.h"
-#include "cli/commands.h"
+#include "cli/commands/robustness.h"
 #include "cli/interrupt.h"
-#include "cli/mpi_batch_problem.h"
-#include "cli/mpi_context.h"
-#include "cli/output.h"
-#include "cli/progress.h"
-#include "cli/robustness.h"
-#include "cli/sha256.h"
+#include "cli/io/checkpoint.h"
+#include "cli/io/output.h"
+#include "cli/io/progress.h"
+#include "cli/io/sha256.h"
+#include "cli/mpi/batch_problem.h"
+#include "cli/mpi/context.h"
+#include "cli/version.h"
 #include "config/run_config.h"
 #include "core/linearize.h"
 #include "core/simd.h"

@@ -1,4 +1,4 @@
-#include "cli/mpi_work_queue.h"
+#include "cli/mpi/work_queue.h"
 
 #include <cstdint>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "cli/mpi_context.h"
+#include "cli/mpi/context.h"
 
 #include <algorithm>
 #include <chrono>

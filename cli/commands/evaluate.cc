@@ -2,6 +2,8 @@
 // sampled scenarios (a seed other than the tuning's), with the continuous
 // controller and in sampled-data mode at the configured controller rate, as
 // mean, worst and CVaR of J.
+#include "cli/commands/evaluate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,9 +12,7 @@
 #include <sstream>
 #include <thread>
 
-#include "cli/commands.h"
-#include "cli/evaluate.h"
-#include "cli/output.h"
+#include "cli/io/output.h"
 #include "config/cost_config.h"
 #include "config/run_config.h"
 #include "problems/cost_evaluator.h"

@@ -1,4 +1,4 @@
-// quadtune evaluate: robustness of tuned gains (cli/evaluate_command.cc).
+// quadtune evaluate: robustness of tuned gains (cli/commands/evaluate.cc).
 #pragma once
 
 #include <nlohmann/json.hpp>

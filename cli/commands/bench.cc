@@ -12,6 +12,8 @@
 //   bench/pagmo_bench run as a child (pagmo2 is an optional, benchmark-only
 //   dependency this command does not link: null where it was not built).
 // --quick shortens every horizon and the tuning so that it runs in seconds.
+#include "cli/commands/bench.h"
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,13 +27,14 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <thread>
 
-#include "cli/commands.h"
-#include "cli/output.h"
-#include "cli/reference_tuning.h"
+#include "cli/commands/reference_tuning.h"
+#include "cli/io/output.h"
+#include "cli/version.h"
 #include "core/simd.h"
 #include "optim/minimize.h"
 #include "optim/transform.h"

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "cli/mpi_context.h"
+#include "cli/mpi/context.h"
 #include "optim/problem.h"
 
 namespace quadtune::cli {

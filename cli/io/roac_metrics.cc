@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "cli/controller_metrics.h"
+#include "cli/io/controller_metrics.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune::cli {

@@ -18,6 +18,8 @@
 // Scripts and figures go to DIR/plots/; each PNG is rendered to a temporary
 // name and renamed into place. Text is not "enhanced": names such as
 // LN_COBYLA print as written, not with subscripts.
+#include "cli/commands/plot.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -31,8 +33,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "cli/output.h"
-#include "cli/plot.h"
+#include "cli/io/output.h"
 #include "config/config_tree.h"
 
 namespace quadtune::cli {

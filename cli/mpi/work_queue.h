@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/mpi_context.h"
+#include "cli/mpi/context.h"
 
 namespace quadtune::cli {
 

@@ -1,11 +1,13 @@
+#include "cli/commands/simulate.h"
+
 #include <algorithm>
 #include <iostream>
 #include <thread>
 
-#include "cli/commands.h"
-#include "cli/controller_metrics.h"
-#include "cli/metrics_json.h"
-#include "cli/output.h"
+#include "cli/io/controller_metrics.h"
+#include "cli/io/metrics_json.h"
+#include "cli/io/output.h"
+#include "cli/version.h"
 #include "config/controller_configs.h"
 #include "config/run_config.h"
 #include "problems/cost_evaluator.h"
@@ -92,12 +94,6 @@ int SimulateAndWrite(const config::RunConfig& rc, const std::string& out, bool f
 int RunSimulate(const SimulateArgs& args) {
   const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
   return SimulateAndWrite(rc, args.out, args.force);
-}
-
-int RunCheck(const CheckArgs& args) {
-  const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
-  std::cout << "# " << args.config << ": valid\n" << config::EmitYaml(rc.resolved);
-  return 0;
 }
 
 }  // namespace quadtune::cli

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/metrics_json.h"
+#include "cli/io/metrics_json.h"
 #include "config/run_config.h"
 #include "problems/controller_spec.h"
 

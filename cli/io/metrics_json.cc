@@ -1,4 +1,4 @@
-#include "cli/metrics_json.h"
+#include "cli/io/metrics_json.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,5 @@
+#include "cli/commands/sweep.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -8,12 +10,11 @@
 #include <numeric>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli/commands/tune.h"
 #include "cli/interrupt.h"
-#include "cli/mpi_context.h"
-#include "cli/mpi_work_queue.h"
-#include "cli/output.h"
-#include "cli/sweep.h"
+#include "cli/io/output.h"
+#include "cli/mpi/context.h"
+#include "cli/mpi/work_queue.h"
 #include "config/run_config.h"
 
 namespace quadtune::cli {
