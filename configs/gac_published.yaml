@@ -1,5 +1,5 @@
 # GAC, the published case: thesis section 4.3 / Kulumani & Lee's text
-# (MODEL.md section 4, "Thesis / paper case").
+# (docs/model.md section 8.4).
 #
 # Interpretations (each one a choice the sources leave open):
 # - Plant: the attitude-only rigid body of the papers, J Omega' + Omega x J

@@ -2,9 +2,9 @@
 # comparison of Table 4.4 (configs/compare_roac_gac.yaml): the same plant,
 # initial state, set points, disturbances and parameter mismatch as
 # roac_setpoint.yaml, with GAC inside the full quadrotor plant, the thrust
-# from its altitude loop, and no cones (MODEL.md section 5: "For this
-# comparison GAC runs inside the full plant with an altitude loop and no
-# cones").
+# from its altitude loop, and no cones (docs/model.md section 9, Table 4.4:
+# for this comparison GAC runs inside the full plant with an altitude loop
+# and no cones).
 #
 # Interpretations:
 # - The disturbances d2..d4 are angular accelerations (J d torque), d1 a

@@ -1,5 +1,5 @@
 # GAC inside the full quadrotor plant with the thesis's time-varying
-# disturbance (thesis section 4.3, MODEL.md section 4 "Scenarios").
+# disturbance (thesis section 4.3, docs/model.md section 8.4).
 #
 # Interpretations:
 # - Delta = [2 sin(2t+1), 0.25 sin(3t+1), 0.05 sin(2t+1)] (the first three

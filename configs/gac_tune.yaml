@@ -70,7 +70,7 @@ tuning:
   pso:
     swarm_size: 24
   # The constraint lyapunov_c: c - c_max(k_R, k_Omega) <= 0 with the corrected
-  # bound of MODEL.md section 4 over the domain above. PSO handles it by Deb's
+  # bound of docs/model.md section 8.3 over the domain above. PSO handles it by Deb's
   # feasibility rules (an infeasible candidate is never simulated); the
   # alternative is to tune c_fraction in (0, 1) instead of c, which makes the
   # bound a box.

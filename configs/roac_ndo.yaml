@@ -17,7 +17,7 @@
 # - The observer and the compensation U_c = U - H d_hat use the nominal H
 #   (observer.model: nominal).
 # - With the observer on, Gamma2 = 0: the NDO's compensation replaces the
-#   adaptive D_hat (MODEL.md section 3).
+#   adaptive D_hat (docs/model.md section 7.4).
 # - The tracking metrics are taken while the disturbance acts, [0, 7.5] s.
 # - Gains: Table 4.2's best solution; rotor limits the toolkit's defaults.
 name: roac_ndo

@@ -70,7 +70,7 @@ controller:
       model: nominal
       poles: [-10.0, -15.0]
 cost:
-  kind: thesis          # J = SIVCL + SST + SLRS (MODEL.md section 5)
+  kind: thesis          # J = SIVCL + SST + SLRS (docs/model.md section 9)
   weights: {sivcl: 1.0, sst: 1.0, slrs: 1.0}   # Table 4.2's first row: a = b = c = 1
   # Raw units, no normalisation: SIVCL in N s of thrust-equivalent rotor-limit
   # violation, SST in s (four outputs), SLRS in N s / N m s of effort from trim.
