@@ -42,6 +42,8 @@ find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+# SHA-256 fingerprints of the resolved config (cli/io/digest.h).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
 # Sweeps and tunings spread over ranks under mpirun (docs/scaling.md). On when

@@ -13,12 +13,15 @@ add_library(quadtune_cli
   commands/tune.cc
   interrupt.cc
   io/checkpoint.cc
+  io/digest.cc
   io/gac_metrics.cc
   io/metrics_json.cc
+  io/numbers.cc
   io/output.cc
   io/progress.cc
   io/roac_metrics.cc
-  io/sha256.cc
+  io/table.cc
+  io/tune_report.cc
   mpi/batch_problem.cc
   mpi/context.cc
   mpi/work_queue.cc
@@ -27,7 +30,8 @@ add_library(quadtune::cli ALIAS quadtune_cli)
 target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(commands/bench.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_DEFAULT_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\"")
-target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json)
+target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json
+  PRIVATE OpenSSL::Crypto)
 # cli/version.h: the version is written once, in project(VERSION).
 target_compile_definitions(quadtune_cli PUBLIC QUADTUNE_VERSION="${PROJECT_VERSION}")
 # MPI stays inside mpi/context.cc: only that file sees mpi.h.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,25 @@ bool ReportUnknownSubcommand(CLI::App& app, int argc, char** argv) {
   return true;
 }
 
+// The options several subcommands share, declared once so that they read
+// the same everywhere.
+void AddOutputOptions(CLI::App* command, std::string* out, bool* force) {
+  command->add_option("--out", *out, "Output folder (default: a new folder under results/runs/)");
+  command->add_flag("--force", *force, "Write into an existing, non-empty output folder");
+}
+
+void AddOverrides(CLI::App* command, std::vector<std::string>* overrides,
+                  const char* what = "a config key") {
+  command->add_option("--set", *overrides,
+                      std::string("Override ") + what + ": key.path=value (repeatable)");
+}
+
+void AddBatchOptions(CLI::App* command, std::optional<int>* threads, std::optional<int>* lanes) {
+  command->add_option("--threads", *threads, "Threads for each tuning's batches (0 = all)");
+  command->add_option("--lanes", *lanes,
+                      "SIMD lanes per batch (default: the widest; 1: the scalar path)");
+}
+
 int Main(int argc, char** argv) {
   using namespace quadtune::cli;
   CLI::App app{"quadtune: offline gain tuning for nonlinear quadrotor attitude controllers"};
@@ -87,11 +107,8 @@ int Main(int argc, char** argv) {
       "simulate",
       "Simulate one config and write trajectory.csv, metrics.json and config.resolved.yaml");
   sim->add_option("config", simulate.config, "YAML config")->required();
-  sim->add_option("--out", simulate.out,
-                  "Output folder (default: a new folder under results/runs/)");
-  sim->add_option("--set", simulate.overrides,
-                  "Override a config key: key.path=value (repeatable)");
-  sim->add_flag("--force", simulate.force, "Write into an existing, non-empty output folder");
+  AddOutputOptions(sim, &simulate.out, &simulate.force);
+  AddOverrides(sim, &simulate.overrides);
 
   TuneArgs tune;
   CLI::App* tun = app.add_subcommand(
@@ -113,23 +130,18 @@ int Main(int argc, char** argv) {
                   "Evaluation budget (overrides tuning.max_evaluations)");
   tun->add_option("--lanes", tune.lanes,
                   "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)");
-  tun->add_option("--out", tune.out, "Output folder (default: a new folder under results/runs/)");
-  tun->add_option("--set", tune.overrides, "Override a config key: key.path=value (repeatable)");
-  tun->add_flag("--force", tune.force, "Write into an existing, non-empty output folder");
+  AddOutputOptions(tun, &tune.out, &tune.force);
+  AddOverrides(tun, &tune.overrides);
   tun->add_flag("--quiet", tune.quiet, "No progress on stderr");
 
   SweepArgs sweep;
   CLI::App* swp = app.add_subcommand(
       "sweep", "Run a tuning per point of a sweep's axes; write table.csv, table.md, table.json");
   swp->add_option("config", sweep.config, "Sweep YAML config (sweep: base, set, axes)");
-  swp->add_option("--out", sweep.out, "Output folder (default: a new folder under results/runs/)");
   swp->add_option("--resume", sweep.resume, "Finish the sweep in DIR, skipping finished points");
-  swp->add_option("--set", sweep.overrides,
-                  "Override a key of every point's config: key.path=value");
-  swp->add_option("--threads", sweep.threads, "Threads for each tuning's batches (0 = all)");
-  swp->add_option("--lanes", sweep.lanes,
-                  "SIMD lanes per batch (default: the widest; 1: the scalar path)");
-  swp->add_flag("--force", sweep.force, "Write into an existing, non-empty output folder");
+  AddOutputOptions(swp, &sweep.out, &sweep.force);
+  AddOverrides(swp, &sweep.overrides, "a key of every point's config");
+  AddBatchOptions(swp, &sweep.threads, &sweep.lanes);
   swp->add_flag("--quiet", sweep.quiet, "No progress on stderr");
 
   CompareArgs compare;
@@ -137,14 +149,9 @@ int Main(int argc, char** argv) {
       "compare",
       "Compare optimisers (or controllers) on one cost; write compare.csv and compare.md");
   cmp->add_option("config", compare.config, "Compare YAML config (compare: ...)")->required();
-  cmp->add_option("--out", compare.out,
-                  "Output folder (default: a new folder under results/runs/)");
-  cmp->add_option("--set", compare.overrides,
-                  "Override a key of every run's config: key.path=value");
-  cmp->add_option("--threads", compare.threads, "Threads for each tuning's batches (0 = all)");
-  cmp->add_option("--lanes", compare.lanes,
-                  "SIMD lanes per batch (default: the widest; 1: the scalar path)");
-  cmp->add_flag("--force", compare.force, "Write into an existing, non-empty output folder");
+  AddOutputOptions(cmp, &compare.out, &compare.force);
+  AddOverrides(cmp, &compare.overrides, "a key of every run's config");
+  AddBatchOptions(cmp, &compare.threads, &compare.lanes);
   cmp->add_flag("--quiet", compare.quiet, "No progress on stderr");
 
   EvaluateArgs evaluate;
@@ -157,11 +164,9 @@ int Main(int argc, char** argv) {
                   "Seed of the held-out samples (default: the tuning's + 1000003)")
       ->check(NonNegativeInteger());
   evl->add_option("--cvar-level", evaluate.cvar_level, "CVaR level (default 0.8: the worst 20 %)");
-  evl->add_option("--out", evaluate.out,
-                  "Output folder (default: a new folder under results/runs/)");
-  evl->add_option("--set", evaluate.overrides, "Override a config key: key.path=value");
+  AddOutputOptions(evl, &evaluate.out, &evaluate.force);
+  AddOverrides(evl, &evaluate.overrides);
   evl->add_option("--threads", evaluate.threads, "Threads (default: all)");
-  evl->add_flag("--force", evaluate.force, "Write into an existing, non-empty output folder");
 
   PlotArgs plot;
   CLI::App* plt =
@@ -184,7 +189,7 @@ int Main(int argc, char** argv) {
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");
   chk->add_option("config", check.config, "YAML config")->required();
-  chk->add_option("--set", check.overrides, "Override a config key: key.path=value (repeatable)");
+  AddOverrides(chk, &check.overrides);
 
   if (ReportUnknownSubcommand(app, argc, argv)) return 2;
   try {

@@ -15,6 +15,7 @@
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
 #include "cli/io/output.h"
+#include "cli/io/tune_report.h"
 #include "config/run_config.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
@@ -119,7 +120,8 @@ int CompareOptimizers(config::ConfigMap& m, const std::string& source, const Com
       if (InterruptRequested()) break;
       const config::RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
-      const TuneOutcome out = RunTuning(rc, targs);
+      const TuneReport report = RunTuning(rc, targs);
+      const TuneFiles out = RenderTuneReport(report);
       const fs::path run_dir =
           dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
       fs::create_directories(run_dir);
@@ -128,14 +130,15 @@ int CompareOptimizers(config::ConfigMap& m, const std::string& source, const Com
       Run r;
       r.optimizer = optimizer;
       r.seed = static_cast<uint64_t>(seed);
-      r.feasible = out.result.feasible;
-      r.best = out.result.feasible ? out.result.best_cost : NAN;
-      r.wall = out.result.wall_time_seconds;
+      r.feasible = report.result.feasible;
+      r.best = report.result.feasible ? report.result.best_cost : NAN;
+      r.wall = report.result.wall_time_seconds;
       for (const auto& c : out.json["constraints"]) {
         const double mg = c["margin"].get<double>();
         r.margin = std::isnan(r.margin) ? mg : std::min(r.margin, mg);
       }
-      for (const auto& h : out.result.history) r.history.emplace_back(h.evaluations, h.best_cost);
+      for (const auto& h : report.result.history)
+        r.history.emplace_back(h.evaluations, h.best_cost);
       for (const auto& [name, side] : out.json["best"]["at_bound"].items())
         if (side.is_string()) r.at_bound.push_back(name + "=" + side.get<std::string>());
       runs.push_back(r);
@@ -540,7 +543,8 @@ int CompareControllers(config::ConfigMap& m, const std::string& source, const Co
       const config::RunConfig& rc = tune_configs[i][k];
       if (!args.quiet)
         std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
-      const TuneOutcome out = RunTuning(rc, targs);
+      const TuneReport report = RunTuning(rc, targs);
+      const TuneFiles out = RenderTuneReport(report);
       const fs::path run_dir =
           dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
       fs::create_directories(run_dir);
@@ -548,8 +552,8 @@ int CompareControllers(config::ConfigMap& m, const std::string& source, const Co
       WriteFileAtomic(run_dir / "history.csv", out.history_csv);
       WriteFileAtomic(run_dir / "gains.csv", out.gains_csv);
       config::RunConfig tuned = rc;
-      for (int i = 0; i < out.best_natural.size(); ++i)
-        SetGain(&tuned.controller, rc.tuning.gains[i].name, out.best_natural[i]);
+      for (int i = 0; i < report.best_natural.size(); ++i)
+        SetGain(&tuned.controller, rc.tuning.gains[i].name, report.best_natural[i]);
       per_seed.push_back(MeasureController(tuned, repetitions, band, nullptr));
       results.push_back(out.json);
       const auto& best = out.json["best"];

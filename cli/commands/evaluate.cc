@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "config/cost_config.h"
 #include "config/run_config.h"
@@ -185,9 +186,9 @@ int RunEvaluate(const EvaluateArgs& args) {
             << args.samples << " held-out scenarios (seed " << j["seed"]
             << (out.default_distributions ? ", default distributions" : "") << ")\n";
   for (const char* mode : {"continuous", "sampled"}) {
-    std::cout << "  " << mode << ": mean J " << FormatDouble(j[mode]["mean_J"].get<double>())
-              << ", worst " << FormatDouble(j[mode]["worst_J"].get<double>()) << ", CVaR("
-              << args.cvar_level << ") " << FormatDouble(j[mode]["cvar_J"].get<double>())
+    std::cout << "  " << mode << ": mean J " << Significant(j[mode]["mean_J"].get<double>())
+              << ", worst " << Significant(j[mode]["worst_J"].get<double>()) << ", CVaR("
+              << args.cvar_level << ") " << Significant(j[mode]["cvar_J"].get<double>())
               << ", diverged " << j[mode]["diverged"] << "\n";
   }
   std::cout << "results in " << dir.string() << "/\n";

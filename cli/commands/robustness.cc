@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "optim/parallel_for.h"
 
@@ -305,8 +306,10 @@ std::vector<std::string> ReportLines(const nlohmann::ordered_json& j, bool markd
       lines.push_back("warning: " + w);
   if (!j.contains("robustness") || j["robustness"].is_null()) return lines;
   const auto& r = j["robustness"];
-  auto num = [](const nlohmann::ordered_json& v) {
-    return v.is_number() ? FormatDouble(v.get<double>()) : "-";
+  // gains.md (a file) keeps full precision; the terminal, kSummaryDigits.
+  auto text = [markdown](double v) { return markdown ? FormatDouble(v) : Significant(v); };
+  auto num = [&text](const nlohmann::ordered_json& v) {
+    return v.is_number() ? text(v.get<double>()) : "-";
   };
   std::ostringstream printed;
   printed << "J at the gains as printed (" << r["printed_digits"].get<int>()
@@ -332,13 +335,12 @@ std::vector<std::string> ReportLines(const nlohmann::ordered_json& j, bool markd
            << num(rb["worst_J"]) << " (the best's worst J: " << num(r["nominal_best"]["worst_J"])
            << "); gains";
     for (const auto& [name, v] : rb["gains"].items())
-      robust << " " << name << " " << FormatDouble(v.get<double>());
+      robust << " " << name << " " << text(v.get<double>());
   }
   lines.push_back(printed.str());
   lines.push_back(worst.str());
   lines.push_back(robust.str());
   for (const auto& f : r["flags"]) lines.push_back("warning: " + f.get<std::string>());
-  (void)markdown;
   return lines;
 }
 

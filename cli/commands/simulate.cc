@@ -6,6 +6,7 @@
 
 #include "cli/io/controller_metrics.h"
 #include "cli/io/metrics_json.h"
+#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/version.h"
 #include "config/controller_configs.h"
@@ -75,15 +76,15 @@ int SimulateAndWrite(const config::RunConfig& rc, const std::string& out, bool f
             << ": " << result.steps << " steps to t = " << result.final_time << " s in "
             << result.wall_time_s * 1e3 << " ms"
             << (result.diverged ? " (DIVERGED: " + result.divergence_reason + ")" : "") << "\n";
-  std::cout << "  J = " << FormatDouble(cost.J) << " (" << ToString(cost.kind) << " cost: SIVCL "
-            << FormatDouble(cost.SIVCL) << ", SST " << FormatDouble(cost.SST) << ", SLRS "
-            << FormatDouble(cost.SLRS) << ")\n";
+  std::cout << "  J = " << Significant(cost.J) << " (" << ToString(cost.kind) << " cost: SIVCL "
+            << Significant(cost.SIVCL) << ", SST " << Significant(cost.SST) << ", SLRS "
+            << Significant(cost.SLRS) << ")\n";
   for (size_t k = 0; k < result.output_names.size(); ++k) {
     const auto& t = result.responses[k];
     std::cout << "  " << result.output_names[k] << ": settling "
-              << (t.settling().settled() ? FormatDouble(t.settling().settling_time()) + " s"
+              << (t.settling().settled() ? Significant(t.settling().settling_time()) + " s"
                                          : "never")
-              << ", overshoot " << FormatDouble(t.overshoot_percent()) << " %\n";
+              << ", overshoot " << Significant(t.overshoot_percent()) << " %\n";
   }
   std::cout << "results in " << dir.string() << "/\n";
   return 0;

@@ -13,6 +13,7 @@
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
 #include "cli/io/output.h"
+#include "cli/io/tune_report.h"
 #include "cli/mpi/context.h"
 #include "cli/mpi/work_queue.h"
 #include "config/run_config.h"
@@ -346,12 +347,13 @@ int RunSweep(const SweepArgs& args) {
   targs.quiet = args.quiet || mpi.size() > 1;  // one progress line per rank would interleave
   targs.lanes = args.lanes;
   queue.work = [&](size_t i) {
-    const TuneOutcome out = RunTuning(PointConfig(sweep, i, args.threads), targs);
+    const TuneReport report = RunTuning(PointConfig(sweep, i, args.threads), targs);
+    const TuneFiles out = RenderTuneReport(report);
     return nlohmann::ordered_json{{"result", out.json},
                                   {"history_csv", out.history_csv},
                                   {"gains_csv", out.gains_csv},
                                   {"resolved_yaml", out.resolved_yaml},
-                                  {"interrupted", out.interrupted}}
+                                  {"interrupted", report.interrupted}}
         .dump();
   };
   queue.dispatched = [&](size_t i, int rank) {

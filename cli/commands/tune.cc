@@ -15,9 +15,10 @@
 #include "cli/commands/robustness.h"
 #include "cli/interrupt.h"
 #include "cli/io/checkpoint.h"
+#include "cli/io/digest.h"
 #include "cli/io/output.h"
 #include "cli/io/progress.h"
-#include "cli/io/sha256.h"
+#include "cli/io/tune_report.h"
 #include "cli/mpi/batch_problem.h"
 #include "cli/mpi/context.h"
 #include "cli/version.h"
@@ -30,31 +31,6 @@
 #include "problems/tuning_problem.h"
 
 namespace quadtune::cli {
-namespace {
-
-nlohmann::ordered_json GainsJson(const TuningProblem& p, const Eigen::VectorXd& x) {
-  nlohmann::ordered_json g = nlohmann::ordered_json::object();
-  for (int i = 0; i < p.Dimension(); ++i) g[p.gains()[i].name] = x[i];
-  return g;
-}
-
-// A cost for result.json: null when there is none (no feasible point, a
-// diverged start), never a number that could be taken for a cost.
-nlohmann::ordered_json Finite(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr;
-}
-
-// A cost as text for gains.md and the summary line.
-std::string CostText(const nlohmann::ordered_json& v) {
-  return v.is_number() ? FormatDouble(v.get<double>()) : "n/a";
-}
-
-// The ranks that share each batch of RunTuning: the whole world for `quadtune
-// tune` (set by RunTune), this rank alone otherwise (a sweep under mpirun
-// spreads whole points instead, compare runs on rank 0).
-thread_local const MpiContext* batch_ranks = nullptr;
-
-}  // namespace
 
 void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
                     const optim::PsoState* resume_from, const std::string& checkpoint_file) {
@@ -126,9 +102,9 @@ void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
   if (!why.str().empty()) throw config::ConfigError(src + ": " + why.str());
 }
 
-TuneOutcome RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
-                      const std::filesystem::path& checkpoint_path,
-                      const std::optional<optim::PsoState>& resume_from) {
+TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
+                     const std::filesystem::path& checkpoint_path,
+                     const std::optional<optim::PsoState>& resume_from, const MpiContext& ranks) {
   config::RunConfig rc = rc_in;
   ValidateTuning(rc, args, resume_from ? &*resume_from : nullptr, checkpoint_path.string());
   optim::OptimizerOptions options = rc.tuning.optimizer;
@@ -149,7 +125,6 @@ TuneOutcome RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   for (const TunedGain& g : rc.tuning.gains)
     scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
   const optim::TransformedProblem search(problem, scales);
-  const MpiContext& ranks = batch_ranks ? *batch_ranks : MpiContext::Single();
   const DistributedBatchProblem distributed(search, ranks);
   if (!ranks.root()) {  // under mpirun: evaluate rank 0's batches, nothing else
     distributed.Serve(options.threads, [&problem] { return problem.diverged_candidates(); });
@@ -171,7 +146,7 @@ TuneOutcome RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   }
   options.pso.resume_from = resume_from;
 
-  TuneOutcome out;
+  TuneReport out;
   out.initial_cost = evaluator.Evaluate(problem.SpecFor(x0)).J;
   // The recorder keeps every evaluated point for the robustness check (its
   // candidate optima); it changes nothing the optimiser sees.
@@ -182,117 +157,39 @@ TuneOutcome RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   progress.Finish();
   out.best_natural = search.transform().ToNatural(out.result.best_x);
   out.initial_natural = x0;
-
-  nlohmann::ordered_json j;
-  j["optimizer"] = out.result.optimizer;
-  j["seed"] = out.result.seed;
-  j["threads"] = options.threads;
-  j["evaluations"] = out.result.evaluations;
-  j["iterations"] = out.result.iterations;
-  j["wall_time_s"] = out.result.wall_time_seconds;
   out.interrupted = InterruptRequested();
-  j["status"] = out.interrupted ? std::string("interrupted") : optim::ToString(out.result.status);
-  j["message"] = out.result.message;
-  j["cost_kind"] = ToString(rc.cost.kind);
-  j["feasible"] = out.result.feasible;
-  nlohmann::ordered_json best;
-  best["gains"] = GainsJson(problem, out.best_natural);
-  best["J"] = Finite(out.result.best_cost);
-  const std::vector<double>& comp = out.result.best_components;
-  best["SIVCL"] = comp.size() == 3 ? Finite(comp[0]) : nullptr;
-  best["SST"] = comp.size() == 3 ? Finite(comp[1]) : nullptr;
-  best["SLRS"] = comp.size() == 3 ? Finite(comp[2]) : nullptr;
-  best["at_bound"] = AtBoundJson(problem.gains(), out.best_natural);
-  j["best"] = best;
-  const std::vector<double> g0 = problem.EvaluateConstraints(x0);
-  const bool initial_feasible = optim::TotalViolation(g0) <= options.constraint_tolerance;
-  j["initial"] = {{"gains", GainsJson(problem, x0)},
-                  {"J", Finite(out.initial_cost)},
-                  {"feasible", initial_feasible}};
-  nlohmann::ordered_json constraints = nlohmann::ordered_json::array();
+  out.scenario_name = rc.scenario.name;
+  out.cost_kind = rc.cost.kind;
+  out.threads = options.threads;
+  out.lanes = evaluator.lanes();
+  out.instruction_set = InstructionSetName();
+  out.scenarios = evaluator.scenarios().size();
+  out.aggregation = rc.aggregation.rule;
+  out.initial_feasible =
+      optim::TotalViolation(problem.EvaluateConstraints(x0)) <= options.constraint_tolerance;
   const std::vector<GainConstraintValue> details = problem.ConstraintDetails(out.best_natural);
   const std::vector<std::string> names = problem.ConstraintNames();
-  for (size_t i = 0; i < details.size(); ++i) {
-    constraints.push_back({{"name", names[i]},
-                           {"value", details[i].value},
-                           {"limit", details[i].limit},
-                           {"margin", details[i].limit - details[i].value}});
-  }
-  j["constraints"] = constraints;
+  for (size_t i = 0; i < details.size(); ++i)
+    out.constraints.push_back(
+        {names[i], details[i].value, details[i].limit, details[i].limit - details[i].value});
   // The tuned loop linearised at hover (GAC: at R_d): what a control
   // engineer checks before trusting a gain set.
-  const ModalSummary modes =
+  out.hover_modes =
       SummarizeModes(LinearizeAtHover(rc.scenario, problem.SpecFor(out.best_natural)));
-  nlohmann::ordered_json eig = nlohmann::ordered_json::array();
-  for (const auto& l : modes.eigenvalues) eig.push_back({l.real(), l.imag()});
-  j["linearization"] = {
-      {"at", "hover at the z reference, level (GAC: R_d), no disturbance, nominal parameters"},
-      {"slowest_mode", {{"re", modes.slowest.real()}, {"im", modes.slowest.imag()}}},
-      {"slowest_damping", modes.slowest_damping},
-      {"slowest_time_constant_s", modes.slowest_time_constant_s},
-      {"unstable_modes", modes.unstable_modes},
-      {"marginal_modes", modes.marginal_modes},
-      {"eigenvalues", eig}};
-  j["scenarios"] = evaluator.scenarios().size();
-  j["aggregation"] = ToString(rc.aggregation.rule);
-  j["diverged_candidates"] = problem.diverged_candidates() + distributed.RemoteCount();
-  j["instruction_set"] = InstructionSetName();
-  j["lanes"] = evaluator.lanes();
-  j["config"] = rc.source;
-  const std::string resolved = config::EmitYaml(rc.resolved);
-  j["config_sha256"] = Sha256Hex(resolved);
-  j["quadtune_version"] = kVersion;
+  out.diverged_candidates = problem.diverged_candidates() + distributed.RemoteCount();
+  out.config_source = rc.source;
+  out.resolved_yaml = config::EmitYaml(rc.resolved);
+  out.config_sha256 = Sha256Hex(out.resolved_yaml);
   Eigen::VectorXd robust_natural = out.best_natural;
   if (out.result.feasible && std::isfinite(out.result.best_cost) && !out.interrupted) {
-    j["robustness"] = TuneRobustness(problem, search.transform(), recorder, options,
-                                     out.best_natural, out.result.best_cost, &robust_natural);
+    out.robustness = TuneRobustness(problem, search.transform(), recorder, options,
+                                    out.best_natural, out.result.best_cost, &robust_natural);
   }
-  out.json = j;
-
-  std::ostringstream history;
-  history << "evaluations,best_J,iteration\n";
-  for (const optim::HistoryEntry& h : out.result.history)
-    history << h.evaluations << "," << (std::isfinite(h.best_cost) ? FormatDouble(h.best_cost) : "")
-            << "," << h.iteration << "\n";
-  out.history_csv = history.str();
-
-  std::ostringstream gains;
-  gains << "gain,value,initial,lower,upper,scale,at_bound,robust_value\n";
   for (int i = 0; i < problem.Dimension(); ++i) {
     const TunedGain& g = problem.gains()[i];
-    gains << g.name << "," << FormatDouble(out.best_natural[i]) << "," << FormatDouble(x0[i]) << ","
-          << FormatDouble(g.lower) << "," << FormatDouble(g.upper) << ","
-          << (g.log_scale ? "log" : "linear") << "," << AtBound(g, out.best_natural[i]) << ","
-          << FormatDouble(robust_natural[i]) << "\n";
+    out.gains.push_back(
+        {g, x0[i], out.best_natural[i], robust_natural[i], AtBound(g, out.best_natural[i])});
   }
-  out.gains_csv = gains.str();
-  std::ostringstream md;
-  md << "# Tuned gains: " << rc.scenario.name
-     << "\n\n| gain | tuned | start | lower | upper | scale |\n|---|---|---|---|---|---|\n";
-  for (int i = 0; i < problem.Dimension(); ++i) {
-    const TunedGain& g = problem.gains()[i];
-    md << "| " << g.name << " | " << FormatDouble(out.best_natural[i]) << " | "
-       << FormatDouble(x0[i]) << " | " << FormatDouble(g.lower) << " | " << FormatDouble(g.upper)
-       << " | " << (g.log_scale ? "log" : "linear") << " |\n";
-  }
-  md << "\nJ = " << CostText(Finite(out.result.best_cost)) << " (" << ToString(rc.cost.kind)
-     << " cost), " << out.result.evaluations << " evaluations, " << out.result.optimizer
-     << ", seed " << out.result.seed << ".\n\n"
-     << "Closed loop linearised at hover: slowest decaying mode "
-     << FormatDouble(modes.slowest.real()) << (modes.slowest.imag() >= 0 ? " + " : " - ")
-     << FormatDouble(std::fabs(modes.slowest.imag())) << "i (damping "
-     << FormatDouble(modes.slowest_damping) << ", time constant "
-     << FormatDouble(modes.slowest_time_constant_s) << " s); " << modes.unstable_modes
-     << " unstable and " << modes.marginal_modes
-     << " marginal modes (integrators: horizontal position, adaptive estimates, the rotation's "
-        "redundant directions).\n";
-  for (size_t i = 0; i < details.size(); ++i)
-    md << "\nConstraint " << names[i] << ": value " << FormatDouble(details[i].value) << ", limit "
-       << FormatDouble(details[i].limit) << ", margin "
-       << FormatDouble(details[i].limit - details[i].value) << ".\n";
-  md << TuneReportMarkdown(j);
-  out.gains_md = md.str();
-  out.resolved_yaml = resolved;
   return out;
 }
 
@@ -335,52 +232,22 @@ int RunTune(const TuneArgs& args) {
     WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
   }
   InstallInterruptHandlers();
-  batch_ranks = &mpi;
-  TuneOutcome out;
+  TuneReport report;
   try {
-    out = RunTuning(rc, args, dir / "checkpoint.json", resume_from);
+    report = RunTuning(rc, args, dir / "checkpoint.json", resume_from, mpi);
   } catch (const config::ConfigError&) {
     // A refusal (exit 2) that only the run could find: leave nothing behind.
-    batch_ranks = nullptr;
     DiscardOutputDir(created);
     throw;
   } catch (const std::invalid_argument&) {
-    batch_ranks = nullptr;
     DiscardOutputDir(created);
     throw;
   }
-  batch_ranks = nullptr;
   if (!mpi.root()) return 0;  // it evaluated rank 0's batches; rank 0 reports
-  WriteFileAtomic(dir / "result.json", out.json.dump(2) + "\n");
-  WriteFileAtomic(dir / "history.csv", out.history_csv);
-  WriteFileAtomic(dir / "gains.csv", out.gains_csv);
-  WriteFileAtomic(dir / "gains.md", out.gains_md);
-
-  const auto& j = out.json;
-  std::cout << "tuned '" << rc.scenario.name << "' with " << j["optimizer"].get<std::string>()
-            << " (seed " << j["seed"] << ", " << j["threads"] << " threads, "
-            << j["cost_kind"].get<std::string>() << " cost): " << j["status"].get<std::string>()
-            << " after " << j["evaluations"] << " evaluations in " << std::fixed
-            << std::setprecision(2) << j["wall_time_s"].get<double>() << " s\n";
-  std::cout << std::defaultfloat << "  J: " << CostText(j["initial"]["J"])
-            << (j["initial"]["feasible"].get<bool>() ? " (start) -> " : " (start, infeasible) -> ")
-            << CostText(j["best"]["J"]) << " (SIVCL " << CostText(j["best"]["SIVCL"]) << ", SST "
-            << CostText(j["best"]["SST"]) << ", SLRS " << CostText(j["best"]["SLRS"]) << ")\n\n";
-  std::cout << "  gain            tuned         start\n" << std::setprecision(6);
-  for (const auto& [name, value] : j["best"]["gains"].items()) {
-    std::cout << "  " << std::left << std::setw(14) << name << "  " << std::setw(12)
-              << value.get<double>() << "  " << j["initial"]["gains"][name].get<double>() << "\n";
-  }
-  std::cout << "  closed loop at hover: slowest mode "
-            << FormatDouble(j["linearization"]["slowest_mode"]["re"].get<double>()) << " (damping "
-            << FormatDouble(j["linearization"]["slowest_damping"].get<double>()) << "), "
-            << j["linearization"]["unstable_modes"] << " unstable modes\n";
-  for (const auto& c : j["constraints"])
-    std::cout << "  constraint " << c["name"].get<std::string>() << ": margin "
-              << FormatDouble(c["margin"].get<double>()) << "\n";
-  PrintTuneReport(j, std::cout);
-  std::cout << std::right << "\nresults in " << dir.string() << "/\n";
-  if (out.interrupted) {
+  WriteTuneFiles(dir, RenderTuneReport(report));
+  PrintTuneSummary(report, std::cout);
+  std::cout << "\nresults in " << dir.string() << "/\n";
+  if (report.interrupted) {
     std::cout << "interrupted: the best so far is in result.json"
               << (args.checkpoint_every > 0
                       ? "; continue with: quadtune tune --resume " + dir.string()

@@ -4,18 +4,22 @@
 // internal failure (exit 1).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/mpi/context.h"
 #include "config/run_config.h"
+#include "core/cost.h"
+#include "core/linearize.h"
+#include "core/scenario_set.h"
 #include "optim/pso.h"
 #include "optim/result.h"
+#include "problems/tuning_problem.h"
 
 namespace quadtune::cli {
 
@@ -51,19 +55,61 @@ void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
                     const optim::PsoState* resume_from = nullptr,
                     const std::string& checkpoint_file = "checkpoint.json");
 
-// What a tuning run produced (the files' contents), for tune, sweep, compare.
-struct TuneOutcome {
-  optim::Result result;
-  Eigen::VectorXd best_natural, initial_natural;
-  double initial_cost = 0.0;
-  nlohmann::ordered_json json;  // result.json
-  std::string history_csv, gains_csv, gains_md, resolved_yaml;
-  bool interrupted = false;
+// One tuned gain's line of the report: its definition (name, box, scale),
+// its value at the start, the best, and the robust best (robustness.h), and
+// whether the best presses on a bound ("lower", "upper" or "").
+struct TunedGainReport {
+  TunedGain gain;
+  double initial = 0.0, best = 0.0, robust = 0.0;
+  std::string at_bound;
 };
-// `checkpoint_path` (may be empty) receives PSO checkpoints; `resume_from`
-// continues a run. outcome.interrupted is set when a signal stopped it.
-TuneOutcome RunTuning(const config::RunConfig& rc, const TuneArgs& args,
-                      const std::filesystem::path& checkpoint_path = {},
-                      const std::optional<optim::PsoState>& resume_from = std::nullopt);
+
+// A gain constraint at the best (GAC's Lyapunov bound c): margin = limit -
+// value, >= 0 when it holds.
+struct ConstraintReport {
+  std::string name;
+  double value = 0.0, limit = 0.0, margin = 0.0;
+};
+
+// What a tuning produced, typed. tune writes it (cli/io/tune_report.h:
+// result.json, history.csv, gains.csv, gains.md and the terminal summary);
+// sweep and compare read it.
+struct TuneReport {
+  optim::Result result;      // the optimiser's record: best, history, status, counts
+  bool interrupted = false;  // a signal stopped the run (status "interrupted")
+  std::string scenario_name;
+  CostKind cost_kind = CostKind::kThesis;
+  int threads = 1;  // worker threads the optimiser used
+  int lanes = 1;    // SIMD lanes per batch of simulations
+  std::string instruction_set;
+  size_t scenarios = 1;
+  Aggregation aggregation = Aggregation::kMean;
+  int64_t diverged_candidates = 0;  // on every rank
+  // Natural gain values, in the tuning's gain order.
+  Eigen::VectorXd best_natural, initial_natural;
+  std::vector<TunedGainReport> gains;
+  double initial_cost = 0.0;
+  bool initial_feasible = true;
+  std::vector<ConstraintReport> constraints;
+  // The tuned loop linearised at hover (GAC: at R_d).
+  ModalSummary hover_modes;
+  // result.json's "robustness" block (robustness.h); null when it was not
+  // measured (an interrupted run, no feasible best).
+  nlohmann::ordered_json robustness;
+  std::string config_source;  // the file the config was read from
+  std::string resolved_yaml;  // config.resolved.yaml
+  std::string config_sha256;  // of resolved_yaml
+};
+
+// The tuning itself, for tune, sweep and compare. `checkpoint_path` (may be
+// empty) receives PSO checkpoints; `resume_from` continues a run. `ranks`
+// share each batch of simulations: MpiContext::World() for `quadtune tune`
+// under mpirun, one rank otherwise (a sweep spreads whole points, compare
+// runs on rank 0). On a rank other than the root it serves the root's
+// batches and returns an empty report.
+TuneReport RunTuning(const config::RunConfig& rc, const TuneArgs& args,
+                     const std::filesystem::path& checkpoint_path = {},
+                     const std::optional<optim::PsoState>& resume_from = std::nullopt,
+                     const MpiContext& ranks = MpiContext::Single());
 
 }  // namespace quadtune::cli

@@ -24,3 +24,8 @@ foreach(mode sweep tune rank-dies)
   set_tests_properties(mpi.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL ON
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=1")
 endforeach()
+
+# cli/io: the config fingerprint against published test vectors, the Table
+# behind every report table, the number formats.
+quadtune_add_test(cli_io_tests SOURCES digest_test.cc table_test.cc tune_summary_test.cc
+  LIBS quadtune::cli)

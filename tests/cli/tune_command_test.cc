@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands/tune.h"
+#include "cli/io/tune_report.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 
@@ -27,9 +28,10 @@ config::RunConfig ShortTuning(const std::vector<std::string>& extra = {}) {
 TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
   TuneArgs args;
   args.quiet = true;
-  const TuneOutcome out = RunTuning(ShortTuning(), args);
-  EXPECT_LT(out.result.best_cost, out.initial_cost);
-  EXPECT_LE(out.result.evaluations, 60);
+  const TuneReport report = RunTuning(ShortTuning(), args);
+  const TuneFiles out = RenderTuneReport(report);
+  EXPECT_LT(report.result.best_cost, report.initial_cost);
+  EXPECT_LE(report.result.evaluations, 60);
   const auto& j = out.json;
   for (const char* key : {"optimizer", "seed", "threads", "evaluations", "wall_time_s", "status",
                           "message", "best", "constraints", "config_sha256", "quadtune_version",
@@ -54,11 +56,11 @@ TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
 TEST(TuneCommand, TheSameSeedGivesTheSameHistoryAtOneAndTwoThreads) {
   TuneArgs args;
   args.quiet = true;
-  const TuneOutcome one = RunTuning(ShortTuning({"tuning.threads=1"}), args);
-  const TuneOutcome two = RunTuning(ShortTuning({"tuning.threads=2"}), args);
+  const TuneFiles one = RenderTuneReport(RunTuning(ShortTuning({"tuning.threads=1"}), args));
+  const TuneFiles two = RenderTuneReport(RunTuning(ShortTuning({"tuning.threads=2"}), args));
   EXPECT_EQ(one.history_csv, two.history_csv);
   EXPECT_EQ(one.gains_csv, two.gains_csv);
-  const TuneOutcome other = RunTuning(ShortTuning({"tuning.seed=2"}), args);
+  const TuneFiles other = RenderTuneReport(RunTuning(ShortTuning({"tuning.seed=2"}), args));
   EXPECT_NE(other.history_csv, one.history_csv);
 }
 
@@ -97,9 +99,10 @@ TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
       {"simulation.horizon=3", "tuning.max_evaluations=36", "tuning.pso.swarm_size=12"});
-  const TuneOutcome out = RunTuning(rc, args);
+  const TuneReport report = RunTuning(rc, args);
+  const TuneFiles out = RenderTuneReport(report);
   // Table 4.2's first-row gains start the swarm; PSO must find lower.
-  EXPECT_LT(out.result.best_cost, out.initial_cost);
+  EXPECT_LT(report.result.best_cost, report.initial_cost);
 }
 
 TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
@@ -108,8 +111,9 @@ TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml",
       {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=16"});
-  const TuneOutcome out = RunTuning(rc, args);
-  ASSERT_TRUE(out.result.feasible);
+  const TuneReport report = RunTuning(rc, args);
+  const TuneFiles out = RenderTuneReport(report);
+  ASSERT_TRUE(report.result.feasible);
   ASSERT_EQ(out.json["constraints"].size(), 1u);
   EXPECT_EQ(out.json["constraints"][0]["name"], "lyapunov_c");
   EXPECT_GE(out.json["constraints"][0]["margin"].get<double>(), 0.0);
@@ -133,9 +137,10 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
       config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
                             {"simulation.horizon=1", "tuning.max_evaluations=40",
                              "tuning.pso.swarm_size=10", "tuning.optimizer=" + optimizer});
-  const TuneOutcome out = RunTuning(rc, args);
-  EXPECT_LE(out.result.evaluations, 40);
-  EXPECT_TRUE(std::isfinite(out.result.best_cost));
+  const TuneReport report = RunTuning(rc, args);
+  const TuneFiles out = RenderTuneReport(report);
+  EXPECT_LE(report.result.evaluations, 40);
+  EXPECT_TRUE(std::isfinite(report.result.best_cost));
   EXPECT_EQ(out.json["optimizer"], optimizer);
   // Local methods minimise the smooth surrogate by default, the others the
   // thesis cost; the result says which.

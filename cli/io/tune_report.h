@@ -1,0 +1,43 @@
+// How a tuning's report is written: the files of a tune folder and the
+// terminal summary, all functions of the typed TuneReport (commands/tune.h).
+// Files keep full precision; the summary prints kSummaryDigits significant
+// digits.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include "cli/commands/tune.h"
+#include "cli/io/table.h"
+
+namespace quadtune::cli {
+
+// The contents of a tune folder's files.
+struct TuneFiles {
+  nlohmann::ordered_json json;  // result.json
+  std::string history_csv;      // history.csv: evaluations,best_J,iteration
+  std::string gains_csv;        // gains.csv: one row per gain
+  std::string gains_md;         // gains.md: the gains, J, the hover modes, warnings
+  std::string resolved_yaml;    // config.resolved.yaml
+};
+
+// result.json as a JSON document (numbers that do not exist are null).
+nlohmann::ordered_json TuneResultJson(const TuneReport& report);
+// history.csv and gains.csv as Tables.
+Table TuneHistoryTable(const TuneReport& report);
+Table TunedGainsTable(const TuneReport& report);
+
+TuneFiles RenderTuneReport(const TuneReport& report);
+
+// Writes result.json, history.csv, gains.csv and gains.md into `dir`, each
+// atomically (config.resolved.yaml is written by tune before the run).
+void WriteTuneFiles(const std::filesystem::path& dir, const TuneFiles& files);
+
+// What tune prints when it finishes: the run, J from start to best, the
+// gains, the hover modes, the constraints, warnings and robustness.
+void PrintTuneSummary(const TuneReport& report, std::ostream& os);
+
+}  // namespace quadtune::cli
