@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "cli/io/controller_metrics.h"
+#include "cli/io/numbers.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune::cli {
@@ -13,10 +14,6 @@ namespace {
 
 // Radians per degree (the angle metrics are reported in degrees).
 constexpr double kDeg = M_PI / 180.0;
-
-nlohmann::ordered_json Finite(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
 
 }  // namespace
 
@@ -52,15 +49,15 @@ nlohmann::ordered_json GacMetrics(const config::RunConfig& rc, const GacSpec& sp
     for (int i = 1; i <= 3; ++i) {
       StepStatistics::Summary d;
       estimate.push_back(stats.Find("Delta_bar" + std::to_string(i), &d)
-                             ? Finite(d.last)
+                             ? JsonNumber(d.last)
                              : nlohmann::ordered_json(nullptr));
     }
   }
-  j["final_Psi"] = Finite(final_psi);
+  j["final_Psi"] = JsonNumber(final_psi);
   nlohmann::ordered_json angles = nlohmann::ordered_json::array();
-  for (double a : min_angle) angles.push_back(Finite(a));
+  for (double a : min_angle) angles.push_back(JsonNumber(a));
   j["min_constraint_angle_deg"] = angles;
-  j["min_constraint_margin_deg"] = Finite(min_margin_deg);
+  j["min_constraint_margin_deg"] = JsonNumber(min_margin_deg);
   j["final_disturbance_estimate"] = estimate;
 
   // The Lyapunov bound with the controller's nominal inertia (the tuner's view).
@@ -76,16 +73,16 @@ nlohmann::ordered_json GacMetrics(const config::RunConfig& rc, const GacSpec& sp
     max_cos[i] = std::cos(min_angle[i] * kDeg);
     in_domain = in_domain && max_cos[i] < b.beta[i];
   }
-  ly["H"] = Finite(b.H);
-  ly["c_max"] = Finite(b.c_max);
+  ly["H"] = JsonNumber(b.H);
+  ly["c_max"] = JsonNumber(b.c_max);
   ly["c"] = b.c;
-  ly["margin"] = Finite(b.margin);
+  ly["margin"] = JsonNumber(b.margin);
   ly["psi_bar"] = b.psi_bar;
   ly["beta"] = b.beta;
-  ly["Psi0"] = Finite(psi0);
-  ly["max_Psi"] = Finite(max_psi);
+  ly["Psi0"] = JsonNumber(psi0);
+  ly["max_Psi"] = JsonNumber(max_psi);
   nlohmann::ordered_json mc = nlohmann::ordered_json::array();
-  for (double x : max_cos) mc.push_back(Finite(x));
+  for (double x : max_cos) mc.push_back(JsonNumber(x));
   ly["max_cos_to_constraint"] = mc;
   ly["in_domain"] = in_domain;
   ly["certificate"] = in_domain && b.Satisfied();
@@ -96,8 +93,8 @@ nlohmann::ordered_json GacMetrics(const config::RunConfig& rc, const GacSpec& sp
                  ? "the trajectory (every step) stays in D and c < c_max: the margin certifies it"
                  : "the trajectory (every step) stays in D but c >= c_max: not certified")
           : "the trajectory leaves D: the margin is NOT a certificate";
-  ly["c_max_M"] = Finite(b.c_max_M);
-  ly["c_max_V"] = Finite(b.c_max_V);
+  ly["c_max_M"] = JsonNumber(b.c_max_M);
+  ly["c_max_V"] = JsonNumber(b.c_max_V);
   nlohmann::ordered_json k;
   k["h1"] = b.h1;
   k["h2"] = b.h2;

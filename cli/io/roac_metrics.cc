@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/io/controller_metrics.h"
+#include "cli/io/numbers.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune::cli {
@@ -58,15 +59,12 @@ nlohmann::ordered_json RoacMetrics(const config::RunConfig& rc, const RoacSpec& 
   const double start = spec.metrics_start;
   const double end = spec.metrics_end > spec.metrics_start ? spec.metrics_end : r.horizon;
   j["metrics_window_s"] = {start, end};
-  auto finite = [](double v) {
-    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-  };
 
   nlohmann::ordered_json rms = nlohmann::ordered_json::object(), max_abs = rms;
   int id = kTrackingIds;
   for (const std::string& name : AltitudeAttitudeOutputNames()) {
-    rms[name] = finite(stats.Rms(id));
-    max_abs[name] = finite(stats.MaxAbs(id));
+    rms[name] = JsonNumber(stats.Rms(id));
+    max_abs[name] = JsonNumber(stats.MaxAbs(id));
     ++id;
   }
   j["rms_tracking_error"] = rms;
@@ -75,7 +73,7 @@ nlohmann::ordered_json RoacMetrics(const config::RunConfig& rc, const RoacSpec& 
   if (spec.observer.enabled) {
     nlohmann::ordered_json d_rms = nlohmann::ordered_json::object();
     for (int k = 0; k < 4; ++k)
-      d_rms["d" + std::to_string(k + 1)] = finite(stats.Rms(kDisturbanceIds + k));
+      d_rms["d" + std::to_string(k + 1)] = JsonNumber(stats.Rms(kDisturbanceIds + k));
     j["rms_disturbance_estimate_error"] = d_rms;
   }
 
@@ -88,7 +86,7 @@ nlohmann::ordered_json RoacMetrics(const config::RunConfig& rc, const RoacSpec& 
   for (int i = 0; i < 4; ++i) {
     StepStatistics::Summary s;
     est[kParams[i]] = stats.Find(std::string(kParams[i]) + "_hat", &s)
-                          ? finite(s.last)
+                          ? JsonNumber(s.last)
                           : nlohmann::ordered_json(nullptr);
     tru[kParams[i]] = true_values[i];
   }

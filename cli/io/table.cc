@@ -44,9 +44,12 @@ std::string Table::Csv() const {
     for (size_t c = 0; c < row.size(); ++c) {
       if (c) out += ",";
       const Cell& cell = row[c];
-      if (const double* d = std::get_if<double>(&cell)) out += FormatDouble(*d);
-      else if (const int64_t* n = std::get_if<int64_t>(&cell)) out += std::to_string(*n);
-      else if (const std::string* s = std::get_if<std::string>(&cell)) out += CsvText(*s);
+      if (const double* d = std::get_if<double>(&cell))
+        out += FormatDouble(*d);
+      else if (const int64_t* n = std::get_if<int64_t>(&cell))
+        out += std::to_string(*n);
+      else if (const std::string* s = std::get_if<std::string>(&cell))
+        out += CsvText(*s);
     }
     out += "\n";
   }
@@ -66,8 +69,10 @@ std::string Table::Markdown() const {
       std::string text = columns_[c].missing;
       if (const double* d = std::get_if<double>(&cell))
         text = columns_[c].digits > 0 ? Significant(*d, columns_[c].digits) : FormatDouble(*d);
-      else if (const int64_t* n = std::get_if<int64_t>(&cell)) text = std::to_string(*n);
-      else if (const std::string* s = std::get_if<std::string>(&cell)) text = *s;
+      else if (const int64_t* n = std::get_if<int64_t>(&cell))
+        text = std::to_string(*n);
+      else if (const std::string* s = std::get_if<std::string>(&cell))
+        text = *s;
       out += " " + text + " |";
     }
     out += "\n";
@@ -82,9 +87,12 @@ nlohmann::ordered_json Table::Json() const {
     for (size_t c = 0; c < row.size(); ++c) {
       const Cell& cell = row[c];
       nlohmann::ordered_json v = nullptr;
-      if (const double* d = std::get_if<double>(&cell)) v = *d;
-      else if (const int64_t* n = std::get_if<int64_t>(&cell)) v = *n;
-      else if (const std::string* s = std::get_if<std::string>(&cell)) v = *s;
+      if (const double* d = std::get_if<double>(&cell))
+        v = *d;
+      else if (const int64_t* n = std::get_if<int64_t>(&cell))
+        v = *n;
+      else if (const std::string* s = std::get_if<std::string>(&cell))
+        v = *s;
       o[columns_[c].name] = v;
     }
     out.push_back(o);

@@ -8,9 +8,8 @@
 // set, 0 for full precision); JSON writes numbers as they are.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>

@@ -116,8 +116,8 @@ std::string GainsMarkdown(const TuneReport& r, const nlohmann::ordered_json& jso
   std::ostringstream md;
   md << "# Tuned gains: " << r.scenario_name << "\n\n" << gains.Markdown();
   md << "\nJ = " << CostText(r.result.best_cost, 0) << " (" << ToString(r.cost_kind) << " cost), "
-     << r.result.evaluations << " evaluations, " << r.result.optimizer << ", seed "
-     << r.result.seed << ".\n\n"
+     << r.result.evaluations << " evaluations, " << r.result.optimizer << ", seed " << r.result.seed
+     << ".\n\n"
      << "Closed loop linearised at hover: slowest decaying mode "
      << FormatDouble(modes.slowest.real()) << (modes.slowest.imag() >= 0 ? " + " : " - ")
      << FormatDouble(std::fabs(modes.slowest.imag())) << "i (damping "

@@ -14,6 +14,7 @@
 #include "cli/commands/simulate.h"
 #include "cli/commands/sweep.h"
 #include "cli/commands/tune.h"
+#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
@@ -138,10 +139,11 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   const std::string csv = ReadFile(dir / "tune" / "gains.csv");
   EXPECT_EQ(csv.rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\n", 0), 0u)
       << csv;
-  // The summary prints the J of the gains as shown, and flags fragility
+  // The summary prints the J of the gains as shown (to the summary's 6
+  // significant digits; result.json has it in full), and flags fragility
   // exactly when a figure exceeds the best by more than 1 %.
   EXPECT_NE(summary.find("J at the gains as printed (6 digits): " +
-                         FormatDouble(rb["J_printed"].get<double>())),
+                         Significant(rb["J_printed"].get<double>())),
             std::string::npos)
       << summary;
   bool fragile = rb["J_printed"].get<double>() > best + 0.01 * std::fabs(best);

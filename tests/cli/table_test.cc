@@ -14,10 +14,11 @@ namespace quadtune::cli {
 namespace {
 
 Table Sample() {
-  Table t(std::vector<Table::Column>{{"name"}, {"J", 3}, {"full", 0}, {"n"}, {"settle", 3, "never"}});
+  Table t(
+      std::vector<Table::Column>{{"name"}, {"J", 3}, {"full", 0}, {"n"}, {"settle", 3, "never"}});
   t.AddRow({std::string("pso"), 14.28163, 0.1, Table::Count(600), 2.5});
-  t.AddRow({std::string("a, \"b\""), Table::Number(NAN), 1.0 / 3.0, Table::Count(-2),
-            Table::Missing{}});
+  t.AddRow(
+      {std::string("a, \"b\""), Table::Number(NAN), 1.0 / 3.0, Table::Count(-2), Table::Missing{}});
   return t;
 }
 
