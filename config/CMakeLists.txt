@@ -1,14 +1,18 @@
 # quadtune::config: every config reader. YAML text plus `extends:` plus
-# `--set` overrides become typed specs (RunConfig and what it holds), with
-# errors located at file, line, column and key.
+# `--set` overrides become typed specs (RunConfig and what it holds,
+# SweepSpec, CompareSpec), with errors located at file, line, column and key.
 add_library(quadtune_config
+  compare_spec.cc
   config_tree.cc
   cost_config.cc
   gac_config.cc
   roac_config.cc
   run_config.cc
+  sweep_spec.cc
   tuning_config.cc
 )
 add_library(quadtune::config ALIAS quadtune_config)
 target_include_directories(quadtune_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(quadtune_config PUBLIC quadtune::problems yaml-cpp)
+# yaml-cpp is PRIVATE: only config_tree.cc includes it, and no header here
+# names a YAML type, so consumers build without its headers.
+target_link_libraries(quadtune_config PUBLIC quadtune::problems PRIVATE yaml-cpp)

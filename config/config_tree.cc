@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -510,11 +511,20 @@ std::string Range::Describe() const {
   return os.str();
 }
 
-ConfigMap::ConfigMap(const ConfigValue* value, std::string path, YAML::Node resolved,
+struct ResolvedTree::Node {
+  YAML::Node yaml;
+};
+
+ResolvedTree::ResolvedTree()
+    : node_(std::make_shared<Node>(Node{YAML::Node(YAML::NodeType::Map)})) {}
+
+ResolvedTree::ResolvedTree(std::shared_ptr<Node> node) : node_(std::move(node)) {}
+
+ConfigMap::ConfigMap(const ConfigValue* value, std::string path, ResolvedTree resolved,
                      Location parent)
     : value_(value),
       path_(std::move(path)),
-      resolved_(resolved),
+      resolved_(std::move(resolved)),
       parent_location_(std::move(parent)) {
   if (value_ != nullptr && value_->kind == ConfigValue::Kind::kNull) value_ = nullptr;
   if (value_ != nullptr && value_->kind != ConfigValue::Kind::kMap) {
@@ -580,7 +590,7 @@ double ConfigMap::Number(const std::string& key, double default_value, const Ran
   const ConfigValue* v = Scalar(key, "a number");
   const double d = v != nullptr ? ParseNumber(*v, KeyPath(key)) : default_value;
   if (v != nullptr && !range.Contains(d)) Fail(key, range.Describe());
-  resolved_[key] = FormatDouble(d);
+  resolved_.node_->yaml[key] = FormatDouble(d);
   return d;
 }
 
@@ -608,7 +618,7 @@ long ConfigMap::Integer(const std::string& key, long default_value, long min, lo
                     : "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     }
   }
-  resolved_[key] = n;
+  resolved_.node_->yaml[key] = n;
   return n;
 }
 
@@ -624,14 +634,14 @@ bool ConfigMap::Bool(const std::string& key, bool default_value) {
     else
       Fail(key, "must be true or false");
   }
-  resolved_[key] = b;
+  resolved_.node_->yaml[key] = b;
   return b;
 }
 
 std::string ConfigMap::String(const std::string& key, const std::string& default_value) {
   const ConfigValue* v = Scalar(key, "a string");
   const std::string s = v != nullptr ? v->scalar : default_value;
-  resolved_[key] = s;
+  resolved_.node_->yaml[key] = s;
   return s;
 }
 
@@ -687,7 +697,7 @@ std::vector<double> ConfigMap::Numbers(const std::string& key,
   YAML::Node seq(YAML::NodeType::Sequence);
   seq.SetStyle(YAML::EmitterStyle::Flow);
   for (double d : out) seq.push_back(FormatDouble(d));
-  resolved_[key] = seq;
+  resolved_.node_->yaml[key] = seq;
   return out;
 }
 
@@ -700,7 +710,7 @@ std::vector<double> ConfigMap::NumberOrNumbers(const std::string& key,
     YAML::Node seq(YAML::NodeType::Sequence);
     seq.SetStyle(YAML::EmitterStyle::Flow);
     for (double x : out) seq.push_back(FormatDouble(x));
-    resolved_[key] = seq;
+    resolved_.node_->yaml[key] = seq;
     return out;
   }
   return Numbers(key, default_value, length, range);
@@ -710,24 +720,27 @@ ConfigMap ConfigMap::Map(const std::string& key) {
   read_.insert(key);
   const ConfigValue* v = value_ != nullptr ? value_->Find(key) : nullptr;
   const Location loc = v != nullptr ? v->location : location();
-  YAML::Node child = resolved_[key];
+  YAML::Node child = resolved_.node_->yaml[key];
   if (!child.IsMap()) child = YAML::Node(YAML::NodeType::Map);
-  resolved_[key] = child;
-  return ConfigMap(v, KeyPath(key), child, loc);
+  resolved_.node_->yaml[key] = child;
+  return ConfigMap(v, KeyPath(key),
+                   ResolvedTree(std::make_shared<ResolvedTree::Node>(ResolvedTree::Node{child})),
+                   loc);
 }
 
 std::vector<ConfigMap> ConfigMap::MapList(const std::string& key) {
   read_.insert(key);
   std::vector<ConfigMap> out;
   YAML::Node seq(YAML::NodeType::Sequence);
-  resolved_[key] = seq;
+  resolved_.node_->yaml[key] = seq;
   if (!Has(key)) return out;
   const ConfigValue* v = value_->Find(key);
   if (v->kind != ConfigValue::Kind::kSequence) Fail(key, "must be a list of maps");
   for (size_t i = 0; i < v->sequence.size(); ++i) {
     YAML::Node item(YAML::NodeType::Map);
     seq.push_back(item);
-    out.emplace_back(&v->sequence[i], KeyPath(key) + "[" + std::to_string(i) + "]", seq[i],
+    out.emplace_back(&v->sequence[i], KeyPath(key) + "[" + std::to_string(i) + "]",
+                     ResolvedTree(std::make_shared<ResolvedTree::Node>(ResolvedTree::Node{seq[i]})),
                      v->location);
   }
   return out;
@@ -737,7 +750,7 @@ void ConfigMap::Ignore(const std::string& key) { read_.insert(key); }
 
 void ConfigMap::Drop(const std::string& key) {
   read_.insert(key);
-  resolved_.remove(key);
+  resolved_.node_->yaml.remove(key);
 }
 
 const ConfigValue* ConfigMap::Raw(const std::string& key) {
@@ -765,10 +778,10 @@ void ConfigMap::Finish() const {
   }
 }
 
-std::string EmitYaml(const YAML::Node& node) {
+std::string EmitYaml(const ResolvedTree& tree) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
-  out << node;
+  out << tree.node_->yaml;
   return std::string(out.c_str()) + "\n";
 }
 

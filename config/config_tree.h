@@ -28,8 +28,6 @@
 // at most kMaxConfigValues values nested at most kMaxConfigNesting levels.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <limits>
 #include <map>
 #include <memory>
@@ -115,6 +113,23 @@ struct Range {
   std::string Describe() const;
 };
 
+// The resolved tree a ConfigMap writes into (see the top of this file): every
+// key read, with the value in force. A handle, as a yaml-cpp node is: copies
+// share one tree, so a sub-map's view writes into its parent's. The node
+// itself stays in config_tree.cc, so that yaml-cpp is private to
+// quadtune::config and no consumer needs its headers.
+class ResolvedTree {
+ public:
+  ResolvedTree();  // an empty map
+
+ private:
+  friend class ConfigMap;
+  friend std::string EmitYaml(const ResolvedTree& tree);
+  struct Node;  // holds the YAML::Node
+  explicit ResolvedTree(std::shared_ptr<Node> node);
+  std::shared_ptr<Node> node_;
+};
+
 // A strict, typed view of one map in the tree. Each read records the key as
 // known and writes the value in force (given or default) into the resolved
 // tree, so that `config.resolved.yaml` shows every default. Call Finish()
@@ -122,7 +137,7 @@ struct Range {
 class ConfigMap {
  public:
   // `value` may be null (an absent optional section: every read gives the default).
-  ConfigMap(const ConfigValue* value, std::string path, YAML::Node resolved, Location parent);
+  ConfigMap(const ConfigValue* value, std::string path, ResolvedTree resolved, Location parent);
 
   bool Has(const std::string& key) const;
   bool IsMap(const std::string& key) const;
@@ -173,12 +188,12 @@ class ConfigMap {
 
   const ConfigValue* value_;
   std::string path_;
-  YAML::Node resolved_;
+  ResolvedTree resolved_;
   Location parent_location_;
   std::set<std::string> read_;
 };
 
-// Renders the resolved tree as YAML text.
-std::string EmitYaml(const YAML::Node& node);
+// Renders the resolved tree as YAML text (config.resolved.yaml).
+std::string EmitYaml(const ResolvedTree& tree);
 
 }  // namespace quadtune::config

@@ -106,12 +106,10 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
                         const std::vector<std::string>& extra_sections) {
   RunConfig rc;
   rc.source = source;
-  rc.resolved = YAML::Node(YAML::NodeType::Map);
   ConfigMap root(&tree, "", rc.resolved, Location{source, 1, 1});
   // The limits bound what the sections below may ask for, so they are read
   // first; the resolved form gets them at the end (root.Map below).
-  rc.limits = ReadLimits(
-      ConfigMap(tree.Find("limits"), "limits", YAML::Node(YAML::NodeType::Map), root.location()));
+  rc.limits = ReadLimits(ConfigMap(tree.Find("limits"), "limits", ResolvedTree(), root.location()));
   Scenario& s = rc.scenario;
   s.name = root.String("name", "unnamed");
   root.String("description", "");

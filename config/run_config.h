@@ -23,8 +23,6 @@
 // phase rad).
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <string>
 #include <vector>
 
@@ -46,7 +44,7 @@ struct RunConfig {
   AggregationOptions aggregation;  // scenarios.aggregation
   TuningConfig tuning;             // tuning: (present only in tuning configs)
   WorkloadLimits limits;           // limits:
-  YAML::Node resolved;             // every key in force, defaults included
+  ResolvedTree resolved;           // every key in force, defaults included (EmitYaml)
   // Sections other commands read (tuning, cost, ...) stay in the tree.
   ConfigValue tree;
 };

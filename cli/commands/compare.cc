@@ -10,11 +10,13 @@
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <variant>
 
 #include "cli/commands/evaluate.h"
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
 #include "cli/io/output.h"
+#include "config/compare_spec.h"
 #include "config/run_config.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
@@ -77,26 +79,16 @@ std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::
 // been loaded and checked, so that a refusal leaves nothing behind.
 using PrepareDir = std::function<fs::path()>;
 
-int CompareOptimizers(config::ConfigMap& m, const std::string& source, const CompareArgs& args,
-                      const PrepareDir& prepare) {
-  const std::string base = (fs::path(source).parent_path() / m.String("base", "")).string();
-  if (!fs::exists(base)) m.Fail("base", "names a file that does not exist: " + base);
-  std::vector<std::string> optimizers;
-  if (const config::ConfigValue* v = m.Raw("optimizers");
-      v != nullptr && v->kind == config::ConfigValue::Kind::kSequence) {
-    for (const config::ConfigValue& o : v->sequence) optimizers.push_back(o.scalar);
-  }
-  if (optimizers.empty()) m.Fail("optimizers", "must list at least one optimiser");
-  std::vector<double> seeds = m.Numbers("seeds", {1, 2, 3, 4, 5}, 0, config::Range::NonNegative());
-  const long budget = m.Integer("max_evaluations", 600, 1);
-  const std::string cost_kind = m.Choice("cost_kind", "thesis", {"thesis", "itae"});
-  const double target_relative = m.Number("target_relative", 0.01, config::Range::NonNegative());
-  std::vector<std::string> set;
-  if (const config::ConfigValue* v = m.Raw("set"); v != nullptr) {
-    for (const config::ConfigValue& o : v->sequence) set.push_back(o.scalar);
-  }
-  set.insert(set.end(), args.overrides.begin(), args.overrides.end());
-  m.Finish();
+int CompareOptimizers(const config::OptimizerComparison& spec, const config::CompareSpec& compare,
+                      const CompareArgs& args, const PrepareDir& prepare) {
+  const std::string& source = compare.source;
+  const std::string& base = spec.base;
+  const std::vector<std::string>& optimizers = spec.optimizers;
+  const std::vector<double>& seeds = spec.seeds;
+  const long budget = spec.max_evaluations;
+  const std::string& cost_kind = spec.cost_kind;
+  const double target_relative = spec.target_relative;
+  const std::vector<std::string>& set = compare.set;
 
   // Every run's config, loaded and checked before anything runs or is written.
   TuneArgs targs;
@@ -258,9 +250,7 @@ int CompareOptimizers(config::ConfigMap& m, const std::string& source, const Com
 // way for every controller (the controllers' own costs regulate different
 // outputs: ROAC phi, theta, psi and z; GAC the attitude error angle), with
 // the band of the thesis cost: relative * |step|, at least the floor.
-struct Band {
-  double relative = 0.02, floor_position = 0.01, floor_angle = 0.5 * M_PI / 180.0;
-};
+using Band = config::SettlingBand;
 
 struct ControllerMetrics {
   double att_settle = NAN, att_over = NAN, alt_settle = NAN, alt_over = NAN;
@@ -393,68 +383,24 @@ std::string Spread(const std::vector<double>& v, int precision) {
   return s;
 }
 
-int CompareControllers(config::ConfigMap& m, const std::string& source, const CompareArgs& args,
-                       const PrepareDir& prepare) {
-  const long repetitions = m.Integer("repetitions", 5, 1, 1000);
-  Band band;
-  {
-    config::ConfigMap b = m.Map("settling");
-    band.relative = b.Number("relative", 0.02, config::Range::Positive());
-    band.floor_position = b.Number("floor_position", 0.01, config::Range::NonNegative());
-    band.floor_angle =
-        b.Number("floor_angle_deg", 0.5, config::Range::NonNegative()) * M_PI / 180.0;
-    b.Finish();
-  }
-  // Tuning first (the fair Table 4.4): every controller with the same
-  // optimiser, budget, seeds and cost kind; absent: only the configs' gains.
-  const bool tune = m.Has("tune");
-  std::vector<double> seeds;
-  std::vector<std::string> tune_set;
-  long budget = 0;
-  std::string optimizer, cost_kind;
-  long swarm = 0;
-  {
-    config::ConfigMap t = m.Map("tune");
-    seeds = t.Numbers("seeds", {1, 2, 3, 4, 5}, 0, config::Range::NonNegative());
-    if (tune && seeds.empty()) t.Fail("seeds", "must list at least one seed");
-    budget = t.Integer("max_evaluations", 600, 1);
-    optimizer = t.String("optimizer", "pso");
-    cost_kind = t.Choice("cost_kind", "thesis", {"thesis", "itae"});
-    swarm = t.Integer("swarm_size", 0, 0);
-    t.Finish();
-  }
-  std::vector<std::string> set;
-  if (const config::ConfigValue* v = m.Raw("set"); v != nullptr) {
-    for (const config::ConfigValue& o : v->sequence) set.push_back(o.scalar);
-  }
-  set.insert(set.end(), args.overrides.begin(), args.overrides.end());
-  struct Entry {
-    std::string name, config;
-    config::RunConfig rc;
-  };
-  std::vector<Entry> entries;
-  for (config::ConfigMap& c : m.MapList("controllers")) {
-    Entry e;
-    e.name = c.String("name", "");
-    if (e.name.empty()) c.Fail("name", "is required");
-    e.config = (fs::path(source).parent_path() / c.String("config", "")).string();
-    if (!fs::exists(e.config)) c.Fail("config", "names a file that does not exist: " + e.config);
-    e.rc = config::LoadRunConfig(e.config, set);
-    if (tune && (!e.rc.tuning.present || e.rc.tuning.gains.empty()))
-      c.Fail("config",
-             "has no tuning: section with gains, which compare's tune: needs: " + e.config);
-    const std::string gains_from = c.String("gains_from", "");
-    if (!gains_from.empty()) {
-      std::ifstream in(gains_from);
-      if (!in) c.Fail("gains_from", "cannot read " + gains_from);
-      ApplyGainsFile(gains_from, &e.rc.controller,
+int CompareControllers(config::ControllerComparison spec, const config::CompareSpec& compare,
+                       const CompareArgs& args, const PrepareDir& prepare) {
+  const std::string& source = compare.source;
+  const long repetitions = spec.repetitions;
+  const Band band = spec.settling;
+  const bool tune = spec.tune.present;
+  const std::vector<double>& seeds = spec.tune.seeds;
+  const long budget = spec.tune.max_evaluations;
+  const std::string& optimizer = spec.tune.optimizer;
+  const std::string& cost_kind = spec.tune.cost_kind;
+  const long swarm = spec.tune.swarm_size;
+  const std::vector<std::string>& set = compare.set;
+  using Entry = config::ComparedController;
+  std::vector<Entry>& entries = spec.controllers;
+  for (Entry& e : entries)
+    if (!e.gains_from.empty())
+      ApplyGainsFile(e.gains_from, &e.rc.controller,
                      "gains_from");  // names the file and the field it refuses
-    }
-    c.Finish();
-    entries.push_back(std::move(e));
-  }
-  if (entries.empty()) m.Fail("controllers", "must list at least one controller");
-  m.Finish();
 
   std::ostringstream csv, md;
   csv << "block,controller,seed,attitude_settling_time_s,altitude_settling_time_s,attitude_"
@@ -640,15 +586,7 @@ std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& val
 }
 
 int RunCompare(const CompareArgs& args) {
-  config::ConfigValue tree = config::LoadConfigFile(args.config);
-  YAML::Node resolved(YAML::NodeType::Map);
-  config::ConfigMap root(&tree, "", resolved, config::Location{args.config, 1, 1});
-  if (!root.IsMap("compare")) root.Fail("compare", "a compare config needs a compare: section");
-  config::ConfigMap m = root.Map("compare");
-  root.Finish();
-  const bool controllers = m.Has("controllers");
-  if (controllers == m.Has("optimizers"))
-    m.Fail("optimizers", "give either optimizers: or controllers:");
+  config::CompareSpec spec = config::LoadCompareSpec(args.config, args.overrides);
   CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);  // before any work
   fs::path created;
   const PrepareDir prepare = [&] {
@@ -656,8 +594,10 @@ int RunCompare(const CompareArgs& args) {
   };
   InstallInterruptHandlers();
   try {
-    return controllers ? CompareControllers(m, args.config, args, prepare)
-                       : CompareOptimizers(m, args.config, args, prepare);
+    if (auto* c = std::get_if<config::ControllerComparison>(&spec.comparison))
+      return CompareControllers(std::move(*c), spec, args, prepare);
+    return CompareOptimizers(std::get<config::OptimizerComparison>(spec.comparison), spec, args,
+                             prepare);
   } catch (const config::ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
     DiscardOutputDir(created);
     throw;

@@ -20,8 +20,6 @@
 // LN_COBYLA print as written, not with subscripts.
 #include "cli/commands/plot.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -31,6 +29,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "cli/io/output.h"
@@ -144,17 +143,35 @@ std::string ConvergenceScript(const fs::path& csv, const std::string& title,
 std::vector<std::pair<std::array<double, 3>, double>> Cones(const fs::path& dir) {
   std::vector<std::pair<std::array<double, 3>, double>> cones;
   if (!fs::exists(dir / "config.resolved.yaml")) return cones;
+  // A missing or malformed value throws, as yaml-cpp's as<double> did.
+  auto at = [](const config::ConfigValue* map, const char* key) {
+    const config::ConfigValue* v = map != nullptr ? map->Find(key) : nullptr;
+    if (v == nullptr) throw std::runtime_error(std::string("no ") + key);
+    return v;
+  };
+  auto number = [](const config::ConfigValue* v, size_t i) {
+    if (v->kind != config::ConfigValue::Kind::kSequence || i >= v->sequence.size() ||
+        v->sequence[i].kind != config::ConfigValue::Kind::kScalar)
+      throw std::runtime_error("not a list of numbers");
+    return std::stod(v->sequence[i].scalar);
+  };
   try {
-    const YAML::Node root = YAML::LoadFile((dir / "config.resolved.yaml").string());
-    const YAML::Node list = root["controller"]["gac"]["constraints"];
-    if (!list || !list.IsSequence()) return cones;
-    for (const YAML::Node& c : list) {
-      std::array<double, 3> v = {c["v"][0].as<double>(), c["v"][1].as<double>(),
-                                 c["v"][2].as<double>()};
+    const config::ConfigValue root =
+        config::LoadConfigFile((dir / "config.resolved.yaml").string());
+    const config::ConfigValue* controller = root.Find("controller");
+    const config::ConfigValue* gac = controller != nullptr ? controller->Find("gac") : nullptr;
+    const config::ConfigValue* list = gac != nullptr ? gac->Find("constraints") : nullptr;
+    if (list == nullptr || list->kind != config::ConfigValue::Kind::kSequence) return cones;
+    for (const config::ConfigValue& c : list->sequence) {
+      const config::ConfigValue* axis = at(&c, "v");
+      std::array<double, 3> v = {number(axis, 0), number(axis, 1), number(axis, 2)};
       const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       if (!(n > 0)) continue;
       for (double& x : v) x /= n;
-      cones.emplace_back(v, c["theta_deg"].as<double>());
+      const config::ConfigValue* theta = at(&c, "theta_deg");
+      if (theta->kind != config::ConfigValue::Kind::kScalar)
+        throw std::runtime_error("theta_deg: not a number");
+      cones.emplace_back(v, std::stod(theta->scalar));
     }
   } catch (const std::exception&) {
     cones.clear();  // a figure without caps rather than none at all

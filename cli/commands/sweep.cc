@@ -22,16 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The axis values of point `index` (mixed radix, last axis fastest).
-std::vector<size_t> PointIndices(const SweepConfig& s, size_t index) {
-  std::vector<size_t> idx(s.axes.size());
-  for (size_t a = s.axes.size(); a-- > 0;) {
-    idx[a] = index % s.axes[a].values.size();
-    index /= s.axes[a].values.size();
-  }
-  return idx;
-}
-
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
@@ -65,86 +55,20 @@ nlohmann::ordered_json ReadJson(const fs::path& p) {
   return nlohmann::ordered_json::parse(in);
 }
 
-// Point `i`'s config: the base, the sweep's set: and --set, the axis values,
-// then --threads.
-config::RunConfig PointConfig(const SweepConfig& sweep, size_t i,
-                              const std::optional<int>& threads) {
-  config::ConfigValue point = config::LoadConfigFile(sweep.base);
-  for (const std::string& o : sweep.set) config::ApplyOverride(o, &point);
-  const std::vector<size_t> idx = PointIndices(sweep, i);
-  for (size_t a = 0; a < sweep.axes.size(); ++a)
-    config::ApplyOverrideValue(sweep.axes[a].key, sweep.axes[a].values[idx[a]], &point);
-  if (threads) config::ApplyOverride("tuning.threads=" + std::to_string(*threads), &point);
-  return config::ReadRunConfigTree(std::move(point), sweep.base);
-}
-
 }  // namespace
 
-size_t SweepConfig::NumPoints() const {
-  size_t n = 1;
-  for (const SweepAxis& a : axes) n *= a.values.size();
-  return n;
-}
-
-SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  config::ConfigValue tree = config::LoadConfigFile(path);
-  YAML::Node resolved(YAML::NodeType::Map);
-  config::ConfigMap root(&tree, "", resolved, config::Location{path, 1, 1});
-  if (!root.IsMap("sweep")) root.Fail("sweep", "a sweep config needs a sweep: section");
-  config::ConfigMap m = root.Map("sweep");
-  SweepConfig s;
-  s.source = path;
-  const std::string base = m.String("base", "");
-  if (base.empty()) m.Fail("base", "is required (the tuning config every point starts from)");
-  s.base = (fs::path(path).parent_path() / base).string();
-  if (!fs::exists(s.base)) m.Fail("base", "names a file that does not exist: " + s.base);
-  if (const config::ConfigValue* set = m.Raw("set")) {
-    if (set->kind != config::ConfigValue::Kind::kSequence)
-      m.Fail("set", "must be a list of \"key.path=value\" strings");
-    for (const config::ConfigValue& item : set->sequence) s.set.push_back(item.scalar);
-  }
-  s.set.insert(s.set.end(), overrides.begin(), overrides.end());
-  for (config::ConfigMap& a : m.MapList("axes")) {
-    SweepAxis axis;
-    axis.key = a.String("key", "");
-    if (axis.key.empty()) a.Fail("key", "is required (a config key path, e.g. cost.weights)");
-    axis.label = a.String("label", axis.key);
-    const config::ConfigValue* values = a.Raw("values");
-    if (values == nullptr || values->kind != config::ConfigValue::Kind::kSequence ||
-        values->sequence.empty())
-      a.Fail("values", "must be a non-empty list");
-    axis.values = values->sequence;
-    a.Finish();
-    for (const SweepAxis& prev : s.axes)
-      if (prev.key == axis.key) a.Fail("key", "appears in two axes");
-    s.axes.push_back(std::move(axis));
-  }
-  if (s.axes.empty()) m.Fail("axes", "must list at least one axis");
-  m.Finish();
-  root.Finish();
-  // Every point must be a valid tuning config: check them all before running any.
-  for (size_t i = 0; i < s.NumPoints(); ++i) {
-    try {
-      if (!PointConfig(s, i, std::nullopt).tuning.present)
-        throw config::ConfigError(s.base + ": the sweep's base config has no tuning: section");
-    } catch (const config::ConfigError& e) {
-      throw config::ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
-    }
-  }
-  return s;
-}
-
-SweepTables MakeSweepTables(const SweepConfig& s, const std::vector<nlohmann::ordered_json>& rows) {
+SweepTables MakeSweepTables(const config::SweepSpec& s,
+                            const std::vector<nlohmann::ordered_json>& rows) {
   SweepTables t;
   std::vector<std::string> gains;
   for (const auto& r : rows)
     for (const auto& [name, v] : r["gains"].items())
       if (std::find(gains.begin(), gains.end(), name) == gains.end()) gains.push_back(name);
   std::vector<std::string> columns = {"point"};
-  for (const SweepAxis& a : s.axes) columns.push_back(a.label);
+  for (const config::SweepAxis& a : s.axes) columns.push_back(a.label);
   for (const char* c : {"optimizer", "seed"})
     if (std::none_of(s.axes.begin(), s.axes.end(),
-                     [&](const SweepAxis& a) { return a.label == c; }))
+                     [&](const config::SweepAxis& a) { return a.label == c; }))
       columns.push_back(c);
   for (const auto& g : gains) columns.push_back(g);
   columns.push_back("at_bound");  // the CSV's; the Markdown marks the gains instead
@@ -296,8 +220,8 @@ int RunSweep(const SweepArgs& args) {
     }
   }
   load = nlohmann::ordered_json::parse(mpi.Broadcast(load.dump()));
-  const SweepConfig sweep = LoadSweepConfig(load["config"].get<std::string>(),
-                                            load["overrides"].get<std::vector<std::string>>());
+  const config::SweepSpec sweep = config::LoadSweepSpec(
+      load["config"].get<std::string>(), load["overrides"].get<std::vector<std::string>>());
   {
     // Every point's tuning checks (budget, lanes, ...) before the folder
     // exists: a refusal of point 7 must not leave six points behind.
@@ -305,7 +229,7 @@ int RunSweep(const SweepArgs& args) {
     checks.lanes = args.lanes;
     for (size_t i = 0; i < sweep.NumPoints(); ++i) {
       try {
-        ValidateTuning(PointConfig(sweep, i, args.threads), checks);
+        ValidateTuning(config::LoadSweepPoint(sweep, i, args.threads), checks);
       } catch (const config::ConfigError& e) {
         throw config::ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
       }
@@ -346,7 +270,7 @@ int RunSweep(const SweepArgs& args) {
   targs.quiet = args.quiet || mpi.size() > 1;  // one progress line per rank would interleave
   targs.lanes = args.lanes;
   queue.work = [&](size_t i) {
-    const TuneOutcome out = RunTuning(PointConfig(sweep, i, args.threads), targs);
+    const TuneOutcome out = RunTuning(config::LoadSweepPoint(sweep, i, args.threads), targs);
     return nlohmann::ordered_json{{"result", out.json},
                                   {"history_csv", out.history_csv},
                                   {"gains_csv", out.gains_csv},
@@ -379,7 +303,7 @@ int RunSweep(const SweepArgs& args) {
   for (size_t i = 0; i < n; ++i) {
     const nlohmann::ordered_json& result = results[i];
     if (result.is_null()) continue;  // not run: the sweep was interrupted
-    const std::vector<size_t> idx = PointIndices(sweep, i);
+    const std::vector<size_t> idx = sweep.PointIndices(i);
     nlohmann::ordered_json row;
     row["point"] = static_cast<int>(i);
     nlohmann::ordered_json axes = nlohmann::ordered_json::array();

@@ -1,47 +1,16 @@
-// quadtune sweep: a sweep config names a base tuning config and axes (sets
-// of values for any config key: cost weights, optimisers, seeds, ...); every
-// point of their product is one tuning run. Writes DIR/table.{csv,md,json}
-// (a row per point, then aggregates over seeds) and DIR/points/NNN/ with
-// each run's own files.
-//
-//   sweep:
-//     base: roac_setpoint.yaml        # relative to the sweep file
-//     set: ["simulation.horizon=5"]   # applied to every point (optional)
-//     axes:
-//       - key: cost.weights
-//         label: weights              # column name (default: the key)
-//         values: [{sivcl: 1, sst: 1, slrs: 1}, {sivcl: 2, sst: 1, slrs: 1}]
-//       - key: tuning.seed
-//         values: [1, 2, 3]
-//
-// The axis whose key is tuning.seed is the seed axis: rows that differ only
-// in it are aggregated (median, min, max, standard deviation of J and of
-// each gain).
+// quadtune sweep: every point of a sweep config (config/sweep_spec.h: a base
+// tuning config and axes of values for any config key) is one tuning run.
+// Writes DIR/table.{csv,md,json} (a row per point, then aggregates over the
+// seed axis) and DIR/points/NNN/ with each run's own files.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
+#include "config/sweep_spec.h"
 
 namespace quadtune::cli {
-
-struct SweepAxis {
-  std::string key;
-  std::string label;
-  std::vector<config::ConfigValue> values;
-};
-
-struct SweepConfig {
-  std::string source;
-  std::string base;  // path of the base config
-  std::vector<std::string> set;
-  std::vector<SweepAxis> axes;
-  size_t NumPoints() const;
-};
-
-SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::string>& overrides);
 
 struct SweepArgs {
   std::string config;
@@ -61,7 +30,7 @@ struct SweepTables {
   std::string csv, md;
   nlohmann::ordered_json json;
 };
-SweepTables MakeSweepTables(const SweepConfig& sweep,
+SweepTables MakeSweepTables(const config::SweepSpec& sweep,
                             const std::vector<nlohmann::ordered_json>& rows);
 
 }  // namespace quadtune::cli
