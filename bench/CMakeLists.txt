@@ -1,7 +1,7 @@
 # Benchmarks (Google Benchmark). `quadtune bench` reports the headline
 # figures as ratios in one run; these programs profile one at a time.
 add_executable(simulation_bench simulation_bench.cc)
-target_link_libraries(simulation_bench PRIVATE quadtune::cli benchmark::benchmark)
+target_link_libraries(simulation_bench PRIVATE quadtune::config benchmark::benchmark)
 target_compile_definitions(simulation_bench PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # pagmo2 is optional and for benchmarking only: its pso_gen with thread_bfe
@@ -10,6 +10,7 @@ find_package(Pagmo QUIET)
 if(Pagmo_FOUND)
   message(STATUS "pagmo2 found: building pagmo_bench")
   add_executable(pagmo_bench pagmo_bench.cc)
+  # cli/commands/reference_tuning.h: the reference tuning of `quadtune bench`.
   target_link_libraries(pagmo_bench PRIVATE quadtune::cli Pagmo::pagmo)
   target_compile_definitions(pagmo_bench PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
@@ -19,5 +20,5 @@ endif()
 # Flops per closed-loop step, counted on an instrumented scalar type (no
 # hardware counters needed); `quadtune bench` runs it as a child.
 add_executable(flop_count flop_count.cc)
-target_link_libraries(flop_count PRIVATE quadtune::cli)
+target_link_libraries(flop_count PRIVATE quadtune::config)
 target_compile_definitions(flop_count PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

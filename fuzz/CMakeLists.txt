@@ -22,5 +22,5 @@ add_link_options(-fsanitize=address,undefined)
 add_subdirectory(.. quadtune)
 
 add_executable(config_fuzzer config_fuzzer.cc)
-target_link_libraries(config_fuzzer PRIVATE quadtune::cli)
+target_link_libraries(config_fuzzer PRIVATE quadtune::config)
 target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer)

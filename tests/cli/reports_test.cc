@@ -226,9 +226,9 @@ TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
 }
 
 TEST(SweepTables, MarkGainsAtABound) {
-  SweepConfig s;
+  config::SweepSpec s;
   s.source = "sweep.yaml";
-  SweepAxis axis;
+  config::SweepAxis axis;
   axis.key = "tuning.seed";
   axis.label = "seed";
   s.axes.push_back(axis);

@@ -105,21 +105,7 @@ TEST(SweepCommand, ANewSweepWithForceRunsEveryPointAgain) {
   fs::remove_all(dir);
 }
 
-TEST(SweepCommand, BadSweepConfigsAreLocatedErrors) {
-  const fs::path dir = FreshDir("sweep_bad");
-  fs::create_directories(dir);
-  std::ofstream(dir / "s.yaml") << "sweep:\n  base: nowhere.yaml\n  axes: []\n";
-  EXPECT_THROW_MESSAGE(
-      LoadSweepConfig((dir / "s.yaml").string(), {}),
-      "s\\.yaml:2:9: sweep\\.base = nowhere\\.yaml: names a file that does not exist");
-  std::ofstream(dir / "t.yaml")
-      << "sweep:\n  base: " << QUADTUNE_SOURCE_DIR
-      << "/configs/baseline_tune.yaml\n  axes:\n    - {key: tuning.seed, values: []}\n";
-  // base is relative to the sweep file, so an absolute path must still work.
-  EXPECT_THROW_MESSAGE(LoadSweepConfig((dir / "t.yaml").string(), {}),
-                       "names a file that does not exist|values");
-  fs::remove_all(dir);
-}
+// The sweep file's own refusals are tests/config/sweep_spec_test.cc.
 
 }  // namespace
 }  // namespace quadtune::cli

@@ -9,7 +9,7 @@
 #include "config/run_config.h"
 #include "tests/testing/matchers.h"
 
-namespace quadtune::cli {
+namespace quadtune::config {
 namespace {
 
 namespace fs = std::filesystem;
@@ -209,4 +209,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace quadtune::cli
+}  // namespace quadtune::config
