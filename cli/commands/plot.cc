@@ -143,7 +143,7 @@ std::string ConvergenceScript(const fs::path& csv, const std::string& title,
 std::vector<std::pair<std::array<double, 3>, double>> Cones(const fs::path& dir) {
   std::vector<std::pair<std::array<double, 3>, double>> cones;
   if (!fs::exists(dir / "config.resolved.yaml")) return cones;
-  // A missing or malformed value throws, as yaml-cpp's as<double> did.
+  // A missing or malformed value throws: the figure then goes without caps.
   auto at = [](const config::ConfigValue* map, const char* key) {
     const config::ConfigValue* v = map != nullptr ? map->Find(key) : nullptr;
     if (v == nullptr) throw std::runtime_error(std::string("no ") + key);
