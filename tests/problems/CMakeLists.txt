@@ -1,3 +1,5 @@
+# Tests for problems/: the cost engine, the gain layout and TuningProblem.
+# Links only the module (and, through it, core and optim).
 quadtune_add_test(problems_tests
-  SOURCES cost_evaluator_test.cc
+  SOURCES cost_evaluator_test.cc gains_test.cc tuning_problem_test.cc
   LIBS quadtune::problems)

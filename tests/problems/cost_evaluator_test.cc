@@ -55,10 +55,20 @@ TEST(CostEvaluator, TheSameBatchIsBitIdenticalAtOneTwoAndFourThreads) {
   for (size_t r = 1; r < results.size(); ++r) {
     for (size_t i = 0; i < specs.size(); ++i) {
       // Bitwise equality, not a tolerance: the PSO amplifies any difference.
-      EXPECT_EQ(results[r][i].J, results[0][i].J);
-      EXPECT_EQ(results[r][i].SST, results[0][i].SST);
-      for (size_t s = 0; s < results[0][i].members.size(); ++s)
-        EXPECT_EQ(results[r][i].members[s].SLRS, results[0][i].members[s].SLRS);
+      const AggregatedCost &a = results[r][i], &b = results[0][i];
+      EXPECT_EQ(a.J, b.J);
+      EXPECT_EQ(a.SIVCL, b.SIVCL);
+      EXPECT_EQ(a.SST, b.SST);
+      EXPECT_EQ(a.SLRS, b.SLRS);
+      EXPECT_EQ(a.any_diverged, b.any_diverged);
+      EXPECT_EQ(a.shares, b.shares);
+      ASSERT_EQ(a.members.size(), b.members.size());
+      for (size_t s = 0; s < b.members.size(); ++s) {
+        EXPECT_EQ(a.members[s].J, b.members[s].J);
+        EXPECT_EQ(a.members[s].SIVCL, b.members[s].SIVCL);
+        EXPECT_EQ(a.members[s].SST, b.members[s].SST);
+        EXPECT_EQ(a.members[s].SLRS, b.members[s].SLRS);
+      }
     }
   }
 }
@@ -95,7 +105,10 @@ TEST(CostEvaluator, AGainSetThatOverflowsToNanGetsTheDivergencePenaltyAndIsFlagg
   const AggregatedCost c = evaluator.Evaluate(ControllerSpec{wild});
   EXPECT_TRUE(c.any_diverged);
   EXPECT_TRUE(std::isfinite(c.J));
-  EXPECT_GE(c.J, kDivergedCostBase);  // below every finished run
+  // Ranked below every finished run: at least the divergence base, which
+  // lies above the cap on a finished run's cost.
+  EXPECT_GE(c.J, kDivergedCostBase);
+  EXPECT_GT(kDivergedCostBase, kFinishedCostCap);
   for (double v : {c.SIVCL, c.SST, c.SLRS}) EXPECT_TRUE(std::isfinite(v));
 }
 
