@@ -7,11 +7,13 @@
 
 #include "cli/commands/plot.h"
 #include "cli/commands/simulate.h"
+#include "tests/testing/files.h"
 
 namespace quadtune::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using quadtune::testing::ReadFile;
 
 bool IsPng(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -44,11 +46,6 @@ TEST(PlotCommand, RendersValidPngFilesForASimulation) {
   fs::remove_all(dir);
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "gnuplot not installed";
@@ -74,14 +71,14 @@ TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
     ASSERT_TRUE(fs::exists(png)) << name;
     EXPECT_TRUE(IsPng(png)) << name;
     EXPECT_GT(fs::file_size(png), 10000u) << name;
-    EXPECT_NE(Slurp(dir / "plots" / (std::string(name) + ".gp")).find("noenhanced"),
+    EXPECT_NE(ReadFile(dir / "plots" / (std::string(name) + ".gp")).find("noenhanced"),
               std::string::npos)
         << name;
   }
   // The constraint-angle panel: the cone's half-angle as a limit line.
-  EXPECT_NE(Slurp(dir / "plots" / "gac.gp").find(", 12 with lines dt 2"), std::string::npos);
+  EXPECT_NE(ReadFile(dir / "plots" / "gac.gp").find(", 12 with lines dt 2"), std::string::npos);
   // The sphere: the cone as a cap whose edge lies 12 deg from its axis.
-  const std::string sphere = Slurp(dir / "plots" / "sphere.gp");
+  const std::string sphere = ReadFile(dir / "plots" / "sphere.gp");
   EXPECT_NE(sphere.find("cone1.dat"), std::string::npos) << sphere;
   std::ifstream cap(dir / "plots" / "cone1.dat");
   const double ax[3] = {0.700225, 0.700225, 0.139173};
@@ -97,11 +94,11 @@ TEST(PlotCommand, GacFiguresDrawTheConesAndTextPrintsLiterally) {
   EXPECT_GT(points, 100);
   EXPECT_NEAR(max_angle, 12.0, 1e-6);
   // Convergence: the gap to the best J found (3, pso's last) on a log axis.
-  const std::string conv = Slurp(dir / "plots" / "convergence.gp");
+  const std::string conv = ReadFile(dir / "plots" / "convergence.gp");
   EXPECT_NE(conv.find("set logscale y"), std::string::npos);
   EXPECT_NE(conv.find("($3) - 3 > 0"), std::string::npos) << conv;
   // The controller comparison is a time plot, not bars.
-  const std::string ctrl = Slurp(dir / "plots" / "controllers.gp");
+  const std::string ctrl = ReadFile(dir / "plots" / "controllers.gp");
   EXPECT_EQ(ctrl.find("histograms"), std::string::npos);
   EXPECT_NE(ctrl.find("title 'GAC'"), std::string::npos);
   EXPECT_NE(ctrl.find("attitude error"), std::string::npos);
@@ -118,8 +115,7 @@ TEST(PlotCommand, SaysClearlyWhenGnuplotIsMissing) {
                           "/quadtune plot " + dir.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 1);
-  std::ifstream in(err);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = ReadFile(err);
   EXPECT_NE(text.find("gnuplot is not installed"), std::string::npos) << text;
   fs::remove_all(dir);
 }

@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "cli/io/output.h"
@@ -84,8 +86,27 @@ TEST(Interruption, SigintStopsATuneWithValidFilesAndStatusInterrupted) {
   // Every file parses whole; none is left half-written or as a temporary.
   EXPECT_NO_THROW(nlohmann::json::parse(ReadFile(dir / "checkpoint.json")));
   EXPECT_EQ(ReadFile(dir / "history.csv").rfind("evaluations,best_J,iteration\n", 0), 0u);
-  for (const auto& e : fs::directory_iterator(dir))
-    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << e.path();
+    const std::string text = ReadFile(e.path());
+    ++files;
+    ASSERT_FALSE(text.empty()) << name;
+    EXPECT_EQ(text.back(), '\n') << name << " does not end with a whole line";
+    if (e.path().extension() == ".json") {
+      EXPECT_NO_THROW(nlohmann::json::parse(text)) << name;
+    } else if (e.path().extension() == ".csv") {
+      // A whole table: every row has the header's number of columns.
+      std::istringstream in(text);
+      std::string header, row;
+      std::getline(in, header);
+      const auto columns = std::count(header.begin(), header.end(), ',');
+      while (std::getline(in, row))
+        EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns) << name << ": " << row;
+    }
+  }
+  EXPECT_GE(files, 4) << "result.json, checkpoint.json, history.csv, gains.csv at least";
   fs::remove_all(dir);
 }
 

@@ -72,7 +72,9 @@ TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
 }
 
 // The J that `quadtune simulate` gives for the ROAC set-point config at the
-// gains of a result.json map (Lambda, Gamma1, K_D), horizon as tuned.
+// gains of a result.json map (Lambda, Gamma1, K_D), horizon as tuned. The
+// config has one scenario, so the tuner's aggregate is that run's J, and
+// the comparisons below are exact: the same simulation, bit for bit.
 double SimulatedJ(const nlohmann::json& gains, const fs::path& dir) {
   SimulateArgs sim;
   sim.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
@@ -113,10 +115,10 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   for (const auto& [name, v] : r["best"]["gains"].items())
     EXPECT_EQ(rb["printed_gains"][name].get<double>(), RoundSignificant(v.get<double>(), 6))
         << name;
-  EXPECT_DOUBLE_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"),
+  EXPECT_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"),
                    rb["J_printed"].get<double>());
   // The best itself reproduces the reported J.
-  EXPECT_DOUBLE_EQ(SimulatedJ(r["best"]["gains"], dir / "sim_best"), best);
+  EXPECT_EQ(SimulatedJ(r["best"]["gains"], dir / "sim_best"), best);
   // The worst perturbed point of each level: its gains are the best's times
   // (1 +- level), and simulate gives the J reported for them.
   ASSERT_EQ(rb["perturbations"].size(), 2u);
@@ -127,12 +129,12 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
       EXPECT_NEAR(std::fabs(ratio - 1.0), level, 1e-12) << name;
     }
     const double worst = SimulatedJ(p["worst_gains"], dir / "sim_worst");
-    EXPECT_DOUBLE_EQ(worst, p["worst_J"].get<double>());
+    EXPECT_EQ(worst, p["worst_J"].get<double>());
   }
   // The robust best is a candidate whose worst J is no worse than the best's.
   EXPECT_LE(rb["robust_best"]["worst_J"].get<double>(),
             rb["nominal_best"]["worst_J"].get<double>());
-  EXPECT_DOUBLE_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"),
+  EXPECT_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"),
                    rb["robust_best"]["J"].get<double>());
   // gains.csv carries both gain sets.
   const std::string csv = ReadFile(dir / "tune" / "gains.csv");

@@ -5,7 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/commands/evaluate.h"
 #include "cli/commands/sweep.h"
+#include "config/run_config.h"
+#include "problems/cost_evaluator.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 
@@ -62,8 +65,26 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
   EXPECT_NEAR(t["aggregates"][0]["J"]["std"].get<double>(), std::fabs(j0 - j1) / std::sqrt(2.0),
               1e-12);
   EXPECT_EQ(t["aggregates"][0]["runs"], 2);
-  // Doubling the SIVCL weight doubles that term for the same gains (same seed).
+  // Doubling the SIVCL weight doubles that term for the same gains (same
+  // seed): point 0's best gains, costed under point 2's resolved config
+  // (weights 2, 1, 1), give twice point 0's SIVCL and the same SST and SLRS.
+  // A factor of 2 scales a double exactly, so the equality is exact.
   EXPECT_EQ(t["rows"][0]["seed"], t["rows"][2]["seed"]);
+  EXPECT_EQ(t["rows"][0]["axes"][1], t["rows"][2]["axes"][1]);
+  {
+    config::RunConfig doubled =
+        config::LoadRunConfig((dir / "points" / "002" / "config.resolved.yaml").string(), {});
+    ASSERT_EQ(doubled.cost.sivcl_weight, 2.0);
+    ApplyGainsFile((dir / "points" / "000" / "result.json").string(), &doubled.controller);
+    const AggregatedCost c =
+        CostEvaluator::FromSampling(doubled.scenario, doubled.sampling, doubled.cost,
+                                    doubled.aggregation)
+            .Evaluate(doubled.controller);
+    EXPECT_EQ(c.SIVCL, 2.0 * t["rows"][0]["SIVCL"].get<double>());
+    EXPECT_EQ(c.SST, t["rows"][0]["SST"].get<double>());
+    EXPECT_EQ(c.SLRS, t["rows"][0]["SLRS"].get<double>());
+    EXPECT_GT(c.SIVCL, 0.0);  // a zero term would double trivially
+  }
   const std::string csv = ReadFile(dir / "table.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 rows
   for (int p = 0; p < 4; ++p)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "tests/optim/expect_throw.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune::optim {
 namespace {
@@ -46,12 +46,11 @@ TEST(BenchmarkProblem, ShiftsTheOptimumButNotTheBox) {
 }
 
 TEST(BenchmarkProblem, RejectsBadDimensionsAndShifts) {
-  OPTIM_EXPECT_THROW_MESSAGE(BenchmarkProblem(BenchmarkFunction::kRosenbrock, 1),
-                             "dimension = 1 for rosenbrock: must be >= 2");
-  OPTIM_EXPECT_THROW_MESSAGE(
-      BenchmarkProblem(BenchmarkFunction::kSphere, 2, Eigen::Vector3d(0, 0, 0)),
-      "shift: 3 entries for dimension 2");
-  OPTIM_EXPECT_THROW_MESSAGE(
+  EXPECT_THROW_MESSAGE(BenchmarkProblem(BenchmarkFunction::kRosenbrock, 1),
+                       "dimension = 1 for rosenbrock: must be >= 2");
+  EXPECT_THROW_MESSAGE(BenchmarkProblem(BenchmarkFunction::kSphere, 2, Eigen::Vector3d(0, 0, 0)),
+                       "shift: 3 entries for dimension 2");
+  EXPECT_THROW_MESSAGE(
       BenchmarkProblem(BenchmarkFunction::kSphere, 1, Eigen::VectorXd::Constant(1, 9.0)),
       "optimum 9 leaves the box");
 }

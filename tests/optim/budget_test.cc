@@ -14,7 +14,7 @@
 #include "optim/benchmark_functions.h"
 #include "optim/minimize.h"
 #include "optim/problem.h"
-#include "tests/optim/expect_throw.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune::optim {
 namespace {
@@ -119,11 +119,11 @@ TEST(Budget, IpoptRefusesMoreStartsThanTheBudgetCanRun) {
   o.seed = 1;
   o.max_evaluations = 45;
   o.ipopt.starts = 7;  // 7 * 7 = 49 > 45
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(problem, o),
-                             "Invalid IpoptOptions::starts = 7: .*7 \\* 7 = 49.*max_evaluations = "
-                             "45; lower starts to at most 6");
-  OPTIM_EXPECT_THROW_MESSAGE(o.Validate(3), "Invalid IpoptOptions::starts = 7");
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeIpopt(problem, o, o.ipopt), "Invalid IpoptOptions::starts");
+  EXPECT_THROW_MESSAGE(Minimize(problem, o),
+                       "Invalid IpoptOptions::starts = 7: .*7 \\* 7 = 49.*max_evaluations = "
+                       "45; lower starts to at most 6");
+  EXPECT_THROW_MESSAGE(o.Validate(3), "Invalid IpoptOptions::starts = 7");
+  EXPECT_THROW_MESSAGE(MinimizeIpopt(problem, o, o.ipopt), "Invalid IpoptOptions::starts");
   o.ipopt.starts = 6;  // 42 <= 45 runs, and within budget
   const Result r = Minimize(problem, o);
   EXPECT_LE(r.evaluations, 45);
@@ -137,14 +137,14 @@ TEST(Budget, NloptAndPsoRefuseBudgetsThatCannotRunOnce) {
   o.max_evaluations = 45;
   o.optimizer = "nlopt:LN_COBYLA";
   o.nlopt.starts = 46;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(problem, o),
-                             "Invalid NloptOptions::starts = 46: more starts "
-                             "than max_evaluations = 45");
+  EXPECT_THROW_MESSAGE(Minimize(problem, o),
+                       "Invalid NloptOptions::starts = 46: more starts "
+                       "than max_evaluations = 45");
   o.optimizer = "pso";
   o.pso.swarm_size = 46;
-  OPTIM_EXPECT_THROW_MESSAGE(o.Validate(),
-                             "Invalid PsoOptions::swarm_size = 46: larger than "
-                             "max_evaluations = 45");
+  EXPECT_THROW_MESSAGE(o.Validate(),
+                       "Invalid PsoOptions::swarm_size = 46: larger than "
+                       "max_evaluations = 45");
 }
 
 }  // namespace

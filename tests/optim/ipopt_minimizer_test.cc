@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "optim/benchmark_functions.h"
-#include "tests/optim/expect_throw.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 
@@ -74,8 +73,8 @@ TEST(Ipopt, ExceptionInTheObjectivePropagatesCleanly) {
                                   if (++calls == 12) throw std::runtime_error("simulation blew up");
                                   return (x.array() - 0.3).square().sum();
                                 });
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeIpopt(problem, Budget(1, 1000), IpoptOptions{}),
-                             "simulation blew up");
+  EXPECT_THROW_MESSAGE(MinimizeIpopt(problem, Budget(1, 1000), IpoptOptions{}),
+                       "simulation blew up");
   // After the throw, Ipopt gets no further evaluations (a batch in flight
   // finishes: 12 is inside the second gradient, points 6..9 of it).
   EXPECT_LE(calls, 15);
@@ -88,12 +87,12 @@ TEST(Ipopt, PassesOptionsThroughAndRejectsUnknownOnes) {
   const Result r = MinimizeIpopt(sphere, Budget(1, 1000), options);
   EXPECT_EQ(r.status, Status::kMaxIterations) << r.message;
   options.ipopt_options = {{"no_such_option", std::string("yes")}};
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeIpopt(sphere, Budget(1, 1000), options),
-                             "IpoptOptions::ipopt_options\\['no_such_option'\\]");
+  EXPECT_THROW_MESSAGE(MinimizeIpopt(sphere, Budget(1, 1000), options),
+                       "IpoptOptions::ipopt_options\\['no_such_option'\\]");
   IpoptOptions step;
   step.finite_difference_relative_step = 0.0;
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeIpopt(sphere, Budget(1, 1000), step),
-                             "IpoptOptions::finite_difference_relative_step = 0");
+  EXPECT_THROW_MESSAGE(MinimizeIpopt(sphere, Budget(1, 1000), step),
+                       "IpoptOptions::finite_difference_relative_step = 0");
 }
 
 TEST(Ipopt, MultiStartFindsTheDeeperOfTwoWells) {

@@ -7,7 +7,6 @@
 #include <limits>
 
 #include "optim/benchmark_functions.h"
-#include "tests/optim/expect_throw.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 
@@ -64,7 +63,7 @@ TEST_P(EveryOptimizer, RespectsTheEvaluationBudget) {
   const Result r = Minimize(rastrigin, Options(GetParam(), 1, 300));
   EXPECT_LE(r.evaluations, 300) << r.message;
   EXPECT_GT(r.evaluations, 0);
-  EXPECT_DOUBLE_EQ(r.best_cost, Rastrigin(r.best_x));  // the reported point has the reported cost
+  EXPECT_EQ(r.best_cost, Rastrigin(r.best_x));  // the reported point has the reported cost
 }
 
 TEST_P(EveryOptimizer, IsReproducibleFromItsSeed) {
@@ -79,7 +78,7 @@ TEST_P(EveryOptimizer, RejectsAnUnsetSeed) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
   OptimizerOptions o;
   o.optimizer = GetParam();
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::seed = unset");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::seed = unset");
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, EveryOptimizer,
@@ -98,11 +97,11 @@ INSTANTIATE_TEST_SUITE_P(Optimizers, EveryOptimizer,
 
 TEST(Minimize, RejectsAnUnknownOptimizerNamingItAndListingTheValidOnes) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, Options("psoo", 1, 100)),
-                             "Invalid OptimizerOptions::optimizer = 'psoo': must be one of pso, "
-                             "random, ipopt, nlopt:<ALG> .*LN_COBYLA");
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, Options("nlopt:LN_FOO", 1, 100)),
-                             "NloptOptions::algorithm = 'LN_FOO'");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, Options("psoo", 1, 100)),
+                       "Invalid OptimizerOptions::optimizer = 'psoo': must be one of pso, "
+                       "random, ipopt, nlopt:<ALG> .*LN_COBYLA");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, Options("nlopt:LN_FOO", 1, 100)),
+                       "NloptOptions::algorithm = 'LN_FOO'");
 }
 
 TEST(Minimize, ListsEveryOptimizerName) {
@@ -116,20 +115,18 @@ TEST(Minimize, ValidatesTheChosenOptimizersOptions) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
   OptimizerOptions o = Options("pso", 1, 100);
   o.pso.swarm_size = 0;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o),
-                             "Invalid PsoOptions::swarm_size = 0: must be > 0");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid PsoOptions::swarm_size = 0: must be > 0");
   o = Options("random", 1, 100);
   o.random.batch_size = -1;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RandomSearchOptions::batch_size = -1");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RandomSearchOptions::batch_size = -1");
   o = Options("ipopt", 1, 100);
   o.ipopt.starts = 0;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid IpoptOptions::starts = 0");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid IpoptOptions::starts = 0");
   o = Options("pso", 1, 0);
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o),
-                             "Invalid RunOptions::max_evaluations = 0: must be > 0");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::max_evaluations = 0: must be > 0");
   o = Options("pso", 1, 100);
   o.threads = 0;
-  OPTIM_EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::threads = 0: must be >= 1");
+  EXPECT_THROW_MESSAGE(Minimize(sphere, o), "Invalid RunOptions::threads = 0: must be >= 1");
 }
 
 TEST(Minimize, EveryConstrainedOptimizerEndsFeasibleOnTheHalfSpace) {

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "optim/benchmark_functions.h"
-#include "tests/optim/expect_throw.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 
@@ -101,30 +100,30 @@ TEST(Nlopt, ExceptionInTheObjectivePropagatesCleanly) {
                                 });
   for (const char* name : {"LN_COBYLA", "GN_DIRECT_L", "G_MLSL_LDS"}) {
     calls = 0;
-    OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(problem, Budget(1, 100), Algorithm(name)),
-                               "simulation blew up");
+    EXPECT_THROW_MESSAGE(MinimizeNlopt(problem, Budget(1, 100), Algorithm(name)),
+                         "simulation blew up");
     EXPECT_EQ(calls, 7) << name << ": NLopt must stop at the first exception";
   }
 }
 
 TEST(Nlopt, RejectsInvalidOptionsNamingThem) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
-  OPTIM_EXPECT_THROW_MESSAGE(
+  EXPECT_THROW_MESSAGE(
       MinimizeNlopt(sphere, Budget(1, 100), Algorithm("LN_COBYLAA")),
       "Invalid NloptOptions::algorithm = 'LN_COBYLAA': must be one of .*LN_COBYLA");
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), Algorithm("LD_LBFGS")),
-                             "algorithm = 'LD_LBFGS'");
+  EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), Algorithm("LD_LBFGS")),
+                       "algorithm = 'LD_LBFGS'");
   NloptOptions local = Algorithm("G_MLSL_LDS");
   local.local_algorithm = "GN_DIRECT";
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), local),
-                             "NloptOptions::local_algorithm = 'GN_DIRECT'");
+  EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), local),
+                       "NloptOptions::local_algorithm = 'GN_DIRECT'");
   NloptOptions starts = Algorithm("LN_SBPLX");
   starts.starts = 0;
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), starts),
-                             "NloptOptions::starts = 0: must be >= 1");
+  EXPECT_THROW_MESSAGE(MinimizeNlopt(sphere, Budget(1, 100), starts),
+                       "NloptOptions::starts = 0: must be >= 1");
   const HalfSpaceProblem h;
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeNlopt(h.Make(), Budget(1, 100), Algorithm("G_MLSL_LDS")),
-                             "cannot handle the problem's 1 inequality constraint");
+  EXPECT_THROW_MESSAGE(MinimizeNlopt(h.Make(), Budget(1, 100), Algorithm("G_MLSL_LDS")),
+                       "cannot handle the problem's 1 inequality constraint");
 }
 
 }  // namespace

@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "tests/optim/expect_throw.h"
+#include "tests/testing/matchers.h"
 #include "tests/testing/sanitizers.h"
 
 namespace quadtune::optim {
@@ -51,12 +51,11 @@ TEST(ThreadPool, OneThreadRunsInlineOnTheCaller) {
 
 TEST(ThreadPool, RethrowsAWorkersExceptionOnTheCaller) {
   ThreadPool pool(2);
-  OPTIM_EXPECT_THROW_MESSAGE(pool.ParallelFor(100,
-                                              [](int64_t i) {
-                                                if (i == 63)
-                                                  throw std::runtime_error("index 63 failed");
-                                              }),
-                             "index 63 failed");
+  EXPECT_THROW_MESSAGE(pool.ParallelFor(100,
+                                        [](int64_t i) {
+                                          if (i == 63) throw std::runtime_error("index 63 failed");
+                                        }),
+                       "index 63 failed");
   // The pool is still usable afterwards.
   std::vector<int> out(10, 0);
   pool.ParallelFor(10, [&](int64_t i) { out[i] = 1; });
@@ -66,13 +65,21 @@ TEST(ThreadPool, RethrowsAWorkersExceptionOnTheCaller) {
 TEST(ThreadPool, NestedCallsRunInlineInsteadOfDeadlocking) {
   ThreadPool pool(2);
   std::vector<int> out(16, 0);
-  pool.ParallelFor(4,
-                   [&](int64_t i) { pool.ParallelFor(4, [&](int64_t j) { out[4 * i + j] = 1; }); });
+  // Inline: each inner index runs on the thread that runs its outer index.
+  std::vector<std::thread::id> outer(4), inner(16);
+  pool.ParallelFor(4, [&](int64_t i) {
+    outer[i] = std::this_thread::get_id();
+    pool.ParallelFor(4, [&](int64_t j) {
+      out[4 * i + j] = 1;
+      inner[4 * i + j] = std::this_thread::get_id();
+    });
+  });
   EXPECT_EQ(out, std::vector<int>(16, 1));
+  for (int k = 0; k < 16; ++k) EXPECT_EQ(inner[k], outer[k / 4]) << "inner index " << k;
 }
 
 TEST(ThreadPool, RejectsFewerThanOneThread) {
-  OPTIM_EXPECT_THROW_MESSAGE(ThreadPool(0), "Invalid ThreadPool threads = 0: must be >= 1");
+  EXPECT_THROW_MESSAGE(ThreadPool(0), "Invalid ThreadPool threads = 0: must be >= 1");
 }
 
 // Under an address-space limit that holds a few thread stacks (8 MiB each)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tests/optim/expect_throw.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune::optim {
 namespace {
@@ -46,7 +46,7 @@ TEST(FunctionProblem, SkipsTheCostOfInfeasiblePointsWhenAsked) {
   EXPECT_EQ(out[0].status, EvaluationStatus::kOk);
   EXPECT_EQ(out[1].status, EvaluationStatus::kSkippedInfeasible);
   EXPECT_TRUE(std::isinf(out[1].cost));
-  EXPECT_DOUBLE_EQ(out[1].constraints[0], 3.5);  // 1.5^2 + 1.5^2 - 1
+  EXPECT_EQ(out[1].constraints[0], 3.5);  // 1.5^2 + 1.5^2 - 1, exact in binary
   EXPECT_EQ(p.CostCalls(), 1);
 }
 
@@ -61,17 +61,16 @@ TEST(FunctionProblem, FlagsNonFiniteCostsAsDiverged) {
 
 TEST(FunctionProblem, RejectsInvertedOrNonFiniteBoundsNamingTheIndex) {
   auto f = [](const Eigen::VectorXd&) { return 0.0; };
-  OPTIM_EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::Vector2d(0, 3), Eigen::Vector2d(1, 2), f),
-                             "Invalid FunctionProblem bounds\\[1\\] = \\[3, 2\\]: must be finite "
-                             "with lower <= upper");
-  OPTIM_EXPECT_THROW_MESSAGE(
-      FunctionProblem(Eigen::Vector2d(0, -INFINITY), Eigen::Vector2d(1, 2), f), "bounds\\[1\\]");
-  OPTIM_EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::VectorXd(0), Eigen::VectorXd(0), f),
-                             "dimension = 0");
-  OPTIM_EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::Vector2d(0, 0), Eigen::Vector3d(1, 1, 1), f),
-                             "lower has 2 entries, upper has 3");
+  EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::Vector2d(0, 3), Eigen::Vector2d(1, 2), f),
+                       "Invalid FunctionProblem bounds\\[1\\] = \\[3, 2\\]: must be finite "
+                       "with lower <= upper");
+  EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::Vector2d(0, -INFINITY), Eigen::Vector2d(1, 2), f),
+                       "bounds\\[1\\]");
+  EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::VectorXd(0), Eigen::VectorXd(0), f), "dimension = 0");
+  EXPECT_THROW_MESSAGE(FunctionProblem(Eigen::Vector2d(0, 0), Eigen::Vector3d(1, 1, 1), f),
+                       "lower has 2 entries, upper has 3");
   FunctionProblem p(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), f);
-  OPTIM_EXPECT_THROW_MESSAGE(p.SetParameterNames({"a"}), "1 names for dimension 2");
+  EXPECT_THROW_MESSAGE(p.SetParameterNames({"a"}), "1 names for dimension 2");
 }
 
 TEST(Problem, DefaultNamesAreNumbered) {

@@ -9,7 +9,6 @@
 
 #include "optim/benchmark_functions.h"
 #include "optim/random_search.h"
-#include "tests/optim/expect_throw.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 
@@ -44,7 +43,7 @@ TEST(Pso, ReachesOneMillionthOnTenDimensionalShiftedSphereForFiveSeeds) {
     EXPECT_LE(r.evaluations, 20000);
     EXPECT_EQ(r.seed, seed);
     // The reported cost is the cost of the reported point (independent check).
-    EXPECT_DOUBLE_EQ(r.best_cost, Sphere(r.best_x - sphere.Optimum()));
+    EXPECT_EQ(r.best_cost, Sphere(r.best_x - sphere.Optimum()));
   }
 }
 
@@ -213,7 +212,10 @@ TEST(Pso, SeedsTheSwarmWithGivenStartingPoints) {
   run.initial_points = {sphere.Optimum()};
   const Result r = MinimizePso(sphere, run, PsoOptions{});
   // One generation only: the given optimum must be the best point, cost 0.
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_EQ(r.evaluations, 40);
   EXPECT_EQ(r.best_cost, 0.0);
+  EXPECT_EQ(r.best_x, sphere.Optimum());
 }
 
 TEST(Pso, StopsWhenStalled) {
@@ -267,42 +269,38 @@ TEST(Pso, RejectsInvalidOptionsNamingTheField) {
     edit(o);
     return o;
   };
-  OPTIM_EXPECT_THROW_MESSAGE(
-      MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.swarm_size = 0; })),
-      "Invalid PsoOptions::swarm_size = 0: must be > 0");
-  OPTIM_EXPECT_THROW_MESSAGE(
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.swarm_size = 0; })),
+                       "Invalid PsoOptions::swarm_size = 0: must be > 0");
+  EXPECT_THROW_MESSAGE(
       MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.cognitive = o.social = 1.5; })),
       "PsoOptions::cognitive \\+ social = 3: must be > 4");
-  OPTIM_EXPECT_THROW_MESSAGE(
+  EXPECT_THROW_MESSAGE(
       MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.max_velocity_fraction = 0; })),
       "PsoOptions::max_velocity_fraction = 0");
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) {
-                                           o.topology = PsoOptions::Topology::kRing;
-                                           o.ring_neighbours = 0;
-                                         })),
-                             "PsoOptions::ring_neighbours = 0");
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) {
-                                           o.velocity_rule = PsoOptions::VelocityRule::kInertia;
-                                           o.inertia_start = 1.2;
-                                         })),
-                             "PsoOptions::inertia_start = 1.2");
-  OPTIM_EXPECT_THROW_MESSAGE(
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) {
+                                     o.topology = PsoOptions::Topology::kRing;
+                                     o.ring_neighbours = 0;
+                                   })),
+                       "PsoOptions::ring_neighbours = 0");
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), with([](auto& o) {
+                                     o.velocity_rule = PsoOptions::VelocityRule::kInertia;
+                                     o.inertia_start = 1.2;
+                                   })),
+                       "PsoOptions::inertia_start = 1.2");
+  EXPECT_THROW_MESSAGE(
       MinimizePso(sphere, Budget(1, 100), with([](auto& o) { o.checkpoint_every = 5; })),
       "PsoOptions::checkpoint_callback");
-  OPTIM_EXPECT_THROW_MESSAGE(
-      MinimizePso(sphere, Budget(1, 10), PsoOptions{}),
-      "RunOptions::max_evaluations = 10: must be >= PsoOptions::swarm_size = 40");
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 10), PsoOptions{}),
+                       "RunOptions::max_evaluations = 10: must be >= PsoOptions::swarm_size = 40");
   RunOptions unseeded;
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, unseeded, PsoOptions{}),
-                             "RunOptions::seed = unset");
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, unseeded, PsoOptions{}), "RunOptions::seed = unset");
   RunOptions outside = Budget(1, 100);
   outside.initial_points = {Eigen::Vector2d(0.0, 9.0)};
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, outside, PsoOptions{}),
-                             "initial_points\\[0\\]\\[1\\] = 9: must lie within the bounds");
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, outside, PsoOptions{}),
+                       "initial_points\\[0\\]\\[1\\] = 9: must lie within the bounds");
   PsoOptions bad_state;
   bad_state.resume_from = PsoState{};
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), bad_state),
-                             "PsoOptions::resume_from");
+  EXPECT_THROW_MESSAGE(MinimizePso(sphere, Budget(1, 100), bad_state), "PsoOptions::resume_from");
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "optim/benchmark_functions.h"
-#include "tests/optim/expect_throw.h"
+#include "optim/problem.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune::optim {
 namespace {
@@ -13,11 +16,26 @@ TEST(RandomSearch, SpendsExactlyTheBudgetInBatches) {
   RunOptions run;
   run.seed = 1;
   run.max_evaluations = 150;
-  const Result r = MinimizeRandomSearch(sphere, run, RandomSearchOptions{});
+  // The batch sizes as the problem sees them, counted outside the optimiser.
+  class Recorder : public ForwardingProblem {
+   public:
+    using ForwardingProblem::ForwardingProblem;
+    void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<Evaluation> out,
+                       const EvaluateOptions& options) const override {
+      sizes.push_back(xs.size());
+      inner_.EvaluateBatch(xs, out, options);
+    }
+    mutable std::vector<size_t> sizes;
+  } recorder(sphere);
+  const Result r = MinimizeRandomSearch(recorder, run, RandomSearchOptions{});
   EXPECT_EQ(r.status, Status::kMaxEvaluations);
   EXPECT_EQ(r.evaluations, 150);
   EXPECT_EQ(r.iterations, 3);  // batches of 64, 64 and the remaining 22
-  EXPECT_EQ(r.history.back().evaluations, 150);
+  EXPECT_EQ(recorder.sizes, (std::vector<size_t>{64, 64, 22}));
+  ASSERT_EQ(r.history.size(), 3u);
+  EXPECT_EQ(r.history[0].evaluations, 64);
+  EXPECT_EQ(r.history[1].evaluations, 128);
+  EXPECT_EQ(r.history[2].evaluations, 150);
 }
 
 TEST(RandomSearch, ImprovesWithTheBudgetAsUniformSamplingPredicts) {
@@ -36,8 +54,8 @@ TEST(RandomSearch, RejectsANonPositiveBatch) {
   run.seed = 1;
   RandomSearchOptions o;
   o.batch_size = 0;
-  OPTIM_EXPECT_THROW_MESSAGE(MinimizeRandomSearch(sphere, run, o),
-                             "Invalid RandomSearchOptions::batch_size = 0: must be > 0");
+  EXPECT_THROW_MESSAGE(MinimizeRandomSearch(sphere, run, o),
+                       "Invalid RandomSearchOptions::batch_size = 0: must be > 0");
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 #include <random>
 
 #include "optim/minimize.h"
-#include "tests/optim/expect_throw.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::optim {
@@ -40,19 +39,17 @@ TEST(ParameterTransform, RoundTripsNaturalAndSearchCoordinates) {
   }
   // The corners map to exactly the natural bounds (clamped, never past them).
   EXPECT_TRUE(testing::CompareMatrices(t.ToNatural(t.SearchUpper()), t.NaturalUpper(), 0.0));
-  EXPECT_TRUE((t.ToNatural(t.SearchLower()).array() >= t.NaturalLower().array()).all());
+  EXPECT_TRUE(testing::CompareMatrices(t.ToNatural(t.SearchLower()), t.NaturalLower(), 0.0));
 }
 
 TEST(ParameterTransform, RejectsBadBoundsNamingTheIndex) {
-  OPTIM_EXPECT_THROW_MESSAGE(
-      ParameterTransform(Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(2.0, 1.0),
-                         {Scale::kLinear, Scale::kLog10}),
-      "bounds\\[1\\] lower = 0: a log10 parameter needs lower > 0");
-  OPTIM_EXPECT_THROW_MESSAGE(
-      ParameterTransform(Eigen::Vector2d(0.0, 3.0), Eigen::Vector2d(1.0, 2.0),
-                         {Scale::kLinear, Scale::kLinear}),
-      "bounds\\[1\\] = \\[3, 2\\]");
-  OPTIM_EXPECT_THROW_MESSAGE(
+  EXPECT_THROW_MESSAGE(ParameterTransform(Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(2.0, 1.0),
+                                          {Scale::kLinear, Scale::kLog10}),
+                       "bounds\\[1\\] lower = 0: a log10 parameter needs lower > 0");
+  EXPECT_THROW_MESSAGE(ParameterTransform(Eigen::Vector2d(0.0, 3.0), Eigen::Vector2d(1.0, 2.0),
+                                          {Scale::kLinear, Scale::kLinear}),
+                       "bounds\\[1\\] = \\[3, 2\\]");
+  EXPECT_THROW_MESSAGE(
       ParameterTransform(Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 2.0), {Scale::kLinear}),
       "1 scales but bounds of sizes 2 and 2");
 }
