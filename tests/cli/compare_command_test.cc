@@ -139,8 +139,7 @@ TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) 
                           (std::string(names[c]) + "-seed" + std::to_string(seed)) / "result.json");
       EXPECT_EQ(r["evaluations"].get<int>(), 12);
       EXPECT_EQ(r["seed"].get<int>(), seed);
-      EXPECT_EQ(std::stod(row[7]), r["best"]["J"].get<double>())
-          << csv[1 + 2 * c + (seed - 1)];
+      EXPECT_EQ(std::stod(row[7]), r["best"]["J"].get<double>()) << csv[1 + 2 * c + (seed - 1)];
     }
   }
   EXPECT_EQ(csv[5].rfind("published,ROAC,", 0), 0u);

@@ -115,8 +115,7 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   for (const auto& [name, v] : r["best"]["gains"].items())
     EXPECT_EQ(rb["printed_gains"][name].get<double>(), RoundSignificant(v.get<double>(), 6))
         << name;
-  EXPECT_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"),
-                   rb["J_printed"].get<double>());
+  EXPECT_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"), rb["J_printed"].get<double>());
   // The best itself reproduces the reported J.
   EXPECT_EQ(SimulatedJ(r["best"]["gains"], dir / "sim_best"), best);
   // The worst perturbed point of each level: its gains are the best's times
@@ -135,7 +134,7 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   EXPECT_LE(rb["robust_best"]["worst_J"].get<double>(),
             rb["nominal_best"]["worst_J"].get<double>());
   EXPECT_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"),
-                   rb["robust_best"]["J"].get<double>());
+            rb["robust_best"]["J"].get<double>());
   // gains.csv carries both gain sets.
   const std::string csv = ReadFile(dir / "tune" / "gains.csv");
   EXPECT_EQ(csv.rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\n", 0), 0u)

@@ -76,10 +76,9 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
         config::LoadRunConfig((dir / "points" / "002" / "config.resolved.yaml").string(), {});
     ASSERT_EQ(doubled.cost.sivcl_weight, 2.0);
     ApplyGainsFile((dir / "points" / "000" / "result.json").string(), &doubled.controller);
-    const AggregatedCost c =
-        CostEvaluator::FromSampling(doubled.scenario, doubled.sampling, doubled.cost,
-                                    doubled.aggregation)
-            .Evaluate(doubled.controller);
+    const AggregatedCost c = CostEvaluator::FromSampling(doubled.scenario, doubled.sampling,
+                                                         doubled.cost, doubled.aggregation)
+                                 .Evaluate(doubled.controller);
     EXPECT_EQ(c.SIVCL, 2.0 * t["rows"][0]["SIVCL"].get<double>());
     EXPECT_EQ(c.SST, t["rows"][0]["SST"].get<double>());
     EXPECT_EQ(c.SLRS, t["rows"][0]["SLRS"].get<double>());
