@@ -75,9 +75,10 @@ TEST(Ipopt, ExceptionInTheObjectivePropagatesCleanly) {
                                 });
   EXPECT_THROW_MESSAGE(MinimizeIpopt(problem, Budget(1, 1000), IpoptOptions{}),
                        "simulation blew up");
-  // After the throw, Ipopt gets no further evaluations (a batch in flight
-  // finishes: 12 is inside the second gradient, points 6..9 of it).
-  EXPECT_LE(calls, 15);
+  // After the throw, Ipopt gets no further evaluations. On one thread the
+  // batch in flight runs inline in index order, so it ends at the throwing
+  // point: call 12.
+  EXPECT_EQ(calls, 12);
 }
 
 TEST(Ipopt, PassesOptionsThroughAndRejectsUnknownOnes) {
