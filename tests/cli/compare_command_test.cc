@@ -27,6 +27,8 @@ std::vector<std::string> Lines(const fs::path& p) {
   return lines;
 }
 
+nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(ReadFile(p)); }
+
 TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   const fs::path dir = FreshDir("compare");
   CompareArgs args;
@@ -47,8 +49,7 @@ TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   // runs_at_bound counts the runs whose result.json flags a gain at a bound.
   int bounded = 0;
   for (int seed = 1; seed <= 2; ++seed) {
-    std::ifstream in(dir / "runs" / ("pso-seed" + std::to_string(seed)) / "result.json");
-    const auto r = nlohmann::json::parse(in);
+    const auto r = Json(dir / "runs" / ("pso-seed" + std::to_string(seed)) / "result.json");
     bool any = false;
     for (const auto& [name, side] : r["best"]["at_bound"].items()) any = any || side.is_string();
     bounded += any;
@@ -75,11 +76,6 @@ std::vector<std::string> Split(const std::string& line) {
   for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
-}
-
-nlohmann::json Json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
 }
 
 TEST(CompareCommand, ControllerComparisonAtPublishedGainsMatchesSimulate) {

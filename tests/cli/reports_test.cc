@@ -26,10 +26,7 @@ using quadtune::testing::Captured;
 using quadtune::testing::FreshDir;
 using quadtune::testing::ReadFile;
 
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+nlohmann::json ReadJson(const fs::path& p) { return nlohmann::json::parse(ReadFile(p)); }
 
 TEST(AtBound, MeasuresOnTheSearchScaleWithinOnePerCentOfTheBox) {
   TunedGain log_gain;
