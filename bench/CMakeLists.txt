@@ -1,3 +1,15 @@
+# The benchmark harness of `quadtune bench` and pagmo_bench (harness.h):
+# built always, since the CLI's bench command runs it.
+add_library(quadtune_bench_harness harness.cc)
+add_library(quadtune::bench_harness ALIAS quadtune_bench_harness)
+target_include_directories(quadtune_bench_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(quadtune_bench_harness PUBLIC quadtune::config nlohmann_json::nlohmann_json)
+
+if(NOT QUADTUNE_BUILD_BENCH)
+  return()
+endif()
+find_package(benchmark CONFIG REQUIRED)
+
 # Benchmarks (Google Benchmark). `quadtune bench` reports the headline
 # figures as ratios in one run; these programs profile one at a time.
 add_executable(simulation_bench simulation_bench.cc)
@@ -10,8 +22,8 @@ find_package(Pagmo QUIET)
 if(Pagmo_FOUND)
   message(STATUS "pagmo2 found: building pagmo_bench")
   add_executable(pagmo_bench pagmo_bench.cc)
-  # cli/commands/reference_tuning.h: the reference tuning of `quadtune bench`.
-  target_link_libraries(pagmo_bench PRIVATE quadtune::cli Pagmo::pagmo)
+  # bench/harness.h: the reference tuning of `quadtune bench`.
+  target_link_libraries(pagmo_bench PRIVATE quadtune::bench_harness Pagmo::pagmo)
   target_compile_definitions(pagmo_bench PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   message(STATUS "pagmo2 not found: no pagmo comparison (bench reports pagmo_ratio: null)")

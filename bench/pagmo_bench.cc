@@ -30,7 +30,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/commands/reference_tuning.h"
+#include "bench/harness.h"
 #include "config/run_config.h"
 #include "core/simd.h"
 #include "optim/parallel_for.h"
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
     const int particles = rc.tuning.optimizer.pso.swarm_size;
     const int generations = static_cast<int>(rc.tuning.optimizer.max_evaluations / particles);
 
-    const quadtune::cli::ReferenceTuningFigures ours =
-        quadtune::cli::RunReferenceTuning(rc, quadtune::NativeLaneWidth());
+    const quadtune::bench::ReferenceTuningFigures ours =
+        quadtune::bench::RunReferenceTuning(rc, quadtune::NativeLaneWidth());
     const PagmoRun scalar = RunPagmo<ScalarUdp, pagmo::thread_bfe>(particles, generations);
     const PagmoRun batch = RunPagmo<BatchUdp, pagmo::member_bfe>(particles, generations);
 

@@ -6,7 +6,6 @@ add_library(quadtune_cli
   commands/compare.cc
   commands/evaluate.cc
   commands/plot.cc
-  commands/reference_tuning.cc
   commands/robustness.cc
   commands/simulate.cc
   commands/sweep.cc
@@ -31,7 +30,7 @@ target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(commands/bench.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_DEFAULT_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\"")
 target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto)
+  PRIVATE OpenSSL::Crypto quadtune::bench_harness)
 # cli/version.h: the version is written once, in project(VERSION).
 target_compile_definitions(quadtune_cli PUBLIC QUADTUNE_VERSION="${PROJECT_VERSION}")
 # MPI stays inside mpi/context.cc: only that file sees mpi.h.

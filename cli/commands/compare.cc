@@ -15,6 +15,7 @@
 #include "cli/commands/evaluate.h"
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
+#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/io/tune_report.h"
 #include "config/compare_spec.h"
@@ -27,23 +28,6 @@ namespace quadtune::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string Short(double v, int precision = 6) {
-  if (!std::isfinite(v)) return "n/a";  // as sweep's table.md; empty in the CSV, null in JSON
-  std::ostringstream os;
-  os.precision(precision);
-  os << v;
-  return os.str();
-}
-
-std::string CsvNumber(double v) { return std::isfinite(v) ? FormatDouble(v) : ""; }
 
 std::string Slug(const std::string& s) {
   std::string out;
@@ -153,8 +137,8 @@ int CompareOptimizers(const config::OptimizerComparison& spec, const config::Com
          "median_wall_time_s,min_constraint_margin,runs_at_bound\n";
   md << "# Optimiser comparison: " << source << "\n\n"
      << "Budget " << budget << " evaluations per run, " << seeds.size() << " seeds, " << cost_kind
-     << " cost. Target J = " << Short(target) << " (best J of any run " << Short(best_any) << " + "
-     << target_relative * 100
+     << " cost. Target J = " << Significant(target) << " (best J of any run "
+     << Significant(best_any) << " + " << target_relative * 100
      << " %). NLopt evaluates one point at a time (serially), so its wall times are not"
      << " comparable with the batch-parallel PSO and Ipopt gradients.\n\n"
      << "| optimizer | runs | median J [95 % CI] | min J | max J | reached target | median evals "
@@ -190,10 +174,11 @@ int CompareOptimizers(const config::OptimizerComparison& spec, const config::Com
     std::string bounds = std::to_string(bounded) + "/" + std::to_string(count);
     for (size_t b = 0; b < bound_names.size(); ++b) bounds += (b ? ", " : " (") + bound_names[b];
     if (!bound_names.empty()) bounds += ")\\*", any_at_bound = true;
-    md << "| " << optimizer << " | " << count << " | " << Short(med) << " [" << Short(lo) << ", "
-       << Short(hi) << "] | " << Short(mn) << " | " << Short(mx) << " | " << reached << "/" << count
-       << " | " << Short(Median(evals)) << " | " << Short(Median(walls), 3) << " | "
-       << Short(margin) << " | " << bounds << " |\n";
+    md << "| " << optimizer << " | " << count << " | " << Significant(med) << " ["
+       << Significant(lo) << ", " << Significant(hi) << "] | " << Significant(mn) << " | "
+       << Significant(mx) << " | " << reached << "/" << count << " | " << Significant(Median(evals))
+       << " | " << Significant(Median(walls), 3) << " | " << Significant(margin) << " | " << bounds
+       << " |\n";
   }
   if (any_at_bound)
     md << "\n\\* runs whose best has a gain within 1 % of a bound of its box (on its search "
@@ -379,9 +364,9 @@ std::string Spread(const std::vector<double>& v, int precision) {
   for (double x : v)
     if (std::isfinite(x)) finite.push_back(x);
   if (finite.empty()) return "never";
-  std::string s = Short(Median(finite), precision) + " [" +
-                  Short(*std::min_element(finite.begin(), finite.end()), precision) + ", " +
-                  Short(*std::max_element(finite.begin(), finite.end()), precision) + "]";
+  std::string s = Significant(Median(finite), precision) + " [" +
+                  Significant(*std::min_element(finite.begin(), finite.end()), precision) + ", " +
+                  Significant(*std::max_element(finite.begin(), finite.end()), precision) + "]";
   if (finite.size() < v.size()) s += " (" + std::to_string(v.size() - finite.size()) + " never)";
   return s;
 }
@@ -425,7 +410,7 @@ int CompareControllers(config::ControllerComparison spec, const config::CompareS
       s += (s.empty()  ? ""
             : markdown ? ", "
                        : ";") +
-           name + (markdown ? " " : "=") + Short(v.get<double>());
+           name + (markdown ? " " : "=") + Significant(v.get<double>());
       if (markdown && at_bound.contains(name) && at_bound[name].is_string()) s += "\\*";
     }
     return s;
@@ -550,11 +535,13 @@ int CompareControllers(config::ControllerComparison spec, const config::CompareS
     nlohmann::ordered_json gains = nlohmann::ordered_json::object();
     for (const TunedGain& g : e.rc.tuning.gains) gains[g.name] = GetGain(e.rc.controller, g.name);
     csv_row("published", e.name, "", x, gains_text(gains, {}, false), "");
-    md << "| " << e.name << " | " << (std::isnan(x.att_settle) ? "never" : Short(x.att_settle, 3))
-       << " | " << Short(x.att_over, 3) << " | "
-       << (std::isnan(x.alt_settle) ? "never" : Short(x.alt_settle, 3)) << " | "
-       << Short(x.alt_over, 3) << " | " << Short(x.J, 5) << " | " << Short(x.SIVCL, 4) << " | "
-       << Short(x.SST, 4) << " | " << Short(x.SLRS, 4) << " | " << Short(x.run_ms, 3) << " | "
+    md << "| " << e.name << " | "
+       << (std::isnan(x.att_settle) ? "never" : Significant(x.att_settle, 3)) << " | "
+       << Significant(x.att_over, 3) << " | "
+       << (std::isnan(x.alt_settle) ? "never" : Significant(x.alt_settle, 3)) << " | "
+       << Significant(x.alt_over, 3) << " | " << Significant(x.J, 5) << " | "
+       << Significant(x.SIVCL, 4) << " | " << Significant(x.SST, 4) << " | "
+       << Significant(x.SLRS, 4) << " | " << Significant(x.run_ms, 3) << " | "
        << gains_text(gains, {}, true) << " |\n";
   }
   std::vector<std::string> names;

@@ -12,7 +12,9 @@
 
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
+#include "cli/io/numbers.h"
 #include "cli/io/output.h"
+#include "cli/io/table.h"
 #include "cli/io/tune_report.h"
 #include "cli/mpi/context.h"
 #include "cli/mpi/work_queue.h"
@@ -23,32 +25,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 double StdDev(const std::vector<double>& v) {
   if (v.size() < 2) return 0.0;
   const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
   double s = 0.0;
   for (double x : v) s += (x - mean) * (x - mean);
   return std::sqrt(s / (v.size() - 1));  // sample standard deviation
-}
-
-std::string Short(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 nlohmann::ordered_json ReadJson(const fs::path& p) {
@@ -84,52 +66,49 @@ SweepTables MakeSweepTables(const config::SweepSpec& s,
     const auto& v = r["at_bound"][gain];
     return v.is_string() ? v.get<std::string>() : "";
   };
-  bool any_at_bound = false;
-
-  std::function<std::string(const nlohmann::ordered_json&)> bound_cell;
-  auto cell = [&](const nlohmann::ordered_json& r, const std::string& col,
-                  bool full) -> std::string {
-    if (col == "at_bound") return bound_cell(r);
-    if (col == "point") return std::to_string(r["point"].get<int>());
-    for (size_t a = 0; a < s.axes.size(); ++a)
-      if (col == s.axes[a].label) return r["axes"][a].get<std::string>();
-    if (col == "optimizer" || col == "status") return r[col].get<std::string>();
-    if (col == "seed" || col == "evaluations") return std::to_string(r[col].get<long>());
-    const nlohmann::ordered_json& v = r["gains"].contains(col) ? r["gains"][col] : r[col];
-    // No value (no feasible point, a diverged run): empty in the CSV, n/a in
-    // Markdown, null in the JSON, as compare writes them.
-    if (v.is_null() || (v.is_number() && !std::isfinite(v.get<double>()))) return full ? "" : "n/a";
-    if (full) return FormatDouble(v.get<double>());
-    const bool flagged = r["gains"].contains(col) && !at_bound(r, col).empty();
-    any_at_bound = any_at_bound || flagged;
-    return Short(v.get<double>()) + (flagged ? "\\*" : "");
-  };
-  bound_cell = [&](const nlohmann::ordered_json& r) {
+  auto bound_cell = [&](const nlohmann::ordered_json& r) {
     std::string out;
     for (const auto& g : gains)
       if (const std::string side = at_bound(r, g); !side.empty())
         out += (out.empty() ? "" : ";") + g + "=" + side;
     return out;
   };
-  std::ostringstream csv, md;
-  for (size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << CsvField(columns[c]);
-  csv << "\n";
+  // A row's cell in the CSV (every digit) or the Markdown (6 significant
+  // digits, a flagged gain marked). No value (no feasible point, a diverged
+  // run): empty in the CSV, n/a in Markdown, null in the JSON, as compare
+  // writes them.
+  bool any_at_bound = false;
+  auto cell = [&](const nlohmann::ordered_json& r, const std::string& col,
+                  bool markdown) -> Table::Cell {
+    if (col == "at_bound") return bound_cell(r);
+    if (col == "point") return Table::Count(r["point"].get<int>());
+    for (size_t a = 0; a < s.axes.size(); ++a)
+      if (col == s.axes[a].label) return r["axes"][a].get<std::string>();
+    if (col == "optimizer" || col == "status") return r[col].get<std::string>();
+    if (col == "seed" || col == "evaluations") return Table::Count(r[col].get<long>());
+    const nlohmann::ordered_json& v = r["gains"].contains(col) ? r["gains"][col] : r[col];
+    if (v.is_null()) return Table::Missing{};
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) return Table::Missing{};
+    const bool flagged = markdown && r["gains"].contains(col) && !at_bound(r, col).empty();
+    any_at_bound = any_at_bound || flagged;
+    if (flagged) return Significant(x) + "\\*";
+    return x;
+  };
+  Table csv(columns);
   std::vector<std::string> md_columns;
   for (const auto& c : columns)
     if (c != "at_bound") md_columns.push_back(c);
-  md << "|";
-  for (const auto& c : md_columns) md << " " << c << " |";
-  md << "\n|";
-  for (size_t c = 0; c < md_columns.size(); ++c) md << "---|";
-  md << "\n";
+  Table md_rows(md_columns);
   for (const auto& r : rows) {
-    for (size_t c = 0; c < columns.size(); ++c)
-      csv << (c ? "," : "") << CsvField(cell(r, columns[c], true));
-    csv << "\n";
-    md << "|";
-    for (const auto& c : md_columns) md << " " << cell(r, c, false) << " |";
-    md << "\n";
+    std::vector<Table::Cell> csv_row, md_row;
+    for (const auto& c : columns) csv_row.push_back(cell(r, c, false));
+    for (const auto& c : md_columns) md_row.push_back(cell(r, c, true));
+    csv.AddRow(std::move(csv_row));
+    md_rows.AddRow(std::move(md_row));
   }
+  std::ostringstream md;
+  md << md_rows.Markdown();
   if (any_at_bound)
     md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not "
           "the cost, chose "
@@ -152,37 +131,37 @@ SweepTables MakeSweepTables(const config::SweepSpec& s,
   nlohmann::ordered_json aggregates = nlohmann::ordered_json::array();
   std::vector<std::string> quantities = {"J"};
   quantities.insert(quantities.end(), gains.begin(), gains.end());
-  md << "\nAggregates over seeds (median [min, max] +- standard deviation):\n\n| group | runs |";
-  for (const auto& q : quantities) md << " " << q << " |";
-  md << "\n|---|---|";
-  for (size_t q = 0; q < quantities.size(); ++q) md << "---|";
-  md << "\n";
+  std::vector<std::string> aggregate_columns = {"group", "runs"};
+  aggregate_columns.insert(aggregate_columns.end(), quantities.begin(), quantities.end());
+  Table aggregate_table(aggregate_columns);
   for (const std::string& key : group_keys) {
     const auto& members = groups[key];
     nlohmann::ordered_json g;
     g["group"] = key;
     g["runs"] = members.size();
-    md << "| " << key << " | " << members.size() << " |";
+    std::vector<Table::Cell> row = {key, Table::Count(static_cast<int64_t>(members.size()))};
     for (const std::string& q : quantities) {
       std::vector<double> v;
       for (const auto* r : members) {
         const auto& x = q == "J" ? (*r)["J"] : (*r)["gains"][q];
         if (x.is_number() && std::isfinite(x.get<double>())) v.push_back(x.get<double>());
       }
-      if (v.empty()) {  // no run of the group has one: keep the columns aligned
-        md << " n/a |";
+      if (v.empty()) {  // no run of the group has one: n/a keeps the columns aligned
+        row.push_back(Table::Missing{});
         continue;
       }
       const double med = Median(v), lo = *std::min_element(v.begin(), v.end()),
                    hi = *std::max_element(v.begin(), v.end()), sd = StdDev(v);
       g[q] = {{"median", med}, {"min", lo}, {"max", hi}, {"std", sd}};
-      md << " " << Short(med) << " [" << Short(lo) << ", " << Short(hi) << "] +- " << Short(sd)
-         << " |";
+      row.push_back(Significant(med) + " [" + Significant(lo) + ", " + Significant(hi) + "] +- " +
+                    Significant(sd));
     }
-    md << "\n";
+    aggregate_table.AddRow(std::move(row));
     aggregates.push_back(g);
   }
-  t.csv = csv.str();
+  md << "\nAggregates over seeds (median [min, max] +- standard deviation):\n\n"
+     << aggregate_table.Markdown();
+  t.csv = csv.Csv();
   t.md = "# Sweep " + s.source + "\n\n" + md.str();
   t.json["sweep"] = s.source;
   t.json["base"] = s.base;
