@@ -1,14 +1,18 @@
 #include "config/cost_config.h"
 
 #include <cmath>
+#include <limits>
+
+#include "config/validate_at.h"
 
 namespace quadtune::config {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Distribution ReadDistribution(ConfigMap& parent, const std::string& key, double fixed,
-                              double scale) {
+// `field` is the ScenarioSampling field the distribution sets.
+Distribution ReadDistribution(ConfigMap& parent, const std::string& key, const std::string& field,
+                              double fixed, double scale) {
   if (!parent.IsMap(key)) return Distribution::Fixed(parent.Number(key, fixed / scale) * scale);
   ConfigMap m = parent.Map(key);
   if (m.Has("uniform") == m.Has("normal"))
@@ -16,27 +20,40 @@ Distribution ReadDistribution(ConfigMap& parent, const std::string& key, double 
   Distribution d;
   if (m.Has("uniform")) {
     const std::vector<double> v = m.Numbers("uniform", {}, 2);
-    if (!(v[0] <= v[1])) m.Fail("uniform", "lower end must not exceed the upper end");
     d = {Distribution::Kind::kUniform, v[0] * scale, v[1] * scale};
     m.Ignore("normal");
   } else {
     const std::vector<double> v = m.Numbers("normal", {}, 2);
-    if (!(v[1] >= 0.0)) m.Fail("normal", "standard deviation must be >= 0");
     d = {Distribution::Kind::kNormal, v[0] * scale, v[1] * scale};
     m.Ignore("uniform");
   }
+  // Distribution::Validate's rules (the order of the ends, a standard
+  // deviation >= 0) hold in degrees as in radians: the scale is positive.
+  ValidateAt(m, {{field + ".uniform", &m, "uniform"}, {field + ".normal", &m, "normal"}},
+             [&d, &field] { d.Validate("ScenarioSampling", field); });
   m.Finish();
   return d;
 }
 
 MeasurementNoise ReadNoise(ConfigMap& m, bool with_seed) {
   MeasurementNoise n;
-  n.position_std = m.Number("position_std", 0.0, Range::NonNegative());
-  n.velocity_std = m.Number("velocity_std", 0.0, Range::NonNegative());
-  n.attitude_std = m.Number("attitude_std_deg", 0.0, Range::NonNegative()) * kDeg;
-  n.body_rate_std = m.Number("body_rate_std_deg", 0.0, Range::NonNegative()) * kDeg;
-  n.delay_steps = static_cast<int>(m.Integer("delay_steps", 0, 0, 100000));
+  // The ranges are MeasurementNoise::Validate's (>= 0, so the same in
+  // degrees as in radians).
+  n.position_std = m.Number("position_std", 0.0);
+  n.velocity_std = m.Number("velocity_std", 0.0);
+  n.attitude_std = m.Number("attitude_std_deg", 0.0) * kDeg;
+  n.body_rate_std = m.Number("body_rate_std_deg", 0.0) * kDeg;
+  // The int conversion's own bounds; Validate's rule is [0, 100000].
+  n.delay_steps = static_cast<int>(m.Integer("delay_steps", 0, std::numeric_limits<int>::min(),
+                                             std::numeric_limits<int>::max()));
   if (with_seed) n.seed = static_cast<uint64_t>(m.Integer("seed", 1, 0));
+  ValidateAt(m,
+             {{"position_std", &m, "position_std"},
+              {"velocity_std", &m, "velocity_std"},
+              {"attitude_std", &m, "attitude_std_deg"},
+              {"body_rate_std", &m, "body_rate_std_deg"},
+              {"delay_steps", &m, "delay_steps"}},
+             [&n] { n.Validate(); });
   m.Finish();
   return n;
 }
@@ -48,22 +65,36 @@ CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs,
   CostOptions o;
   const std::string kind = m.Choice("kind", "thesis", {"thesis", "itae"});
   o.kind = kind == "thesis" ? CostKind::kThesis : CostKind::kItae;
+  // The ranges are CostOptions::Validate's, placed at the keys below; the
+  // list lengths are the reader's (a list must have one entry per channel).
   ConfigMap w = m.Map("weights");
-  o.sivcl_weight = w.Number("sivcl", 1.0, Range::NonNegative());
-  o.sst_weight = w.Number("sst", 1.0, Range::NonNegative());
-  o.slrs_weight = w.Number("slrs", 1.0, Range::NonNegative());
+  o.sivcl_weight = w.Number("sivcl", 1.0);
+  o.sst_weight = w.Number("sst", 1.0);
+  o.slrs_weight = w.Number("slrs", 1.0);
   w.Finish();
   ConfigMap cw = m.Map("channel_weights");
-  o.sivcl_channel_weights = cw.Numbers("sivcl", {}, 4, Range::NonNegative());
-  o.sst_channel_weights = cw.Numbers("sst", {}, outputs.size(), Range::NonNegative());
-  o.slrs_channel_weights = cw.Numbers("slrs", {}, 4, Range::NonNegative());
+  o.sivcl_channel_weights = cw.Numbers("sivcl", {}, 4);
+  o.sst_channel_weights = cw.Numbers("sst", {}, outputs.size());
+  o.slrs_channel_weights = cw.Numbers("slrs", {}, 4);
   cw.Finish();
   ConfigMap ref = m.Map("references");
-  o.sivcl_reference = ref.Number("sivcl", 1.0, Range::Positive());
-  o.sst_reference = ref.Number("sst", 1.0, Range::Positive());
-  o.slrs_reference = ref.Number("slrs", 1.0, Range::Positive());
+  o.sivcl_reference = ref.Number("sivcl", 1.0);
+  o.sst_reference = ref.Number("sst", 1.0);
+  o.slrs_reference = ref.Number("slrs", 1.0);
   ref.Finish();
-  o.unsettled_penalty = m.Number("unsettled_penalty", 1.0, Range::NonNegative());
+  o.unsettled_penalty = m.Number("unsettled_penalty", 1.0);
+  ValidateAt(m,
+             {{"sivcl_weight", &w, "sivcl"},
+              {"sst_weight", &w, "sst"},
+              {"slrs_weight", &w, "slrs"},
+              {"sivcl_channel_weights", &cw, "sivcl"},
+              {"sst_channel_weights", &cw, "sst"},
+              {"slrs_channel_weights", &cw, "slrs"},
+              {"sivcl_reference", &ref, "sivcl"},
+              {"sst_reference", &ref, "sst"},
+              {"slrs_reference", &ref, "slrs"},
+              {"unsettled_penalty", &m, "unsettled_penalty"}},
+             [&o, &outputs] { o.Validate(static_cast<int>(outputs.size())); });
   ConfigMap st = m.Map("settling");
   const double relative = st.Number("relative", 0.02, {0.0, 1.0, false, false});
   const double floor_position = st.Number("floor_position", 0.01, Range::NonNegative());
@@ -84,13 +115,16 @@ void ReadScenarioSampling(ConfigMap m, ScenarioSampling* s, AggregationOptions* 
   s->samples = static_cast<int>(m.Integer("samples", 0, 0, kMaxScenarioSamples));
   s->seed = static_cast<uint64_t>(m.Integer("seed", 1, 0));
   s->include_nominal = m.Bool("include_nominal", true);
-  if (s->samples == 0 && !s->include_nominal)
-    m.Fail("include_nominal", "must be true when samples is 0");
-  s->mass_factor = ReadDistribution(m, "mass_factor", 1.0, 1.0);
-  s->inertia_factor = ReadDistribution(m, "inertia_factor", 1.0, 1.0);
-  s->disturbance_amplitude = ReadDistribution(m, "disturbance_amplitude", 1.0, 1.0);
-  s->disturbance_phase = ReadDistribution(m, "disturbance_phase_deg", 0.0, kDeg);
-  s->initial_euler_offset = ReadDistribution(m, "initial_euler_offset_deg", 0.0, kDeg);
+  // Before the distributions are read (they still hold valid defaults).
+  ValidateAt(m, {{"include_nominal", &m, "include_nominal"}}, [s] { s->Validate(); });
+  s->mass_factor = ReadDistribution(m, "mass_factor", "mass_factor", 1.0, 1.0);
+  s->inertia_factor = ReadDistribution(m, "inertia_factor", "inertia_factor", 1.0, 1.0);
+  s->disturbance_amplitude =
+      ReadDistribution(m, "disturbance_amplitude", "disturbance_amplitude", 1.0, 1.0);
+  s->disturbance_phase =
+      ReadDistribution(m, "disturbance_phase_deg", "disturbance_phase", 0.0, kDeg);
+  s->initial_euler_offset =
+      ReadDistribution(m, "initial_euler_offset_deg", "initial_euler_offset", 0.0, kDeg);
   ConfigMap noise = m.Map("noise");
   s->noise = ReadNoise(noise, false);
   const std::string rule = m.Choice("aggregation", "mean", {"mean", "max", "cvar", "weighted_sum"});
@@ -100,9 +134,13 @@ void ReadScenarioSampling(ConfigMap m, ScenarioSampling* s, AggregationOptions* 
                              : Aggregation::kWeightedSum;
   a->cvar_level = m.Number("cvar_level", 0.8, {0.0, 1.0, true, false});
   const size_t members = static_cast<size_t>(s->samples) + (s->include_nominal ? 1 : 0);
-  a->weights = m.Numbers("weights", {}, 0, Range::NonNegative());
+  a->weights = m.Numbers("weights", {}, 0);
   if (!a->weights.empty() && a->weights.size() != members)
     m.Fail("weights", "must have one weight per scenario (" + std::to_string(members) + ")");
+  // cvar_level keeps its range above for every rule (Validate checks it only
+  // for cvar); the weights' range is Validate's.
+  ValidateAt(m, {{"weights", &m, "weights"}}, [a, members] { a->Validate(members); });
+  ValidateAt(m, {}, [s] { s->Validate(); });  // backstop: each part was placed above
   m.Finish();
 }
 

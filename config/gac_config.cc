@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "config/controller_configs.h"
+#include "config/validate_at.h"
 #include "core/format.h"
 #include "problems/simulate_controllers.h"
 
@@ -97,19 +98,24 @@ Mat3<double> ReadDesiredAttitude(ConfigMap m) {
 GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   GacSpec spec;
   GacGains<double>& g = spec.gains;
-  g.k_R = map.Number("k_R", g.k_R, Range::Positive());
-  g.k_Omega = map.Number("k_Omega", g.k_Omega, Range::Positive());
-  g.c = map.Number("c", g.c, Range::Positive());
-  g.k_Delta = map.Number("k_Delta", g.k_Delta, Range::NonNegative());
+  // The ranges of the gains, G, alpha, the altitude gains and torque_limit are
+  // GacSpec::Validate's, placed at these keys.
+  std::vector<FieldKey> keys;
+  for (const char* key : {"k_R", "k_Omega", "c", "k_Delta", "G", "alpha", "W", "torque_limit"})
+    keys.push_back({key, &map, key});
+  g.k_R = map.Number("k_R", g.k_R);
+  g.k_Omega = map.Number("k_Omega", g.k_Omega);
+  g.c = map.Number("c", g.c);
+  g.k_Delta = map.Number("k_Delta", g.k_Delta);
 
   GacGeometry& geo = spec.settings.geometry;
-  const std::vector<double> gv =
-      map.Numbers("G", {geo.G.x, geo.G.y, geo.G.z}, 3, Range::Positive());
+  const std::vector<double> gv = map.Numbers("G", {geo.G.x, geo.G.y, geo.G.z}, 3);
   geo.G = {gv[0], gv[1], gv[2]};
-  if (gv[0] == gv[1] || gv[1] == gv[2] || gv[0] == gv[2])
-    map.Fail("G", "entries must be distinct (so that R_d is the only minimum of A)");
-  geo.alpha = map.Number("alpha", geo.alpha, Range::Positive());
+  geo.alpha = map.Number("alpha", geo.alpha);
   geo.sensor = ReadUnitVector(map, "sensor", {1, 0, 0});
+  // G and alpha now (psi_bar's range below depends on G); the cones and R_d
+  // still hold valid defaults.
+  ValidateAt(map, keys, [&geo] { geo.Validate(); });
   std::vector<ConfigMap> cones = map.MapList("constraints");
   if (static_cast<int>(cones.size()) > kMaxGacCones)
     map.Fail("constraints", "at most " + std::to_string(kMaxGacCones) + " cones");
@@ -178,8 +184,7 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
              "applies to plant.model = rigid_body only (the full plant has rotor limits)");
   const double inf = std::numeric_limits<double>::infinity();
   if (map.Has("torque_limit")) {
-    const std::vector<double> lim =
-        map.NumberOrNumbers("torque_limit", {inf, inf, inf}, 3, Range::Positive());
+    const std::vector<double> lim = map.NumberOrNumbers("torque_limit", {inf, inf, inf}, 3);
     spec.rigid_body.torque_limit = {lim[0], lim[1], lim[2]};
   } else {
     map.Ignore("torque_limit");
@@ -189,9 +194,10 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   if (rigid && (alt.Has("kp_z") || alt.Has("kd_z") || alt.Has("tilt_guard")))
     map.Fail("altitude", "applies to plant.model = full only (the rigid body has no thrust)");
   GacAltitudeGains& a = spec.settings.altitude;
-  a.kp_z = alt.Number("kp_z", a.kp_z, Range::Positive());
-  a.kd_z = alt.Number("kd_z", a.kd_z, Range::Positive());
-  a.tilt_guard = alt.Number("tilt_guard", a.tilt_guard, {0.0, 1.0, false, true});
+  a.kp_z = alt.Number("kp_z", a.kp_z);
+  a.kd_z = alt.Number("kd_z", a.kd_z);
+  a.tilt_guard = alt.Number("tilt_guard", a.tilt_guard);
+  for (const char* key : {"kp_z", "kd_z", "tilt_guard"}) keys.push_back({key, &alt, key});
   alt.Finish();
   // The rigid body has no altitude loop: its resolved form leaves the section
   // out, or it would be refused by the rule above (config_tree.h).
@@ -201,11 +207,7 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   if (rigid && !scenario.disturbance.channels[0].IsZero())
     throw ConfigError(scenario.name +
                       ": disturbance.d1 must be zero on plant.model = rigid_body (no translation)");
-  try {
-    spec.Validate();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(map.location().ToString() + ": " + map.path() + ": " + e.what());
-  }
+  ValidateAt(map, keys, [&spec] { spec.Validate(); });
   return spec;
 }
 

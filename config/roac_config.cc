@@ -29,6 +29,7 @@
 #include <cmath>
 
 #include "config/controller_configs.h"
+#include "config/validate_at.h"
 #include "problems/simulate_controllers.h"
 
 namespace quadtune::config {
@@ -45,8 +46,10 @@ RoacObserverOptions ReadObserver(ConfigMap m) {
   RoacObserverOptions o;
   o.enabled = m.Bool("enabled", false);
   o.use_estimates = m.Choice("model", "nominal", {"nominal", "estimates"}) == "estimates";
-  o.frequency =
-      ToVec4(m.NumberOrNumbers("frequencies", FromVec4(o.frequency), 4, Range::NonNegative()));
+  o.frequency = ToVec4(m.NumberOrNumbers("frequencies", FromVec4(o.frequency), 4));
+  // RoacObserverOptions::Validate's range for the frequencies (the default
+  // error gains are stable; the given ones are checked below).
+  ValidateAt(m, {{"frequency", &m, "frequencies"}}, [&o] { o.Validate(); });
   if (m.Has("poles") && m.Has("gains"))
     m.Fail("gains", "give either observer.poles or observer.gains, not both");
   if (m.Has("gains")) {
@@ -111,15 +114,14 @@ RoacSpec ReadRoacSpec(ConfigMap map, const Scenario& scenario) {
     adaptation.Finish();
   }
   spec.anti_windup = map.Bool("anti_windup", spec.anti_windup);
-  spec.min_tilt_cosine =
-      map.Number("min_tilt_cosine", spec.min_tilt_cosine, {0.0, 1.0, false, true});
+  spec.min_tilt_cosine = map.Number("min_tilt_cosine", spec.min_tilt_cosine);
 
   ConfigMap proj = map.Map("projection");
   spec.lower_factor = ToVec4(
       proj.NumberOrNumbers("lower_factor", FromVec4(spec.lower_factor), 4, Range::Positive()));
   spec.upper_factor = ToVec4(
       proj.NumberOrNumbers("upper_factor", FromVec4(spec.upper_factor), 4, Range::Positive()));
-  spec.d_max = ToVec4(proj.NumberOrNumbers("d_max", FromVec4(spec.d_max), 4, Range::Positive()));
+  spec.d_max = ToVec4(proj.NumberOrNumbers("d_max", FromVec4(spec.d_max), 4));
   static const char* kParams[4] = {"m", "Ixx", "Iyy", "Izz"};
   for (int i = 0; i < 4; ++i) {
     if (!(spec.lower_factor[i] <= 1.0 && spec.upper_factor[i] >= 1.0))
@@ -127,6 +129,17 @@ RoacSpec ReadRoacSpec(ConfigMap map, const Scenario& scenario) {
           "lower_factor",
           std::string("the bounds of ") + kParams[i] +
               " must contain the nominal value a_hat(0): need lower_factor <= 1 <= upper_factor");
+  }
+  {
+    // RoacOptions::Validate's ranges (min_tilt_cosine, d_max), on the options
+    // the controller is built with. The factors are the reader's: the
+    // options hold only their products with the nominal model.
+    RoacOptions options;
+    options.bounds = spec.Bounds(scenario.model);
+    options.observer = spec.observer;
+    options.min_tilt_cosine = spec.min_tilt_cosine;
+    ValidateAt(map, {{"min_tilt_cosine", &map, "min_tilt_cosine"}, {"d_max", &proj, "d_max"}},
+               [&options] { options.Validate(); });
   }
   try {
     CheckRoacBoundsContainTruth(scenario, spec);

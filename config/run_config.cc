@@ -5,6 +5,7 @@
 
 #include "config/controller_configs.h"
 #include "config/cost_config.h"
+#include "config/validate_at.h"
 #include "core/format.h"
 
 namespace quadtune::config {
@@ -31,24 +32,24 @@ Vec3<double> ReadAngles(ConfigMap& m, const std::string& name, const Vec3<double
 }
 
 void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& limits) {
-  o->time_step = m.Number("time_step", o->time_step, Range::Positive());
-  o->horizon = m.Number("horizon", o->horizon, Range::Positive());
-  if (o->time_step > o->horizon)
-    m.Fail("time_step", "must not exceed simulation.horizon (" + FormatDouble(o->horizon) + ")");
+  // The ranges are SimulationOptions::Validate's (and CvodeOptions's and
+  // Envelope's), placed at the keys below; the workload limits are the
+  // reader's own.
+  o->time_step = m.Number("time_step", o->time_step);
+  o->horizon = m.Number("horizon", o->horizon);
   // The workload caps (WorkloadLimits), before anything is allocated for them
-  // (and before NumSteps, whose lround has no answer beyond a long).
+  // (and before NumSteps, whose lround has no answer beyond a long). Only for
+  // a positive step and horizon: Validate refuses the others below.
+  const bool positive = o->time_step > 0.0 && o->horizon > 0.0;
   const double steps = std::round(o->horizon / o->time_step);
-  if (steps > static_cast<double>(limits.max_steps_per_simulation))
+  if (positive && steps > static_cast<double>(limits.max_steps_per_simulation))
     m.Fail("horizon",
            "gives " + FormatDouble(steps) +
                " steps (horizon / time_step = " + FormatDouble(o->time_step) + "), " +
                RaiseLimitHint("max_steps_per_simulation", limits.max_steps_per_simulation));
-  if (std::fabs(o->NumSteps() * o->time_step - o->horizon) > 1e-9 * o->horizon)
-    m.Fail("horizon",
-           "must be a whole number of time steps (time_step = " + FormatDouble(o->time_step) + ")");
   o->record_every =
       static_cast<int>(m.Integer("record_every", 10, 0, std::numeric_limits<int>::max()));
-  if (o->record_every > 0) {
+  if (positive && o->record_every > 0) {
     const double rows = std::floor(steps / o->record_every);  // and the row at t = 0
     if (rows > static_cast<double>(limits.max_recorded_rows))
       m.Fail("record_every", "records " + FormatDouble(rows) +
@@ -61,45 +62,44 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
   ConfigMap cv = m.Map("cvode");
   const std::string method = cv.Choice("method", "bdf", {"bdf", "adams"});
   o->cvode.method = method == "bdf" ? CvodeOptions::Method::kBdf : CvodeOptions::Method::kAdams;
-  o->cvode.relative_tolerance =
-      cv.Number("relative_tolerance", o->cvode.relative_tolerance, Range::Positive());
-  o->cvode.absolute_tolerance =
-      cv.Number("absolute_tolerance", o->cvode.absolute_tolerance, Range::Positive());
-  o->cvode.max_step = cv.Number("max_step", 0.0, Range::NonNegative());
+  o->cvode.relative_tolerance = cv.Number("relative_tolerance", o->cvode.relative_tolerance);
+  o->cvode.absolute_tolerance = cv.Number("absolute_tolerance", o->cvode.absolute_tolerance);
+  o->cvode.max_step = cv.Number("max_step", 0.0);
+  // Validate checks the CVODE options only for integrator: cvode; the
+  // section is read (and must be right) either way.
+  ValidateAt(cv,
+             {{"relative_tolerance", &cv, "relative_tolerance"},
+              {"absolute_tolerance", &cv, "absolute_tolerance"},
+              {"max_step", &cv, "max_step"}},
+             [o] { o->cvode.Validate(); });
   cv.Finish();
   ConfigMap control = m.Map("control");
   const std::string mode = control.Choice("mode", "continuous", {"continuous", "sampled"});
   o->control_mode = mode == "continuous" ? ControlMode::kContinuous : ControlMode::kSampled;
+  // Positive in either mode (Validate checks it only where it is used).
   o->control_rate_hz = control.Number("rate_hz", o->control_rate_hz, Range::Positive());
-  if (o->control_mode == ControlMode::kSampled) {
-    // The same rule as SimulationOptions::Validate, located at the key.
-    const double ratio = 1.0 / (o->control_rate_hz * o->time_step);
-    if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6)
-      control.Fail("rate_hz", "its period must be a whole multiple of time_step (" +
-                                  FormatDouble(o->time_step) + ")");
-    if (o->integrator == IntegratorKind::kCvode)
-      control.Fail("mode",
-                   "the CVODE reference integrator runs the continuous closed loop only (use "
-                   "integrator: rk4)");
-  }
   control.Finish();
   ConfigMap env = m.Map("envelope");
   Envelope& e = o->envelope;
-  e.max_tilt_deg = env.Number("max_tilt_deg", e.max_tilt_deg, {0.0, 180.0, false, true});
-  e.max_body_rate = env.Number("max_body_rate", e.max_body_rate, Range::Positive());
+  e.max_tilt_deg = env.Number("max_tilt_deg", e.max_tilt_deg);
+  e.max_body_rate = env.Number("max_body_rate", e.max_body_rate);
   e.min_altitude = env.Number("min_altitude", e.min_altitude);
   e.max_altitude = env.Number("max_altitude", e.max_altitude);
-  if (!(e.min_altitude < e.max_altitude))
-    env.Fail("max_altitude", "must be > " + env.KeyPath("min_altitude") + " (" +
-                                 FormatDouble(e.min_altitude) + ")");
-  e.max_horizontal = env.Number("max_horizontal", e.max_horizontal, Range::Positive());
+  e.max_horizontal = env.Number("max_horizontal", e.max_horizontal);
   env.Finish();
   m.Finish();
-  try {
-    o->Validate();
-  } catch (const std::invalid_argument& err) {
-    throw ConfigError(m.location().ToString() + ": simulation: " + err.what());
-  }
+  ValidateAt(m,
+             {{"time_step", &m, "time_step"},
+              {"horizon", &m, "horizon"},
+              {"record_every", &m, "record_every"},
+              {"control_rate_hz", &control, "rate_hz"},
+              {"control_mode", &control, "mode"},
+              {"max_tilt_deg", &env, "max_tilt_deg"},
+              {"max_body_rate", &env, "max_body_rate"},
+              {"min_altitude", &env, "min_altitude"},
+              {"max_altitude", &env, "max_altitude"},
+              {"max_horizontal", &env, "max_horizontal"}},
+             [o] { o->Validate(); });
 }
 
 RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
@@ -115,7 +115,7 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   Scenario& s = rc.scenario;
   s.name = root.String("name", "unnamed");
   root.String("description", "");
-  const ConfigMap vehicle = root.Map("vehicle");
+  ConfigMap vehicle = root.Map("vehicle");
   s.model = ReadVehicle(vehicle, VehicleParams{});
 
   ConfigMap plant = root.Map("plant");
@@ -131,19 +131,23 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   s.plant.Ixx *= inertia_factor[0];
   s.plant.Iyy *= inertia_factor[1];
   s.plant.Izz *= inertia_factor[2];
-  for (ConfigMap& c : plant.MapList("changes")) {
+  // The changes' ranges and order are ParameterSchedule::Validate's.
+  std::vector<ConfigMap> changes = plant.MapList("changes");
+  std::vector<FieldKey> change_keys;
+  for (size_t i = 0; i < changes.size(); ++i) {
+    ConfigMap& c = changes[i];
     ParameterChange change;
-    change.time = c.RequiredNumber("time", Range::NonNegative());
-    change.mass_factor = c.Number("mass_factor", 1.0, Range::Positive());
-    const std::vector<double> f =
-        c.NumberOrNumbers("inertia_factor", {1, 1, 1}, 3, Range::Positive());
+    change.time = c.RequiredNumber("time");
+    change.mass_factor = c.Number("mass_factor", 1.0);
+    const std::vector<double> f = c.NumberOrNumbers("inertia_factor", {1, 1, 1}, 3);
     change.inertia_factor = {f[0], f[1], f[2]};
-    if (!s.schedule.changes.empty() && !(change.time > s.schedule.changes.back().time))
-      c.Fail("time", "must be later than the previous change's time (" +
-                         FormatDouble(s.schedule.changes.back().time) + ")");
     c.Finish();
     s.schedule.changes.push_back(change);
+    const std::string field = Indexed("changes", i);
+    for (const char* key : {"time", "mass_factor", "inertia_factor"})
+      change_keys.push_back({field + "." + key, &c, key});
   }
+  ValidateAt(plant, change_keys, [&s] { s.schedule.Validate(); });
   plant.Finish();
 
   ConfigMap dist = root.Map("disturbance");
@@ -185,25 +189,9 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
 
   ReadSimulation(root.Map("simulation"), &s.simulation, rc.limits);
   s.measurement = ReadMeasurementNoise(root.Map("measurement"));
-  {
-    // The rotors must hold hover at the heaviest true mass (Scenario::Validate's
-    // rule, located at vehicle.w_max).
-    const double heaviest = s.plant.mass * s.schedule.MaxMassFactor();
-    const double w_hover = std::sqrt(heaviest * s.plant.g / (4.0 * s.plant.thrust_coeff));
-    if (!(w_hover < s.plant.w_max)) {
-      std::ostringstream rule;
-      rule << "too low to hover: the heaviest true mass " << heaviest
-           << " kg needs a hover rotor speed of " << w_hover
-           << " rad/s, above w_max = " << s.plant.w_max;
-      vehicle.Fail("w_max", rule.str());
-    }
-  }
-  try {
-    s.Validate();
-  } catch (const std::invalid_argument& e) {
-    // Every rule above is checked at its key first; this is the backstop.
-    throw ConfigError(root.location().ToString() + ": " + e.what());
-  }
+  // Every section above was validated at its keys; what remains is the
+  // scenario's own rule: the rotors must hold hover at the heaviest true mass.
+  ValidateAt(root, {{"plant.w_max", &vehicle, "w_max"}}, [&s] { s.Validate(); });
   rc.controller = ReadController(root.Map("controller"), s);
   const std::vector<std::string> outputs = ControllerOutputNames(rc.controller);
   rc.cost = ReadCost(root.Map("cost"), outputs, &s.simulation.settling_bands);
@@ -222,22 +210,25 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
 }  // namespace
 
 VehicleParams ReadVehicle(ConfigMap m, const VehicleParams& d) {
+  // The ranges are VehicleParams::Validate's, placed at the keys.
   VehicleParams p;
-  p.g = m.Number("g", d.g, Range::Positive());
-  p.mass = m.Number("mass", d.mass, Range::Positive());
-  p.Ixx = m.Number("Ixx", d.Ixx, Range::Positive());
-  p.Iyy = m.Number("Iyy", d.Iyy, Range::Positive());
-  p.Izz = m.Number("Izz", d.Izz, Range::Positive());
-  p.Jr = m.Number("Jr", d.Jr, Range::NonNegative());
-  p.arm_length = m.Number("arm_length", d.arm_length, Range::Positive());
-  p.thrust_coeff = m.Number("thrust_coeff", d.thrust_coeff, Range::Positive());
-  p.drag_coeff = m.Number("drag_coeff", d.drag_coeff, Range::Positive());
-  p.w_min = m.Number("w_min", d.w_min, Range::NonNegative());
-  p.w_max = m.Number("w_max", d.w_max, Range::Positive());
-  if (!(p.w_min < p.w_max))
-    m.Fail("w_max", "must be > " + m.KeyPath("w_min") + " (" + FormatDouble(p.w_min) + ")");
-  p.motor_time_constant =
-      m.Number("motor_time_constant", d.motor_time_constant, Range::NonNegative());
+  std::vector<FieldKey> keys;
+  for (const char* key : {"g", "mass", "Ixx", "Iyy", "Izz", "Jr", "arm_length", "thrust_coeff",
+                          "drag_coeff", "w_min", "w_max", "motor_time_constant"})
+    keys.push_back({key, &m, key});
+  p.g = m.Number("g", d.g);
+  p.mass = m.Number("mass", d.mass);
+  p.Ixx = m.Number("Ixx", d.Ixx);
+  p.Iyy = m.Number("Iyy", d.Iyy);
+  p.Izz = m.Number("Izz", d.Izz);
+  p.Jr = m.Number("Jr", d.Jr);
+  p.arm_length = m.Number("arm_length", d.arm_length);
+  p.thrust_coeff = m.Number("thrust_coeff", d.thrust_coeff);
+  p.drag_coeff = m.Number("drag_coeff", d.drag_coeff);
+  p.w_min = m.Number("w_min", d.w_min);
+  p.w_max = m.Number("w_max", d.w_max);
+  p.motor_time_constant = m.Number("motor_time_constant", d.motor_time_constant);
+  ValidateAt(m, keys, [&p] { p.Validate(); });
   m.Finish();
   return p;
 }
@@ -287,13 +278,18 @@ ControllerSpec ReadController(ConfigMap m, const Scenario& scenario) {
     ConfigMap g = m.Map("baseline");
     BaselineSpec spec;
     BaselineGains& b = spec.gains;
-    b.kp_z = g.Number("kp_z", b.kp_z, Range::Positive());
-    b.kd_z = g.Number("kd_z", b.kd_z, Range::Positive());
-    const std::vector<double> kp = g.NumberOrNumbers(
-        "kp_attitude", {b.kp_attitude.begin(), b.kp_attitude.end()}, 3, Range::Positive());
-    const std::vector<double> kd = g.NumberOrNumbers(
-        "kd_attitude", {b.kd_attitude.begin(), b.kd_attitude.end()}, 3, Range::Positive());
+    // The ranges are BaselineGains::Validate's.
+    b.kp_z = g.Number("kp_z", b.kp_z);
+    b.kd_z = g.Number("kd_z", b.kd_z);
+    const std::vector<double> kp =
+        g.NumberOrNumbers("kp_attitude", {b.kp_attitude.begin(), b.kp_attitude.end()}, 3);
+    const std::vector<double> kd =
+        g.NumberOrNumbers("kd_attitude", {b.kd_attitude.begin(), b.kd_attitude.end()}, 3);
     for (int i = 0; i < 3; ++i) b.kp_attitude[i] = kp[i], b.kd_attitude[i] = kd[i];
+    std::vector<FieldKey> keys;
+    for (const char* key : {"kp_z", "kd_z", "kp_attitude", "kd_attitude"})
+      keys.push_back({key, &g, key});
+    ValidateAt(g, keys, [&b] { b.Validate(); });
     g.Finish();
     result = spec;
   }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <thread>
 
+#include "config/validate_at.h"
 #include "core/format.h"
 #include "problems/gains.h"
 
@@ -14,31 +15,11 @@ namespace {
 
 constexpr long kIntMax = std::numeric_limits<int>::max();
 
-// Rethrows an options struct's Validate() error, "Invalid Type::field = value:
-// rule", as a ConfigError at `map`'s key `field` when the config wrote it, at
-// the map itself otherwise (a rule that spans fields, or a default).
-[[noreturn]] void FailAt(const ConfigMap& map, const std::invalid_argument& error) {
-  const std::string what = error.what();
-  const size_t scope = what.find("::");
-  if (scope != std::string::npos) {
-    const size_t begin = scope + 2;
-    const size_t end = what.find_first_of(" :", begin);
-    const size_t rule = what.find(": ", end == std::string::npos ? begin : end);
-    const std::string field =
-        what.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    if (rule != std::string::npos && map.Has(field)) map.Fail(field, what.substr(rule + 2));
-  }
-  throw ConfigError(map.location().ToString() + ": " +
-                    (map.path().empty() ? "" : map.path() + ": ") + what);
-}
-
-template <typename Options>
-void ValidateAt(const ConfigMap& map, const Options& options) {
-  try {
-    options.Validate();
-  } catch (const std::invalid_argument& e) {
-    FailAt(map, e);
-  }
+// Each key written in `map` sets the options field of the same name.
+std::vector<FieldKey> SameNames(ConfigMap& map) {
+  std::vector<FieldKey> keys;
+  for (const std::string& key : map.Keys()) keys.push_back({key, &map, key});
+  return keys;
 }
 
 }  // namespace
@@ -124,15 +105,19 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
       p.Choice("velocity_rule", "constriction", {"constriction", "inertia"}) == "constriction"
           ? optim::PsoOptions::VelocityRule::kConstriction
           : optim::PsoOptions::VelocityRule::kInertia;
-  // An inertia weight of 1 or more never damps the velocities.
+  // PsoOptions::Validate checks the inertia weights ([0, 1)) only for the
+  // inertia rule, where they are used; the reader keeps them >= 0 for the other.
   const Range inertia = pso.velocity_rule == optim::PsoOptions::VelocityRule::kInertia
-                            ? Range{0.0, 1.0, true, false}
+                            ? Range::Any()
                             : Range::NonNegative();
   pso.inertia_start = p.Number("inertia_start", pso.inertia_start, inertia);
   pso.inertia_end = p.Number("inertia_end", pso.inertia_end, inertia);
-  pso.cognitive = p.Number("cognitive", pso.cognitive, Range::NonNegative());
-  pso.social = p.Number("social", pso.social, Range::NonNegative());
-  if (pso.velocity_rule == optim::PsoOptions::VelocityRule::kConstriction &&
+  pso.cognitive = p.Number("cognitive", pso.cognitive);
+  pso.social = p.Number("social", pso.social);
+  // Validate's rule too, placed here at the key the config wrote, in the
+  // config's words.
+  if (pso.cognitive >= 0.0 && pso.social >= 0.0 &&
+      pso.velocity_rule == optim::PsoOptions::VelocityRule::kConstriction &&
       !(pso.cognitive + pso.social > 4.0)) {
     p.Fail(p.Has("social") || !p.Has("cognitive") ? "social" : "cognitive",
            "cognitive + social = " + FormatDouble(pso.cognitive + pso.social) +
@@ -143,8 +128,7 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
                      : optim::PsoOptions::Topology::kRing;
   pso.ring_neighbours =
       static_cast<int>(p.Integer("ring_neighbours", pso.ring_neighbours, 1, kIntMax));
-  pso.max_velocity_fraction =
-      p.Number("max_velocity_fraction", pso.max_velocity_fraction, {0.0, 1.0, false, true});
+  pso.max_velocity_fraction = p.Number("max_velocity_fraction", pso.max_velocity_fraction);
   pso.boundary = p.Choice("boundary", "reflect", {"reflect", "absorb"}) == "reflect"
                      ? optim::PsoOptions::Boundary::kReflect
                      : optim::PsoOptions::Boundary::kAbsorb;
@@ -154,37 +138,36 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
           : optim::PsoOptions::Initialization::kLatinHypercube;
   pso.stall_iterations =
       static_cast<int>(p.Integer("stall_iterations", pso.stall_iterations, 0, kIntMax));
-  pso.stall_relative_tolerance =
-      p.Number("stall_relative_tolerance", pso.stall_relative_tolerance, Range::NonNegative());
+  pso.stall_relative_tolerance = p.Number("stall_relative_tolerance", pso.stall_relative_tolerance);
   p.Finish();
-  if (m.Has("pso") || o.optimizer == "pso") ValidateAt(p, pso);
+  // The ranges above are PsoOptions::Validate's.
+  if (m.Has("pso") || o.optimizer == "pso") ValidateAt(p, SameNames(p), [&pso] { pso.Validate(); });
   // The resolved form holds only the chosen optimiser's section (config_tree.h).
   if (o.optimizer != "pso") m.Drop("pso");
 
   ConfigMap n = m.Map("nlopt");
   o.nlopt.local_algorithm = n.String("local_algorithm", o.nlopt.local_algorithm);
   o.nlopt.starts = static_cast<int>(n.Integer("starts", o.nlopt.starts, 1, kIntMax));
-  o.nlopt.x_relative_tolerance =
-      n.Number("x_relative_tolerance", o.nlopt.x_relative_tolerance, Range::NonNegative());
-  o.nlopt.f_relative_tolerance =
-      n.Number("f_relative_tolerance", o.nlopt.f_relative_tolerance, Range::NonNegative());
-  o.nlopt.initial_step_fraction =
-      n.Number("initial_step_fraction", o.nlopt.initial_step_fraction, Range::Closed(0.0, 1.0));
+  o.nlopt.x_relative_tolerance = n.Number("x_relative_tolerance", o.nlopt.x_relative_tolerance);
+  o.nlopt.f_relative_tolerance = n.Number("f_relative_tolerance", o.nlopt.f_relative_tolerance);
+  o.nlopt.initial_step_fraction = n.Number("initial_step_fraction", o.nlopt.initial_step_fraction);
   o.nlopt.population = static_cast<int>(n.Integer("population", o.nlopt.population, 0, kIntMax));
   n.Finish();
   if (m.Has("nlopt") || o.optimizer.rfind("nlopt:", 0) == 0) {
     optim::NloptOptions chosen = o.nlopt;
     if (o.optimizer.rfind("nlopt:", 0) == 0) chosen.algorithm = o.optimizer.substr(6);
-    ValidateAt(n, chosen);
+    // The ranges above are NloptOptions::Validate's.
+    std::vector<FieldKey> keys = SameNames(n);
+    keys.push_back({"algorithm", &m, "optimizer"});
+    ValidateAt(n, keys, [&chosen] { chosen.Validate(); });
   }
   if (o.optimizer.rfind("nlopt:", 0) != 0) m.Drop("nlopt");
 
   ConfigMap ip = m.Map("ipopt");
   o.ipopt.starts = static_cast<int>(ip.Integer("starts", o.ipopt.starts, 1, kIntMax));
   o.ipopt.finite_difference_relative_step =
-      ip.Number("finite_difference_relative_step", o.ipopt.finite_difference_relative_step,
-                {0.0, 1.0, false, false});
-  o.ipopt.tolerance = ip.Number("tolerance", o.ipopt.tolerance, Range::Positive());
+      ip.Number("finite_difference_relative_step", o.ipopt.finite_difference_relative_step);
+  o.ipopt.tolerance = ip.Number("tolerance", o.ipopt.tolerance);
   {
     // Passed to Ipopt as written: integers as integers, other numbers as
     // reals, anything else as a string.
@@ -206,7 +189,9 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     opts.Finish();
   }
   ip.Finish();
-  if (m.Has("ipopt") || o.optimizer == "ipopt") ValidateAt(ip, o.ipopt);
+  // The ranges above are IpoptOptions::Validate's.
+  if (m.Has("ipopt") || o.optimizer == "ipopt")
+    ValidateAt(ip, SameNames(ip), [&o] { o.ipopt.Validate(); });
   if (o.optimizer != "ipopt") m.Drop("ipopt");
   m.Finish();
   // Everything above is checked at its key; this is the backstop, so that
@@ -214,18 +199,17 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   optim::OptimizerOptions resolved = o;
   if (resolved.threads == 0)
     resolved.threads = 1;  // 0 = every hardware thread, resolved at run time
+  // With the dimension, so that budget rules (Ipopt's starts * (2 n + 1) <=
+  // max_evaluations) are refused here, located at the optimiser's section.
+  std::vector<FieldKey> run_keys = SameNames(m);
+  run_keys.push_back({"algorithm", &m, "optimizer"});
   try {
-    // With the dimension, so that budget rules (Ipopt's starts * (2 n + 1) <=
-    // max_evaluations) are refused here, located at the optimiser's section.
     resolved.Validate(static_cast<int>(t.gains.size()));
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    auto is = [&](const char* type) { return what.rfind(type, 0) == 0; };
-    FailAt(is("Invalid IpoptOptions::")   ? ip
-           : is("Invalid NloptOptions::") ? n
-           : is("Invalid PsoOptions::")   ? p
-                                          : m,
-           e);
+  } catch (const CheckError& e) {
+    if (e.struct_name() == "IpoptOptions") FailAtKey(e, SameNames(ip), ip);
+    if (e.struct_name() == "NloptOptions") FailAtKey(e, SameNames(n), n);
+    if (e.struct_name() == "PsoOptions") FailAtKey(e, SameNames(p), p);
+    FailAtKey(e, run_keys, m);
   }
   return t;
 }

@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/check.h"
 #include "core/controller.h"
 #include "core/rotors.h"
 #include "core/vehicle.h"
@@ -32,19 +33,14 @@ struct BasicBaselineGains {
   std::array<T, 3> kp_attitude = {T(16.0), T(16.0), T(16.0)};  // 4 rad/s
   std::array<T, 3> kd_attitude = {T(7.2), T(7.2), T(7.2)};     // damping 0.9
 
-  // Throws std::invalid_argument("Invalid BaselineGains::kp_z = ...: must be > 0").
+  // Throws CheckError("Invalid BaselineGains::kp_z = ...: must be > 0").
   void Validate() const {
     static_assert(std::is_same_v<T, double>, "Validate the double gains a batch is built from");
-    auto check = [](const std::string& name, double v) {
-      if (!(v > 0.0))
-        throw std::invalid_argument("Invalid BaselineGains::" + name + " = " + std::to_string(v) +
-                                    ": must be > 0");
-    };
-    check("kp_z", kp_z);
-    check("kd_z", kd_z);
+    CheckGt("BaselineGains", "kp_z", kp_z, 0.0);
+    CheckGt("BaselineGains", "kd_z", kd_z, 0.0);
     for (int i = 0; i < 3; ++i) {
-      check("kp_attitude[" + std::to_string(i) + "]", kp_attitude[i]);
-      check("kd_attitude[" + std::to_string(i) + "]", kd_attitude[i]);
+      CheckGt("BaselineGains", Indexed("kp_attitude", i), kp_attitude[i], 0.0);
+      CheckGt("BaselineGains", Indexed("kd_attitude", i), kd_attitude[i], 0.0);
     }
   }
 };

@@ -4,41 +4,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "core/running_cost.h"
 
 namespace quadtune {
 namespace {
 
+// Empty (the grouped weight for every channel) or one weight >= 0 per channel.
 void CheckWeights(const char* name, const std::vector<double>& w, size_t expected) {
-  if (!w.empty() && w.size() != expected) {
-    std::ostringstream os;
-    os << "Invalid CostOptions::" << name << ": has " << w.size() << " entries, expected "
-       << expected;
-    throw std::invalid_argument(os.str());
-  }
-  for (size_t i = 0; i < w.size(); ++i) {
-    if (!(w[i] >= 0.0) || !std::isfinite(w[i])) {
-      std::ostringstream os;
-      os << "Invalid CostOptions::" << name << "[" << i << "] = " << w[i] << ": must be >= 0";
-      throw std::invalid_argument(os.str());
-    }
-  }
-}
-
-void CheckNonNegative(const char* name, double v) {
-  if (!(v >= 0.0) || !std::isfinite(v)) {
-    std::ostringstream os;
-    os << "Invalid CostOptions::" << name << " = " << v << ": must be >= 0";
-    throw std::invalid_argument(os.str());
-  }
-}
-
-void CheckPositive(const char* name, double v) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    std::ostringstream os;
-    os << "Invalid CostOptions::" << name << " = " << v << ": must be > 0";
-    throw std::invalid_argument(os.str());
-  }
+  if (!w.empty() && w.size() != expected)
+    CheckFail("CostOptions", name, "",
+              "has " + std::to_string(w.size()) + " entries, expected " + std::to_string(expected));
+  for (size_t i = 0; i < w.size(); ++i) CheckNonNegative("CostOptions", Indexed(name, i), w[i]);
 }
 
 double Weight(const std::vector<double>& channel, double grouped, size_t i) {
@@ -52,16 +29,17 @@ double Finite(double v) { return std::isfinite(v) ? v : kFinishedCostCap; }
 std::string ToString(CostKind kind) { return kind == CostKind::kThesis ? "thesis" : "itae"; }
 
 void CostOptions::Validate(int num_outputs) const {
-  CheckNonNegative("sivcl_weight", sivcl_weight);
-  CheckNonNegative("sst_weight", sst_weight);
-  CheckNonNegative("slrs_weight", slrs_weight);
+  constexpr const char* kStruct = "CostOptions";
+  CheckNonNegative(kStruct, "sivcl_weight", sivcl_weight);
+  CheckNonNegative(kStruct, "sst_weight", sst_weight);
+  CheckNonNegative(kStruct, "slrs_weight", slrs_weight);
   CheckWeights("sivcl_channel_weights", sivcl_channel_weights, 4);
   CheckWeights("sst_channel_weights", sst_channel_weights, static_cast<size_t>(num_outputs));
   CheckWeights("slrs_channel_weights", slrs_channel_weights, 4);
-  CheckPositive("sivcl_reference", sivcl_reference);
-  CheckPositive("sst_reference", sst_reference);
-  CheckPositive("slrs_reference", slrs_reference);
-  CheckNonNegative("unsettled_penalty", unsettled_penalty);
+  CheckPositive(kStruct, "sivcl_reference", sivcl_reference);
+  CheckPositive(kStruct, "sst_reference", sst_reference);
+  CheckPositive(kStruct, "slrs_reference", slrs_reference);
+  CheckNonNegative(kStruct, "unsettled_penalty", unsettled_penalty);
 }
 
 CostBreakdown EvaluateCost(const SimulationResult& r, const CostOptions& o) {

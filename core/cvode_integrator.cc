@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace quadtune {
 namespace {
 
@@ -59,17 +61,10 @@ P* CheckNotNull(P* p, const char* call) {
 }  // namespace
 
 void CvodeOptions::Validate() const {
-  if (!(relative_tolerance > 0.0))
-    throw std::invalid_argument("Invalid CvodeOptions::relative_tolerance = " +
-                                std::to_string(relative_tolerance) + ": must be > 0");
-  if (!(absolute_tolerance > 0.0))
-    throw std::invalid_argument("Invalid CvodeOptions::absolute_tolerance = " +
-                                std::to_string(absolute_tolerance) + ": must be > 0");
-  if (!(max_step >= 0.0))
-    throw std::invalid_argument("Invalid CvodeOptions::max_step = " + std::to_string(max_step) +
-                                ": must be >= 0");
-  if (max_steps_per_call <= 0)
-    throw std::invalid_argument("Invalid CvodeOptions::max_steps_per_call: must be > 0");
+  CheckGt("CvodeOptions", "relative_tolerance", relative_tolerance, 0.0);
+  CheckGt("CvodeOptions", "absolute_tolerance", absolute_tolerance, 0.0);
+  CheckGe("CvodeOptions", "max_step", max_step, 0.0);
+  CheckGt("CvodeOptions", "max_steps_per_call", max_steps_per_call, 0L);
 }
 
 std::string ToString(CvodeOptions::Method method) {

@@ -30,6 +30,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
 #include "core/linalg.h"
 #include "core/so3.h"
 
@@ -67,14 +68,14 @@ struct GacGeometry {
   // Throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const {
     auto fail = [](const std::string& field, double value, const std::string& rule) {
-      throw std::invalid_argument("Invalid GacGeometry::" + field + " = " + std::to_string(value) +
-                                  ": " + rule);
+      CheckFail("GacGeometry", field, CheckValueText(value), rule);
     };
     for (int i = 0; i < 3; ++i)
       if (!(G[i] > 0.0)) fail("G[" + std::to_string(i) + "]", G[i], "must be > 0");
     // Distinct entries make R_d the only minimum of A with three other,
     // isolated critical points (rotations by pi about the body axes).
-    if (G.x == G.y || G.y == G.z || G.x == G.z) fail("G", G.x, "entries must be distinct");
+    if (G.x == G.y || G.y == G.z || G.x == G.z)
+      fail("G", G.x, "entries must be distinct (so that R_d is the only minimum of A)");
     if (!(alpha > 0.0)) fail("alpha", alpha, "must be > 0");
     if (!(std::abs(Norm(sensor) - 1.0) < 1e-9))
       fail("sensor (norm)", Norm(sensor), "must be a unit vector");

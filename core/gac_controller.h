@@ -27,14 +27,13 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/check.h"
 #include "core/controller.h"
 #include "core/gac_attitude_error.h"
 #include "core/rotors.h"
 #include "core/vehicle.h"
 
 namespace quadtune {
-
-inline std::string GacValueText(double v) { return std::to_string(v); }
 
 // The gains that tuning may change (type T: one value per SIMD lane).
 template <typename T>
@@ -48,8 +47,7 @@ struct GacGains {
     auto check = [](const std::string& name, const T& v, bool allow_zero) {
       const bool ok = allow_zero ? AllTrue(v >= T(0)) : AllTrue(v > T(0));
       if (!ok)
-        throw std::invalid_argument("Invalid GacGains::" + name + " = " + GacValueText(v) +
-                                    ": must be " + (allow_zero ? ">= 0" : "> 0"));
+        CheckFail("GacGains", name, CheckValueText(v), allow_zero ? "must be >= 0" : "must be > 0");
     };
     check("k_R", k_R, false);
     check("k_Omega", k_Omega, false);
@@ -65,15 +63,11 @@ struct GacAltitudeGains {
   double tilt_guard = 0.2;  // smallest R_33 the thrust is divided by (tilt up to ~78 deg)
 
   void Validate() const {
-    auto check = [](const std::string& name, double v, double lo, double hi) {
-      if (!(v > lo && v <= hi))
-        throw std::invalid_argument("Invalid GacAltitudeGains::" + name + " = " +
-                                    std::to_string(v) + ": must be in (" + std::to_string(lo) +
-                                    ", " + std::to_string(hi) + "]");
-    };
-    check("kp_z", kp_z, 0.0, 1e300);
-    check("kd_z", kd_z, 0.0, 1e300);
-    check("tilt_guard", tilt_guard, 0.0, 1.0);
+    CheckGt("GacAltitudeGains", "kp_z", kp_z, 0.0);
+    CheckLe("GacAltitudeGains", "kp_z", kp_z, 1e300);
+    CheckGt("GacAltitudeGains", "kd_z", kd_z, 0.0);
+    CheckLe("GacAltitudeGains", "kd_z", kd_z, 1e300);
+    CheckIn("GacAltitudeGains", "tilt_guard", tilt_guard, 0.0, 1.0, Ends::kOpenClosed);
   }
 };
 
@@ -88,10 +82,7 @@ struct GacSettings {
   void Validate() const {
     geometry.Validate();
     altitude.Validate();
-    for (int k = 0; k < 9; ++k)
-      if (!std::isfinite(W.m[k]))
-        throw std::invalid_argument("Invalid GacSettings::W[" + std::to_string(k) +
-                                    "] = " + std::to_string(W.m[k]) + ": must be finite");
+    for (int k = 0; k < 9; ++k) CheckFinite("GacSettings", Indexed("W", k), W.m[k]);
   }
 };
 

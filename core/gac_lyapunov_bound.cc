@@ -6,14 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace quadtune {
 namespace {
 
 [[noreturn]] void Fail(const std::string& field, double value, const std::string& rule) {
-  std::ostringstream os;
-  os.precision(12);
-  os << "Invalid GacLyapunovBound::" << field << " = " << value << ": " << rule;
-  throw std::invalid_argument(os.str());
+  CheckFail("GacLyapunovBound", field, CheckValueText(value), rule);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
+
 namespace quadtune {
 
 void MeasurementNoise::Validate() const {
@@ -12,13 +14,9 @@ void MeasurementNoise::Validate() const {
                                                  {"attitude_std", attitude_std},
                                                  {"body_rate_std", body_rate_std}};
   for (const auto& [name, v] : stds) {
-    if (!(v >= 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("Invalid MeasurementNoise::") + name + " = " +
-                                  std::to_string(v) + ": must be >= 0");
+    CheckNonNegative("MeasurementNoise", name, v);
   }
-  if (delay_steps < 0 || delay_steps > 100000)
-    throw std::invalid_argument("Invalid MeasurementNoise::delay_steps = " +
-                                std::to_string(delay_steps) + ": must be in [0, 100000]");
+  CheckIn("MeasurementNoise", "delay_steps", delay_steps, 0, 100000, Ends::kClosed);
 }
 
 }  // namespace quadtune

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
+
 namespace quadtune {
 
 MassProperties ParameterSchedule::At(const VehicleParams& nominal, double t) const {
@@ -26,16 +28,15 @@ double ParameterSchedule::MaxMassFactor() const {
 void ParameterSchedule::Validate() const {
   for (size_t i = 0; i < changes.size(); ++i) {
     const ParameterChange& c = changes[i];
-    const std::string where = "Invalid ParameterSchedule::changes[" + std::to_string(i) + "]";
-    if (!std::isfinite(c.time) || c.time < 0.0)
-      throw std::invalid_argument(where + ".time: must be >= 0");
-    if (i > 0 && !(c.time > changes[i - 1].time))
-      throw std::invalid_argument(where + ".time: times must increase");
-    if (!(c.mass_factor > 0.0) || !std::isfinite(c.mass_factor))
-      throw std::invalid_argument(where + ".mass_factor: must be > 0");
-    for (double f : c.inertia_factor)
-      if (!(f > 0.0) || !std::isfinite(f))
-        throw std::invalid_argument(where + ".inertia_factor: must be > 0");
+    const std::string where = Indexed("changes", i);
+    CheckNonNegative("ParameterSchedule", where + ".time", c.time);
+    if (i > 0)
+      CheckGt("ParameterSchedule", where + ".time", c.time, changes[i - 1].time,
+              Indexed("changes", i - 1) + ".time");
+    CheckPositive("ParameterSchedule", where + ".mass_factor", c.mass_factor);
+    for (size_t k = 0; k < c.inertia_factor.size(); ++k)
+      CheckPositive("ParameterSchedule", Indexed(where + ".inertia_factor", k),
+                    c.inertia_factor[k]);
   }
 }
 

@@ -3,14 +3,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
+
 namespace quadtune {
 
 void RigidBodyOptions::Validate() const {
   for (int k = 0; k < 3; ++k)
-    if (!(torque_limit[k] > 0.0))
-      throw std::invalid_argument("Invalid RigidBodyOptions::torque_limit[" + std::to_string(k) +
-                                  "] = " + std::to_string(torque_limit[k]) +
-                                  ": must be > 0 (infinity: unlimited)");
+    CheckThat(torque_limit[k] > 0.0, "RigidBodyOptions", Indexed("torque_limit", k),
+              torque_limit[k], "must be > 0 (infinity: unlimited)");
 }
 
 RigidBodyPlant::RigidBodyPlant(const VehicleParams& true_params, const ParameterSchedule& schedule,

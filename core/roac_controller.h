@@ -55,6 +55,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/check.h"
 #include "core/controller.h"
 #include "core/rotors.h"
 #include "core/vehicle.h"
@@ -98,18 +99,15 @@ struct RoacGains {
 
   // Lambda and K_D must be > 0 (Lyapunov: symmetric positive definite
   // diagonal), Gamma1 and Gamma2 >= 0 (0 = that estimate is frozen).
-  // Throws std::invalid_argument("Invalid RoacGains::lambda[1] = -1: must be > 0").
+  // Throws CheckError("Invalid RoacGains::lambda[1] = -1: must be > 0").
   void Validate() const {
     static_assert(std::is_same_v<T, double>, "Validate the double gains a batch is built from");
     auto check = [](const char* name, const Vec4<T>& v, bool allow_zero) {
       for (int i = 0; i < 4; ++i) {
-        const bool ok = std::isfinite(v[i]) && (allow_zero ? v[i] >= 0.0 : v[i] > 0.0);
-        if (!ok) {
-          std::ostringstream os;
-          os << "Invalid RoacGains::" << name << "[" << i << "] = " << v[i] << ": must be "
-             << (allow_zero ? ">= 0" : "> 0");
-          throw std::invalid_argument(os.str());
-        }
+        if (allow_zero)
+          CheckNonNegative("RoacGains", Indexed(name, i), v[i]);
+        else
+          CheckPositive("RoacGains", Indexed(name, i), v[i]);
       }
     };
     check("lambda", lambda, false);

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace quadtune {
 
 std::string ToString(PlantModel model) {
@@ -28,10 +30,10 @@ void Scenario::Validate() const {
   const double heaviest = plant.mass * schedule.MaxMassFactor();
   const double w_hover = std::sqrt(heaviest * plant.g / (4.0 * plant.thrust_coeff));
   if (w_hover >= plant.w_max) {
-    std::ostringstream os;
-    os << "Invalid Scenario '" << name << "': the heaviest true mass " << heaviest
-       << " kg needs a hover rotor speed of " << w_hover << " rad/s, above w_max = " << plant.w_max;
-    throw std::invalid_argument(os.str());
+    CheckFail("Scenario", "plant.w_max", CheckValueText(plant.w_max),
+              "too low to hover: the heaviest true mass " + CheckValueText(heaviest) +
+                  " kg needs a hover rotor speed of " + CheckValueText(w_hover) +
+                  " rad/s, above w_max = " + CheckValueText(plant.w_max));
   }
 }
 

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace quadtune {
 
 double Distribution::Sample(std::mt19937_64& rng) const {
@@ -19,26 +21,29 @@ double Distribution::Sample(std::mt19937_64& rng) const {
   return a;
 }
 
-void Distribution::Validate(const std::string& name) const {
+void Distribution::Validate(std::string_view struct_name, std::string_view field) const {
   if (!std::isfinite(a) || !std::isfinite(b))
-    throw std::invalid_argument("Invalid " + name + ": parameters must be finite");
+    CheckFail(struct_name, field, "", "parameters must be finite");
+  const std::string parameters = "[" + CheckValueText(a) + ", " + CheckValueText(b) + "]";
   if (kind == Kind::kUniform && !(a <= b))
-    throw std::invalid_argument("Invalid " + name +
-                                ": uniform lower end must not exceed the upper end");
+    CheckFail(struct_name, std::string(field) + ".uniform", parameters,
+              "lower end must not exceed the upper end");
   if (kind == Kind::kNormal && !(b >= 0.0))
-    throw std::invalid_argument("Invalid " + name + ": normal standard deviation must be >= 0");
+    CheckFail(struct_name, std::string(field) + ".normal", parameters,
+              "standard deviation must be >= 0");
 }
 
 void ScenarioSampling::Validate() const {
-  if (samples < 0) throw std::invalid_argument("Invalid ScenarioSampling::samples: must be >= 0");
+  constexpr const char* kStruct = "ScenarioSampling";
+  CheckGe(kStruct, "samples", samples, 0);
   if (samples == 0 && !include_nominal)
-    throw std::invalid_argument(
-        "Invalid ScenarioSampling: no samples and no nominal scenario leaves an empty set");
-  mass_factor.Validate("ScenarioSampling::mass_factor");
-  inertia_factor.Validate("ScenarioSampling::inertia_factor");
-  disturbance_amplitude.Validate("ScenarioSampling::disturbance_amplitude");
-  disturbance_phase.Validate("ScenarioSampling::disturbance_phase");
-  initial_euler_offset.Validate("ScenarioSampling::initial_euler_offset");
+    CheckFail(kStruct, "include_nominal", "false",
+              "must be true when samples is 0 (the set would be empty)");
+  mass_factor.Validate(kStruct, "mass_factor");
+  inertia_factor.Validate(kStruct, "inertia_factor");
+  disturbance_amplitude.Validate(kStruct, "disturbance_amplitude");
+  disturbance_phase.Validate(kStruct, "disturbance_phase");
+  initial_euler_offset.Validate(kStruct, "initial_euler_offset");
   noise.Validate();
 }
 
@@ -57,16 +62,13 @@ std::string ToString(Aggregation a) {
 }
 
 void AggregationOptions::Validate(size_t n) const {
-  if (rule == Aggregation::kCvar && !(cvar_level >= 0.0 && cvar_level < 1.0))
-    throw std::invalid_argument("Invalid AggregationOptions::cvar_level = " +
-                                std::to_string(cvar_level) + ": must be in [0, 1)");
+  if (rule == Aggregation::kCvar)
+    CheckIn("AggregationOptions", "cvar_level", cvar_level, 0.0, 1.0, Ends::kClosedOpen);
   if (!weights.empty() && weights.size() != n)
-    throw std::invalid_argument(
-        "Invalid AggregationOptions::weights: " + std::to_string(weights.size()) + " entries for " +
-        std::to_string(n) + " scenarios");
-  for (double w : weights)
-    if (!(w >= 0.0) || !std::isfinite(w))
-      throw std::invalid_argument("Invalid AggregationOptions::weights: every weight must be >= 0");
+    CheckFail("AggregationOptions", "weights", "",
+              std::to_string(weights.size()) + " entries for " + std::to_string(n) + " scenarios");
+  for (size_t i = 0; i < weights.size(); ++i)
+    CheckNonNegative("AggregationOptions", Indexed("weights", i), weights[i]);
 }
 
 std::vector<Scenario> SampleScenarios(const Scenario& nominal, const ScenarioSampling& s) {

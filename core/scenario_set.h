@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/scenario.h"
@@ -21,7 +22,10 @@ struct Distribution {
 
   static Distribution Fixed(double v) { return {Kind::kFixed, v, 0.0}; }
   double Sample(std::mt19937_64& rng) const;
-  void Validate(const std::string& name) const;
+  // Throws CheckError naming `struct_name`::`field`, the options field that
+  // holds this distribution ("field.uniform" or "field.normal" for a rule of
+  // that kind's parameters).
+  void Validate(std::string_view struct_name, std::string_view field) const;
 };
 
 struct ScenarioSampling {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "optim/parallel_for.h"
 #include "optim/random.h"
 #include "optim/run_tracker.h"
@@ -336,21 +337,10 @@ void SetOption(Ipopt::OptionsList& list, const std::string& key,
 }  // namespace
 
 void IpoptOptions::Validate() const {
-  if (starts < 1) {
-    throw std::invalid_argument("Invalid IpoptOptions::starts = " + std::to_string(starts) +
-                                ": must be >= 1");
-  }
-  if (!(finite_difference_relative_step > 0.0 && finite_difference_relative_step < 1.0)) {
-    std::ostringstream os;
-    os << "Invalid IpoptOptions::finite_difference_relative_step = "
-       << finite_difference_relative_step << ": must be in (0, 1)";
-    throw std::invalid_argument(os.str());
-  }
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    std::ostringstream os;
-    os << "Invalid IpoptOptions::tolerance = " << tolerance << ": must be finite and > 0";
-    throw std::invalid_argument(os.str());
-  }
+  CheckGe("IpoptOptions", "starts", starts, 1);
+  CheckIn("IpoptOptions", "finite_difference_relative_step", finite_difference_relative_step, 0.0,
+          1.0, Ends::kOpen);
+  CheckPositive("IpoptOptions", "tolerance", tolerance);
 }
 
 void IpoptOptions::Validate(int64_t max_evaluations, int dimension) const {
@@ -359,20 +349,19 @@ void IpoptOptions::Validate(int64_t max_evaluations, int dimension) const {
   // points) before it can take a step; fewer would run nothing at all.
   const int64_t per_start = 2 * static_cast<int64_t>(dimension) + 1;
   if (max_evaluations < per_start) {
-    throw std::invalid_argument(
-        "Invalid RunOptions::max_evaluations = " + std::to_string(max_evaluations) +
-        ": Ipopt needs >= 2 n + 1 = " + std::to_string(per_start) + " for n = " +
-        std::to_string(dimension) + " (one point and one finite-difference gradient)");
+    CheckFail("RunOptions", "max_evaluations", CheckValueText(max_evaluations),
+              "Ipopt needs >= 2 n + 1 = " + std::to_string(per_start) + " for n = " +
+                  std::to_string(dimension) + " (one point and one finite-difference gradient)");
   }
   if (static_cast<int64_t>(starts) * per_start > max_evaluations) {
-    throw std::invalid_argument(
-        "Invalid IpoptOptions::starts = " + std::to_string(starts) + ": " + std::to_string(starts) +
-        " starts need at least starts * (2 n + 1) = " + std::to_string(starts) + " * " +
-        std::to_string(per_start) + " = " +
-        std::to_string(static_cast<int64_t>(starts) * per_start) +
-        " evaluations for n = " + std::to_string(dimension) + ", more than max_evaluations = " +
-        std::to_string(max_evaluations) + "; lower starts to at most " +
-        std::to_string(max_evaluations / per_start) + " or raise max_evaluations");
+    CheckFail("IpoptOptions", "starts", CheckValueText(starts),
+              std::to_string(starts) + " starts need at least starts * (2 n + 1) = " +
+                  std::to_string(starts) + " * " + std::to_string(per_start) + " = " +
+                  std::to_string(static_cast<int64_t>(starts) * per_start) +
+                  " evaluations for n = " + std::to_string(dimension) +
+                  ", more than max_evaluations = " + std::to_string(max_evaluations) +
+                  "; lower starts to at most " + std::to_string(max_evaluations / per_start) +
+                  " or raise max_evaluations");
   }
 }
 

@@ -3,6 +3,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
+
 namespace quadtune::optim {
 namespace {
 constexpr char kNloptPrefix[] = "nlopt:";
@@ -28,17 +30,16 @@ void OptimizerOptions::Validate() const { Validate(1); }
 void OptimizerOptions::Validate(int dimension) const {
   RunOptions::Validate();
   if (dimension < 1) {
-    throw std::invalid_argument("Invalid problem dimension = " + std::to_string(dimension) +
-                                ": must be >= 1");
+    CheckFail("OptimizerOptions", "dimension", CheckValueText(dimension),
+              "must be >= 1 (the problem's dimension)");
   }
   if (optimizer == "pso") {
     pso.Validate();
     if (max_evaluations < pso.swarm_size) {
-      throw std::invalid_argument(
-          "Invalid PsoOptions::swarm_size = " + std::to_string(pso.swarm_size) +
-          ": larger than max_evaluations = " + std::to_string(max_evaluations) +
-          " (the first generation alone would exceed the budget); lower "
-          "swarm_size or raise max_evaluations");
+      CheckFail("PsoOptions", "swarm_size", CheckValueText(pso.swarm_size),
+                "larger than max_evaluations = " + std::to_string(max_evaluations) +
+                    " (the first generation alone would exceed the budget); lower swarm_size or "
+                    "raise max_evaluations");
     }
   } else if (optimizer == "random") {
     random.Validate();
@@ -49,8 +50,8 @@ void OptimizerOptions::Validate(int dimension) const {
     copy.algorithm = optimizer.substr(sizeof(kNloptPrefix) - 1);
     copy.Validate(max_evaluations);
   } else {
-    throw std::invalid_argument("Invalid OptimizerOptions::optimizer = '" + optimizer +
-                                "': must be one of " + JoinNames());
+    CheckFail("OptimizerOptions", "optimizer", "'" + optimizer + "'",
+              "must be one of " + JoinNames());
   }
 }
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/check.h"
 #include "optim/parallel_for.h"
 #include "optim/random.h"
 #include "optim/run_tracker.h"
@@ -178,50 +179,31 @@ std::vector<std::string> NloptAlgorithmNames() {
 }
 
 void NloptOptions::Validate() const {
-  if (!Lookup(algorithm)) {
-    throw std::invalid_argument("Invalid NloptOptions::algorithm = '" + algorithm +
-                                "': must be one of " + ValidNames());
-  }
+  constexpr const char* kStruct = "NloptOptions";
+  if (!Lookup(algorithm))
+    CheckFail(kStruct, "algorithm", "'" + algorithm + "'", "must be one of " + ValidNames());
   const std::optional<nlopt_algorithm> local = Lookup(local_algorithm);
   if (!local || !StartsWith(local_algorithm, "LN_") || NeedsLocalOptimizer(*local)) {
-    throw std::invalid_argument("Invalid NloptOptions::local_algorithm = '" + local_algorithm +
-                                "': must be a derivative-free local algorithm (LN_*) that needs "
-                                "no subsidiary optimiser");
+    CheckFail(kStruct, "local_algorithm", "'" + local_algorithm + "'",
+              "must be a derivative-free local algorithm (LN_*) that needs no subsidiary "
+              "optimiser");
   }
-  if (starts < 1) {
-    throw std::invalid_argument("Invalid NloptOptions::starts = " + std::to_string(starts) +
-                                ": must be >= 1");
-  }
-  auto nonnegative = [](const char* field, double value) {
-    if (!(value >= 0.0) || !std::isfinite(value)) {
-      std::ostringstream os;
-      os << "Invalid NloptOptions::" << field << " = " << value << ": must be finite and >= 0";
-      throw std::invalid_argument(os.str());
-    }
-  };
-  nonnegative("x_relative_tolerance", x_relative_tolerance);
-  nonnegative("f_relative_tolerance", f_relative_tolerance);
-  nonnegative("initial_step_fraction", initial_step_fraction);
-  if (initial_step_fraction > 1.0) {
-    std::ostringstream os;
-    os << "Invalid NloptOptions::initial_step_fraction = " << initial_step_fraction
-       << ": must be <= 1";
-    throw std::invalid_argument(os.str());
-  }
-  if (population < 0) {
-    throw std::invalid_argument("Invalid NloptOptions::population = " + std::to_string(population) +
-                                ": must be >= 0 (0 = NLopt's default)");
-  }
+  CheckGe(kStruct, "starts", starts, 1);
+  CheckNonNegative(kStruct, "x_relative_tolerance", x_relative_tolerance);
+  CheckNonNegative(kStruct, "f_relative_tolerance", f_relative_tolerance);
+  CheckFinite(kStruct, "initial_step_fraction", initial_step_fraction);
+  CheckIn(kStruct, "initial_step_fraction", initial_step_fraction, 0.0, 1.0, Ends::kClosed);
+  CheckThat(population >= 0, kStruct, "population", population,
+            "must be >= 0 (0 = NLopt's default)");
 }
 
 void NloptOptions::Validate(int64_t max_evaluations) const {
   Validate();
   if (starts > max_evaluations) {
-    throw std::invalid_argument(
-        "Invalid NloptOptions::starts = " + std::to_string(starts) +
-        ": more starts than max_evaluations = " + std::to_string(max_evaluations) +
-        " (each start needs at least one evaluation); lower starts or "
-        "raise max_evaluations");
+    CheckFail("NloptOptions", "starts", CheckValueText(starts),
+              "more starts than max_evaluations = " + std::to_string(max_evaluations) +
+                  " (each start needs at least one evaluation); lower starts or raise "
+                  "max_evaluations");
   }
 }
 

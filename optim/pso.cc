@@ -7,19 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "optim/parallel_for.h"
 #include "optim/random.h"
 #include "optim/run_tracker.h"
 
 namespace quadtune::optim {
 namespace {
-
-template <typename T>
-[[noreturn]] void Fail(const std::string& field, const T& value, const std::string& rule) {
-  std::ostringstream os;
-  os << "Invalid PsoOptions::" << field << " = " << value << ": " << rule;
-  throw std::invalid_argument(os.str());
-}
 
 // True when `after` improves on `before` by more than the stall tolerance,
 // in the same ordering as DebBetter.
@@ -45,37 +39,28 @@ double ConstrictionFactor(double phi) {
 }
 
 void PsoOptions::Validate() const {
-  if (swarm_size <= 0) Fail("swarm_size", swarm_size, "must be > 0");
-  if (swarm_size < 2) Fail("swarm_size", swarm_size, "must be >= 2 for particles to interact");
-  if (!std::isfinite(cognitive) || cognitive < 0) Fail("cognitive", cognitive, "must be >= 0");
-  if (!std::isfinite(social) || social < 0) Fail("social", social, "must be >= 0");
-  if (velocity_rule == VelocityRule::kConstriction && !(cognitive + social > 4.0)) {
-    std::ostringstream value;
-    value << cognitive + social;
-    Fail("cognitive + social", value.str(), "must be > 4 for the constriction rule");
-  }
+  constexpr const char* kStruct = "PsoOptions";
+  CheckGt(kStruct, "swarm_size", swarm_size, 0);
+  CheckThat(swarm_size >= 2, kStruct, "swarm_size", swarm_size,
+            "must be >= 2 for particles to interact");
+  CheckNonNegative(kStruct, "cognitive", cognitive);
+  CheckNonNegative(kStruct, "social", social);
+  if (velocity_rule == VelocityRule::kConstriction && !(cognitive + social > 4.0))
+    CheckFail(kStruct, "cognitive + social", CheckValueText(cognitive + social),
+              "must be > 4 for the constriction rule");
   if (velocity_rule == VelocityRule::kInertia) {
-    if (!(inertia_start >= 0.0 && inertia_start < 1.0)) {
-      Fail("inertia_start", inertia_start, "must be in [0, 1)");
-    }
-    if (!(inertia_end >= 0.0 && inertia_end < 1.0)) {
-      Fail("inertia_end", inertia_end, "must be in [0, 1)");
-    }
+    CheckIn(kStruct, "inertia_start", inertia_start, 0.0, 1.0, Ends::kClosedOpen);
+    CheckIn(kStruct, "inertia_end", inertia_end, 0.0, 1.0, Ends::kClosedOpen);
   }
-  if (topology == Topology::kRing && ring_neighbours < 1) {
-    Fail("ring_neighbours", ring_neighbours, "must be >= 1");
-  }
-  if (!(max_velocity_fraction > 0.0 && max_velocity_fraction <= 1.0)) {
-    Fail("max_velocity_fraction", max_velocity_fraction, "must be in (0, 1]");
-  }
-  if (stall_iterations < 0) Fail("stall_iterations", stall_iterations, "must be >= 0 (0 = off)");
-  if (!(stall_relative_tolerance >= 0.0)) {
-    Fail("stall_relative_tolerance", stall_relative_tolerance, "must be >= 0");
-  }
-  if (checkpoint_every < 0) Fail("checkpoint_every", checkpoint_every, "must be >= 0 (0 = off)");
-  if (checkpoint_every > 0 && !checkpoint_callback) {
-    Fail("checkpoint_callback", "empty", "must be set when checkpoint_every > 0");
-  }
+  if (topology == Topology::kRing) CheckGe(kStruct, "ring_neighbours", ring_neighbours, 1);
+  CheckIn(kStruct, "max_velocity_fraction", max_velocity_fraction, 0.0, 1.0, Ends::kOpenClosed);
+  CheckThat(stall_iterations >= 0, kStruct, "stall_iterations", stall_iterations,
+            "must be >= 0 (0 = off)");
+  CheckGe(kStruct, "stall_relative_tolerance", stall_relative_tolerance, 0.0);
+  CheckThat(checkpoint_every >= 0, kStruct, "checkpoint_every", checkpoint_every,
+            "must be >= 0 (0 = off)");
+  if (checkpoint_every > 0 && !checkpoint_callback)
+    CheckFail(kStruct, "checkpoint_callback", "empty", "must be set when checkpoint_every > 0");
 }
 
 Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptions& options,

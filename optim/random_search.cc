@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "optim/parallel_for.h"
 #include "optim/random.h"
 #include "optim/run_tracker.h"
@@ -11,10 +12,7 @@
 namespace quadtune::optim {
 
 void RandomSearchOptions::Validate() const {
-  if (batch_size <= 0) {
-    throw std::invalid_argument("Invalid RandomSearchOptions::batch_size = " +
-                                std::to_string(batch_size) + ": must be > 0");
-  }
+  CheckGt("RandomSearchOptions", "batch_size", batch_size, 0);
 }
 
 Result MinimizeRandomSearch(const Problem& problem, const RunOptions& run,

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/check.h"
 #include "optim/problem.h"
 
 namespace quadtune::optim {
@@ -28,21 +29,16 @@ bool DebBetter(const Evaluation& a, const Evaluation& b, double tolerance) {
 }
 
 void RunOptions::Validate() const {
-  auto fail = [](const std::string& field, const std::string& value, const std::string& rule) {
-    throw std::invalid_argument("Invalid RunOptions::" + field + " = " + value + ": " + rule);
-  };
-  if (!seed.has_value()) fail("seed", "unset", "must be set explicitly (no random default)");
-  if (max_evaluations <= 0) fail("max_evaluations", std::to_string(max_evaluations), "must be > 0");
-  if (max_iterations < 0) {
-    fail("max_iterations", std::to_string(max_iterations), "must be >= 0 (0 = no limit)");
-  }
-  if (threads < 1) fail("threads", std::to_string(threads), "must be >= 1");
-  if (std::isnan(target_cost)) fail("target_cost", "nan", "must be a number (-inf disables it)");
-  if (!(constraint_tolerance >= 0.0) || !std::isfinite(constraint_tolerance)) {
-    std::ostringstream os;
-    os << constraint_tolerance;
-    fail("constraint_tolerance", os.str(), "must be finite and >= 0");
-  }
+  constexpr const char* kStruct = "RunOptions";
+  if (!seed.has_value())
+    CheckFail(kStruct, "seed", "unset", "must be set explicitly (no random default)");
+  CheckGt(kStruct, "max_evaluations", max_evaluations, int64_t{0});
+  CheckThat(max_iterations >= 0, kStruct, "max_iterations", max_iterations,
+            "must be >= 0 (0 = no limit)");
+  CheckGe(kStruct, "threads", threads, 1);
+  CheckThat(!std::isnan(target_cost), kStruct, "target_cost", target_cost,
+            "must be a number (-inf disables it)");
+  CheckNonNegative(kStruct, "constraint_tolerance", constraint_tolerance);
 }
 
 void RunOptions::Validate(const Problem& problem) const {
@@ -53,18 +49,16 @@ void RunOptions::Validate(const Problem& problem) const {
   for (size_t k = 0; k < initial_points.size(); ++k) {
     const Eigen::VectorXd& x = initial_points[k];
     if (x.size() != problem.Dimension()) {
-      throw std::invalid_argument("Invalid RunOptions::initial_points[" + std::to_string(k) +
-                                  "]: size " + std::to_string(x.size()) +
-                                  " differs from the problem dimension " +
-                                  std::to_string(problem.Dimension()));
+      CheckFail("RunOptions", Indexed("initial_points", k), "",
+                "size " + std::to_string(x.size()) + " differs from the problem dimension " +
+                    std::to_string(problem.Dimension()));
     }
     for (Eigen::Index i = 0; i < x.size(); ++i) {
-      if (!(x[i] >= lower[i] && x[i] <= upper[i])) {
-        std::ostringstream os;
-        os << "Invalid RunOptions::initial_points[" << k << "][" << i << "] = " << x[i]
-           << ": must lie within the bounds [" << lower[i] << ", " << upper[i] << "]";
-        throw std::invalid_argument(os.str());
-      }
+      if (!(x[i] >= lower[i] && x[i] <= upper[i]))
+        CheckFail("RunOptions", Indexed("initial_points", k) + "[" + std::to_string(i) + "]",
+                  CheckValueText(x[i]),
+                  "must lie within the bounds [" + CheckValueText(lower[i]) + ", " +
+                      CheckValueText(upper[i]) + "]");
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/check.h"
 #include "core/gac_controller.h"
 #include "core/gac_lyapunov_bound.h"
 #include "core/rigid_body_plant.h"
@@ -47,9 +48,7 @@ struct GacSpec {
   }
 
   void Validate() const {
-    if (c_fraction && !(*c_fraction > 0.0 && *c_fraction < 1.0))
-      throw std::invalid_argument("Invalid GacSpec::c_fraction = " + std::to_string(*c_fraction) +
-                                  ": must be in (0, 1)");
+    if (c_fraction) CheckIn("GacSpec", "c_fraction", *c_fraction, 0.0, 1.0, Ends::kOpen);
     gains.Validate();
     settings.Validate();
     rigid_body.Validate();

@@ -26,6 +26,8 @@
 
 #include "config/config_tree.h"
 #include "config/run_config.h"
+#include "core/check.h"
+#include "core/roac_controller.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 #include "tests/testing/run_quadtune.h"
@@ -153,6 +155,72 @@ TEST(ConfigFile, AFolderIsNotReadAsAnEmptyConfig) {
   const fs::path folder = kCorpus / "parts";
   EXPECT_THROW_MESSAGE(config::LoadRunConfig(folder.string(), {}),
                        "^'" + RegexEscape(folder.string()) + "' is a folder, not a config file$");
+}
+
+// Validation written once (issue 16): a range is Validate's rule, and the
+// config places it at the key that set the field. The truth here is
+// RoacOptions::Validate itself: the config's message must carry its rule word
+// for word, at the key's line and column, with the value as written.
+TEST(ValidateRule, IsReportedAtTheKeyThatSetTheField) {
+  RoacOptions options;
+  options.min_tilt_cosine = 1.5;
+  std::string rule;
+  try {
+    options.Validate();
+  } catch (const CheckError& e) {
+    EXPECT_EQ(e.struct_name(), "RoacOptions");
+    EXPECT_EQ(e.field(), "min_tilt_cosine");
+    rule = e.rule();
+  }
+  ASSERT_EQ(rule, "must be in (0, 1]");
+  const std::string text =
+      "controller:\n"
+      "  type: roac\n"
+      "  roac:\n"
+      "    min_tilt_cosine: 1.50\n";
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(text, "inline.yaml", {}, {}),
+                       "^inline\\.yaml:4:22: controller\\.roac\\.min_tilt_cosine = 1\\.50: " +
+                           RegexEscape(rule) + "$");
+}
+
+TEST(ValidateRule, AListItemIsReportedAtTheItem) {
+  // RoacGains lambda[2] is the third entry of controller.roac.lambda; the
+  // config keeps its own stricter rule for gains (every entry > 0), the
+  // projection's d_max is Validate's.
+  const std::string text =
+      "controller:\n"
+      "  type: roac\n"
+      "  roac:\n"
+      "    projection: {d_max: [3, 0.5, -2, 0.1]}\n";
+  EXPECT_THROW_MESSAGE(
+      config::ParseRunConfig(text, "inline.yaml", {}, {}),
+      R"(^inline\.yaml:4:34: controller\.roac\.projection\.d_max\[2\] = -2: must be > 0$)");
+}
+
+TEST(ValidateRule, TheRuleIsValidatesOwnWording) {
+  // RigidBodyOptions::Validate's rule, which the reader no longer restates:
+  // its words (not a generic "must be > 0") reach the user at the item.
+  const std::string text =
+      "plant:\n"
+      "  model: rigid_body\n"
+      "controller:\n"
+      "  type: gac\n"
+      "  gac:\n"
+      "    torque_limit: [1, 0, 1]\n";
+  EXPECT_THROW_MESSAGE(
+      config::ParseRunConfig(text, "inline.yaml", {}, {}),
+      R"(^inline\.yaml:6:23: controller\.gac\.torque_limit\[1\] = 0: must be > 0 \(infinity: unlimited\)$)");
+}
+
+TEST(ValidateRule, ABoundThatIsAnotherFieldIsNamedByItsKey) {
+  // VehicleParams::Validate says "must be > w_min (350)"; the config names the key.
+  const std::string text =
+      "vehicle:\n"
+      "  w_min: 350\n"
+      "  w_max: 300\n";
+  EXPECT_THROW_MESSAGE(
+      config::ParseRunConfig(text, "inline.yaml", {}, {}),
+      R"(^inline\.yaml:3:10: vehicle\.w_max = 300: must be > vehicle\.w_min \(350\)$)");
 }
 
 // ---------------------------------------------------------------------------

@@ -1,5 +1,5 @@
 quadtune_add_test(core_tests
-  SOURCES so3_test.cc rotors_test.cc plant_test.cc simulator_test.cc settling_test.cc cost_test.cc linearize_test.cc
+  SOURCES check_test.cc so3_test.cc rotors_test.cc plant_test.cc simulator_test.cc settling_test.cc cost_test.cc linearize_test.cc
   LIBS quadtune::core)
 quadtune_add_test(gac_tests
   SOURCES gac_test.cc gac_bound_test.cc gac_simulation_test.cc

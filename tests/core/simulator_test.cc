@@ -183,7 +183,7 @@ TEST(SimulationOptions, RejectsAStepLongerThanTheHorizon) {
   SimulationOptions o;
   o.horizon = 0.5;
   o.time_step = 1.0;
-  EXPECT_THROW_MESSAGE(o.Validate(), "time_step = 1: must not exceed the horizon");
+  EXPECT_THROW_MESSAGE(o.Validate(), R"(time_step = 1: must not exceed horizon \(0.5\))");
   o.time_step = 0.0;
   EXPECT_THROW_MESSAGE(o.Validate(), "time_step = 0");
 }

@@ -1,0 +1,7 @@
+# The GAC altitude loop needs a positive stiffness (GacAltitudeGains::Validate).
+# expect: ^{FILE}:7:13: controller\.gac\.altitude\.kp_z = 0: must be > 0$
+controller:
+  type: gac
+  gac:
+    altitude:
+      kp_z: 0
