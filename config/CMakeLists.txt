@@ -5,6 +5,7 @@ add_library(quadtune_config
   config_tree.cc
   cost_config.cc
   gac_config.cc
+  pd_config.cc
   roac_config.cc
   run_config.cc
   tuning_config.cc

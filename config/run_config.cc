@@ -270,9 +270,9 @@ Signal ReadSignal(ConfigMap& parent, const std::string& key, double scale) {
 }
 
 ControllerSpec ReadController(ConfigMap m, const Scenario& scenario) {
-  const std::string type = m.Choice("type", "baseline", {"baseline", "roac", "gac"});
+  const std::string type = m.Choice("type", "baseline", {"baseline", "roac", "gac", "pd_so3"});
   // Only the chosen type's section may appear.
-  for (const char* other : {"baseline", "roac", "gac"}) {
+  for (const char* other : {"baseline", "roac", "gac", "pd_so3"}) {
     if (other != type && m.Has(other))
       m.Fail(other,
              "is a section for controller.type = " + std::string(other) + ", but type is " + type);
@@ -283,6 +283,8 @@ ControllerSpec ReadController(ConfigMap m, const Scenario& scenario) {
     result = ReadRoacSpec(m.Map("roac"), scenario);
   } else if (type == "gac") {
     result = ReadGacSpec(m.Map("gac"), scenario);
+  } else if (type == "pd_so3") {
+    result = ReadPdSo3Spec(m.Map("pd_so3"), scenario);
   } else {
     ConfigMap g = m.Map("baseline");
     BaselineSpec spec;

@@ -1,6 +1,7 @@
 # quadtune::core: the plant, SO(3), integrators, controllers and the cost.
 # Knows nothing of optimisers or files.
 add_library(quadtune_core
+  concepts.cc
   cost.cc
   cvode_integrator.cc
   design_model_plant.cc

@@ -3,20 +3,11 @@
 // derivative evaluation (every RK4 stage). This is the system the thesis
 // analyses and simulates.
 //
-// The plant interface ClosedLoop and Simulate use (QuadrotorPlant is the
-// reference implementation):
-//   kStateSize; SetInitialState(initial, T* x); MassPropertiesAt(t);
-//   Actuation<T> Actuate(const Wrench<T>& command)   // allocation, saturation
-//   Derivative(t, x, actuation, mass_properties, disturbance_value, xdot);
-//   Project(x);
-//   Measurement<T> Measure(x, psi_previous, held_rotor_speeds);
-//   optional, used where present: Measure(x, psi_previous, held, &out
-//   [, with_euler]) and Actuate(command, &out), which write in place, and
-//   UnwrappedYaw(x, psi_previous) (Measure's euler.z alone);
-//   ActuatorCostConstants ActuatorCost(); double TrimThrust(mass_properties);
-//   double InitialRotorSpeed(); bool has_motor_lag(); disturbance(); params().
+// What ClosedLoop and Simulate require of the plant and the controller is
+// stated as the concepts Plant and Controller (core/concepts.h), with the
+// optional in-place and yaw forms as named concepts used where present.
 //
-// Joint state X = [plant (Plant::kStateSize) | controller (kStateSize) |
+// Joint state X = [plant (P::kStateSize) | controller (kStateSize) |
 // running cost integrals (RunningCostLayout)]. A few quantities change only
 // between steps and are held during one (DiscreteState): the unwrapped yaw of
 // the last step (so that psi stays continuous) and, with an ideal motor, the
@@ -26,6 +17,7 @@
 #include <array>
 #include <optional>
 
+#include "core/concepts.h"
 #include "core/controller.h"
 #include "core/measurement_model.h"
 #include "core/parameter_schedule.h"
@@ -35,14 +27,15 @@
 
 namespace quadtune {
 
-template <class Plant, class Controller>
+template <class P, class C>
+requires Controller<C> && Plant<P, typename C::Scalar>
 class ClosedLoop {
  public:
-  using T = typename Controller::Scalar;
-  using Evaluation = typename Controller::Evaluation;
-  using CostLayout = RunningCostLayout<Controller::kNumOutputs>;
-  static constexpr int kPlantSize = Plant::kStateSize;
-  static constexpr int kControllerSize = Controller::kStateSize;
+  using T = typename C::Scalar;
+  using Evaluation = typename C::Evaluation;
+  using CostLayout = RunningCostLayout<C::kNumOutputs>;
+  static constexpr int kPlantSize = P::kStateSize;
+  static constexpr int kControllerSize = C::kStateSize;
   static constexpr int kControllerOffset = kPlantSize;
   static constexpr int kCostOffset = kPlantSize + kControllerSize;
   static constexpr int kSize = kCostOffset + CostLayout::kSize;
@@ -64,7 +57,7 @@ class ClosedLoop {
     ReferenceSample reference;
     Evaluation evaluation;
     Actuation<T> actuation;
-    std::array<T, Controller::kNumOutputs> outputs{};  // the regulated outputs of `truth`
+    std::array<T, C::kNumOutputs> outputs{};  // the regulated outputs of `truth`
   };
 
   // In sampled-data mode the controller's command and state derivative are
@@ -75,26 +68,20 @@ class ClosedLoop {
     std::array<T, (kControllerSize > 0 ? kControllerSize : 1)> controller_rate{};
   };
 
-  ClosedLoop(const Plant& plant, const Controller& controller,
-             const std::array<Signal, 4>& references)
+  ClosedLoop(const P& plant, const C& controller, const std::array<Signal, 4>& references)
       : plant_(plant), controller_(controller), references_(references) {}
 
-  // Whether the controller reads Measurement::euler and euler_rates: an
-  // optional trait, true where a controller does not say
-  // (kReadsEulerAngles = false in GAC, which works on R itself).
-  static constexpr bool kControllerReadsEuler = [] {
-    if constexpr (requires { Controller::kReadsEulerAngles; })
-      return Controller::kReadsEulerAngles;
-    else
-      return true;
-  }();
+  // Whether the controller reads Measurement::euler and euler_rates
+  // (ReadsEulerAngles: true where a controller does not say; GAC, which
+  // works on R itself, says false).
+  static constexpr bool kControllerReadsEuler = ReadsEulerAngles<C>;
   // With false, the stages' measurements carry no Euler angles (left at 0):
   // for a run where neither the controller nor a recorder reads them.
   void set_measure_euler(bool on) { measure_euler_ = on; }
   bool measure_euler() const { return measure_euler_; }
 
-  const Plant& plant() const { return plant_; }
-  const Controller& controller() const { return controller_; }
+  const P& plant() const { return plant_; }
+  const C& controller() const { return controller_; }
 
   ReferenceSample SampleReference(double t) const {
     ReferenceSample r;
@@ -139,9 +126,9 @@ class ClosedLoop {
     // The cost measures the true response, not what the sensors reported.
     s.outputs = controller_.Outputs(s.truth);
     const auto refs = controller_.OutputReferences(s.reference);
-    RunningCostIntegrands<Controller::kNumOutputs>(t, s.actuation, plant_.ActuatorCost(),
-                                                   plant_.TrimThrust(mp), s.outputs, refs,
-                                                   xdot->data() + kCostOffset);
+    RunningCostIntegrands<C::kNumOutputs>(t, s.actuation, plant_.ActuatorCost(),
+                                          plant_.TrimThrust(mp), s.outputs, refs,
+                                          xdot->data() + kCostOffset);
   }
 
   // Evaluates the controller once for a sampled-data hold.
@@ -161,29 +148,29 @@ class ClosedLoop {
  private:
   // The in-place forms where the plant or controller has them, else a copy.
   void MeasureInto(const T* x, const DiscreteState& d, Measurement<T>* out) const {
-    if constexpr (requires { plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out, true); })
+    if constexpr (MeasuresWithoutEuler<P, T>)
       plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out, measure_euler_);
-    else if constexpr (requires { plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out); })
+    else if constexpr (MeasuresInPlace<P, T>)
       plant_.Measure(x, d.psi_previous, d.held_rotor_speeds, out);
     else
       *out = plant_.Measure(x, d.psi_previous, d.held_rotor_speeds);
   }
   void ActuateInto(const Wrench<T>& command, Actuation<T>* out) const {
-    if constexpr (requires { plant_.Actuate(command, out); })
+    if constexpr (ActuatesInPlace<P, T>)
       plant_.Actuate(command, out);
     else
       *out = plant_.Actuate(command);
   }
   void EvaluateInto(double t, const Measurement<T>& y, const ReferenceSample& r, const T* xc,
                     Evaluation* out) const {
-    if constexpr (requires { controller_.Evaluate(t, y, r, xc, out); })
+    if constexpr (EvaluatesInPlace<C>)
       controller_.Evaluate(t, y, r, xc, out);
     else
       *out = controller_.Evaluate(t, y, r, xc);
   }
 
-  const Plant& plant_;
-  const Controller& controller_;
+  const P& plant_;
+  const C& controller_;
   std::array<Signal, 4> references_;
   bool measure_euler_ = true;
   // Per run (a ClosedLoop is not shared between threads): the signals at

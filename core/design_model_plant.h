@@ -32,6 +32,8 @@
 #include "core/measurement.h"
 #include "core/parameter_schedule.h"
 #include "core/quadrotor_plant.h"
+#include "core/rigid_body_dynamics.h"
+#include "core/rotor_drive.h"
 #include "core/rotors.h"
 #include "core/running_cost.h"
 #include "core/so3.h"
@@ -52,8 +54,8 @@ class DesignModelPlant {
   const VehicleParams& params() const { return params_; }
   const ParameterSchedule& schedule() const { return schedule_; }
   const Disturbance& disturbance() const { return disturbance_; }
-  const RotorModel& rotors() const { return rotors_; }
-  bool has_motor_lag() const { return params_.motor_time_constant > 0.0; }
+  const RotorModel& rotors() const { return drive_.rotors(); }
+  bool has_motor_lag() const { return drive_.has_motor_lag(); }
 
   MassProperties MassPropertiesAt(double t) const { return schedule_.At(params_, t); }
 
@@ -84,25 +86,10 @@ class DesignModelPlant {
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   const std::array<double, 4>& disturbance_value, T* xdot) const {
     const std::array<double, 4> d = AsAcceleration(disturbance_value, mass);
-    Wrench<T> u;
-    T omega_r = T(0);
-    if (has_motor_lag()) {
-      RotorSquares<T> w2;
-      const double inv_tau = 1.0 / params_.motor_time_constant;
-      for (int i = 0; i < 4; ++i) {
-        const T w = x[kRotors + i];
-        w2[i] = w * w;
-        xdot[kRotors + i] = (Sqrt(actuation.w2_applied[i]) - w) * inv_tau;
-        omega_r += params_.spin[i] * w;
-      }
-      u = rotors_.Mix(w2);
-    } else {
-      u = actuation.applied;
-      for (int i = 0; i < 4; ++i) {
-        omega_r += params_.spin[i] * Sqrt(actuation.w2_applied[i]);
-        xdot[kRotors + i] = T(0);
-      }
-    }
+    // (3.2) leaves out the yaw reaction -Jr Omega_r': rotor.omega_r_dot is unused.
+    const RotorOutput<T> rotor = drive_.Drive(x + kRotors, actuation, xdot + kRotors);
+    const Wrench<T>& u = rotor.u;
+    const T& omega_r = rotor.omega_r;
     const double ixx = mass.inertia[0], iyy = mass.inertia[1], izz = mass.inertia[2];
     const double jr = params_.Jr;
     const T phi = x[kPhi], theta = x[kTheta];
@@ -133,25 +120,17 @@ class DesignModelPlant {
     y.euler_rates = {x[kPhi + 1], x[kTheta + 1], x[kPsi + 1]};
     y.rotation = RotationFromEuler(y.euler.x, y.euler.y, y.euler.z);
     y.body_rates = BodyRatesFromEulerRates(y.euler, y.euler_rates);
-    y.net_rotor_speed = T(0);
-    for (int i = 0; i < 4; ++i) {
-      y.rotor_speeds[i] = has_motor_lag() ? x[kRotors + i] : held_rotor_speeds[i];
-      y.net_rotor_speed += params_.spin[i] * y.rotor_speeds[i];
-    }
+    drive_.MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);
     return y;
   }
 
   template <typename T>
   Actuation<T> Actuate(const Wrench<T>& command) const {
-    return rotors_.Apply(command);
+    return drive_.Actuate(command);
   }
-  ActuatorCostConstants ActuatorCost() const {
-    return {params_.thrust_coeff, rotors_.w2_min(), rotors_.w2_max()};
-  }
+  ActuatorCostConstants ActuatorCost() const { return drive_.ActuatorCost(); }
   double TrimThrust(const MassProperties& mass) const { return mass.mass * params_.g; }
-  double InitialRotorSpeed() const {
-    return std::sqrt(MassPropertiesAt(0.0).mass * params_.g / (4.0 * params_.thrust_coeff));
-  }
+  double InitialRotorSpeed() const { return drive_.HoverSpeed(MassPropertiesAt(0.0).mass); }
 
   // The disturbance at t as accelerations (m/s^2, rad/s^2), whatever kind
   // the scenario gave it in.
@@ -159,13 +138,16 @@ class DesignModelPlant {
     return AsAcceleration(disturbance_.Evaluate(t), mass);
   }
   // A value of the disturbance, converted to accelerations.
-  std::array<double, 4> AsAcceleration(std::array<double, 4> d, const MassProperties& mass) const;
+  std::array<double, 4> AsAcceleration(const std::array<double, 4>& d,
+                                       const MassProperties& mass) const {
+    return DisturbanceAcceleration(disturbance_.kind, d, mass);
+  }
 
  private:
   VehicleParams params_;
   ParameterSchedule schedule_;
   Disturbance disturbance_;
-  RotorModel rotors_;
+  RotorDrive drive_;
 };
 
 }  // namespace quadtune

@@ -23,6 +23,8 @@
 #include "core/disturbance.h"
 #include "core/measurement.h"
 #include "core/parameter_schedule.h"
+#include "core/rigid_body_dynamics.h"
+#include "core/rotor_drive.h"
 #include "core/rotors.h"
 #include "core/running_cost.h"
 #include "core/so3.h"
@@ -51,7 +53,7 @@ class QuadrotorPlant {
   const VehicleParams& params() const { return params_; }
   const ParameterSchedule& schedule() const { return schedule_; }
   const Disturbance& disturbance() const { return disturbance_; }
-  bool has_motor_lag() const { return params_.motor_time_constant > 0.0; }
+  bool has_motor_lag() const { return drive_.has_motor_lag(); }
 
   // True mass and inertia at time t.
   MassProperties MassPropertiesAt(double t) const { return schedule_.At(params_, t); }
@@ -70,9 +72,7 @@ class QuadrotorPlant {
 
   template <typename T>
   static Mat3<T> Rotation(const T* x) {
-    Mat3<T> r;
-    for (int k = 0; k < 9; ++k) r.m[k] = x[kRotation + k];
-    return r;
+    return RotationAt(x + kRotation);
   }
 
   // x' for the given actuation at time t. `mass` holds the true mass and
@@ -90,33 +90,13 @@ class QuadrotorPlant {
                   const std::array<double, 4>& d, T* xdot) const {
     const Mat3<T> r = Rotation(x);
     const Vec3<T> omega{x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
-    const Vec3<T> inertia{T(mass.inertia[0]), T(mass.inertia[1]), T(mass.inertia[2])};
+    const Vec3<T> inertia = InertiaDiagonal<T>(mass);
 
     // Thrust, torques and net rotor speed from the applied speeds (ideal) or
     // from the motor state (lag).
-    Wrench<T> u;
-    T omega_r, omega_r_dot = T(0);
-    if (has_motor_lag()) {
-      RotorSquares<T> w2;
-      omega_r = T(0);
-      const double inv_tau = 1.0 / params_.motor_time_constant;
-      for (int i = 0; i < 4; ++i) {
-        const T w = x[kRotors + i];
-        w2[i] = w * w;
-        const T w_dot = (Sqrt(actuation.w2_applied[i]) - w) * inv_tau;
-        xdot[kRotors + i] = w_dot;
-        omega_r += params_.spin[i] * w;
-        omega_r_dot += params_.spin[i] * w_dot;
-      }
-      u = rotors_.Mix(w2);
-    } else {
-      u = actuation.applied;
-      omega_r = T(0);
-      for (int i = 0; i < 4; ++i) {
-        omega_r += params_.spin[i] * Sqrt(actuation.w2_applied[i]);
-        xdot[kRotors + i] = T(0);
-      }
-    }
+    const RotorOutput<T> rotor = drive_.Drive(x + kRotors, actuation, xdot + kRotors);
+    const Wrench<T>& u = rotor.u;
+    const T& omega_r = rotor.omega_r;
 
     // Translation (2.22).
     const double force_scale =
@@ -129,31 +109,20 @@ class QuadrotorPlant {
     xdot[kVelocity + 2] += T(-params_.g + d[0] * force_scale);
 
     // Attitude kinematics (1.23).
-    const Mat3<T> r_dot = r * Hat(omega);
-    for (int k = 0; k < 9; ++k) xdot[kRotation + k] = r_dot.m[k];
+    AttitudeKinematics(r, omega, xdot + kRotation);
 
     // Rotational dynamics (2.10) with the gyroscopic torque (2.20).
-    const Vec3<T> j_omega = CwiseProduct(inertia, omega);
     const T jr = T(params_.Jr);
-    Vec3<T> torque{u[1], u[2], u[3]};
-    torque -= Cross(omega, j_omega);
-    torque += Vec3<T>{-jr * omega_r * omega.y, jr * omega_r * omega.x, -jr * omega_r_dot};
-    if (disturbance_.kind == DisturbanceKind::kAcceleration) {
-      torque += Vec3<T>{inertia.x * d[1], inertia.y * d[2], inertia.z * d[3]};
-    } else {
-      torque += Vec3<T>{T(d[1]), T(d[2]), T(d[3])};
-    }
-    // The inertia is this step's constant, shared by every lane: its
-    // reciprocal is formed once in double, and a multiply replaces a
-    // division (a SIMD division costs several multiplies' throughput).
-    for (int i = 0; i < 3; ++i) xdot[kBodyRates + i] = torque[i] * (1.0 / mass.inertia[i]);
+    const Vec3<T> gyroscopic{-jr * omega_r * omega.y, jr * omega_r * omega.x,
+                             -jr * rotor.omega_r_dot};
+    RotationalDynamics(omega, inertia, mass, Vec3<T>{u[1], u[2], u[3]}, &gyroscopic,
+                       DisturbanceTorque(disturbance_.kind, inertia, d), xdot + kBodyRates);
   }
 
   // Keeps R on SO(3) after an integration step.
   template <typename T>
   void Project(T* x) const {
-    const Mat3<T> r = Reorthonormalize(Rotation(x));
-    for (int k = 0; k < 9; ++k) x[kRotation + k] = r.m[k];
+    ReorthonormalizeAt(x + kRotation);
   }
 
   // The identity measurement. `psi_previous` is the unwrapped yaw of the last
@@ -177,11 +146,7 @@ class QuadrotorPlant {
     y.rotation = Rotation(x);
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     SetEulerAngles(psi_previous, with_euler, &y);
-    y.net_rotor_speed = T(0);
-    for (int i = 0; i < 4; ++i) {
-      y.rotor_speeds[i] = has_motor_lag() ? x[kRotors + i] : held_rotor_speeds[i];
-      y.net_rotor_speed += params_.spin[i] * y.rotor_speeds[i];
-    }
+    drive_.MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);
   }
 
   // Measure(x, psi_previous, ...).euler.z alone, bit for bit (the yaw the
@@ -191,34 +156,30 @@ class QuadrotorPlant {
     return UnwrappedYawOfRotation(x + kRotation, psi_previous);
   }
 
-  const RotorModel& rotors() const { return rotors_; }
+  const RotorModel& rotors() const { return drive_.rotors(); }
 
   // Allocation of the commanded thrust and torques to rotor speeds, and
   // saturation.
   template <typename T>
   Actuation<T> Actuate(const Wrench<T>& command) const {
-    return rotors_.Apply(command);
+    return drive_.Actuate(command);
   }
   template <typename T>
   void Actuate(const Wrench<T>& command, Actuation<T>* out) const {
-    rotors_.Apply(command, out);
+    drive_.Actuate(command, out);
   }
-  ActuatorCostConstants ActuatorCost() const {
-    return {params_.thrust_coeff, rotors_.w2_min(), rotors_.w2_max()};
-  }
+  ActuatorCostConstants ActuatorCost() const { return drive_.ActuatorCost(); }
   // Effort is measured from trim: u1_trim = m g with the true mass in force.
   double TrimThrust(const MassProperties& mass) const { return mass.mass * params_.g; }
   // Hover speed for the true initial mass: the motors' start, and the
   // "previous step" rotor speeds an ideal motor reports at t = 0.
-  double InitialRotorSpeed() const {
-    return std::sqrt(MassPropertiesAt(0.0).mass * params_.g / (4.0 * params_.thrust_coeff));
-  }
+  double InitialRotorSpeed() const { return drive_.HoverSpeed(MassPropertiesAt(0.0).mass); }
 
  private:
   VehicleParams params_;
   ParameterSchedule schedule_;
   Disturbance disturbance_;
-  RotorModel rotors_;
+  RotorDrive drive_;
 };
 
 }  // namespace quadtune

@@ -24,6 +24,7 @@
 #include "core/measurement.h"
 #include "core/parameter_schedule.h"
 #include "core/quadrotor_plant.h"
+#include "core/rigid_body_dynamics.h"
 #include "core/rotors.h"
 #include "core/running_cost.h"
 #include "core/so3.h"
@@ -66,9 +67,7 @@ class RigidBodyPlant {
 
   template <typename T>
   static Mat3<T> Rotation(const T* x) {
-    Mat3<T> r;
-    for (int k = 0; k < 9; ++k) r.m[k] = x[kRotation + k];
-    return r;
+    return RotationAt(x + kRotation);
   }
 
   template <typename T>
@@ -94,26 +93,18 @@ class RigidBodyPlant {
                   const std::array<double, 4>& d, T* xdot) const {
     const Mat3<T> r = Rotation(x);
     const Vec3<T> omega{x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
-    const Vec3<T> inertia{T(mass.inertia[0]), T(mass.inertia[1]), T(mass.inertia[2])};
-    const Mat3<T> r_dot = r * Hat(omega);  // (3.47)
-    for (int k = 0; k < 9; ++k) xdot[kRotation + k] = r_dot.m[k];
-    Vec3<T> torque{actuation.applied[1], actuation.applied[2], actuation.applied[3]};
-    torque -= Cross(omega, CwiseProduct(inertia, omega));
-    if (disturbance_.kind == DisturbanceKind::kAcceleration) {
-      torque += Vec3<T>{inertia.x * d[1], inertia.y * d[2], inertia.z * d[3]};
-    } else {
-      torque += Vec3<T>{T(d[1]), T(d[2]), T(d[3])};
-    }
-    // The inertia is this step's constant, shared by every lane: its
-    // reciprocal is formed once in double, and a multiply replaces a
-    // division (a SIMD division costs several multiplies' throughput).
-    for (int i = 0; i < 3; ++i) xdot[kBodyRates + i] = torque[i] * (1.0 / mass.inertia[i]);
+    const Vec3<T> inertia = InertiaDiagonal<T>(mass);
+    AttitudeKinematics(r, omega, xdot + kRotation);  // (3.47)
+    // (3.46), without rotors: no gyroscopic torque.
+    RotationalDynamics(omega, inertia, mass,
+                       Vec3<T>{actuation.applied[1], actuation.applied[2], actuation.applied[3]},
+                       static_cast<const Vec3<T>*>(nullptr),
+                       DisturbanceTorque(disturbance_.kind, inertia, d), xdot + kBodyRates);
   }
 
   template <typename T>
   void Project(T* x) const {
-    const Mat3<T> r = Reorthonormalize(Rotation(x));
-    for (int k = 0; k < 9; ++k) x[kRotation + k] = r.m[k];
+    ReorthonormalizeAt(x + kRotation);
   }
 
   template <typename T>

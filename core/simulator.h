@@ -142,18 +142,19 @@ Mat3<T> Broadcast(const Mat3<double>& m) {
 }
 
 // The engine behind Simulate and SimulateLanes: one closed loop per lane of
-// Controller::Scalar (one for double), in lock step. A lane that diverges
+// C::Scalar (one for double), in lock step. A lane that diverges
 // is reported with its state at the last good step and then frozen: its
 // state is held there, so it neither affects nor is affected by the others,
 // and every lane's result equals the one-lane run bit for bit. The loop ends
 // when every lane has diverged or at the horizon. `results` has one entry
 // per lane.
-template <class Plant, class Controller, class Initial>
-void SimulateLoop(const Plant& plant, const Controller& controller,
-                  const std::array<Signal, 4>& references, const Initial& initial,
-                  const SimulationOptions& options, const MeasurementNoise& noise,
-                  SimulationResult* results, StepObserver* observer = nullptr) {
-  using T = typename Controller::Scalar;
+template <class P, class C, class Initial>
+requires Controller<C> && Plant<P, typename C::Scalar>
+void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 4>& references,
+                  const Initial& initial, const SimulationOptions& options,
+                  const MeasurementNoise& noise, SimulationResult* results,
+                  StepObserver* observer = nullptr) {
+  using T = typename C::Scalar;
   constexpr bool kScalar = std::is_same_v<T, double>;
   constexpr int kLanes = kLaneWidth<T>;
   options.Validate();
@@ -167,10 +168,10 @@ void SimulateLoop(const Plant& plant, const Controller& controller,
       throw std::invalid_argument(
           "SimulateLanes: SIMD lanes record no trajectory (record_every must be 0)");
   }
-  using Loop = ClosedLoop<Plant, Controller>;
+  using Loop = ClosedLoop<P, C>;
   using State = typename Loop::State;
   using M = Mask<T>;
-  constexpr int kOut = Controller::kNumOutputs;
+  constexpr int kOut = C::kNumOutputs;
   const auto wall_start = std::chrono::steady_clock::now();
 
   Loop loop(plant, controller, references);
@@ -238,7 +239,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller,
     // Held quantities for the next step: the unwrapped yaw and the rotor
     // speeds applied over this step (ideal motor).
     if (euler) {
-      if constexpr (requires { plant.UnwrappedYaw(state.data(), disc.psi_previous); })
+      if constexpr (UnwrapsYaw<P, T>)
         disc.psi_previous = plant.UnwrappedYaw(state.data(), disc.psi_previous);
       else
         disc.psi_previous =
@@ -319,14 +320,13 @@ void SimulateLoop(const Plant& plant, const Controller& controller,
       plant.Project(x.data());
       // The controller's states with a bounded domain, the same way (ROAC's
       // estimates back on their projection bounds).
-      if constexpr (requires { controller.Project(x.data()); })
-        controller.Project(x.data() + Loop::kControllerOffset);
+      if constexpr (ProjectsState<C>) controller.Project(x.data() + Loop::kControllerOffset);
     } else if constexpr (kScalar) {
       State xd;
       loop.Derivative(t, x, disc, mass, &xd, &stage0);
-      const bool restart =
-          k == 0 || mass.mass != cvode_mass.mass || mass.inertia != cvode_mass.inertia ||
-          (Controller::kUsesRotorSpeeds && !plant.has_motor_lag()) || cvode_projected;
+      const bool restart = k == 0 || mass.mass != cvode_mass.mass ||
+                           mass.inertia != cvode_mass.inertia ||
+                           (C::kUsesRotorSpeeds && !plant.has_motor_lag()) || cvode_projected;
       cvode_projected = false;
       cvode_mass = mass;
       if (restart) cvode->Reset(t, x.data());
@@ -338,7 +338,7 @@ void SimulateLoop(const Plant& plant, const Controller& controller,
         cvode_failed = true;
         x.fill(std::numeric_limits<double>::quiet_NaN());  // reported as divergence below
       }
-      if constexpr (requires { controller.Project(x.data()); }) {
+      if constexpr (ProjectsState<C>) {
         // A state put back on a bound is a new initial value for CVODE.
         const State before = x;
         controller.Project(x.data() + Loop::kControllerOffset);
@@ -423,28 +423,30 @@ void SimulateLoop(const Plant& plant, const Controller& controller,
 // reported as diverged, with the integrals as they were before).
 // `observer`, when given, sees every step's row (StepObserver); it changes
 // nothing in the result.
-template <class Plant, class Controller, class Initial>
-SimulationResult Simulate(const Plant& plant, const Controller& controller,
-                          const std::array<Signal, 4>& references, const Initial& initial,
-                          const SimulationOptions& options, const MeasurementNoise& noise = {},
-                          StepObserver* observer = nullptr) {
-  static_assert(std::is_same_v<typename Controller::Scalar, double>,
+template <class P, class C, class Initial>
+requires Controller<C> && Plant<P, typename C::Scalar> SimulationResult
+Simulate(const P& plant, const C& controller, const std::array<Signal, 4>& references,
+         const Initial& initial, const SimulationOptions& options,
+         const MeasurementNoise& noise = {}, StepObserver* observer = nullptr) {
+  static_assert(std::is_same_v<typename C::Scalar, double>,
                 "Simulate runs one simulation; SIMD lanes go through SimulateLanes");
   SimulationResult result;
   internal::SimulateLoop(plant, controller, references, initial, options, noise, &result, observer);
   return result;
 }
 
-// The batched engine: one closed loop per lane of Controller::Scalar (a
+// The batched engine: one closed loop per lane of C::Scalar (a
 // SIMD batch, core/simd.h), the lanes differing in the controller's gains.
 // Result i equals Simulate with lane i's gains bit for bit, divergence
 // included. RK4 only, and no trajectory (record_every = 0): throws
 // std::invalid_argument otherwise.
-template <class Plant, class Controller, class Initial>
-std::array<SimulationResult, kLaneWidth<typename Controller::Scalar>> SimulateLanes(
-    const Plant& plant, const Controller& controller, const std::array<Signal, 4>& references,
-    const Initial& initial, const SimulationOptions& options, const MeasurementNoise& noise = {}) {
-  std::array<SimulationResult, kLaneWidth<typename Controller::Scalar>> results;
+template <class P, class C, class Initial>
+requires Controller<C> && Plant<P, typename C::Scalar>
+    std::array<SimulationResult, kLaneWidth<typename C::Scalar>> SimulateLanes(
+        const P& plant, const C& controller, const std::array<Signal, 4>& references,
+        const Initial& initial, const SimulationOptions& options,
+        const MeasurementNoise& noise = {}) {
+  std::array<SimulationResult, kLaneWidth<typename C::Scalar>> results;
   internal::SimulateLoop(plant, controller, references, initial, options, noise, results.data());
   return results;
 }

@@ -4,6 +4,7 @@ add_library(quadtune_problems
   cost_evaluator.cc
   gac_gains.cc
   gains.cc
+  pd_so3.cc
   roac_gains.cc
   tuning_problem.cc
   simulate_gac.cc

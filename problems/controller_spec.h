@@ -8,6 +8,7 @@
 
 #include "core/baseline_controller.h"
 #include "problems/gac_spec.h"
+#include "problems/pd_so3_spec.h"
 #include "problems/roac_spec.h"
 
 namespace quadtune {
@@ -16,9 +17,11 @@ struct BaselineSpec {
   BaselineGains gains;
 };
 
-using ControllerSpec = std::variant<BaselineSpec, RoacSpec, GacSpec>;
+// A new controller adds its spec here, at the end, and its ControllerEntry
+// in problems/controller_registry.h (docs/extending.md).
+using ControllerSpec = std::variant<BaselineSpec, RoacSpec, GacSpec, PdSo3Spec>;
 
-// "baseline", "roac" or "gac".
+// "baseline", "roac", "gac" or "pd_so3": controller.type in a config.
 std::string ControllerTypeName(const ControllerSpec& spec);
 
 }  // namespace quadtune

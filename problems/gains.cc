@@ -2,13 +2,10 @@
 
 #include <stdexcept>
 
+#include "problems/controller_registry.h"
+
 namespace quadtune {
 namespace {
-
-std::vector<std::string> BaselineGainNames() {
-  return {"kp_z",     "kd_z",   "kp_attitude", "kd_attitude", "kp_phi",
-          "kp_theta", "kp_psi", "kd_phi",      "kd_theta",    "kd_psi"};
-}
 
 double* BaselineGain(BaselineGains* g, const std::string& name) {
   if (name == "kp_z") return &g->kp_z;
@@ -31,9 +28,34 @@ double* BaselineGain(BaselineGains* g, const std::string& name) {
 }  // namespace
 
 void SetGain(ControllerSpec* spec, const std::string& name, double value) {
-  if (auto* r = std::get_if<RoacSpec>(spec)) return SetRoacGain(r, name, value);
-  if (auto* g = std::get_if<GacSpec>(spec)) return SetGacGain(g, name, value);
-  BaselineGains& b = std::get<BaselineSpec>(*spec).gains;
+  internal::VisitControllerEntry(*spec,
+                                 [&](auto entry, auto& s) { entry.SetGain(&s, name, value); });
+}
+
+double GetGain(const ControllerSpec& spec, const std::string& name) {
+  return internal::VisitControllerEntry(
+      spec, [&](auto entry, const auto& s) { return entry.GetGain(s, name); });
+}
+
+std::vector<std::string> GainNames(const ControllerSpec& spec) {
+  return internal::VisitControllerEntry(spec,
+                                        [](auto entry, const auto&) { return entry.GainNames(); });
+}
+
+std::vector<GainConstraint> GainConstraints(const ControllerSpec& spec) {
+  return internal::VisitControllerEntry(
+      spec, [](auto entry, const auto& s) { return entry.GainConstraints(s); });
+}
+
+namespace internal {
+
+std::vector<std::string> BaselineGainNames() {
+  return {"kp_z",     "kd_z",   "kp_attitude", "kd_attitude", "kp_phi",
+          "kp_theta", "kp_psi", "kd_phi",      "kd_theta",    "kd_psi"};
+}
+
+void SetBaselineGain(BaselineSpec* spec, const std::string& name, double value) {
+  BaselineGains& b = spec->gains;
   if (name == "kp_attitude" || name == "kd_attitude") {
     auto& v = name == "kp_attitude" ? b.kp_attitude : b.kd_attitude;
     v = {value, value, value};
@@ -44,10 +66,8 @@ void SetGain(ControllerSpec* spec, const std::string& name, double value) {
   *g = value;
 }
 
-double GetGain(const ControllerSpec& spec, const std::string& name) {
-  if (const auto* r = std::get_if<RoacSpec>(&spec)) return GetRoacGain(*r, name);
-  if (const auto* g = std::get_if<GacSpec>(&spec)) return GetGacGain(*g, name);
-  BaselineGains b = std::get<BaselineSpec>(spec).gains;
+double GetBaselineGain(const BaselineSpec& spec, const std::string& name) {
+  BaselineGains b = spec.gains;
   if (name == "kp_attitude") return b.kp_attitude[0];
   if (name == "kd_attitude") return b.kd_attitude[0];
   const double* g = BaselineGain(&b, name);
@@ -55,15 +75,6 @@ double GetGain(const ControllerSpec& spec, const std::string& name) {
   return *g;
 }
 
-std::vector<std::string> GainNames(const ControllerSpec& spec) {
-  if (std::holds_alternative<RoacSpec>(spec)) return RoacGainNames();
-  if (std::holds_alternative<GacSpec>(spec)) return GacGainNames();
-  return BaselineGainNames();
-}
-
-std::vector<GainConstraint> GainConstraints(const ControllerSpec& spec) {
-  if (const auto* g = std::get_if<GacSpec>(&spec)) return GacGainConstraints(*g);
-  return {};
-}
+}  // namespace internal
 
 }  // namespace quadtune

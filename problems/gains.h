@@ -7,6 +7,7 @@
 //             all three axes), kp_phi, kp_theta, kp_psi, kd_phi, kd_theta, kd_psi
 //   roac:     see problems/roac_gains.cc
 //   gac:      see problems/gac_gains.cc
+//   pd_so3:   k_R, k_Omega, kp_z, kd_z (problems/pd_so3.cc)
 #pragma once
 
 #include <string>

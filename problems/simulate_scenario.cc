@@ -1,12 +1,12 @@
 #include "problems/simulate_scenario.h"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/linearize.h"
 #include "core/simd.h"
 #include "core/simulator.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_controllers.h"
+#include "problems/controller_registry.h"
 
 namespace quadtune {
 namespace {
@@ -49,11 +49,9 @@ std::vector<SimulationResult> SimulateBaselineLanes(const Scenario& scenario,
 
 bool CanShareLanes(const ControllerSpec& a, const ControllerSpec& b) {
   if (a.index() != b.index()) return false;
-  if (const auto* r = std::get_if<RoacSpec>(&a))
-    return internal::RoacSpecsShareLanes(*r, std::get<RoacSpec>(b));
-  if (const auto* g = std::get_if<GacSpec>(&a))
-    return internal::GacSpecsShareLanes(*g, std::get<GacSpec>(b));
-  return true;  // the baseline has nothing but gains
+  return internal::VisitControllerEntry(a, [&](auto entry, const auto& spec) {
+    return entry.ShareLanes(spec, std::get<std::remove_cvref_t<decltype(spec)>>(b));
+  });
 }
 
 std::vector<SimulationResult> SimulateScenarioLanes(const Scenario& scenario,
@@ -65,27 +63,17 @@ std::vector<SimulationResult> SimulateScenarioLanes(const Scenario& scenario,
     if (!CanShareLanes(*specs[0], *s))
       throw std::invalid_argument(
           "SimulateScenarioLanes: the specs differ in more than their gains");
-  auto unpack = [&](auto tag) {
-    using Spec = typename decltype(tag)::type;
+  return internal::VisitControllerEntry(*specs[0], [&](auto entry, const auto& first) {
+    using Spec = std::remove_cvref_t<decltype(first)>;
     std::vector<const Spec*> v;
     for (const ControllerSpec* s : specs) v.push_back(&std::get<Spec>(*s));
-    return v;
-  };
-  if (std::holds_alternative<RoacSpec>(*specs[0])) {
-    const auto v = unpack(std::type_identity<RoacSpec>{});
-    return internal::SimulateRoacLanes(scenario, v, options, width);
-  }
-  if (std::holds_alternative<GacSpec>(*specs[0])) {
-    const auto v = unpack(std::type_identity<GacSpec>{});
-    return internal::SimulateGacLanes(scenario, v, options, width);
-  }
-  const auto v = unpack(std::type_identity<BaselineSpec>{});
-  return internal::SimulateBaselineLanes(scenario, v, options, width);
+    return entry.SimulateLanes(scenario, v, options, width);
+  });
 }
 
 std::string ControllerTypeName(const ControllerSpec& spec) {
-  static const char* kNames[] = {"baseline", "roac", "gac"};
-  return kNames[spec.index()];
+  return internal::VisitControllerEntry(
+      spec, [](auto entry, const auto&) { return std::string(entry.kName); });
 }
 
 Eigen::MatrixXd LinearizeAtHover(const Scenario& scenario_in, const ControllerSpec& controller) {
@@ -99,20 +87,21 @@ Eigen::MatrixXd LinearizeAtHover(const Scenario& scenario_in, const ControllerSp
   scenario.disturbance = Disturbance{};
   scenario.schedule = ParameterSchedule{};
   scenario.plant = scenario.model;
-  if (const auto* s = std::get_if<RoacSpec>(&controller)) return LinearizeRoac(scenario, *s);
-  if (const auto* s = std::get_if<GacSpec>(&controller)) return LinearizeGac(scenario, *s);
-  const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
-  const BaselineController<double> c(scenario.model, std::get<BaselineSpec>(controller).gains);
-  return LinearizeClosedLoop(plant, c, scenario.references, scenario.initial);
+  return internal::VisitControllerEntry(
+      controller, [&](auto entry, const auto& spec) { return entry.Linearize(scenario, spec); });
 }
 
 SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec& controller,
                                   const SimulationOptions& options, StepObserver* observer) {
-  if (const auto* s = std::get_if<RoacSpec>(&controller))
-    return SimulateRoac(scenario, *s, options, observer);
-  if (const auto* s = std::get_if<GacSpec>(&controller))
-    return SimulateGac(scenario, *s, options, observer);
-  const auto& baseline = std::get<BaselineSpec>(controller);
+  return internal::VisitControllerEntry(controller, [&](auto entry, const auto& spec) {
+    return entry.Simulate(scenario, spec, options, observer);
+  });
+}
+
+namespace internal {
+
+SimulationResult SimulateBaseline(const Scenario& scenario, const BaselineSpec& baseline,
+                                  const SimulationOptions& options, StepObserver* observer) {
   if (scenario.plant_model != PlantModel::kFull)
     throw std::invalid_argument(
         "Scenario '" + scenario.name +
@@ -123,5 +112,13 @@ SimulationResult SimulateScenario(const Scenario& scenario, const ControllerSpec
   return Simulate(plant, c, scenario.references, scenario.initial, options, scenario.measurement,
                   observer);
 }
+
+Eigen::MatrixXd LinearizeBaseline(const Scenario& scenario, const BaselineSpec& spec) {
+  const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
+  const BaselineController<double> c(scenario.model, spec.gains);
+  return LinearizeClosedLoop(plant, c, scenario.references, scenario.initial);
+}
+
+}  // namespace internal
 
 }  // namespace quadtune

@@ -14,3 +14,7 @@ quadtune_add_test(lanes_tests
 quadtune_add_test(metrics_record_tests
   SOURCES metrics_record_test.cc
   LIBS quadtune::cli)
+# The worked example of docs/extending.md: the PD-on-SO(3) controller.
+quadtune_add_test(pd_so3_tests
+  SOURCES pd_so3_test.cc
+  LIBS quadtune::problems)

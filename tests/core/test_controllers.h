@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "core/baseline_controller.h"
+#include "core/concepts.h"
 #include "core/controller.h"
 #include "core/rotors.h"
 
@@ -109,5 +111,17 @@ class ThrowingController : public Inner {
   double throw_after_;
   std::string message_;
 };
+
+}  // namespace quadtune::testing
+
+namespace quadtune::testing {
+
+// The test controllers keep the contract the simulator states
+// (core/concepts.h), so a change to it shows here first.
+static_assert(Controller<ConstantWrenchController>);
+static_assert(Controller<SinusoidalTorqueController>);
+static_assert(Controller<ThrowingController<BaselineController<double>>>);
+// The wrapper forwards only the copying Evaluate its inner controller has.
+static_assert(!EvaluatesInPlace<ThrowingController<BaselineController<double>>>);
 
 }  // namespace quadtune::testing

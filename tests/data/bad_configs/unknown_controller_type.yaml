@@ -1,4 +1,4 @@
 # A controller type that does not exist.
-# expect: ^{FILE}:4:9: controller\.type = pid: must be one of: baseline, roac, gac$
+# expect: ^{FILE}:4:9: controller\.type = pid: must be one of: baseline, roac, gac, pd_so3$
 controller:
   type: pid
