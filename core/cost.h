@@ -1,4 +1,4 @@
-// The tuning cost J = SIVCL + SST + SLRS (thesis (3.18)-(3.23), MODEL.md
+// The tuning cost J = SIVCL + SST + SLRS (thesis (3.18)-(3.23), docs/model.md
 // section 5), computed from one simulation's running integrals and online
 // response trackers, and the classical indices reported beside it.
 //

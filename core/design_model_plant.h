@@ -1,4 +1,4 @@
-// The design model of MODEL.md section 2: the thesis's simplified altitude
+// The design model of docs/model.md section 4: the thesis's simplified altitude
 // and attitude dynamics (3.2) integrated directly, as a plant that fits the
 // closed loop beside QuadrotorPlant (the interface at the top of
 // core/closed_loop.h).
@@ -20,7 +20,7 @@
 // the motor state (lag). With a motor lag the yaw reaction -Jr Omega_r' of
 // the full plant is left out, as (3.2) leaves it out.
 //
-// This is the model ROAC was derived on: the exact tests of MODEL.md section
+// This is the model ROAC was derived on: the exact tests of docs/model.md section
 // 3 (the analytic altitude error, the observer's exponential decay, the
 // Lyapunov function) hold on it to integration accuracy.
 #pragma once

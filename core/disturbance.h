@@ -1,4 +1,4 @@
-// External disturbances d1..d4 acting on the plant (MODEL.md section 2).
+// External disturbances d1..d4 acting on the plant (docs/model.md section 5).
 //
 // d1 acts along inertial z, d2..d4 about the body axes. The thesis's
 // disturbances are accelerations (m/s^2 and rad/s^2): the plant adds m d1 to

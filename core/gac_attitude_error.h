@@ -1,4 +1,4 @@
-// The configuration error of GAC (MODEL.md section 4; thesis 3.55-3.76;
+// The configuration error of GAC (docs/model.md section 8; thesis 3.55-3.76;
 // Kulumani & Lee): an attractive trace term A(R) towards R_d, a logarithmic
 // barrier B(R) for any number of cone constraints on a body-fixed sensor r,
 // their product Psi = A B, its gradient e_R, and the matrices E and F of the
@@ -8,7 +8,7 @@
 //   A(R)   = 1/2 tr[G (I - R_d^T R)]                                    (3.58)
 //   B_i(R) = 1 - (1/alpha) ln((cos theta_i - x_i) / (1 + cos theta_i)),
 //            x_i = r^T R^T v_i (the cosine of the sensor-to-cone-axis angle)  (3.59)
-//   B(R)   = 1 + sum_i (B_i(R) - 1)            (several cones, MODEL.md)
+//   B(R)   = 1 + sum_i (B_i(R) - 1)            (several cones, docs/model.md)
 //   Psi    = A B                                                          (3.55)
 //   e_RA   = 1/2 (G R_d^T R - R^T R_d G)^vee   (3.60 as printed drops an R)
 //   e_RB   = sum_i (R^T v_i)^ r / (alpha (x_i - cos theta_i))             (3.61)

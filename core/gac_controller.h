@@ -1,5 +1,5 @@
 // GAC: the geometric adaptive attitude controller on SO(3) with cone
-// constraints (MODEL.md section 4; thesis 3.94-3.95; Kulumani & Lee).
+// constraints (docs/model.md section 8; thesis 3.94-3.95; Kulumani & Lee).
 //
 //   u          = -k_R e_R - k_Omega e_Omega + Omega x J Omega - W Delta_bar   (3.94)
 //   Delta_bar' = k_Delta W^T (e_Omega + c e_R)                                 (3.95)

@@ -58,7 +58,7 @@ GacLyapunovBound ComputeGacLyapunovBound(double k_R, double k_Omega, double c,
   b.lambda_M = eig.maxCoeff();
   if (!(b.lambda_m > 0.0)) Fail("lambda_m", b.lambda_m, "the inertia must be positive definite");
 
-  // (3.66) with MODEL.md's correction: h2 and h3 take the max, so that
+  // (3.66) with docs/model.md's correction: h2 and h3 take the max, so that
   // ||e_RA||^2 <= A / b1 holds (the thesis's min does not dominate).
   const double pairs_sum[3] = {G.x + G.y, G.y + G.z, G.z + G.x};
   const double pairs_diff[3] = {G.x - G.y, G.y - G.z, G.z - G.x};

@@ -1,5 +1,5 @@
 // The Lyapunov bound on GAC's gain c (thesis 3.84-3.102, with the errors
-// that MODEL.md section 4 lists corrected, and one more found here), as ONE
+// that docs/model.md section 8 lists corrected, and one more found here), as ONE
 // function that both the reports and the tuner's constraint
 // `c <= c_max(k_R, k_Omega)` call.
 //
@@ -18,7 +18,7 @@
 //             (3.89) with beta_i (it bounds ||F_i||^2, not ||F_i||) and
 //             S_i = sqrt((c_i - beta_i)^2 + (1 - beta_i c_i)^2) / (alpha (c_i - beta_i)^2),
 //             c_i = cos theta_i, the exact supremum of ||F_i||_F over x_i < beta_i.
-//             sqrt(P_i) >= S_i whenever beta_i >= 0 (so F_i is MODEL.md's value
+//             sqrt(P_i) >= S_i whenever beta_i >= 0 (so F_i is docs/model.md's value
 //             there); for beta_i < 0, (3.89) misses a cross term and is exceeded.
 //   c_A = psi_bar,  c_B = 1 + sum_i -(1/alpha) ln((cos theta_i - beta_i) / (1 + cos theta_i))
 //

@@ -1,4 +1,4 @@
-// The quadrotor "validation model" of MODEL.md section 2: a full 6-DOF rigid
+// The quadrotor "validation model" of docs/model.md section 4: a full 6-DOF rigid
 // body with R in SO(3), rotor thrust and drag through the mixer, rotor-speed
 // saturation (upstream, in RotorModel), the gyroscopic torque of the rotors,
 // an optional first-order motor lag, disturbances and parameter schedules.

@@ -1,4 +1,4 @@
-// The attitude-only rigid body of the GAC papers (MODEL.md section 4):
+// The attitude-only rigid body of the GAC papers (docs/model.md section 8):
 //
 //   J Omega' + Omega x J Omega = u + tau_d,   R' = R hat(Omega)     (3.46)-(3.47)
 //

@@ -1,9 +1,9 @@
 // ROAC, the robust optimal adaptive controller (Navabi & Mirzaei 2017;
-// thesis 3.2, MODEL.md section 3): adaptive tracking of z, phi, theta, psi
+// thesis 3.2, docs/model.md section 7): adaptive tracking of z, phi, theta, psi
 // with parameter adaptation, an adaptive disturbance term and a nonlinear
 // disturbance observer (NDO).
 //
-// Design model, in the rewritten form of MODEL.md (constant H, skew C):
+// Design model, in the rewritten form of docs/model.md (constant H, skew C):
 //   H eta'' + C(eta') eta' + g = U + H d,   eta = [z phi theta psi]
 //   H = diag(m, Ixx, Iyy, Izz), g = [m g 0 0 0],
 //   C = -S(J eta') + C_gyro (zero z row and column),
@@ -22,7 +22,7 @@
 // (a~ = a_hat - a, D~ = D - D_hat) has V' = -s^T K_D s + P, where P <= 0 is
 // what the projection removes (0 away from the bounds), provided the true
 // values lie inside the bounds. That needs the projection on the integrated
-// state itself (MODEL.md section 3): the rate of a component on a bound is
+// state itself (docs/model.md section 7): the rate of a component on a bound is
 // stopped only while it points outward, and after every step the state is
 // put back on the bound (Project), so the estimate never leaves the box and
 // is released the moment its rate turns inward. Between samples V can then

@@ -18,7 +18,7 @@ namespace quadtune {
 
 // Which plant integrates the scenario.
 enum class PlantModel {
-  kFull,       // the 6-DOF validation model (MODEL.md section 2), the default
+  kFull,       // the 6-DOF validation model (docs/model.md section 4), the default
   kDesign,     // the thesis's simplified model (3.2), for exact controller tests (ROAC)
   kRigidBody,  // attitude-only rigid body on SO(3), as in the GAC papers
 };

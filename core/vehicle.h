@@ -1,4 +1,4 @@
-// Vehicle parameters of the quadrotor (MODEL.md section 1, thesis Table 4.1).
+// Vehicle parameters of the quadrotor (docs/model.md section 1, thesis Table 4.1).
 #pragma once
 
 #include <array>
@@ -23,7 +23,7 @@ struct VehicleParams {
   double w_max = 400.0;
   // First-order motor time constant, s (w' = (w_cmd - w)/tau). 0 = ideal motor.
   double motor_time_constant = 0.0;
-  // Spin directions s_i about body z. MODEL.md section 2: s = [+1, -1, +1, -1]
+  // Spin directions s_i about body z. docs/model.md section 3: s = [+1, -1, +1, -1]
   // keeps the thesis's yaw row u4 = d(-w1^2 + w2^2 - w3^2 + w4^2), and then
   // Omega_r = sum s_i w_i = w1 - w2 + w3 - w4.
   std::array<double, 4> spin = {+1.0, -1.0, +1.0, -1.0};

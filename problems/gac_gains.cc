@@ -4,7 +4,7 @@
 //   c_fraction                 c = c_fraction * c_max(k_R, k_Omega), in (0, 1):
 //                              the bound as a box (no constraint needed)
 // The constraint `lyapunov_c` is c - c_max(k_R, k_Omega) <= 0 with the
-// corrected bound of MODEL.md section 4 (core/gac_lyapunov_bound.h), computed
+// corrected bound of docs/model.md section 8 (core/gac_lyapunov_bound.h), computed
 // by the same function the reports use.
 #include <stdexcept>
 

@@ -14,7 +14,7 @@ namespace quadtune {
 struct RoacSpec {
   // Lambda, Gamma1, K_D, Gamma2 (diagonal). The config reader sets Gamma2 to
   // 0 when the observer is on and the adaptive D_hat is not asked for
-  // (MODEL.md: the NDO's compensation duplicates it), and Gamma1 to 0 when
+  // (docs/model.md: the NDO's compensation duplicates it), and Gamma1 to 0 when
   // parameter adaptation is switched off.
   RoacGains<double> gains;
   // Projection bounds of a_hat as multiples of the controller's nominal

@@ -117,7 +117,7 @@ TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
   ASSERT_EQ(out.json["constraints"].size(), 1u);
   EXPECT_EQ(out.json["constraints"][0]["name"], "lyapunov_c");
   EXPECT_GE(out.json["constraints"][0]["margin"].get<double>(), 0.0);
-  // The published start c = 1 violates c_max = 0.68 (MODEL.md): infeasible.
+  // The published start c = 1 violates c_max = 0.68 (docs/model.md): infeasible.
   EXPECT_FALSE(out.json["initial"]["feasible"].get<bool>());
 }
 

@@ -133,7 +133,7 @@ TEST(GacLyapunovBound, EveryBoundDominatesSampledAttitudesOfATightOneConeDomain)
 TEST(GacLyapunovBound, FBoundHoldsWhereBetaIsNegative) {
   // A 90 degree cone (a hemisphere) with beta = -0.1: here the printed (3.89)
   // misses its cross term -2 x (1 - x^2) (cos theta - x) and its square root
-  // (MODEL.md's bound) is exceeded; the exact supremum used instead holds.
+  // (docs/model.md's bound) is exceeded; the exact supremum used instead holds.
   const GacGeometry g = OneCone({-1.0, 0.0, 0.0}, 90.0);
   GacDomain d;
   d.psi_bar = 1.8;
@@ -264,7 +264,7 @@ TEST(GacLyapunovBound, PublishedCaseFiguresAndLimitNames) {
   EXPECT_NEAR(b.h3, 4.41, 1e-12);  // max (g_i + g_j)^2 = 2.1^2
   EXPECT_DOUBLE_EQ(b.lambda_M, 1.3e-2);
   EXPECT_DOUBLE_EQ(b.lambda_m, 7.5e-3);
-  // MODEL.md: with domain margins of a few degrees c_max falls to about
+  // docs/model.md: with domain margins of a few degrees c_max falls to about
   // 0.1-0.9, so the published c = 1 is not certified (with 2 degrees it is
   // lower still: ||F|| grows like 1 / (cos theta - beta)^2).
   EXPECT_LT(b.c_max_M, 0.1);

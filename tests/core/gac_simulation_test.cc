@@ -1,5 +1,5 @@
 // GAC in closed loop: the Lyapunov function (3.82) along simulated
-// trajectories, the published case's acceptance facts (MODEL.md section 4),
+// trajectories, the published case's acceptance facts (docs/model.md section 8),
 // the configs, their reader's rules and the metrics.
 #include <gtest/gtest.h>
 
@@ -95,7 +95,7 @@ TEST(GacPublishedCase, AvoidsEveryConeConvergesAndEstimatesTheDisturbance) {
       if (m < min_margin) min_margin = m, closest = i;
     }
   EXPECT_GT(min_margin, 0.0);  // the sensor never enters a cone (recorded every 10 ms)
-  EXPECT_EQ(closest, 0);       // MODEL.md: the smallest margin is to the first cone
+  EXPECT_EQ(closest, 0);       // docs/model.md: the smallest margin is to the first cone
   const auto& last = tr.rows.back();
   EXPECT_LT(Column(tr, last, "Psi"), 1e-4);
   for (int i = 1; i <= 3; ++i)
@@ -131,7 +131,7 @@ TEST(GacPublishedCase, AvoidsEveryConeConvergesAndEstimatesTheDisturbance) {
 
 TEST(GacPublishedCase, WithoutAdaptationTheErrorSettlesAtDeltaOverKR) {
   // At rest u = -k_R e_R balances Delta (W = I): e_R = Delta / k_R = 0.5 each.
-  // By 10 s (the published horizon) ||e_R|| is at MODEL.md's 0.866 = sqrt(3)/2
+  // By 10 s (the published horizon) ||e_R|| is at docs/model.md's 0.866 = sqrt(3)/2
   // to 1e-3; the residual then decays with the slow closed-loop mode
   // (~k_R / k_Omega = 1.35 1/s, a factor 4 per second), so at 20 s e_R equals
   // Delta / k_R to 1e-6.

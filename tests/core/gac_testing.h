@@ -10,7 +10,7 @@
 
 namespace quadtune::testing {
 
-// The thesis/paper geometry of MODEL.md section 4 (cone axes normalised).
+// The thesis/paper geometry of docs/model.md section 8 (cone axes normalised).
 inline GacGeometry PublishedGeometry() {
   GacGeometry g;
   g.G = {0.9, 1.1, 1.0};

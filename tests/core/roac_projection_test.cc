@@ -1,4 +1,4 @@
-// ROAC's projection as its Lyapunov argument needs it (MODEL.md section 3):
+// ROAC's projection as its Lyapunov argument needs it (docs/model.md section 7):
 // the rate of an estimate on a bound is stopped only while it points
 // outward, decided on the integrated state, and the state is put back on the
 // bound after every step. Then along a design-model run with constant true

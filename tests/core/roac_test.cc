@@ -75,7 +75,7 @@ TEST(RoacCoriolisMatrix, IsSkewSymmetricOnRandomStates) {
   }
 }
 
-// The rewrite of MODEL.md section 3 reproduces (3.2) row by row: the
+// The rewrite of docs/model.md section 7 reproduces (3.2) row by row: the
 // design-model plant integrates (3.2) as printed, and H eta'' + C eta' + g
 // must equal [c_phi c_theta u1, u2, u3, u4] + H d on any state.
 TEST(DesignModelPlant, SatisfiesTheRewrittenFormWithConstantHAndSkewC) {

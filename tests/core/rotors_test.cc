@@ -65,7 +65,7 @@ TEST(RotorModel, SaturationClipsAndKeepsTheCommand) {
 }
 
 TEST(VehicleParams, HoverSpeedMatchesModelMd) {
-  // MODEL.md section 1: w_h = sqrt(m g / (4 b)) ~ 225.7 rad/s.
+  // docs/model.md section 1: w_h = sqrt(m g / (4 b)) ~ 225.7 rad/s.
   EXPECT_NEAR(VehicleParams{}.HoverRotorSpeed(), 225.7, 0.05);
 }
 
