@@ -127,9 +127,7 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
   --*budget;
   switch (node.Type()) {
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      v.kind = ConfigValue::Kind::kNull;
-      break;
+    case YAML::NodeType::Undefined: v.kind = ConfigValue::Kind::kNull; break;
     case YAML::NodeType::Scalar:
       v.kind = ConfigValue::Kind::kScalar;
       v.scalar = node.Scalar();
@@ -178,14 +176,10 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
 
 std::string Quote(const ConfigValue& v) {
   switch (v.kind) {
-    case ConfigValue::Kind::kScalar:
-      return v.scalar;
-    case ConfigValue::Kind::kNull:
-      return "(empty)";
-    case ConfigValue::Kind::kMap:
-      return "(a map)";
-    case ConfigValue::Kind::kSequence:
-      return "(a list)";
+    case ConfigValue::Kind::kScalar: return v.scalar;
+    case ConfigValue::Kind::kNull: return "(empty)";
+    case ConfigValue::Kind::kMap: return "(a map)";
+    case ConfigValue::Kind::kSequence: return "(a list)";
   }
   return "";
 }
@@ -468,10 +462,8 @@ void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigVa
 
 std::string RenderFlow(const ConfigValue& v) {
   switch (v.kind) {
-    case ConfigValue::Kind::kNull:
-      return "null";
-    case ConfigValue::Kind::kScalar:
-      return v.scalar;
+    case ConfigValue::Kind::kNull: return "null";
+    case ConfigValue::Kind::kScalar: return v.scalar;
     case ConfigValue::Kind::kSequence: {
       std::string s = "[";
       for (size_t i = 0; i < v.sequence.size(); ++i)

@@ -37,10 +37,8 @@ bool IsConvergenceFailure(int flag) {
     case CV_FIRST_RHSFUNC_ERR:
     case CV_REPTD_RHSFUNC_ERR:
     case CV_NLS_SETUP_FAIL:
-    case CV_NLS_FAIL:
-      return true;
-    default:
-      return false;
+    case CV_NLS_FAIL: return true;
+    default: return false;
   }
 }
 

@@ -10,12 +10,9 @@ namespace quadtune {
 
 std::string ToString(PlantModel model) {
   switch (model) {
-    case PlantModel::kFull:
-      return "full";
-    case PlantModel::kDesign:
-      return "design";
-    case PlantModel::kRigidBody:
-      return "rigid_body";
+    case PlantModel::kFull: return "full";
+    case PlantModel::kDesign: return "design";
+    case PlantModel::kRigidBody: return "rigid_body";
   }
   return "?";
 }

@@ -11,12 +11,9 @@ namespace quadtune {
 
 double Distribution::Sample(std::mt19937_64& rng) const {
   switch (kind) {
-    case Kind::kFixed:
-      return a;
-    case Kind::kUniform:
-      return a + (b - a) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    case Kind::kNormal:
-      return a + b * std::normal_distribution<double>(0.0, 1.0)(rng);
+    case Kind::kFixed: return a;
+    case Kind::kUniform: return a + (b - a) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    case Kind::kNormal: return a + b * std::normal_distribution<double>(0.0, 1.0)(rng);
   }
   return a;
 }
@@ -49,14 +46,10 @@ void ScenarioSampling::Validate() const {
 
 std::string ToString(Aggregation a) {
   switch (a) {
-    case Aggregation::kMean:
-      return "mean";
-    case Aggregation::kMax:
-      return "max";
-    case Aggregation::kCvar:
-      return "cvar";
-    case Aggregation::kWeightedSum:
-      return "weighted_sum";
+    case Aggregation::kMean: return "mean";
+    case Aggregation::kMax: return "max";
+    case Aggregation::kCvar: return "cvar";
+    case Aggregation::kWeightedSum: return "weighted_sum";
   }
   return "?";
 }
@@ -127,9 +120,7 @@ std::vector<double> AggregationShares(const std::vector<double>& costs,
   std::vector<double> shares(n, 0.0);
   if (n == 0) return shares;
   switch (o.rule) {
-    case Aggregation::kMean:
-      std::fill(shares.begin(), shares.end(), 1.0 / n);
-      break;
+    case Aggregation::kMean: std::fill(shares.begin(), shares.end(), 1.0 / n); break;
     case Aggregation::kWeightedSum:
       for (size_t i = 0; i < n; ++i) shares[i] = o.weights.empty() ? 1.0 : o.weights[i];
       break;

@@ -4,17 +4,8 @@
 # quadrotors. NLopt and Ipopt are linked PRIVATE: only nlopt_minimizer.cc and
 # ipopt_minimizer.cc include their headers.
 add_library(quadtune_optim
-  benchmark_functions.cc
-  ipopt_minimizer.cc
-  minimize.cc
-  nlopt_minimizer.cc
-  parallel_for.cc
-  problem.cc
-  pso.cc
-  random_search.cc
-  result.cc
-  run_tracker.cc
-  transform.cc
+  benchmark_functions.cc ipopt_minimizer.cc minimize.cc nlopt_minimizer.cc parallel_for.cc
+  problem.cc pso.cc random_search.cc result.cc run_tracker.cc transform.cc
 )
 add_library(quadtune::optim ALIAS quadtune_optim)
 target_include_directories(quadtune_optim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,14 +11,10 @@ namespace {
 double HalfWidth(BenchmarkFunction f) {
   switch (f) {
     case BenchmarkFunction::kSphere:
-    case BenchmarkFunction::kRastrigin:
-      return 5.12;
-    case BenchmarkFunction::kAckley:
-      return 32.768;
-    case BenchmarkFunction::kGriewank:
-      return 600.0;
-    case BenchmarkFunction::kRosenbrock:
-      return 0.0;  // asymmetric box, handled below
+    case BenchmarkFunction::kRastrigin: return 5.12;
+    case BenchmarkFunction::kAckley: return 32.768;
+    case BenchmarkFunction::kGriewank: return 600.0;
+    case BenchmarkFunction::kRosenbrock: return 0.0;  // asymmetric box, handled below
   }
   return 0.0;
 }
@@ -34,16 +30,11 @@ Eigen::VectorXd Upper(BenchmarkFunction f, int n) {
 
 double (*FunctionOf(BenchmarkFunction f))(const Eigen::VectorXd&) {
   switch (f) {
-    case BenchmarkFunction::kSphere:
-      return &Sphere;
-    case BenchmarkFunction::kRosenbrock:
-      return &Rosenbrock;
-    case BenchmarkFunction::kRastrigin:
-      return &Rastrigin;
-    case BenchmarkFunction::kAckley:
-      return &Ackley;
-    case BenchmarkFunction::kGriewank:
-      return &Griewank;
+    case BenchmarkFunction::kSphere: return &Sphere;
+    case BenchmarkFunction::kRosenbrock: return &Rosenbrock;
+    case BenchmarkFunction::kRastrigin: return &Rastrigin;
+    case BenchmarkFunction::kAckley: return &Ackley;
+    case BenchmarkFunction::kGriewank: return &Griewank;
   }
   return &Sphere;
 }
@@ -66,16 +57,11 @@ Eigen::VectorXd CheckedShift(BenchmarkFunction f, int n, Eigen::VectorXd shift) 
 
 std::string ToString(BenchmarkFunction function) {
   switch (function) {
-    case BenchmarkFunction::kSphere:
-      return "sphere";
-    case BenchmarkFunction::kRosenbrock:
-      return "rosenbrock";
-    case BenchmarkFunction::kRastrigin:
-      return "rastrigin";
-    case BenchmarkFunction::kAckley:
-      return "ackley";
-    case BenchmarkFunction::kGriewank:
-      return "griewank";
+    case BenchmarkFunction::kSphere: return "sphere";
+    case BenchmarkFunction::kRosenbrock: return "rosenbrock";
+    case BenchmarkFunction::kRastrigin: return "rastrigin";
+    case BenchmarkFunction::kAckley: return "ackley";
+    case BenchmarkFunction::kGriewank: return "griewank";
   }
   return "unknown";
 }

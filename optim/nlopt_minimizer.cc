@@ -134,20 +134,13 @@ Status MapResult(nlopt_result code) {
   switch (code) {
     case NLOPT_SUCCESS:
     case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED:
-      return Status::kConverged;
-    case NLOPT_STOPVAL_REACHED:
-      return Status::kTargetReached;
-    case NLOPT_MAXEVAL_REACHED:
-      return Status::kMaxEvaluations;
-    case NLOPT_MAXTIME_REACHED:
-      return Status::kInterrupted;
-    case NLOPT_ROUNDOFF_LIMITED:
-      return Status::kStalled;
-    case NLOPT_FORCED_STOP:
-      return Status::kInterrupted;
-    default:
-      return Status::kFailure;
+    case NLOPT_XTOL_REACHED: return Status::kConverged;
+    case NLOPT_STOPVAL_REACHED: return Status::kTargetReached;
+    case NLOPT_MAXEVAL_REACHED: return Status::kMaxEvaluations;
+    case NLOPT_MAXTIME_REACHED: return Status::kInterrupted;
+    case NLOPT_ROUNDOFF_LIMITED: return Status::kStalled;
+    case NLOPT_FORCED_STOP: return Status::kInterrupted;
+    default: return Status::kFailure;
   }
 }
 

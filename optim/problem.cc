@@ -40,14 +40,10 @@ void CheckBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
 
 std::string ToString(EvaluationStatus status) {
   switch (status) {
-    case EvaluationStatus::kNotEvaluated:
-      return "not_evaluated";
-    case EvaluationStatus::kOk:
-      return "ok";
-    case EvaluationStatus::kSkippedInfeasible:
-      return "skipped_infeasible";
-    case EvaluationStatus::kDiverged:
-      return "diverged";
+    case EvaluationStatus::kNotEvaluated: return "not_evaluated";
+    case EvaluationStatus::kOk: return "ok";
+    case EvaluationStatus::kSkippedInfeasible: return "skipped_infeasible";
+    case EvaluationStatus::kDiverged: return "diverged";
   }
   return "unknown";
 }

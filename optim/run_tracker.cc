@@ -165,8 +165,7 @@ std::string StopMessage(Status status, const RunTracker& tracker) {
       os << "evaluation budget of " << o.max_evaluations << " spent (" << tracker.evaluations()
          << " used)";
       break;
-    default:
-      os << ToString(status);
+    default: os << ToString(status);
   }
   return os.str();
 }

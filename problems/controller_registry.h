@@ -43,118 +43,84 @@ void SetBaselineGain(BaselineSpec* spec, const std::string& name, double value);
 double GetBaselineGain(const BaselineSpec& spec, const std::string& name);
 std::vector<std::string> BaselineGainNames();
 
+// The baseline shares every batch (it has nothing but gains); only GAC
+// constrains its gains.
+inline bool BaselineSpecsShareLanes(const BaselineSpec&, const BaselineSpec&) { return true; }
+template <class Spec>
+std::vector<GainConstraint> NoGainConstraints(const Spec&) {
+  return {};
+}
+
+// An entry's members, forwarding to the controller's own functions: an
+// entry names them once, in order.
+template <class Spec,
+          SimulationResult (*kSimulate)(const Scenario&, const Spec&, const SimulationOptions&,
+                                        StepObserver*),
+          std::vector<SimulationResult> (*kSimulateLanes)(
+              const Scenario&, std::span<const Spec* const>, const SimulationOptions&, int),
+          bool (*kShareLanes)(const Spec&, const Spec&),
+          Eigen::MatrixXd (*kLinearize)(const Scenario&, const Spec&),
+          void (*kSetGain)(Spec*, const std::string&, double),
+          double (*kGetGain)(const Spec&, const std::string&),
+          std::vector<std::string> (*kGainNames)(),
+          std::vector<GainConstraint> (*kGainConstraints)(const Spec&)>
+struct ControllerFunctions {
+  static SimulationResult Simulate(const Scenario& s, const Spec& spec, const SimulationOptions& o,
+                                   StepObserver* observer) {
+    return kSimulate(s, spec, o, observer);
+  }
+  static std::vector<SimulationResult> SimulateLanes(const Scenario& s,
+                                                     std::span<const Spec* const> specs,
+                                                     const SimulationOptions& o, int width) {
+    return kSimulateLanes(s, specs, o, width);
+  }
+  static bool ShareLanes(const Spec& a, const Spec& b) { return kShareLanes(a, b); }
+  static Eigen::MatrixXd Linearize(const Scenario& s, const Spec& spec) {
+    return kLinearize(s, spec);
+  }
+  static void SetGain(Spec* spec, const std::string& name, double value) {
+    kSetGain(spec, name, value);
+  }
+  static double GetGain(const Spec& spec, const std::string& name) { return kGetGain(spec, name); }
+  static std::vector<std::string> GainNames() { return kGainNames(); }
+  static std::vector<GainConstraint> GainConstraints(const Spec& spec) {
+    return kGainConstraints(spec);
+  }
+};
+
 template <class Spec>
 struct ControllerEntry;
 
 template <>
-struct ControllerEntry<BaselineSpec> {
+struct ControllerEntry<BaselineSpec>
+    : ControllerFunctions<BaselineSpec, SimulateBaseline, SimulateBaselineLanes,
+                          BaselineSpecsShareLanes, LinearizeBaseline, SetBaselineGain,
+                          GetBaselineGain, BaselineGainNames, NoGainConstraints<BaselineSpec>> {
   static constexpr const char* kName = "baseline";
-  static SimulationResult Simulate(const Scenario& s, const BaselineSpec& spec,
-                                   const SimulationOptions& o, StepObserver* observer) {
-    return SimulateBaseline(s, spec, o, observer);
-  }
-  static std::vector<SimulationResult> SimulateLanes(const Scenario& s,
-                                                     std::span<const BaselineSpec* const> specs,
-                                                     const SimulationOptions& o, int width) {
-    return SimulateBaselineLanes(s, specs, o, width);
-  }
-  static bool ShareLanes(const BaselineSpec&, const BaselineSpec&) {
-    return true;  // the baseline has nothing but gains
-  }
-  static Eigen::MatrixXd Linearize(const Scenario& s, const BaselineSpec& spec) {
-    return LinearizeBaseline(s, spec);
-  }
-  static void SetGain(BaselineSpec* spec, const std::string& name, double value) {
-    SetBaselineGain(spec, name, value);
-  }
-  static double GetGain(const BaselineSpec& spec, const std::string& name) {
-    return GetBaselineGain(spec, name);
-  }
-  static std::vector<std::string> GainNames() { return BaselineGainNames(); }
-  static std::vector<GainConstraint> GainConstraints(const BaselineSpec&) { return {}; }
 };
 
 template <>
-struct ControllerEntry<RoacSpec> {
+struct ControllerEntry<RoacSpec>
+    : ControllerFunctions<RoacSpec, SimulateRoac, SimulateRoacLanes, RoacSpecsShareLanes,
+                          LinearizeRoac, SetRoacGain, GetRoacGain, RoacGainNames,
+                          NoGainConstraints<RoacSpec>> {
   static constexpr const char* kName = "roac";
-  static SimulationResult Simulate(const Scenario& s, const RoacSpec& spec,
-                                   const SimulationOptions& o, StepObserver* observer) {
-    return SimulateRoac(s, spec, o, observer);
-  }
-  static std::vector<SimulationResult> SimulateLanes(const Scenario& s,
-                                                     std::span<const RoacSpec* const> specs,
-                                                     const SimulationOptions& o, int width) {
-    return SimulateRoacLanes(s, specs, o, width);
-  }
-  static bool ShareLanes(const RoacSpec& a, const RoacSpec& b) { return RoacSpecsShareLanes(a, b); }
-  static Eigen::MatrixXd Linearize(const Scenario& s, const RoacSpec& spec) {
-    return LinearizeRoac(s, spec);
-  }
-  static void SetGain(RoacSpec* spec, const std::string& name, double value) {
-    SetRoacGain(spec, name, value);
-  }
-  static double GetGain(const RoacSpec& spec, const std::string& name) {
-    return GetRoacGain(spec, name);
-  }
-  static std::vector<std::string> GainNames() { return RoacGainNames(); }
-  static std::vector<GainConstraint> GainConstraints(const RoacSpec&) { return {}; }
 };
 
+// GAC's gains are constrained by the Lyapunov bound on c (problems/gac_gains.cc).
 template <>
-struct ControllerEntry<GacSpec> {
+struct ControllerEntry<GacSpec>
+    : ControllerFunctions<GacSpec, SimulateGac, SimulateGacLanes, GacSpecsShareLanes, LinearizeGac,
+                          SetGacGain, GetGacGain, GacGainNames, GacGainConstraints> {
   static constexpr const char* kName = "gac";
-  static SimulationResult Simulate(const Scenario& s, const GacSpec& spec,
-                                   const SimulationOptions& o, StepObserver* observer) {
-    return SimulateGac(s, spec, o, observer);
-  }
-  static std::vector<SimulationResult> SimulateLanes(const Scenario& s,
-                                                     std::span<const GacSpec* const> specs,
-                                                     const SimulationOptions& o, int width) {
-    return SimulateGacLanes(s, specs, o, width);
-  }
-  static bool ShareLanes(const GacSpec& a, const GacSpec& b) { return GacSpecsShareLanes(a, b); }
-  static Eigen::MatrixXd Linearize(const Scenario& s, const GacSpec& spec) {
-    return LinearizeGac(s, spec);
-  }
-  static void SetGain(GacSpec* spec, const std::string& name, double value) {
-    SetGacGain(spec, name, value);
-  }
-  static double GetGain(const GacSpec& spec, const std::string& name) {
-    return GetGacGain(spec, name);
-  }
-  static std::vector<std::string> GainNames() { return GacGainNames(); }
-  // The Lyapunov bound on c (problems/gac_gains.cc).
-  static std::vector<GainConstraint> GainConstraints(const GacSpec& spec) {
-    return GacGainConstraints(spec);
-  }
 };
 
 template <>
-struct ControllerEntry<PdSo3Spec> {
+struct ControllerEntry<PdSo3Spec>
+    : ControllerFunctions<PdSo3Spec, SimulatePdSo3, SimulatePdSo3Lanes, PdSo3SpecsShareLanes,
+                          LinearizePdSo3, SetPdSo3Gain, GetPdSo3Gain, PdSo3GainNames,
+                          NoGainConstraints<PdSo3Spec>> {
   static constexpr const char* kName = "pd_so3";
-  static SimulationResult Simulate(const Scenario& s, const PdSo3Spec& spec,
-                                   const SimulationOptions& o, StepObserver* observer) {
-    return SimulatePdSo3(s, spec, o, observer);
-  }
-  static std::vector<SimulationResult> SimulateLanes(const Scenario& s,
-                                                     std::span<const PdSo3Spec* const> specs,
-                                                     const SimulationOptions& o, int width) {
-    return SimulatePdSo3Lanes(s, specs, o, width);
-  }
-  static bool ShareLanes(const PdSo3Spec& a, const PdSo3Spec& b) {
-    return PdSo3SpecsShareLanes(a, b);
-  }
-  static Eigen::MatrixXd Linearize(const Scenario& s, const PdSo3Spec& spec) {
-    return LinearizePdSo3(s, spec);
-  }
-  static void SetGain(PdSo3Spec* spec, const std::string& name, double value) {
-    SetPdSo3Gain(spec, name, value);
-  }
-  static double GetGain(const PdSo3Spec& spec, const std::string& name) {
-    return GetPdSo3Gain(spec, name);
-  }
-  static std::vector<std::string> GainNames() { return PdSo3GainNames(); }
-  static std::vector<GainConstraint> GainConstraints(const PdSo3Spec&) { return {}; }
 };
 
 // f(entry, spec) for the alternative `spec` holds, with `entry` a

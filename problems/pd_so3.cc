@@ -23,8 +23,7 @@ auto WithPdSo3Plant(const Scenario& scenario, const PdSo3Spec& spec, F&& f) {
           RigidBodyPlant(scenario.plant, scenario.schedule, scenario.disturbance, spec.rigid_body));
     case PlantModel::kFull:
       return f(QuadrotorPlant(scenario.plant, scenario.schedule, scenario.disturbance));
-    case PlantModel::kDesign:
-      break;
+    case PlantModel::kDesign: break;
   }
   throw std::invalid_argument("Scenario '" + scenario.name +
                               "': the pd_so3 controller runs on plant.model rigid_body or full, "

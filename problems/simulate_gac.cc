@@ -46,8 +46,7 @@ std::vector<SimulationResult> GacLanes(const Scenario& scenario,
     case PlantModel::kFull:
       settings.thrust_from_altitude_loop = true;
       return run(QuadrotorPlant(scenario.plant, scenario.schedule, scenario.disturbance));
-    case PlantModel::kDesign:
-      break;
+    case PlantModel::kDesign: break;
   }
   return {SimulateGac(scenario, *specs[0], options)};  // throws the scalar path's message
 }
@@ -116,8 +115,7 @@ auto WithGacLoop(const Scenario& scenario, const GacSpec& spec, F&& f) {
       const GacController<double> controller(scenario.model, gains, settings);
       return f(plant, controller);
     }
-    case PlantModel::kDesign:
-      break;
+    case PlantModel::kDesign: break;
   }
   throw std::invalid_argument("Scenario '" + scenario.name +
                               "': the gac controller runs on plant.model rigid_body or full, not " +

@@ -56,8 +56,7 @@ std::vector<SimulationResult> RoacLanes(const Scenario& scenario,
       return run(QuadrotorPlant(scenario.plant, scenario.schedule, scenario.disturbance));
     case PlantModel::kDesign:
       return run(DesignModelPlant(scenario.plant, scenario.schedule, scenario.disturbance));
-    case PlantModel::kRigidBody:
-      break;
+    case PlantModel::kRigidBody: break;
   }
   return {SimulateRoac(scenario, *specs[0], options)};  // throws the scalar path's message
 }
@@ -121,8 +120,7 @@ auto WithRoacLoop(const Scenario& scenario, const RoacSpec& spec, F&& f) {
       const DesignModelPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
       return f(plant, controller);
     }
-    case PlantModel::kRigidBody:
-      break;
+    case PlantModel::kRigidBody: break;
   }
   throw std::invalid_argument(
       "Scenario '" + scenario.name +
