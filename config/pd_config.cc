@@ -8,14 +8,19 @@
 #include <vector>
 
 #include "config/controller_configs.h"
+#include "config/validate_at.h"
 
 namespace quadtune::config {
 
 PdSo3Spec ReadPdSo3Spec(ConfigMap map, const Scenario& scenario) {
   PdSo3Spec spec;
   PdSo3Gains<double>& g = spec.gains;
-  g.k_R = map.Number("k_R", g.k_R, Range::Positive());
-  g.k_Omega = map.Number("k_Omega", g.k_Omega, Range::Positive());
+  // The ranges are PdSo3Spec::Validate's, placed at these keys.
+  std::vector<FieldKey> keys;
+  for (const char* key : {"k_R", "k_Omega", "kp_z", "kd_z", "torque_limit"})
+    keys.push_back({key, &map, key});
+  g.k_R = map.Number("k_R", g.k_R);
+  g.k_Omega = map.Number("k_Omega", g.k_Omega);
 
   // The rigid body has no thrust: the altitude gains would mean nothing there.
   const bool rigid = scenario.plant_model == PlantModel::kRigidBody;
@@ -27,8 +32,8 @@ PdSo3Spec ReadPdSo3Spec(ConfigMap map, const Scenario& scenario) {
     map.Ignore("kp_z");
     map.Ignore("kd_z");
   } else {
-    g.kp_z = map.Number("kp_z", g.kp_z, Range::Positive());
-    g.kd_z = map.Number("kd_z", g.kd_z, Range::Positive());
+    g.kp_z = map.Number("kp_z", g.kp_z);
+    g.kd_z = map.Number("kd_z", g.kd_z);
   }
 
   if (map.Has("torque_limit") && !rigid)
@@ -36,13 +41,13 @@ PdSo3Spec ReadPdSo3Spec(ConfigMap map, const Scenario& scenario) {
              "applies to plant.model = rigid_body only (the full plant has rotor limits)");
   if (map.Has("torque_limit")) {
     const double inf = std::numeric_limits<double>::infinity();
-    const std::vector<double> lim =
-        map.NumberOrNumbers("torque_limit", {inf, inf, inf}, 3, Range::Positive());
+    const std::vector<double> lim = map.NumberOrNumbers("torque_limit", {inf, inf, inf}, 3);
     spec.rigid_body.torque_limit = {lim[0], lim[1], lim[2]};
   } else {
     map.Ignore("torque_limit");
   }
   map.Finish();
+  ValidateAt(map, keys, [&spec] { spec.Validate(); });
   return spec;
 }
 

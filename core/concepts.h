@@ -175,4 +175,13 @@ concept DeclaresEulerAngleUse = requires {
 template <class C>
 concept ReadsEulerAngles = !DeclaresEulerAngleUse<C> || (C::kReadsEulerAngles == true);
 
+// x' of `plant` with its own disturbance evaluated at t: the form of
+// Plant::Derivative for a caller outside the closed loop (which evaluates the
+// disturbance once for the stages that share t).
+template <class P, typename T>
+void PlantDerivative(const P& plant, double t, const T* x, const Actuation<T>& actuation,
+                     const MassProperties& mass, T* xdot) {
+  plant.Derivative(t, x, actuation, mass, plant.disturbance().Evaluate(t), xdot);
+}
+
 }  // namespace quadtune

@@ -75,13 +75,8 @@ class DesignModelPlant {
   }
 
   // x' of (3.2) for the given actuation at time t, with the true mass and
-  // inertia `mass` of this step.
-  template <typename T>
-  void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
-                  T* xdot) const {
-    Derivative(t, x, actuation, mass, disturbance_.Evaluate(t), xdot);
-  }
-  // The same with disturbance().Evaluate(t) given (see QuadrotorPlant).
+  // inertia `mass` of this step and the disturbance's value at t given (see
+  // QuadrotorPlant::Derivative).
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   const std::array<double, 4>& disturbance_value, T* xdot) const {

@@ -32,6 +32,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/check.h"
 #include "core/controller.h"
 #include "core/linalg.h"
 #include "core/rotors.h"
@@ -52,15 +53,10 @@ struct PdSo3Gains {
   // Throws std::invalid_argument("Invalid PdSo3Gains::k_R = ...: must be > 0").
   void Validate() const {
     static_assert(std::is_same_v<T, double>, "Validate the double gains a batch is built from");
-    auto check = [](const char* name, double v) {
-      if (!(v > 0.0))
-        throw std::invalid_argument(std::string("Invalid PdSo3Gains::") + name + " = " +
-                                    std::to_string(v) + ": must be > 0");
-    };
-    check("k_R", k_R);
-    check("k_Omega", k_Omega);
-    check("kp_z", kp_z);
-    check("kd_z", kd_z);
+    CheckPositive("PdSo3Gains", "k_R", k_R);
+    CheckPositive("PdSo3Gains", "k_Omega", k_Omega);
+    CheckPositive("PdSo3Gains", "kp_z", kp_z);
+    CheckPositive("PdSo3Gains", "kd_z", kd_z);
   }
 };
 

@@ -77,14 +77,10 @@ class QuadrotorPlant {
 
   // x' for the given actuation at time t. `mass` holds the true mass and
   // inertia for this step (the simulator samples the schedule once a step so
-  // that a change never falls between the stages of one RK4 step).
-  template <typename T>
-  void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
-                  T* xdot) const {
-    Derivative(t, x, actuation, mass, disturbance_.Evaluate(t), xdot);
-  }
-  // The same with the disturbance's value at t, disturbance().Evaluate(t),
-  // given (the closed loop evaluates it once for the stages that share t).
+  // that a change never falls between the stages of one RK4 step), `d` the
+  // disturbance's value at t, disturbance().Evaluate(t) (the closed loop
+  // evaluates it once for the stages that share t; PlantDerivative in
+  // core/concepts.h evaluates it for other callers).
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   const std::array<double, 4>& d, T* xdot) const {

@@ -82,12 +82,8 @@ class RigidBodyPlant {
     return a;
   }
 
-  template <typename T>
-  void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
-                  T* xdot) const {
-    Derivative(t, x, actuation, mass, disturbance_.Evaluate(t), xdot);
-  }
-  // The same with disturbance().Evaluate(t) given (see QuadrotorPlant).
+  // x' for the given actuation, with the disturbance's value d at t given
+  // (see QuadrotorPlant::Derivative).
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   const std::array<double, 4>& d, T* xdot) const {

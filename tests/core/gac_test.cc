@@ -5,6 +5,7 @@
 
 #include <limits>
 
+#include "core/concepts.h"
 #include "core/gac_attitude_error.h"
 #include "core/rigid_body_plant.h"
 #include "tests/core/gac_testing.h"
@@ -225,7 +226,8 @@ TEST(RigidBodyPlant, AppliesTorqueDisturbancesOrInertiaTimesAccelerations) {
     const RigidBodyPlant plant(p, {}, d);
     double x[RigidBodyPlant::kStateSize] = {}, xdot[RigidBodyPlant::kStateSize] = {};
     plant.SetInitialState(InitialCondition{}, x);
-    plant.Derivative(0.0, x, plant.Actuate(Wrench<double>{}), plant.MassPropertiesAt(0.0), xdot);
+    PlantDerivative(plant, 0.0, x, plant.Actuate(Wrench<double>{}), plant.MassPropertiesAt(0.0),
+                    xdot);
     // At rest: Omega_x' = tau / Ixx, with tau = 0.2 N m or Ixx * 0.2 rad/s^2.
     const double expected = d.kind == DisturbanceKind::kForceTorque ? 0.2 / p.Ixx : 0.2;
     EXPECT_NEAR(xdot[RigidBodyPlant::kBodyRates], expected, 1e-12);

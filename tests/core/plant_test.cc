@@ -3,6 +3,7 @@
 #include <random>
 
 #include "core/baseline_controller.h"
+#include "core/concepts.h"
 #include "core/quadrotor_plant.h"
 #include "core/rigid_body_plant.h"
 #include "core/simulator.h"
@@ -131,7 +132,7 @@ TEST(QuadrotorPlant, GyroscopicTorqueMatchesModelMd) {
   Actuation<double> act;
   act.w2_applied = w2;
   act.applied = plant.rotors().Mix(w2);
-  plant.Derivative(0.0, x.data(), act, plant.MassPropertiesAt(0.0), xdot.data());
+  PlantDerivative(plant, 0.0, x.data(), act, plant.MassPropertiesAt(0.0), xdot.data());
   const double omega_r = 300.0 - 200.0 + 300.0 - 200.0;  // s = [+1 -1 +1 -1]
   const double q = -0.7, pr = 0.5;
   // Omega x J Omega vanishes here only if r = 0 and Ixx = Iyy: both hold.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/concepts.h"
 #include "core/design_model_plant.h"
 #include "core/quadrotor_plant.h"
 #include "core/roac_controller.h"
@@ -93,7 +94,7 @@ TEST(DesignModelPlant, SatisfiesTheRewrittenFormWithConstantHAndSkewC) {
     for (int k = 0; k < 4; ++k) x[2 * k] = eta[k], x[2 * k + 1] = eta_dot[k];
     const Wrench<double> u = {6.0 + trial * 0.01, 0.1, -0.05, 0.02};
     const Actuation<double> act = plant.Actuate(u);
-    plant.Derivative(0.0, x.data(), act, mp, xdot.data());
+    PlantDerivative(plant, 0.0, x.data(), act, mp, xdot.data());
     double omega_r = 0.0;
     for (int i = 0; i < 4; ++i) omega_r += p.spin[i] * std::sqrt(act.w2_applied[i]);
     const Vec4<double> a = {p.mass, p.Ixx, p.Iyy, p.Izz};
