@@ -7,6 +7,7 @@
 #include "core/rigid_body_plant.h"
 #include "core/simd.h"
 #include "core/simulator.h"
+#include "problems/closed_loop_runs.h"
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_controllers.h"
 
@@ -127,16 +128,13 @@ auto WithGacLoop(const Scenario& scenario, const GacSpec& spec, F&& f) {
 
 SimulationResult SimulateGac(const Scenario& scenario, const GacSpec& spec,
                              const SimulationOptions& options, StepObserver* observer) {
-  return WithGacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return Simulate(plant, controller, scenario.references, scenario.initial, options,
-                    scenario.measurement, observer);
-  });
+  return internal::SimulateClosedLoop(scenario, options, observer,
+                                      [&](auto&& f) { return WithGacLoop(scenario, spec, f); });
 }
 
 Eigen::MatrixXd LinearizeGac(const Scenario& scenario, const GacSpec& spec) {
-  return WithGacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return LinearizeClosedLoop(plant, controller, scenario.references, scenario.initial);
-  });
+  return internal::LinearizeScenarioLoop(scenario,
+                                         [&](auto&& f) { return WithGacLoop(scenario, spec, f); });
 }
 
 }  // namespace quadtune

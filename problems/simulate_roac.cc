@@ -8,6 +8,7 @@
 #include "core/simd.h"
 #include "core/simulator.h"
 #include "core/so3.h"
+#include "problems/closed_loop_runs.h"
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_controllers.h"
 
@@ -133,16 +134,13 @@ auto WithRoacLoop(const Scenario& scenario, const RoacSpec& spec, F&& f) {
 
 SimulationResult SimulateRoac(const Scenario& scenario, const RoacSpec& spec,
                               const SimulationOptions& options, StepObserver* observer) {
-  return WithRoacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return Simulate(plant, controller, scenario.references, scenario.initial, options,
-                    scenario.measurement, observer);
-  });
+  return internal::SimulateClosedLoop(scenario, options, observer,
+                                      [&](auto&& f) { return WithRoacLoop(scenario, spec, f); });
 }
 
 Eigen::MatrixXd LinearizeRoac(const Scenario& scenario, const RoacSpec& spec) {
-  return WithRoacLoop(scenario, spec, [&](const auto& plant, const auto& controller) {
-    return LinearizeClosedLoop(plant, controller, scenario.references, scenario.initial);
-  });
+  return internal::LinearizeScenarioLoop(scenario,
+                                         [&](auto&& f) { return WithRoacLoop(scenario, spec, f); });
 }
 
 }  // namespace quadtune

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -31,6 +32,31 @@ std::string Percent(double relative) {
 }
 
 double Relative(double j, double best) { return (j - best) / std::max(std::fabs(best), 1e-300); }
+
+// The fragility warnings: the J of the printed gains, and the worst J of each
+// perturbation level, where one exceeds the best by more than
+// kFragileRelative. `number` writes the values: in full in result.json and
+// gains.md, to kSummaryDigits on the terminal.
+std::vector<std::string> FragilityFlags(double best_J, double j_printed,
+                                        const std::vector<double>& levels,
+                                        const std::vector<double>& worst,
+                                        const std::function<std::string(double)>& number) {
+  std::vector<std::string> flags;
+  const double limit = best_J + kFragileRelative * std::fabs(best_J);
+  if (!(j_printed <= limit))
+    flags.push_back("J at the gains as printed (" + std::to_string(kPrintedDigits) +
+                    " significant digits) is " + number(j_printed) + ", " +
+                    Percent(Relative(j_printed, best_J)) +
+                    " % above the best: the optimum sits on a cliff; use the full-precision "
+                    "gains of result.json");
+  for (size_t l = 0; l < levels.size(); ++l) {
+    const double w = worst[l];
+    if (w <= limit) continue;
+    flags.push_back("the worst J with every gain moved by +-" + Percent(levels[l]) + " % is " +
+                    number(w) + ", " + Percent(Relative(w, best_J)) + " % above the best");
+  }
+  return flags;
+}
 
 }  // namespace
 
@@ -240,23 +266,9 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
          {"worst_gains", GainsJson(gains, xs[scored[0].worst_index[l]])}});
   }
   j["perturbations"] = per;
-  const double limit = best_J + kFragileRelative * std::fabs(best_J);
-  bool fragile = false;
-  if (!(j_printed <= limit)) {
-    fragile = true;
-    r.flags.push_back("J at the gains as printed (" + std::to_string(kPrintedDigits) +
-                      " significant digits) is " + FormatDouble(j_printed) + ", " +
-                      Percent(Relative(j_printed, best_J)) +
-                      " % above the best: the optimum sits on a cliff; use the full-precision "
-                      "gains of result.json");
-  }
-  for (size_t l = 0; l < levels.size(); ++l) {
-    const double w = scored[0].worst_at[l];
-    if (w <= limit) continue;
-    fragile = true;
-    r.flags.push_back("the worst J with every gain moved by +-" + Percent(levels[l]) + " % is " +
-                      FormatDouble(w) + ", " + Percent(Relative(w, best_J)) + " % above the best");
-  }
+  r.flags = FragilityFlags(best_J, j_printed, levels, scored[0].worst_at,
+                           [](double v) { return FormatDouble(v); });
+  const bool fragile = !r.flags.empty();
   j["fragile"] = fragile;
   j["fragile_above_relative"] = kFragileRelative;
   j["candidates"] = candidates.size();
@@ -340,7 +352,23 @@ std::vector<std::string> ReportLines(const nlohmann::ordered_json& j, bool markd
   lines.push_back(printed.str());
   lines.push_back(worst.str());
   lines.push_back(robust.str());
-  for (const auto& f : r["flags"]) lines.push_back("warning: " + f.get<std::string>());
+  // gains.md repeats result.json's flags; the terminal writes them anew from
+  // the same figures, to its 6 digits.
+  if (markdown) {
+    for (const auto& f : r["flags"]) lines.push_back("warning: " + f.get<std::string>());
+  } else if (j.contains("best") && j["best"]["J"].is_number()) {
+    auto value = [](const nlohmann::ordered_json& v) {
+      return v.is_number() ? v.get<double>() : std::nan("");
+    };
+    std::vector<double> levels, worst;
+    for (const auto& p : r["perturbations"]) {
+      levels.push_back(p["relative"].get<double>());
+      worst.push_back(value(p["worst_J"]));
+    }
+    for (const std::string& f :
+         FragilityFlags(j["best"]["J"].get<double>(), value(r["J_printed"]), levels, worst, text))
+      lines.push_back("warning: " + f);
+  }
   return lines;
 }
 

@@ -157,6 +157,11 @@ TEST(ConfigFile, AFolderIsNotReadAsAnEmptyConfig) {
                        "^'" + RegexEscape(folder.string()) + "' is a folder, not a config file$");
 }
 
+// `text`, read as inline.yaml, is refused with a message matching `pattern`.
+void ExpectInlineRefusal(const std::string& text, const std::string& pattern) {
+  EXPECT_THROW_MESSAGE(config::ParseRunConfig(text, "inline.yaml", {}, {}), pattern);
+}
+
 // Validation written once (issue 16): a range is Validate's rule, and the
 // config places it at the key that set the field. The truth here is
 // RoacOptions::Validate itself: the config's message must carry its rule word
@@ -178,9 +183,8 @@ TEST(ValidateRule, IsReportedAtTheKeyThatSetTheField) {
       "  type: roac\n"
       "  roac:\n"
       "    min_tilt_cosine: 1.50\n";
-  EXPECT_THROW_MESSAGE(config::ParseRunConfig(text, "inline.yaml", {}, {}),
-                       "^inline\\.yaml:4:22: controller\\.roac\\.min_tilt_cosine = 1\\.50: " +
-                           RegexEscape(rule) + "$");
+  ExpectInlineRefusal(text, "^inline\\.yaml:4:22: controller\\.roac\\.min_tilt_cosine = 1\\.50: " +
+                                RegexEscape(rule) + "$");
 }
 
 TEST(ValidateRule, AListItemIsReportedAtTheItem) {
@@ -192,9 +196,8 @@ TEST(ValidateRule, AListItemIsReportedAtTheItem) {
       "  type: roac\n"
       "  roac:\n"
       "    projection: {d_max: [3, 0.5, -2, 0.1]}\n";
-  EXPECT_THROW_MESSAGE(
-      config::ParseRunConfig(text, "inline.yaml", {}, {}),
-      R"(^inline\.yaml:4:34: controller\.roac\.projection\.d_max\[2\] = -2: must be > 0$)");
+  ExpectInlineRefusal(
+      text, R"(^inline\.yaml:4:34: controller\.roac\.projection\.d_max\[2\] = -2: must be > 0$)");
 }
 
 TEST(ValidateRule, TheRuleIsValidatesOwnWording) {
@@ -207,8 +210,8 @@ TEST(ValidateRule, TheRuleIsValidatesOwnWording) {
       "  type: gac\n"
       "  gac:\n"
       "    torque_limit: [1, 0, 1]\n";
-  EXPECT_THROW_MESSAGE(
-      config::ParseRunConfig(text, "inline.yaml", {}, {}),
+  ExpectInlineRefusal(
+      text,
       R"(^inline\.yaml:6:23: controller\.gac\.torque_limit\[1\] = 0: must be > 0 \(infinity: unlimited\)$)");
 }
 
@@ -218,9 +221,8 @@ TEST(ValidateRule, ABoundThatIsAnotherFieldIsNamedByItsKey) {
       "vehicle:\n"
       "  w_min: 350\n"
       "  w_max: 300\n";
-  EXPECT_THROW_MESSAGE(
-      config::ParseRunConfig(text, "inline.yaml", {}, {}),
-      R"(^inline\.yaml:3:10: vehicle\.w_max = 300: must be > vehicle\.w_min \(350\)$)");
+  ExpectInlineRefusal(
+      text, R"(^inline\.yaml:3:10: vehicle\.w_max = 300: must be > vehicle\.w_min \(350\)$)");
 }
 
 // ---------------------------------------------------------------------------

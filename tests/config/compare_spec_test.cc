@@ -23,9 +23,7 @@ const std::string kConfigs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
 
 // A compare file `name` in `dir` whose compare: section is `body`.
 std::string WriteCompare(const fs::path& dir, const std::string& name, const std::string& body) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << "compare:\n" << body;
-  return (dir / name).string();
+  return quadtune::testing::WriteSection(dir, name, "compare", body);
 }
 
 TEST(CompareSpec, OptimizersWithTheirDefaults) {

@@ -19,11 +19,9 @@ using quadtune::testing::FreshDir;
 
 const std::string kTune = std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml";
 
-// A sweep file `name` in `dir` whose sweep: section is `body` (indented by two).
+// A sweep file `name` in `dir` whose sweep: section is `body`.
 std::string WriteSweep(const fs::path& dir, const std::string& name, const std::string& body) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << "sweep:\n" << body;
-  return (dir / name).string();
+  return quadtune::testing::WriteSection(dir, name, "sweep", body);
 }
 
 TEST(SweepSpec, ReadsBaseSetAndAxesInOrder) {

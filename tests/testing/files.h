@@ -26,4 +26,13 @@ inline std::filesystem::path FreshDir(const std::string& name) {
   return d;
 }
 
+// Writes dir/name holding one top-level section `section:` followed by
+// `body` (its lines indented by the caller), creating dir; returns the path.
+inline std::string WriteSection(const std::filesystem::path& dir, const std::string& name,
+                                const std::string& section, const std::string& body) {
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name) << section << ":\n" << body;
+  return (dir / name).string();
+}
+
 }  // namespace quadtune::testing
