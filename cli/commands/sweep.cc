@@ -172,7 +172,7 @@ SweepTables MakeSweepTables(const config::SweepSpec& s,
 
 int RunSweep(const SweepArgs& args) {
   // Under mpirun, rank 0 owns DIR (it alone reads and writes there) and hands
-  // out the unfinished points; the other ranks run them (mpi_work_queue.h).
+  // out the unfinished points; the other ranks run them (cli/mpi/work_queue.h).
   const MpiContext& mpi = MpiContext::World();
   fs::path dir;
   // What every rank loads: the same path string (so that results name the

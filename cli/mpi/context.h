@@ -1,5 +1,5 @@
 // The ranks of a run started by mpirun (or srun), behind a small interface so
-// that MPI's own types stay in mpi_context.cc. Everything above it (the sweep
+// that MPI's own types stay in cli/mpi/context.cc. Everything above it (the sweep
 // work queue, batches spread over ranks) is written once against this
 // interface; built without MPI (QUADTUNE_WITH_MPI off) or started without a
 // launcher, the world is a single rank and that same code runs in-process.

@@ -167,7 +167,7 @@ TEST_P(ShippedTuningConfig, AnInterruptedTuneResumedEndsIdenticalToAnUninterrupt
   ASSERT_EQ(RunTune(ShortTune(config, whole)), 0);
 
   // Interrupted after its third generation: the progress callback answers
-  // "stop", as it does on SIGINT (tune_command.cc), and the last checkpoint
+  // "stop", as it does on SIGINT (cli/commands/tune.cc), and the last checkpoint
   // stays in the folder beside config.resolved.yaml.
   TuneArgs interrupted = ShortTune(config, part);
   interrupted.stop = [](const optim::Progress& p) { return p.iteration >= 3; };
