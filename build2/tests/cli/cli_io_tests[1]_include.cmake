@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/cli/cli_io_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/cli/cli_io_tests[1]_tests.cmake")
-else()
-  add_test(cli_io_tests_NOT_BUILT cli_io_tests_NOT_BUILT)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/config/config_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/config/config_tests[1]_tests.cmake")
-else()
-  add_test(config_tests_NOT_BUILT config_tests_NOT_BUILT)
-endif()

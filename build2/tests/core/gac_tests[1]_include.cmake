@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/core/gac_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/core/gac_tests[1]_tests.cmake")
-else()
-  add_test(gac_tests_NOT_BUILT gac_tests_NOT_BUILT)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/core/lanes_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/core/lanes_tests[1]_tests.cmake")
-else()
-  add_test(lanes_tests_NOT_BUILT lanes_tests_NOT_BUILT)
-endif()

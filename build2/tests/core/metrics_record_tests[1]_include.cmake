@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/core/metrics_record_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/core/metrics_record_tests[1]_tests.cmake")
-else()
-  add_test(metrics_record_tests_NOT_BUILT metrics_record_tests_NOT_BUILT)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/core/pd_so3_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/core/pd_so3_tests[1]_tests.cmake")
-else()
-  add_test(pd_so3_tests_NOT_BUILT pd_so3_tests_NOT_BUILT)
-endif()

@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/core/roac_scenarios_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/core/roac_scenarios_tests[1]_tests.cmake")
-else()
-  add_test(roac_scenarios_tests_NOT_BUILT roac_scenarios_tests_NOT_BUILT)
-endif()

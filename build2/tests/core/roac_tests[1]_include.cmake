@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/core/roac_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/core/roac_tests[1]_tests.cmake")
-else()
-  add_test(roac_tests_NOT_BUILT roac_tests_NOT_BUILT)
-endif()

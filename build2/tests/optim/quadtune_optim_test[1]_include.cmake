@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/optim/quadtune_optim_test[1]_tests.cmake")
-  include("/work/main/build2/tests/optim/quadtune_optim_test[1]_tests.cmake")
-else()
-  add_test(quadtune_optim_test_NOT_BUILT quadtune_optim_test_NOT_BUILT)
-endif()

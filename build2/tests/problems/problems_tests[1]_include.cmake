@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build2/tests/problems/problems_tests[1]_tests.cmake")
-  include("/work/main/build2/tests/problems/problems_tests[1]_tests.cmake")
-else()
-  add_test(problems_tests_NOT_BUILT problems_tests_NOT_BUILT)
-endif()
