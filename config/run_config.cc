@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "config/controller_configs.h"
 #include "config/cost_config.h"
@@ -209,23 +210,27 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
 
 VehicleParams ReadVehicle(ConfigMap m, const VehicleParams& d) {
   // The ranges are VehicleParams::Validate's, placed at the keys.
+  // Each key once: read in this order, and the table ValidateAt places
+  // VehicleParams::Validate's rule with.
+  static constexpr std::pair<const char*, double VehicleParams::*> kFields[] = {
+      {"g", &VehicleParams::g},
+      {"mass", &VehicleParams::mass},
+      {"Ixx", &VehicleParams::Ixx},
+      {"Iyy", &VehicleParams::Iyy},
+      {"Izz", &VehicleParams::Izz},
+      {"Jr", &VehicleParams::Jr},
+      {"arm_length", &VehicleParams::arm_length},
+      {"thrust_coeff", &VehicleParams::thrust_coeff},
+      {"drag_coeff", &VehicleParams::drag_coeff},
+      {"w_min", &VehicleParams::w_min},
+      {"w_max", &VehicleParams::w_max},
+      {"motor_time_constant", &VehicleParams::motor_time_constant}};
   VehicleParams p;
   std::vector<FieldKey> keys;
-  for (const char* key : {"g", "mass", "Ixx", "Iyy", "Izz", "Jr", "arm_length", "thrust_coeff",
-                          "drag_coeff", "w_min", "w_max", "motor_time_constant"})
+  for (const auto& [key, field] : kFields) {
     keys.push_back({key, &m, key});
-  p.g = m.Number("g", d.g);
-  p.mass = m.Number("mass", d.mass);
-  p.Ixx = m.Number("Ixx", d.Ixx);
-  p.Iyy = m.Number("Iyy", d.Iyy);
-  p.Izz = m.Number("Izz", d.Izz);
-  p.Jr = m.Number("Jr", d.Jr);
-  p.arm_length = m.Number("arm_length", d.arm_length);
-  p.thrust_coeff = m.Number("thrust_coeff", d.thrust_coeff);
-  p.drag_coeff = m.Number("drag_coeff", d.drag_coeff);
-  p.w_min = m.Number("w_min", d.w_min);
-  p.w_max = m.Number("w_max", d.w_max);
-  p.motor_time_constant = m.Number("motor_time_constant", d.motor_time_constant);
+    p.*field = m.Number(key, d.*field);
+  }
   ValidateAt(m, keys, [&p] { p.Validate(); });
   m.Finish();
   return p;
