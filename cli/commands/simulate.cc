@@ -44,57 +44,70 @@ nlohmann::ordered_json ScenarioSetMetrics(const config::RunConfig& rc) {
   return j;
 }
 
-int SimulateAndWrite(const config::RunConfig& rc, const std::string& out, bool force) {
+}  // namespace
+
+SimulationReport RunSimulation(const config::RunConfig& rc) {
+  SimulationReport report;
   // Metrics are sampled at every step, whatever simulation.record_every is.
-  // --out is checked before the work and made after it, so that neither an
-  // unusable folder nor a refusal found while simulating costs a run or
-  // leaves a folder behind.
-  CheckOutputDir(ResolveOutputDir(out, "simulate"), force);
   StepStatistics stats = MetricsStatistics(rc);
-  const SimulationResult result =
-      SimulateScenario(rc.scenario, rc.controller, rc.scenario.simulation, &stats);
-  nlohmann::ordered_json metrics;
+  report.result = SimulateScenario(rc.scenario, rc.controller, rc.scenario.simulation, &stats);
+  const SimulationResult& result = report.result;
+  nlohmann::ordered_json& metrics = report.metrics;
   metrics["config"] = rc.source;
   metrics["scenario"] = rc.scenario.name;
   metrics["controller"] = ControllerTypeName(rc.controller);
   metrics["integrator"] = ToString(rc.scenario.simulation.integrator);
   metrics["quadtune_version"] = kVersion;
   metrics.update(SimulationMetrics(result));
-  const CostBreakdown cost = EvaluateCost(result, rc.cost);
-  metrics.update(CostMetrics(cost));
+  report.cost = EvaluateCost(result, rc.cost);
+  metrics.update(CostMetrics(report.cost));
   if (rc.sampling.samples > 0) metrics["scenario_set"] = ScenarioSetMetrics(rc);
   if (const auto* roac = std::get_if<RoacSpec>(&rc.controller))
     metrics.update(RoacMetrics(rc, *roac, result, stats));
   if (const auto* gac = std::get_if<GacSpec>(&rc.controller))
     metrics.update(GacMetrics(rc, *gac, result, stats));
-  const std::filesystem::path dir = PrepareOutputDir(out, force, "simulate");
-  WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
-  WriteFileAtomic(dir / "metrics.json", metrics.dump(2) + "\n");
-  WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
-
-  std::cout << "simulated '" << rc.scenario.name << "' with " << ControllerTypeName(rc.controller)
-            << ": " << result.steps << " steps to t = " << result.final_time << " s in "
-            << result.wall_time_s * 1e3 << " ms"
-            << (result.diverged ? " (DIVERGED: " + result.divergence_reason + ")" : "") << "\n";
-  std::cout << "  J = " << Significant(cost.J) << " (" << ToString(cost.kind) << " cost: SIVCL "
-            << Significant(cost.SIVCL) << ", SST " << Significant(cost.SST) << ", SLRS "
-            << Significant(cost.SLRS) << ")\n";
-  for (size_t k = 0; k < result.output_names.size(); ++k) {
-    const auto& t = result.responses[k];
-    std::cout << "  " << result.output_names[k] << ": settling "
-              << (t.settling().settled() ? Significant(t.settling().settling_time()) + " s"
-                                         : "never")
-              << ", overshoot " << Significant(t.overshoot_percent()) << " %\n";
-  }
-  std::cout << "results in " << dir.string() << "/\n";
-  return 0;
+  report.scenario_name = rc.scenario.name;
+  report.controller = ControllerTypeName(rc.controller);
+  report.resolved_yaml = config::EmitYaml(rc.resolved);
+  return report;
 }
 
-}  // namespace
+void WriteSimulationFiles(const std::filesystem::path& dir, const SimulationReport& report) {
+  WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(report.result.trajectory));
+  WriteFileAtomic(dir / "metrics.json", report.metrics.dump(2) + "\n");
+  WriteFileAtomic(dir / "config.resolved.yaml", report.resolved_yaml);
+}
+
+void PrintSimulationSummary(const SimulationReport& report, std::ostream& os) {
+  const SimulationResult& result = report.result;
+  const CostBreakdown& cost = report.cost;
+  os << "simulated '" << report.scenario_name << "' with " << report.controller << ": "
+     << result.steps << " steps to t = " << result.final_time << " s in "
+     << result.wall_time_s * 1e3 << " ms"
+     << (result.diverged ? " (DIVERGED: " + result.divergence_reason + ")" : "") << "\n";
+  os << "  J = " << Significant(cost.J) << " (" << ToString(cost.kind) << " cost: SIVCL "
+     << Significant(cost.SIVCL) << ", SST " << Significant(cost.SST) << ", SLRS "
+     << Significant(cost.SLRS) << ")\n";
+  for (size_t k = 0; k < result.output_names.size(); ++k) {
+    const auto& t = result.responses[k];
+    os << "  " << result.output_names[k] << ": settling "
+       << (t.settling().settled() ? Significant(t.settling().settling_time()) + " s" : "never")
+       << ", overshoot " << Significant(t.overshoot_percent()) << " %\n";
+  }
+}
 
 int RunSimulate(const SimulateArgs& args) {
   const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
-  return SimulateAndWrite(rc, args.out, args.force);
+  // --out is checked before the work and made after it, so that neither an
+  // unusable folder nor a refusal found while simulating costs a run or
+  // leaves a folder behind.
+  CheckOutputDir(ResolveOutputDir(args.out, "simulate"), args.force);
+  const SimulationReport report = RunSimulation(rc);
+  const std::filesystem::path dir = PrepareOutputDir(args.out, args.force, "simulate");
+  WriteSimulationFiles(dir, report);
+  PrintSimulationSummary(report, std::cout);
+  std::cout << "results in " << dir.string() << "/\n";
+  return 0;
 }
 
 }  // namespace quadtune::cli
