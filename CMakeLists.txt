@@ -54,6 +54,34 @@ if(QUADTUNE_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "QUADTUNE_WITH_MPI is ON but no MPI (C++) was found: install libopenmpi-dev or turn it OFF")
 endif()
 
+# The Python module (python/, docs/python.md), for Debian's own interpreter
+# unless Python_EXECUTABLE names another: on when pybind11 and that
+# interpreter's headers are found.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+if(pybind11_FOUND AND Python_FOUND AND NOT QUADTUNE_SANITIZE)
+  set(quadtune_python_default ON)
+else()
+  set(quadtune_python_default OFF)
+endif()
+option(QUADTUNE_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev)" ${quadtune_python_default})
+if(QUADTUNE_BUILD_PYTHON)
+  if(NOT pybind11_FOUND OR NOT Python_FOUND)
+    message(FATAL_ERROR "QUADTUNE_BUILD_PYTHON is ON but pybind11 or the Python headers were not found: install pybind11-dev and python3-dev, or turn it OFF")
+  endif()
+  # The libraries are static and end up inside the module, a shared object.
+  # -fno-semantic-interposition keeps GCC inlining across functions as it
+  # does without -fPIC (nothing here is meant to be interposed).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(problems)
@@ -66,4 +94,9 @@ if(QUADTUNE_BUILD_TESTS)
   include(GoogleTest)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After tests/, so that enable_testing() is in force for its pytest ctest.
+if(QUADTUNE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -134,9 +134,11 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   const Eigen::VectorXd x0 = problem.InitialPoint();
   options.initial_points = {search.transform().ToSearch(x0)};
   Progress progress(args.quiet, options.max_evaluations, "tune");
+  bool interrupted = false;  // by args.interrupt
   options.callback = [&](const optim::Progress& p) {
     progress.Update(p.evaluations, p.best_cost);
-    return InterruptRequested() || (args.stop && args.stop(p));
+    if (args.interrupt && args.interrupt()) interrupted = true;
+    return InterruptRequested() || interrupted || (args.stop && args.stop(p));
   };
   if (args.checkpoint_every > 0 && !checkpoint_path.empty()) {
     options.pso.checkpoint_every = args.checkpoint_every;
@@ -157,7 +159,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   progress.Finish();
   out.best_natural = search.transform().ToNatural(out.result.best_x);
   out.initial_natural = x0;
-  out.interrupted = InterruptRequested();
+  out.interrupted = InterruptRequested() || interrupted;
   out.scenario_name = rc.scenario.name;
   out.cost_kind = rc.cost.kind;
   out.threads = options.threads;

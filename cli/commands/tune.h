@@ -42,6 +42,10 @@ struct TuneArgs {
   std::string resume;
   // Not a flag: lets tests (and sweeps) stop a run early; true stops it.
   std::function<bool(const optim::Progress&)> stop;
+  // Not a flag: a source of interrupts besides the process's signals (the
+  // Python module polls Python's own SIGINT handling with it). True stops
+  // the run as a signal would: status "interrupted", no robustness check.
+  std::function<bool()> interrupt;
 };
 int RunTune(const TuneArgs& args);
 

@@ -1,0 +1,547 @@
+// quadtune._quadtune: the compiled half of the Python module. The public
+// API, its docstrings and its plain-Python conveniences (pandas, the error
+// fields) are in python/quadtune/__init__.py; this file exposes the engine
+// with the fewest conversions that keep it exact:
+//  - configs are the CLI's own RunConfig, loaded by the same reader;
+//  - simulate, tune and evaluate return the reports the commands write, so
+//    the files and the Python values cannot drift apart;
+//  - CostFunction evaluates the same TuningProblem tune minimises, batched
+//    on the SIMD lanes and the thread pool with the GIL released.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/commands/evaluate.h"
+#include "cli/commands/simulate.h"
+#include "cli/commands/tune.h"
+#include "cli/io/tune_report.h"
+#include "cli/version.h"
+#include "config/run_config.h"
+#include "config/tuning_config.h"
+#include "core/simd.h"
+#include "optim/minimize.h"
+#include "optim/problem.h"
+#include "problems/cost_evaluator.h"
+#include "problems/gains.h"
+#include "problems/tuning_problem.h"
+
+namespace py = pybind11;
+
+namespace quadtune::python {
+namespace {
+
+// A loaded config and how to load it again: tune and CostFunction re-read
+// the file with their own overrides (as `quadtune tune --seed` does), and
+// gains set by with_gains are applied on top.
+struct Config {
+  std::string path;
+  std::vector<std::string> overrides;
+  std::vector<std::pair<std::string, double>> gains;  // with_gains, in call order
+  config::RunConfig rc;
+
+  static Config Load(std::string path, std::vector<std::string> overrides) {
+    Config c;
+    c.path = std::move(path);
+    c.overrides = std::move(overrides);
+    c.rc = config::LoadRunConfig(c.path, c.overrides);
+    return c;
+  }
+
+  // rc read again with `extra` overrides after the config's own.
+  config::RunConfig Reload(const std::vector<std::string>& extra) const {
+    std::vector<std::string> all = overrides;
+    all.insert(all.end(), extra.begin(), extra.end());
+    config::RunConfig out = config::LoadRunConfig(path, all);
+    ApplyGains(&out.controller);
+    return out;
+  }
+
+  void ApplyGains(ControllerSpec* spec) const {
+    for (const auto& [name, value] : gains) SetGain(spec, name, value);
+  }
+};
+
+std::string OverrideText(const std::string& key, py::handle value) {
+  std::string text;
+  if (py::isinstance<py::bool_>(value)) {
+    text = value.cast<bool>() ? "true" : "false";
+  } else if (py::isinstance<py::int_>(value)) {
+    text = py::str(value).cast<std::string>();
+  } else if (py::isinstance<py::float_>(value)) {
+    text = py::repr(value).cast<std::string>();  // shortest round-trip form
+  } else if (py::isinstance<py::str>(value)) {
+    text = value.cast<std::string>();
+  } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    text = "[";
+    bool first = true;
+    for (py::handle item : value) {
+      text += (first ? "" : ", ") + OverrideText(key, item).substr(key.size() + 1);
+      first = false;
+    }
+    text += "]";
+  } else {
+    throw config::ConfigError(
+        "overrides['" + key + "']: expected a number, bool, string or list, got " +
+        py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>());
+  }
+  return key + "=" + text;
+}
+
+std::vector<std::string> OverrideList(const std::optional<py::dict>& overrides) {
+  std::vector<std::string> out;
+  if (!overrides) return out;
+  for (auto item : *overrides)
+    out.push_back(OverrideText(py::str(item.first).cast<std::string>(), item.second));
+  return out;
+}
+
+// A JSON value as Python objects, through Python's own json module (the
+// same text the CLI writes, so the same keys, order and numbers).
+py::object JsonToPython(const nlohmann::ordered_json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+py::array_t<double> Vector(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+py::dict Simulate(const Config& c) {
+  cli::SimulationReport report;
+  {
+    py::gil_scoped_release release;
+    report = cli::RunSimulation(c.rc);
+  }
+  const Trajectory& t = report.result.trajectory;
+  const auto rows = static_cast<py::ssize_t>(t.rows.size());
+  const auto cols = static_cast<py::ssize_t>(t.columns.size());
+  py::array_t<double> data({rows, cols});
+  auto m = data.mutable_unchecked<2>();
+  for (py::ssize_t r = 0; r < rows; ++r)
+    for (py::ssize_t k = 0; k < cols; ++k) m(r, k) = t.rows[r][k];
+  py::dict out;
+  out["columns"] = t.columns;
+  out["data"] = data;
+  out["metrics"] = JsonToPython(report.metrics);
+  out["resolved_yaml"] = report.resolved_yaml;
+  return out;
+}
+
+// Ctrl-C while the engine runs without the GIL: Python's SIGINT handler only
+// sets a flag, which PyErr_CheckSignals reads on the main thread. The
+// optimiser's progress callback runs on the thread that called tune, so it
+// takes the GIL, asks, and keeps the exception to raise once the run has
+// stopped and written its report.
+class SignalPoll {
+ public:
+  bool operator()() {
+    py::gil_scoped_acquire acquire;
+    if (pending_) return true;
+    if (PyErr_CheckSignals() == 0) return false;
+    PyErr_Fetch(&type_, &value_, &traceback_);
+    pending_ = true;
+    return true;
+  }
+  // With the GIL held: raises what the poll caught, if anything.
+  void RaiseIfPending() {
+    if (!pending_) return;
+    pending_ = false;
+    PyErr_Restore(type_, value_, traceback_);
+    throw py::error_already_set();
+  }
+
+ private:
+  bool pending_ = false;
+  PyObject *type_ = nullptr, *value_ = nullptr, *traceback_ = nullptr;
+};
+
+py::dict Tune(const Config& c, const std::string& optimizer, std::optional<uint64_t> seed,
+              std::optional<long> max_evaluations, std::optional<int> threads,
+              std::optional<int> lanes, bool progress) {
+  std::vector<std::string> extra;
+  if (!optimizer.empty()) extra.push_back("tuning.optimizer=" + optimizer);
+  if (seed) extra.push_back("tuning.seed=" + std::to_string(*seed));
+  if (threads) extra.push_back("tuning.threads=" + std::to_string(*threads));
+  if (max_evaluations)
+    extra.push_back("tuning.max_evaluations=" + std::to_string(*max_evaluations));
+  const config::RunConfig rc = c.Reload(extra);
+  cli::TuneArgs args;
+  args.config = c.path;
+  args.lanes = lanes;
+  args.quiet = !progress;
+  auto poll = std::make_shared<SignalPoll>();
+  args.interrupt = [poll] { return (*poll)(); };
+  cli::TuneReport report;
+  {
+    py::gil_scoped_release release;
+    report = cli::RunTuning(rc, args);
+  }
+  poll->RaiseIfPending();
+  py::dict out;
+  out["result"] = JsonToPython(cli::TuneResultJson(report));
+  std::vector<double> evaluations, best, iteration;
+  for (const optim::HistoryEntry& h : report.result.history) {
+    evaluations.push_back(static_cast<double>(h.evaluations));
+    iteration.push_back(static_cast<double>(h.iteration));
+    best.push_back(h.best_cost);
+  }
+  py::dict history;
+  history["evaluations"] = Vector(evaluations).attr("astype")("int64");
+  history["iteration"] = Vector(iteration).attr("astype")("int64");
+  history["best_J"] = Vector(best);
+  out["history"] = history;
+  return out;
+}
+
+py::object Evaluate(const Config& c, const std::optional<std::string>& gains_file, int samples,
+                    std::optional<uint64_t> seed, double cvar_level, std::optional<int> threads) {
+  config::RunConfig rc = c.rc;
+  cli::EvaluateArgs args;
+  args.config = c.path;
+  args.samples = samples;
+  args.seed = seed;
+  args.cvar_level = cvar_level;
+  args.threads = threads;
+  if (gains_file) cli::ApplyGainsFile(*gains_file, &rc.controller, "gains");
+  cli::EvaluateOutcome outcome;
+  {
+    py::gil_scoped_release release;
+    outcome = cli::EvaluateGains(rc, args);
+  }
+  return JsonToPython(outcome.json);
+}
+
+int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+// The cost tune minimises, as a batched function of the tuned gains in their
+// natural units (the columns of gains.csv), evaluated exactly as tune
+// evaluates them: the same evaluator, cost kind, scenario set and problem.
+class CostFunction {
+ public:
+  CostFunction(const Config& c, const std::string& optimizer, std::optional<int> threads,
+               std::optional<int> lanes)
+      : rc_(c.Reload(optimizer.empty()
+                         ? std::vector<std::string>{}
+                         : std::vector<std::string>{"tuning.optimizer=" + optimizer})) {
+    if (!rc_.tuning.present || rc_.tuning.gains.empty())
+      throw config::ConfigError(rc_.source + ": no tuning: section with gains to tune");
+    rc_.cost.kind = config::ResolveCostKind(rc_.tuning.cost_kind, rc_.tuning.optimizer.optimizer);
+    evaluator_ = std::make_unique<CostEvaluator>(
+        CostEvaluator::FromSampling(rc_.scenario, rc_.sampling, rc_.cost, rc_.aggregation));
+    if (lanes) {
+      if (!IsSupportedLaneWidth(*lanes))
+        throw py::value_error("lanes=" + std::to_string(*lanes) +
+                              ": not a width this build supports");
+      evaluator_->set_lanes(*lanes);
+    }
+    problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains);
+    int n = threads.value_or(rc_.tuning.optimizer.threads);
+    if (n <= 0) n = DefaultThreads();
+    pool_ = std::make_unique<optim::ThreadPool>(n);
+  }
+
+  // Evaluates the rows of `gains` (n x d). Fills J and, when asked, the
+  // terms, constraints and status.
+  py::dict Evaluate(py::array_t<double, py::array::c_style | py::array::forcecast> gains,
+                    bool details) {
+    const int d = problem_->Dimension();
+    if (gains.ndim() == 1 && gains.shape(0) == d)
+      gains = gains.reshape({py::ssize_t{1}, py::ssize_t{d}});
+    if (gains.ndim() != 2 || gains.shape(1) != d)
+      throw py::value_error("gains: expected an array of shape (n, " + std::to_string(d) +
+                            ") in the order " + Join(problem_->ParameterNames()) + ", got shape " +
+                            ShapeText(gains));
+    const py::ssize_t n = gains.shape(0);
+    auto g = gains.unchecked<2>();
+    std::vector<Eigen::VectorXd> xs(static_cast<size_t>(n), Eigen::VectorXd(d));
+    for (py::ssize_t i = 0; i < n; ++i)
+      for (int k = 0; k < d; ++k) xs[i][k] = g(i, k);
+    std::vector<optim::Evaluation> out(xs.size());
+    {
+      py::gil_scoped_release release;
+      const auto start = std::chrono::steady_clock::now();
+      optim::EvaluateOptions options;
+      options.pool = pool_.get();
+      problem_->EvaluateBatch(xs, out, options);
+      last_seconds_ =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    py::array_t<double> J(n);
+    auto j = J.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) j(i) = out[i].cost;
+    py::dict result;
+    result["J"] = J;
+    if (!details) return result;
+    const std::vector<std::string> terms = problem_->ComponentNames();
+    for (size_t t = 0; t < terms.size(); ++t) {
+      py::array_t<double> a(n);
+      auto m = a.mutable_unchecked<1>();
+      for (py::ssize_t i = 0; i < n; ++i)
+        m(i) = t < out[i].components.size() ? out[i].components[t] : std::nan("");
+      result[py::str(terms[t])] = a;
+    }
+    const int nc = problem_->NumConstraints();
+    py::array_t<double> c({n, static_cast<py::ssize_t>(nc)});
+    auto cm = c.mutable_unchecked<2>();
+    for (py::ssize_t i = 0; i < n; ++i)
+      for (int k = 0; k < nc; ++k) cm(i, k) = out[i].constraints[k];
+    result["constraints"] = c;
+    py::list status;
+    for (const optim::Evaluation& e : out) status.append(optim::ToString(e.status));
+    result["status"] = status;
+    return result;
+  }
+
+  std::vector<std::string> names() const { return problem_->ParameterNames(); }
+  std::vector<std::string> constraint_names() const { return problem_->ConstraintNames(); }
+  py::array_t<double> lower() const { return ToArray(problem_->LowerBounds()); }
+  py::array_t<double> upper() const { return ToArray(problem_->UpperBounds()); }
+  py::array_t<double> initial() const { return ToArray(problem_->InitialPoint()); }
+  std::vector<bool> log_scale() const {
+    std::vector<bool> out;
+    for (const TunedGain& g : problem_->gains()) out.push_back(g.log_scale);
+    return out;
+  }
+  int lanes() const { return evaluator_->lanes(); }
+  int threads() const { return pool_->NumThreads(); }
+  double last_call_seconds() const { return last_seconds_; }
+
+ private:
+  static py::array_t<double> ToArray(const Eigen::VectorXd& v) {
+    return Vector(std::vector<double>(v.data(), v.data() + v.size()));
+  }
+  static std::string Join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  }
+  static std::string ShapeText(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  }
+
+  config::RunConfig rc_;
+  std::unique_ptr<CostEvaluator> evaluator_;
+  std::unique_ptr<TuningProblem> problem_;
+  std::unique_ptr<optim::ThreadPool> pool_;
+  double last_seconds_ = 0.0;
+};
+
+// A Python objective as an optim::Problem. `batched`: fun takes the (n, d)
+// batch and returns n costs; otherwise one (d,) point and a float. Python
+// runs one call at a time, so the batch is evaluated on the caller with the
+// GIL held, whatever the optimiser's thread count.
+class PythonProblem : public optim::Problem {
+ public:
+  PythonProblem(py::function fun, Eigen::VectorXd lower, Eigen::VectorXd upper, bool batched,
+                std::vector<std::string> names)
+      : fun_(std::move(fun)),
+        lower_(std::move(lower)),
+        upper_(std::move(upper)),
+        batched_(batched),
+        names_(std::move(names)) {}
+
+  int Dimension() const override { return static_cast<int>(lower_.size()); }
+  Eigen::VectorXd LowerBounds() const override { return lower_; }
+  Eigen::VectorXd UpperBounds() const override { return upper_; }
+  std::vector<std::string> ParameterNames() const override {
+    return names_.empty() ? optim::Problem::ParameterNames() : names_;
+  }
+
+  void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<optim::Evaluation> out,
+                     const optim::EvaluateOptions&) const override {
+    py::gil_scoped_acquire acquire;
+    const int d = Dimension();
+    const auto n = static_cast<py::ssize_t>(xs.size());
+    std::vector<double> costs(xs.size());
+    if (batched_) {
+      py::array_t<double> batch({n, static_cast<py::ssize_t>(d)});
+      auto m = batch.mutable_unchecked<2>();
+      for (py::ssize_t i = 0; i < n; ++i)
+        for (int k = 0; k < d; ++k) m(i, k) = xs[i][k];
+      auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(fun_(batch));
+      if (!r || r.ndim() != 1 || r.shape(0) != n)
+        throw py::value_error(
+            "minimize: fun returned " +
+            (r ? "an array of " + std::to_string(r.size()) + " values"
+               : std::string("something that is not an array")) +
+            " for a batch of " + std::to_string(n) +
+            " points (batched=True: fun(X) with X of shape (n, d) returns n costs)");
+      for (py::ssize_t i = 0; i < n; ++i) costs[i] = r.at(i);
+    } else {
+      for (py::ssize_t i = 0; i < n; ++i) {
+        py::array_t<double> x(d);
+        std::copy(xs[i].data(), xs[i].data() + d, x.mutable_data());
+        costs[i] = fun_(x).cast<double>();
+      }
+    }
+    for (size_t i = 0; i < xs.size(); ++i) {
+      out[i].components.clear();
+      out[i].constraints.clear();
+      if (std::isfinite(costs[i])) {
+        out[i].status = optim::EvaluationStatus::kOk;
+        out[i].cost = costs[i];
+      } else {
+        out[i].status = optim::EvaluationStatus::kDiverged;
+        out[i].cost = std::numeric_limits<double>::infinity();
+      }
+    }
+  }
+
+ private:
+  py::function fun_;
+  Eigen::VectorXd lower_, upper_;
+  bool batched_;
+  std::vector<std::string> names_;
+};
+
+Eigen::VectorXd ToEigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+py::dict Minimize(py::function fun, const std::vector<double>& lower,
+                  const std::vector<double>& upper, const std::string& optimizer,
+                  std::optional<uint64_t> seed, long max_evaluations, bool batched,
+                  std::optional<std::vector<double>> x0, std::optional<int> swarm_size,
+                  std::vector<std::string> names) {
+  if (lower.size() != upper.size() || lower.empty())
+    throw py::value_error("bounds: expected d (lower, upper) pairs, d >= 1");
+  PythonProblem problem(std::move(fun), ToEigen(lower), ToEigen(upper), batched, std::move(names));
+  optim::ValidateProblem(problem);
+  optim::OptimizerOptions options;
+  options.optimizer = optimizer;
+  options.seed = seed;
+  options.max_evaluations = max_evaluations;
+  options.threads = 1;  // Python evaluates one call at a time
+  if (swarm_size) options.pso.swarm_size = *swarm_size;
+  if (x0) options.initial_points = {ToEigen(*x0)};
+  options.callback = [](const optim::Progress&) {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    return false;
+  };
+  options.Validate(problem.Dimension());
+  optim::Result r;
+  {
+    py::gil_scoped_release release;
+    r = optim::Minimize(problem, options);
+  }
+  py::dict out;
+  out["x"] = Vector(std::vector<double>(r.best_x.data(), r.best_x.data() + r.best_x.size()));
+  out["fun"] = r.best_cost;
+  out["status"] = optim::ToString(r.status);
+  out["message"] = r.message;
+  out["optimizer"] = r.optimizer;
+  out["seed"] = r.seed;
+  out["evaluations"] = r.evaluations;
+  out["iterations"] = r.iterations;
+  std::vector<double> evaluations, best;
+  for (const optim::HistoryEntry& h : r.history) {
+    evaluations.push_back(static_cast<double>(h.evaluations));
+    best.push_back(h.best_cost);
+  }
+  out["history_evaluations"] = Vector(evaluations).attr("astype")("int64");
+  out["history_best"] = Vector(best);
+  return out;
+}
+
+}  // namespace
+}  // namespace quadtune::python
+
+PYBIND11_MODULE(_quadtune, m) {
+  using namespace quadtune;
+  using namespace quadtune::python;
+  m.doc() = "The compiled engine behind the quadtune package (use `import quadtune`).";
+  m.attr("__version__") = cli::kVersion;
+  m.attr("instruction_set") = InstructionSetName();
+
+  // ConfigError is a Python class (quadtune/_errors.py) that parses the
+  // location out of the message; the message is the CLI's, word for word.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const config::ConfigError& e) {
+      py::object cls = py::module_::import("quadtune._errors").attr("ConfigError");
+      PyErr_SetObject(cls.ptr(), cls(e.what()).ptr());
+    }
+  });
+
+  py::class_<Config>(m, "Config")
+      .def_static("load", &Config::Load, py::arg("path"), py::arg("overrides"))
+      .def_readonly("path", &Config::path)
+      .def_readonly("overrides", &Config::overrides)
+      .def_property_readonly("source", [](const Config& c) { return c.rc.source; })
+      .def_property_readonly("controller",
+                             [](const Config& c) { return ControllerTypeName(c.rc.controller); })
+      .def_property_readonly("scenario", [](const Config& c) { return c.rc.scenario.name; })
+      .def("to_yaml", [](const Config& c) { return config::EmitYaml(c.rc.resolved); })
+      .def("gain_names", [](const Config& c) { return GainNames(c.rc.controller); })
+      .def("gain",
+           [](const Config& c, const std::string& name) { return GetGain(c.rc.controller, name); })
+      .def("tuned_gains",
+           [](const Config& c) {
+             py::list out;
+             for (const TunedGain& g : c.rc.tuning.gains) {
+               py::dict d;
+               d["name"] = g.name;
+               d["lower"] = g.lower;
+               d["upper"] = g.upper;
+               d["log_scale"] = g.log_scale;
+               d["initial"] = g.initial ? py::cast(*g.initial) : py::none();
+               out.append(d);
+             }
+             return out;
+           })
+      .def_readonly("set_gains", &Config::gains)
+      .def("with_gains",
+           [](const Config& c, const std::vector<std::pair<std::string, double>>& gains) {
+             Config out = c;
+             for (const auto& [name, value] : gains) {
+               try {
+                 SetGain(&out.rc.controller, name, value);
+               } catch (const std::invalid_argument& e) {
+                 throw config::ConfigError(c.rc.source + ": with_gains: " + e.what());
+               }
+               out.gains.emplace_back(name, value);
+             }
+             return out;
+           });
+
+  m.def("override_list", &OverrideList, py::arg("overrides"));
+  m.def("simulate", &Simulate, py::arg("config"));
+  m.def("tune", &Tune, py::arg("config"), py::arg("optimizer"), py::arg("seed"),
+        py::arg("max_evaluations"), py::arg("threads"), py::arg("lanes"), py::arg("progress"));
+  m.def("evaluate", &Evaluate, py::arg("config"), py::arg("gains_file"), py::arg("samples"),
+        py::arg("seed"), py::arg("cvar_level"), py::arg("threads"));
+  m.def("minimize", &Minimize, py::arg("fun"), py::arg("lower"), py::arg("upper"),
+        py::arg("optimizer"), py::arg("seed"), py::arg("max_evaluations"), py::arg("batched"),
+        py::arg("x0"), py::arg("swarm_size"), py::arg("names"));
+  m.def("optimizer_names", &optim::OptimizerNames);
+  m.def("supported_lane_widths", &SupportedLaneWidths);
+
+  py::class_<CostFunction>(m, "CostFunction")
+      .def(py::init<const Config&, const std::string&, std::optional<int>, std::optional<int>>(),
+           py::arg("config"), py::arg("optimizer"), py::arg("threads"), py::arg("lanes"))
+      .def("evaluate", &CostFunction::Evaluate, py::arg("gains"), py::arg("details"))
+      .def_property_readonly("names", &CostFunction::names)
+      .def_property_readonly("constraint_names", &CostFunction::constraint_names)
+      .def_property_readonly("lower", &CostFunction::lower)
+      .def_property_readonly("upper", &CostFunction::upper)
+      .def_property_readonly("initial", &CostFunction::initial)
+      .def_property_readonly("log_scale", &CostFunction::log_scale)
+      .def_property_readonly("lanes", &CostFunction::lanes)
+      .def_property_readonly("threads", &CostFunction::threads)
+      .def_property_readonly("last_call_seconds", &CostFunction::last_call_seconds);
+}

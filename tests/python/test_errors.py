@@ -1,0 +1,95 @@
+"""Bad input raises a Python exception that says where and why, never a crash."""
+
+import os
+import signal
+import threading
+
+import pytest
+
+import quadtune
+from conftest import ROOT
+
+
+def test_a_bad_value_in_a_file_names_file_line_key_and_rule(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(f"extends: {ROOT / 'configs/roac_setpoint.yaml'}\n"
+                    "simulation:\n  time_step: -0.001\n")
+    with pytest.raises(quadtune.ConfigError) as e:
+        quadtune.load_config(path)
+    err = e.value
+    assert err.file == str(path)
+    assert (err.line, err.column) == (3, 14)
+    assert err.key == "simulation.time_step"
+    assert err.value == "-0.001"
+    assert err.rule == "must be > 0"
+    assert isinstance(err, ValueError)
+
+
+def test_a_bad_override_names_its_key_and_rule():
+    with pytest.raises(quadtune.ConfigError) as e:
+        quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"simulation.time_step": -1})
+    assert e.value.key == "simulation.time_step"
+    assert e.value.rule == "must be > 0"
+    assert e.value.file is None
+
+
+def test_a_misspelt_key_gets_a_did_you_mean():
+    with pytest.raises(quadtune.ConfigError, match="did you mean 'horizon'"):
+        quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"simulation.horizn": 5})
+
+
+def test_other_refusals():
+    with pytest.raises(quadtune.ConfigError, match="cannot read config file"):
+        quadtune.load_config(ROOT / "configs/no_such_file.yaml")
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml")
+    with pytest.raises(quadtune.ConfigError, match="unknown roac gain 'k_R'; known gains: Lambda"):
+        cfg.with_gains(k_R=1.0)
+    with pytest.raises(quadtune.ConfigError, match="no tuning: section"):
+        quadtune.CostFunction(quadtune.load_config(ROOT / "configs/gac_setpoint.yaml"))
+    with pytest.raises(quadtune.ConfigError, match=r"overrides\['a.b'\]: expected a number"):
+        quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"a.b": object()})
+    with pytest.raises(TypeError):
+        quadtune.simulate(42)
+
+
+def test_overrides_take_python_values():
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml",
+                               {"simulation.horizon": 0.5, "controller.roac.adapt_disturbance": False,
+                                "scenarios.samples": 0})
+    assert "horizon: 0.5" in cfg.to_yaml()
+    assert "adapt_disturbance: false" in cfg.to_yaml()
+
+
+def interrupt_after(seconds):
+    timer = threading.Timer(seconds, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    return timer
+
+
+def test_ctrl_c_during_tune_raises_keyboard_interrupt():
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"tuning.pso.swarm_size": 8})
+    timer = interrupt_after(0.5)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            # About a minute of work without the interrupt.
+            quadtune.tune(cfg, max_evaluations=100000, threads=1, progress=False)
+    finally:
+        timer.cancel()
+    # The engine is usable afterwards.
+    assert quadtune.tune(cfg, max_evaluations=16, progress=False,
+                         ).evaluations == 16
+
+
+def test_ctrl_c_during_minimize_raises_keyboard_interrupt():
+    import time
+
+    def slow(X):
+        time.sleep(0.01)
+        return (X ** 2).sum(axis=1)
+
+    timer = interrupt_after(0.3)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            quadtune.minimize(slow, [(-1, 1)] * 2, max_evaluations=10**6, swarm_size=10)
+    finally:
+        timer.cancel()
