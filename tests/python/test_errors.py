@@ -67,17 +67,18 @@ def interrupt_after(seconds):
 
 
 def test_ctrl_c_during_tune_raises_keyboard_interrupt():
-    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"tuning.pso.swarm_size": 8})
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml",
+                               {"tuning.pso.swarm_size": 8, "tuning.pso.stall_iterations": 0})
     timer = interrupt_after(0.5)
     try:
         with pytest.raises(KeyboardInterrupt):
-            # About a minute of work without the interrupt.
-            quadtune.tune(cfg, max_evaluations=100000, threads=1, progress=False)
+            # Hours of work without the interrupt: if Ctrl-C did not stop the
+            # run, ctest's timeout would fail the suite.
+            quadtune.tune(cfg, max_evaluations=10**7, threads=1, progress=False)
     finally:
         timer.cancel()
     # The engine is usable afterwards.
-    assert quadtune.tune(cfg, max_evaluations=16, progress=False,
-                         ).evaluations == 16
+    assert quadtune.tune(cfg, max_evaluations=16, progress=False).evaluations == 16
 
 
 def test_ctrl_c_during_minimize_raises_keyboard_interrupt():
@@ -90,6 +91,7 @@ def test_ctrl_c_during_minimize_raises_keyboard_interrupt():
     timer = interrupt_after(0.3)
     try:
         with pytest.raises(KeyboardInterrupt):
-            quadtune.minimize(slow, [(-1, 1)] * 2, max_evaluations=10**6, swarm_size=10)
+            # Hours without the interrupt (10 ms a batch of 10).
+            quadtune.minimize(slow, [(-1, 1)] * 2, max_evaluations=10**8, swarm_size=10)
     finally:
         timer.cancel()
