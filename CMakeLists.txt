@@ -8,6 +8,8 @@ project(quadtune VERSION 0.1.0 LANGUAGES CXX)
 #   quadtune::problems  tuning problems tying a scenario and a controller to optim
 #   quadtune::config    the config readers: YAML, extends and --set to typed specs
 #   quadtune            the CLI executable (commands, writers, MPI)
+# `cmake --install` installs the executable and, as the package
+# find_package(quadtune CONFIG), the first four (cmake/quadtunePackage.cmake).
 
 option(QUADTUNE_NATIVE "Compile with -march=native (off for portable binaries)" ON)
 option(QUADTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -35,7 +37,12 @@ if(QUADTUNE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.3 REQUIRED CONFIG)
+# core/simd.h includes <xsimd/xsimd.hpp>: a public dependency of quadtune::core.
+find_package(xsimd 8 REQUIRED CONFIG)
+include(cmake/quadtuneXtlShim.cmake)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
@@ -45,7 +52,9 @@ find_package(Threads REQUIRED)
 # SHA-256 fingerprints of the resolved config (cli/io/digest.h).
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
+# The prefix is quadtune's own, so that the package config (which recreates
+# this target for consumers' link lines) sets no IPOPT_* variables of theirs.
+pkg_check_modules(QUADTUNE_IPOPT REQUIRED IMPORTED_TARGET ipopt>=3.11)
 # Sweeps and tunings spread over ranks under mpirun (docs/scaling.md). On when
 # MPI is found; off, the same commands run in one process.
 find_package(MPI COMPONENTS CXX)
@@ -58,6 +67,9 @@ add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(problems)
 add_subdirectory(config)
+# The installable CMake package: the four libraries, their headers and
+# quadtuneConfig.cmake (docs/architecture.md, examples/cpp/).
+include(cmake/quadtunePackage.cmake)
 add_subdirectory(bench)
 add_subdirectory(cli)
 

@@ -6,7 +6,11 @@ add_library(quadtune_config
   run_config.cc sweep_spec.cc tuning_config.cc
 )
 add_library(quadtune::config ALIAS quadtune_config)
-target_include_directories(quadtune_config PUBLIC ${PROJECT_SOURCE_DIR})
+# Includes are written from the repository root ("config/...h"), here and once
+# installed (P/include/quadtune/config/...h; cmake/quadtunePackage.cmake).
+target_include_directories(quadtune_config PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+set_target_properties(quadtune_config PROPERTIES EXPORT_NAME config)
 # yaml-cpp is PRIVATE: only config_tree.cc includes it, and no header here
 # names a YAML type, so consumers build without its headers.
 target_link_libraries(quadtune_config PUBLIC quadtune::problems PRIVATE yaml-cpp)

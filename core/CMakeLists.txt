@@ -7,7 +7,11 @@ add_library(quadtune_core
   simulation_options.cc vehicle.cc
 )
 add_library(quadtune::core ALIAS quadtune_core)
-target_include_directories(quadtune_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Includes are written from the repository root ("core/...h"), here and once
+# installed (P/include/quadtune/core/...h; cmake/quadtunePackage.cmake).
+target_include_directories(quadtune_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+set_target_properties(quadtune_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(quadtune_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen xsimd
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -8,7 +8,11 @@ add_library(quadtune_optim
   problem.cc pso.cc random_search.cc result.cc run_tracker.cc transform.cc
 )
 add_library(quadtune::optim ALIAS quadtune_optim)
-target_include_directories(quadtune_optim PUBLIC ${PROJECT_SOURCE_DIR})
+# Includes are written from the repository root ("optim/...h"), here and once
+# installed (P/include/quadtune/optim/...h; cmake/quadtunePackage.cmake).
+target_include_directories(quadtune_optim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+set_target_properties(quadtune_optim PROPERTIES EXPORT_NAME optim)
 target_link_libraries(quadtune_optim
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE NLopt::nlopt PkgConfig::IPOPT)
+  PRIVATE NLopt::nlopt PkgConfig::QUADTUNE_IPOPT)

@@ -5,5 +5,9 @@ add_library(quadtune_problems
   simulate_roac.cc simulate_scenario.cc
 )
 add_library(quadtune::problems ALIAS quadtune_problems)
-target_include_directories(quadtune_problems PUBLIC ${PROJECT_SOURCE_DIR})
+# Includes are written from the repository root ("problems/...h"), here and once
+# installed (P/include/quadtune/problems/...h; cmake/quadtunePackage.cmake).
+target_include_directories(quadtune_problems PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+set_target_properties(quadtune_problems PROPERTIES EXPORT_NAME problems)
 target_link_libraries(quadtune_problems PUBLIC quadtune::core quadtune::optim)
