@@ -42,7 +42,7 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 # core/simd.h includes <xsimd/xsimd.hpp>: a public dependency of quadtune::core.
 find_package(xsimd 8 REQUIRED CONFIG)
-include(cmake/quadtuneXtlShim.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/quadtuneXtlShim.cmake)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
@@ -69,7 +69,7 @@ add_subdirectory(problems)
 add_subdirectory(config)
 # The installable CMake package: the four libraries, their headers and
 # quadtuneConfig.cmake (docs/architecture.md, examples/cpp/).
-include(cmake/quadtunePackage.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/quadtunePackage.cmake)
 add_subdirectory(bench)
 add_subdirectory(cli)
 

@@ -1,7 +1,7 @@
 # The installable CMake package (issue 17): `cmake --install build --prefix P`
 # puts
 #
-#   P/lib/libquadtune_{core,optim,problems,config}.a
+#   P/lib/libquadtune_{core,optim,problems,config}.a    (lib: CMAKE_INSTALL_LIBDIR)
 #   P/include/quadtune/{core,optim,problems,config}/*.h
 #   P/lib/cmake/quadtune/quadtuneConfig.cmake, quadtuneConfigVersion.cmake,
 #                        quadtuneTargets.cmake, quadtuneTargets-<config>.cmake,
@@ -33,7 +33,8 @@ set(QUADTUNE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadtune)
 # consumer instantiates (simulator, controllers, cost) rounding as they do
 # in the libraries. Every library carries them, optim included, which knows
 # no core: an optim-only consumer built without -march=native hands the
-# AVX-512 library 16-byte-aligned VectorXd storage and crashes. The build
+# library VectorXd storage that Eigen aligned for SSE, and crashes (seen
+# with an AVX-512 build: tests/package catches it). The build
 # tree sets them on every target already (the top-level add_compile_options),
 # hence INSTALL_INTERFACE only.
 foreach(library ${QUADTUNE_PACKAGE_LIBRARIES})
@@ -66,7 +67,7 @@ install(EXPORT quadtuneTargets
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quadtuneConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/cmake/quadtuneConfig.cmake
                               INSTALL_DESTINATION ${QUADTUNE_CMAKE_INSTALL_DIR})
-# 0.x releases: a consumer asking for 0.1 accepts any 0.y >= 0.1.
+# A request for 0.1 is met by any installed 0.y, y >= 1, and never by a 1.x.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/quadtuneConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION}
                                  COMPATIBILITY SameMajorVersion)

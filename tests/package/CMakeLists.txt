@@ -21,6 +21,7 @@ add_test(NAME package.install_and_consume
                  -DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -DGENERATOR=${CMAKE_GENERATOR}
+                 -DNATIVE=${QUADTUNE_NATIVE}
                  "-DPREFIX_PATH=${CMAKE_PREFIX_PATH}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 # It installs what the whole tree built: the four libraries and quadtune.

@@ -7,9 +7,11 @@
 #  2. The exported targets name no MPI and no OpenSSL (they live in the CLI).
 #  3. Configure examples/cpp against the prefix alone (CMAKE_PREFIX_PATH),
 #     with the build's compiler, generator and build type, and build it.
-#  4. The consumer's compile lines: no include directory of the source tree
-#     or of a private dependency (Ipopt's coin-or, NLopt, SUNDIALS, yaml-cpp,
-#     MPI); the headers come from the prefix.
+#  4. The consumer's compile lines: the prefix's headers and Eigen's, and no
+#     other include directory: not the source tree's, not a private
+#     dependency's (Ipopt's /usr/include/coin, MPI's, or NLopt's, SUNDIALS's
+#     and yaml-cpp's wherever they live); and the libraries' -ffp-contract=off
+#     and (NATIVE) -march=native.
 #  5. custom_problem (a Problem of the example's own, quadtune::optim only)
 #     reaches the known minimum x* = (1.5, -0.5), f = 0.
 #  6. tune_config (quadtune::config, PSO through optim::Minimize) on
@@ -102,6 +104,9 @@ foreach(i RANGE ${last})
   endif()
   if(NOT line MATCHES "-ffp-contract=off")
     message(FATAL_ERROR "the consumer compiles without the libraries' -ffp-contract=off:\n${line}")
+  endif()
+  if(NATIVE AND NOT line MATCHES "-march=native")
+    message(FATAL_ERROR "the consumer compiles without the libraries' -march=native:\n${line}")
   endif()
 endforeach()
 
