@@ -6,6 +6,10 @@ the seconds it spent in the engine with the GIL released
     PYTHONPATH=build/python /usr/bin/python3 examples/python/cost_function_overhead.py
 """
 
+import _interpreter
+
+_interpreter.ensure()
+
 import pathlib
 import time
 

@@ -10,6 +10,10 @@ of the gains (the config's scale: log) from the config's start, clipped
 into the box.
 """
 
+import _interpreter
+
+_interpreter.ensure()
+
 import argparse
 import pathlib
 
@@ -45,7 +49,8 @@ def main():
     assert cost([pso.gains[n] for n in cost.names])[0] == pso.J
 
     print(f"cost at the start (Table 4.2's gains): {cost(cost.initial)[0]:.6g}")
-    print(f"scipy Nelder-Mead: J = {nm.fun:.6g} after {calls} evaluations "
+    stop = "budget spent" if calls >= args.budget else "its own tolerance"
+    print(f"scipy Nelder-Mead: J = {nm.fun:.6g} after {calls} evaluations ({stop}) "
           f"(gains {dict(zip(cost.names, np.round(10 ** np.clip(nm.x, lo, hi), 4)))})")
     print(f"quadtune PSO:      J = {pso.J:.6g} after {pso.evaluations} evaluations "
           f"(gains { {n: round(v, 4) for n, v in pso.gains.items()} })")

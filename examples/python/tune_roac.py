@@ -9,6 +9,10 @@ Writes DIR/tuned_vs_thesis.png (with matplotlib; without it, the two
 trajectories as CSV) and prints the gains and costs.
 """
 
+import _interpreter
+
+_interpreter.ensure()
+
 import argparse
 import pathlib
 

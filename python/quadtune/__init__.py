@@ -14,8 +14,15 @@ See docs/python.md for the whole API.
 """
 
 import os as _os
+import sys as _sys
 
-import numpy as _np
+try:
+    import numpy as _np
+except ImportError as _e:  # the wrong interpreter, most likely
+    raise ImportError(
+        f"quadtune needs numpy, which {_sys.executable} lacks: the module is built for "
+        "Debian's /usr/bin/python3 (python3-numpy); run that one, or rebuild with "
+        "-DPython_EXECUTABLE=<your python3>") from _e
 
 from ._errors import ConfigError
 from . import _quadtune
