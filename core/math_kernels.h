@@ -8,7 +8,7 @@
 // fdlibm's, as in xsimd), restructured without branches: every case is
 // computed and the lane-wise result picked with Select. Accuracy is about
 // 1 ulp (2 for Tan and Atan2) on the ranges the physics uses
-// (tests/core/lanes_test.cc measures it against glibc):
+// (tests/core/math_kernels_test.cc measures it against glibc):
 //   Sin, Cos, Tan  Cody-Waite reduction by pi/2 in three parts: accurate
 //                  for |x| < 2^20 pi/2 (about 1.6e6), degrading beyond.
 //   Atan2          every quadrant, signed zeros, infinities as C99.

@@ -142,8 +142,7 @@ RunMetrics MeasureGac(const Scenario& scenario, const GacSpec& spec, const Simul
     estimate = M::List();
     for (int i = 1; i <= 3; ++i) {
       StepStatistics::Summary d;
-      estimate.Append(stats.Find("Delta_bar" + std::to_string(i), &d) ? M::OfNumber(d.last)
-                                                                       : M());
+      estimate.Append(stats.Find("Delta_bar" + std::to_string(i), &d) ? M::OfNumber(d.last) : M());
     }
   }
   m.Set("final_Psi", M::OfNumber(final_psi));
@@ -178,12 +177,12 @@ RunMetrics MeasureGac(const Scenario& scenario, const GacSpec& spec, const Simul
   ly.Set("limits_included", M::OfTexts(b.limits_included));
   ly.Set(
       "note",
-      M::OfText(
-          in_domain
-              ? (b.Satisfied()
-                     ? "the trajectory (every step) stays in D and c < c_max: the margin certifies it"
-                     : "the trajectory (every step) stays in D but c >= c_max: not certified")
-              : "the trajectory leaves D: the margin is NOT a certificate"));
+      M::OfText(in_domain
+                    ? (b.Satisfied()
+                           ? "the trajectory (every step) stays in D and c < c_max: the margin "
+                             "certifies it"
+                           : "the trajectory (every step) stays in D but c >= c_max: not certified")
+                    : "the trajectory leaves D: the margin is NOT a certificate"));
   ly.Set("c_max_M", M::OfNumber(b.c_max_M));
   ly.Set("c_max_V", M::OfNumber(b.c_max_V));
   M k = M::Record();

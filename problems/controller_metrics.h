@@ -39,7 +39,7 @@ RunMetrics MeasureRoac(const Scenario& scenario, const RoacSpec& spec,
 // bound with the controller's nominal inertia (core/gac_lyapunov_bound.h),
 // the trajectory's Psi0 and max_Psi, and whether it stays in the domain D
 // (in_domain) and is certified (certificate).
-RunMetrics MeasureGac(const Scenario& scenario, const GacSpec& spec,
-                      const SimulationResult& result, const StepStatistics& stats);
+RunMetrics MeasureGac(const Scenario& scenario, const GacSpec& spec, const SimulationResult& result,
+                      const StepStatistics& stats);
 
 }  // namespace quadtune

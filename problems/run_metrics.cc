@@ -74,7 +74,8 @@ RunMetrics& RunMetrics::Set(std::string_view key, RunMetrics value) {
 }
 
 void RunMetrics::Update(const RunMetrics& other) {
-  QUADTUNE_DEMAND(other.kind_ == Kind::kRecord, "RunMetrics::Update from a value that is not a record");
+  QUADTUNE_DEMAND(other.kind_ == Kind::kRecord,
+                  "RunMetrics::Update from a value that is not a record");
   for (size_t i = 0; i < other.keys_.size(); ++i) Set(other.keys_[i], other.values_[i]);
 }
 
@@ -139,6 +140,12 @@ std::optional<double> RunMetrics::Number(std::string_view dotted_key) const {
   if (m->kind_ == Kind::kInteger) return static_cast<double>(m->integer_);
   if (m->kind_ == Kind::kNumber && std::isfinite(m->number_)) return m->number_;
   return std::nullopt;
+}
+
+std::optional<bool> RunMetrics::Bool(std::string_view dotted_key) const {
+  const RunMetrics* m = Find(dotted_key);
+  if (m == nullptr || m->kind_ != Kind::kBool) return std::nullopt;
+  return m->bool_;
 }
 
 RunMetrics MeasureSimulation(const SimulationResult& r) {

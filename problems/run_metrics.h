@@ -77,6 +77,8 @@ class RunMetrics {
   // nullopt when the key is absent, its value is null, a bool, a text, a
   // list or a record, or a number that does not exist (NaN or infinite).
   std::optional<double> Number(std::string_view dotted_key) const;
+  // The bool at `dotted_key`; nullopt when there is none or it is not a bool.
+  std::optional<bool> Bool(std::string_view dotted_key) const;
 
  private:
   const RunMetrics* Child(std::string_view name) const;

@@ -188,25 +188,21 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
        "--out '/proc/quadtune_refusal_test': cannot create the folder"},
       {"proc_with_force", "/proc/self --force", "--out '/proc/self': cannot write there"},
   };
-  // Hovering for 1000 s (10^6 steps, about a second; the envelope widened
-  // so that the slow drift does not end it early) takes many times the start
-  // of the process, so a simulate refused only after simulating would take
-  // about as long as one that succeeds: it must take under half.
-  const std::string simulate = "simulate " + kHover +
-                               " --set simulation.horizon=1000 --set simulation.record_every=1000"
-                               " --set simulation.envelope.max_horizontal=1e9"
-                               " --set simulation.envelope.min_altitude=-1e9"
-                               " --set simulation.envelope.max_altitude=1e9";
-  auto timed = [&](const std::string& args, Outcome* r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    *r = RunQuadtune(args, s.dir());
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  Outcome valid;
-  const double simulate_seconds =
-      timed(simulate + " --out '" + (s.dir() / "valid").string() + "'", &valid);
-  ASSERT_EQ(valid.status, 0) << valid.err;
-  fs::remove_all(s.dir() / "valid");
+  // --out is checked before any work. A simulation that would itself be
+  // refused tells, without a clock, whether it ran: ROAC on the attitude-only
+  // rigid body is a config that loads and a run that SimulateScenario
+  // refuses ("full or the design plant"), so a simulate that reached the
+  // simulation before --out would answer that, not --out's message.
+  const std::string simulate =
+      "simulate " + kConfigs + "roac_ndo.yaml --set plant.model=rigid_body";
+  {
+    const Outcome refused_run =
+        RunQuadtune(simulate + " --out '" + (s.dir() / "refused_run").string() + "'", s.dir());
+    ASSERT_EQ(refused_run.status, 2) << refused_run.err;
+    ASSERT_NE(refused_run.err.find("full or the design plant"), std::string::npos)
+        << refused_run.err;
+    ASSERT_FALSE(fs::exists(s.dir() / "refused_run"));
+  }
   const std::vector<std::string> commands = {
       simulate,
       "tune " + kTune + kShort,
@@ -223,15 +219,13 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
   for (const std::string& command : commands) {
     for (const Out& o : outs) {
       SCOPED_TRACE(command + " --out " + o.out);
-      Outcome r;
-      const double seconds = timed(command + " --out " + o.out, &r);
+      const Outcome r = RunQuadtune(command + " --out " + o.out, s.dir());
       EXPECT_EQ(r.status, 2) << r.err;
       EXPECT_NE(r.err.find(o.message), std::string::npos) << r.err;
       EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+      // Refused before simulating: --out's message, not the simulation's.
       if (command == simulate)
-        EXPECT_LT(seconds, 0.5 * simulate_seconds)
-            << "refused only after simulating (a full simulation took " << simulate_seconds
-            << " s)";
+        EXPECT_EQ(r.err.find("full or the design plant"), std::string::npos) << r.err;
       EXPECT_TRUE(fs::is_regular_file(file));
     }
   }

@@ -9,7 +9,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -47,10 +46,6 @@ std::string ParseError(const std::string& text, const std::vector<std::string>& 
   return "";
 }
 
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // --- Size -------------------------------------------------------------------
 
 TEST(ConfigSize, ADeviceThatNeverEndsIsRefusedOnceItPassesTheCap) {
@@ -76,18 +71,18 @@ TEST(ConfigSize, AnEndlessStreamThroughAFifoIsRefusedOnceItPassesTheCap) {
 }
 
 TEST(ConfigSize, AFiftyMegabyteListFailsFastWithoutBlamingAliases) {
-  // It used to take 3 GB and 34 s, and was then blamed on aliases.
+  // It used to take 3 GB and 34 s, and was then blamed on aliases. Failing
+  // fast means refusing on the raw text's size, before the YAML parser sees
+  // it: that refusal is this exact message, with no line:column (every
+  // message from a parse carries the YAML mark of where it stopped).
   std::string text = "initial:\n  position: [";
   while (text.size() < 50u << 20) text += "1, 1, 1, 1, 1, 1, 1, 1, 1, 1, ";
   text += "1]\n";
-  const auto start = std::chrono::steady_clock::now();
   const std::string message = ParseError(text);
-  EXPECT_LT(SecondsSince(start), 2.0);
-  EXPECT_NE(message.find("t.yaml: config: " + std::to_string(text.size()) +
+  EXPECT_EQ(message, "t.yaml: config: " + std::to_string(text.size()) +
                          " bytes, more than the limit of " +
-                         std::to_string(config::kMaxConfigBytes) + " bytes"),
-            std::string::npos)
-      << message;
+                         std::to_string(config::kMaxConfigBytes) +
+                         " bytes for one config text (a config is a few KB)");
   EXPECT_EQ(message.find("alias"), std::string::npos) << message;
 }
 

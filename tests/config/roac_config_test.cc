@@ -86,5 +86,15 @@ TEST(RoacConfig, Gamma2DefaultsToZeroWithTheObserverOnAndScalarsFillTheDiagonal)
   EXPECT_EQ(on.observer.l2[1], 150.0 - 9.0);
 }
 
+TEST(RoacNormalisedAdaptation, ConfigKeyDefaultsToFalseAndRejectsUnknownKeys) {
+  const std::string path = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
+  EXPECT_FALSE(
+      std::get<RoacSpec>(config::LoadRunConfig(path, {}).controller).normalised_adaptation);
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(path, {"controller.roac.adaptation.normalized=true"}),
+                       "normalized");
+  EXPECT_THROW_MESSAGE(config::LoadRunConfig(path, {"controller.roac.adaptation.normalised=2"}),
+                       "normalised");
+}
+
 }  // namespace
 }  // namespace quadtune

@@ -13,13 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
 #include "core/design_model_plant.h"
 #include "core/roac_controller.h"
-#include "core/simd.h"
 #include "core/simulator.h"
-#include "problems/gains.h"
-#include "problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {
@@ -210,69 +206,6 @@ TEST(RoacProjectionOnState, LyapunovNeverRisesAndEstimatesStayInTheBox) {
 
 TEST(RoacNormalisedAdaptation, LyapunovNeverRisesAndEstimatesStayInTheBox) {
   ExpectLyapunovNonIncreasingAndStatesInBounds(true);
-}
-
-// The normalised law on SIMD lanes equals the scalar path bit for bit (as
-// tests/core/lanes_test.cc checks the default law), on the full plant with
-// rotor limits, observer and disturbance (roac_setpoint), at gains from
-// tame to wild, with m_hat on a tight bound.
-TEST(RoacNormalisedAdaptation, LanesEqualTheScalarPathBitForBit) {
-  const config::RunConfig rc =
-      config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-                            {"simulation.horizon=1.0", "controller.roac.adaptation.normalised=true",
-                             "controller.roac.projection.lower_factor=0.9",
-                             "controller.roac.projection.upper_factor=1.3"});
-  ASSERT_TRUE(std::get<RoacSpec>(rc.controller).normalised_adaptation);
-  SimulationOptions options = rc.scenario.simulation;
-  options.record_every = 0;
-  const std::vector<std::vector<double>> values = {
-      {1.5, 1.3, 1.2}, {4.0, 20.0, 1.5}, {0.5, 0.05, 0.8}, {8.0, 4.8, 1.8}, {2.5, 100.0, 3.0}};
-  std::vector<ControllerSpec> specs;
-  for (const auto& v : values) {
-    ControllerSpec s = rc.controller;
-    SetGain(&s, "Lambda", v[0]);
-    SetGain(&s, "Gamma1", v[1]);
-    SetGain(&s, "K_D", v[2]);
-    specs.push_back(s);
-  }
-  std::vector<SimulationResult> scalar;
-  for (const ControllerSpec& s : specs) scalar.push_back(SimulateScenario(rc.scenario, s, options));
-  for (int width : SupportedLaneWidths()) {
-    if (width == 1) continue;
-    for (size_t begin = 0; begin < specs.size(); begin += width) {
-      std::vector<const ControllerSpec*> pack;
-      for (size_t i = begin; i < std::min(specs.size(), begin + width); ++i)
-        pack.push_back(&specs[i]);
-      const std::vector<SimulationResult> lanes =
-          SimulateScenarioLanes(rc.scenario, pack, options, width);
-      ASSERT_EQ(lanes.size(), pack.size());
-      for (size_t m = 0; m < pack.size(); ++m) {
-        const SimulationResult &a = lanes[m], &b = scalar[begin + m];
-        const std::string where =
-            "width " + std::to_string(width) + ", spec " + std::to_string(begin + m);
-        EXPECT_EQ(a.diverged, b.diverged) << where;
-        EXPECT_EQ(a.steps, b.steps) << where;
-        ASSERT_EQ(a.final_state.size(), b.final_state.size()) << where;
-        for (size_t i = 0; i < a.final_state.size(); ++i)
-          EXPECT_EQ(a.final_state[i], b.final_state[i]) << where << ", state " << i;
-        EXPECT_EQ(a.integrals, b.integrals) << where;
-      }
-    }
-  }
-  // And it is a different law: the same gains without the option differ.
-  ControllerSpec plain = specs[0];
-  std::get<RoacSpec>(plain).normalised_adaptation = false;
-  EXPECT_NE(SimulateScenario(rc.scenario, plain, options).final_state, scalar[0].final_state);
-}
-
-TEST(RoacNormalisedAdaptation, ConfigKeyDefaultsToFalseAndRejectsUnknownKeys) {
-  const std::string path = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
-  EXPECT_FALSE(
-      std::get<RoacSpec>(config::LoadRunConfig(path, {}).controller).normalised_adaptation);
-  EXPECT_THROW_MESSAGE(config::LoadRunConfig(path, {"controller.roac.adaptation.normalized=true"}),
-                       "normalized");
-  EXPECT_THROW_MESSAGE(config::LoadRunConfig(path, {"controller.roac.adaptation.normalised=2"}),
-                       "normalised");
 }
 
 }  // namespace

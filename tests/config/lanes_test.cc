@@ -1,13 +1,12 @@
-// The batched engine against the scalar path: quadtune's math kernels
-// against glibc, and every SIMD lane of ROAC, GAC and the baseline against
-// the one-lane run, bit for bit, including lanes that diverge early; the
-// cost evaluator at several lane widths and thread counts.
+// The batched engine against the scalar path on the shipped configs: every
+// SIMD lane of ROAC, GAC and the baseline against the one-lane run, bit for
+// bit, including lanes that diverge early; the cost evaluator at several lane
+// widths and thread counts. The math kernels alone are
+// tests/core/math_kernels_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
-#include <limits>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -20,91 +19,11 @@
 namespace quadtune {
 namespace {
 
-// Units in the last place between a and the reference b.
-double Ulps(double a, double b) {
-  if (a == b) return 0.0;
-  const double ulp = std::nextafter(std::fabs(b), INFINITY) - std::fabs(b);
-  return std::fabs(a - b) / ulp;
-}
-
 std::vector<int> BatchWidths() {
   std::vector<int> w;
   for (int width : SupportedLaneWidths())
     if (width > 1) w.push_back(width);
   return w;
-}
-
-TEST(MathKernels, AgreeWithGlibcWithinAFewUlpsOnThePhysicsRanges) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> angle(-20.0, 20.0), unit(-1.0, 1.0), positive(1e-6, 1e3);
-  double sin_e = 0, cos_e = 0, tan_e = 0, atan2_e = 0, asin_e = 0, acos_e = 0, exp_e = 0, log_e = 0;
-  for (int i = 0; i < 100000; ++i) {
-    const double x = angle(rng), y = angle(rng), u = unit(rng), p = positive(rng);
-    sin_e = std::max(sin_e, Ulps(Sin(x), std::sin(x)));
-    cos_e = std::max(cos_e, Ulps(Cos(x), std::cos(x)));
-    tan_e = std::max(tan_e, Ulps(Tan(x), std::tan(x)));
-    atan2_e = std::max(atan2_e, Ulps(Atan2(y, x), std::atan2(y, x)));
-    asin_e = std::max(asin_e, Ulps(Asin(u), std::asin(u)));
-    acos_e = std::max(acos_e, Ulps(Acos(u), std::acos(u)));
-    exp_e = std::max(exp_e, Ulps(Exp(x * 30.0), std::exp(x * 30.0)));
-    log_e = std::max(log_e, Ulps(Log(p), std::log(p)));
-  }
-  // glibc is correctly rounded or within 1 ulp; Cephes' kernels are within
-  // 1-2 ulp of the truth, tan (a quotient) and atan2 (a reflection) one more.
-  EXPECT_LE(sin_e, 2.0);
-  EXPECT_LE(cos_e, 2.0);
-  EXPECT_LE(tan_e, 4.0);
-  EXPECT_LE(atan2_e, 3.0);
-  EXPECT_LE(asin_e, 2.0);
-  EXPECT_LE(acos_e, 2.0);
-  EXPECT_LE(exp_e, 2.0);
-  EXPECT_LE(log_e, 2.0);
-}
-
-TEST(MathKernels, HandleTheSpecialValuesAsC99) {
-  const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(Atan2(0.0, -0.0), M_PI);
-  EXPECT_EQ(Atan2(-0.0, -1.0), -M_PI);
-  EXPECT_EQ(Atan2(1.0, 0.0), M_PI / 2);
-  EXPECT_EQ(Atan2(0.0, 1.0), 0.0);
-  EXPECT_EQ(Log(0.0), -inf);
-  EXPECT_TRUE(std::isnan(Log(-1.0)));
-  EXPECT_EQ(Log(inf), inf);
-  EXPECT_NEAR(Log(5e-320), std::log(5e-320), 1e-13);  // subnormal input
-  EXPECT_EQ(Exp(1000.0), inf);
-  EXPECT_EQ(Exp(-1000.0), 0.0);
-  EXPECT_TRUE(std::isnan(Asin(1.5)));
-  EXPECT_TRUE(std::isnan(Acos(-1.5)));
-  EXPECT_EQ(Acos(1.0), 0.0);
-}
-
-template <int W>
-void ExpectLanesEqualScalarKernels() {
-  using T = Lane<W>;
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> angle(-10.0, 10.0), unit(-1.0, 1.0);
-  for (int i = 0; i < 2000; ++i) {
-    double x[W], y[W], u[W];
-    for (int l = 0; l < W; ++l) x[l] = angle(rng), y[l] = angle(rng), u[l] = unit(rng);
-    const T bx = PackLanes<T>(x), by = PackLanes<T>(y), bu = PackLanes<T>(u);
-    const T sin = Sin(bx), cos = Cos(bx), tan = Tan(bx), atan2 = Atan2(by, bx), asin = Asin(bu),
-            acos = Acos(bu), exp = Exp(bx), log = Log(Abs(by));
-    for (int l = 0; l < W; ++l) {
-      ASSERT_EQ(LaneValue(sin, l), Sin(x[l]));
-      ASSERT_EQ(LaneValue(cos, l), Cos(x[l]));
-      ASSERT_EQ(LaneValue(tan, l), Tan(x[l]));
-      ASSERT_EQ(LaneValue(atan2, l), Atan2(y[l], x[l]));
-      ASSERT_EQ(LaneValue(asin, l), Asin(u[l]));
-      ASSERT_EQ(LaneValue(acos, l), Acos(u[l]));
-      ASSERT_EQ(LaneValue(exp, l), Exp(x[l]));
-      ASSERT_EQ(LaneValue(log, l), Log(std::fabs(y[l])));
-    }
-  }
-}
-
-TEST(MathKernels, EveryLaneEqualsTheScalarKernelBitForBit) {
-  for (int w : BatchWidths())
-    DispatchLaneWidth(w, []<int W>() { ExpectLanesEqualScalarKernels<W>(); });
 }
 
 // Bitwise equality of everything a simulation reports (the wall time aside).
@@ -305,6 +224,59 @@ TEST(Lanes, AnUnsupportedWidthIsRejectedWithTheSupportedOnes) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The normalised law on SIMD lanes equals the scalar path bit for bit (as the
+// tests above check the default law), on the full plant with
+// rotor limits, observer and disturbance (roac_setpoint), at gains from
+// tame to wild, with m_hat on a tight bound.
+TEST(RoacNormalisedAdaptation, LanesEqualTheScalarPathBitForBit) {
+  const config::RunConfig rc =
+      config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
+                            {"simulation.horizon=1.0", "controller.roac.adaptation.normalised=true",
+                             "controller.roac.projection.lower_factor=0.9",
+                             "controller.roac.projection.upper_factor=1.3"});
+  ASSERT_TRUE(std::get<RoacSpec>(rc.controller).normalised_adaptation);
+  SimulationOptions options = rc.scenario.simulation;
+  options.record_every = 0;
+  const std::vector<std::vector<double>> values = {
+      {1.5, 1.3, 1.2}, {4.0, 20.0, 1.5}, {0.5, 0.05, 0.8}, {8.0, 4.8, 1.8}, {2.5, 100.0, 3.0}};
+  std::vector<ControllerSpec> specs;
+  for (const auto& v : values) {
+    ControllerSpec s = rc.controller;
+    SetGain(&s, "Lambda", v[0]);
+    SetGain(&s, "Gamma1", v[1]);
+    SetGain(&s, "K_D", v[2]);
+    specs.push_back(s);
+  }
+  std::vector<SimulationResult> scalar;
+  for (const ControllerSpec& s : specs) scalar.push_back(SimulateScenario(rc.scenario, s, options));
+  for (int width : SupportedLaneWidths()) {
+    if (width == 1) continue;
+    for (size_t begin = 0; begin < specs.size(); begin += width) {
+      std::vector<const ControllerSpec*> pack;
+      for (size_t i = begin; i < std::min(specs.size(), begin + width); ++i)
+        pack.push_back(&specs[i]);
+      const std::vector<SimulationResult> lanes =
+          SimulateScenarioLanes(rc.scenario, pack, options, width);
+      ASSERT_EQ(lanes.size(), pack.size());
+      for (size_t m = 0; m < pack.size(); ++m) {
+        const SimulationResult &a = lanes[m], &b = scalar[begin + m];
+        const std::string where =
+            "width " + std::to_string(width) + ", spec " + std::to_string(begin + m);
+        EXPECT_EQ(a.diverged, b.diverged) << where;
+        EXPECT_EQ(a.steps, b.steps) << where;
+        ASSERT_EQ(a.final_state.size(), b.final_state.size()) << where;
+        for (size_t i = 0; i < a.final_state.size(); ++i)
+          EXPECT_EQ(a.final_state[i], b.final_state[i]) << where << ", state " << i;
+        EXPECT_EQ(a.integrals, b.integrals) << where;
+      }
+    }
+  }
+  // And it is a different law: the same gains without the option differ.
+  ControllerSpec plain = specs[0];
+  std::get<RoacSpec>(plain).normalised_adaptation = false;
+  EXPECT_NE(SimulateScenario(rc.scenario, plain, options).final_state, scalar[0].final_state);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 // with Gamma_m = Gamma1 (default law) or Gamma1 m^2 (normalised). The
 // numerical linearisation of the full plant must find exactly these. The
 // test prints the table docs/roac.md quotes:
-//   build/tests/core/roac_tests --gtest_filter='RoacAltitudeModes*'
+//   build/tests/config/config_runs_tests --gtest_filter='RoacAltitudeModes*'
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

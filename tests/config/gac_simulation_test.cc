@@ -1,24 +1,22 @@
-// GAC in closed loop: the Lyapunov function (3.82) along simulated
-// trajectories, the published case's acceptance facts (docs/model.md section 8),
-// the configs, their reader's rules and the metrics.
+// GAC's shipped configs in closed loop: the published case's acceptance
+// facts (docs/model.md section 8), the tune case's certificate checked along
+// its trajectory, and the metrics (problems/controller_metrics.h). The
+// Lyapunov function on the bare rigid body is tests/core/gac_closed_loop_test.cc.
 #include <gtest/gtest.h>
 
-#include <sstream>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
 
-#include "cli/io/controller_metrics.h"
 #include "config/controller_configs.h"
 #include "config/run_config.h"
-#include "core/gac_controller.h"
-#include "core/rigid_body_plant.h"
-#include "core/simulator.h"
+#include "problems/controller_metrics.h"
 #include "problems/simulate_scenario.h"
-#include "tests/core/gac_testing.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {
 namespace {
-
-using quadtune::testing::PublishedGeometry;
 
 std::string Config(const std::string& name) {
   return std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name;
@@ -30,45 +28,10 @@ double Column(const Trajectory& tr, const std::vector<double>& row, const std::s
   return row.at(c);
 }
 
-TEST(GacController, LyapunovFunctionDoesNotIncreaseWithoutDisturbanceOrAdaptation) {
-  // (3.81)-(3.83): V = 1/2 Omega^T J Omega + k_R Psi, V' = -k_Omega ||Omega||^2.
-  // The published manoeuvre, Delta = 0, k_Delta = 0, recorded every step.
-  VehicleParams p;
-  const RigidBodyPlant plant(p, {}, {});
-  GacGains<double> gains;
-  gains.k_Delta = 0.0;
-  GacSettings settings;
-  settings.geometry = PublishedGeometry();
-  const GacController<double> controller(p, gains, settings);
-  InitialCondition ic;
-  ic.euler = {0.0, 0.0, 225.0 * M_PI / 180.0};
-  SimulationOptions o;
-  o.horizon = 10.0;
-  o.time_step = 1e-3;
-  o.record_every = 1;
-  o.envelope.max_tilt_deg = 180.0;
-  const SimulationResult r = Simulate(plant, controller, std::array<Signal, 4>{}, ic, o);
-  ASSERT_FALSE(r.diverged) << r.divergence_reason;
-  const Trajectory& tr = r.trajectory;
-  double previous = INFINITY, v0 = 0.0, largest_rise = 0.0;
-  for (const auto& row : tr.rows) {
-    const double wx = Column(tr, row, "p"), wy = Column(tr, row, "q"), wz = Column(tr, row, "r");
-    const double v = 0.5 * (p.Ixx * wx * wx + p.Iyy * wy * wy + p.Izz * wz * wz) +
-                     gains.k_R * Column(tr, row, "Psi");
-    if (previous == INFINITY) v0 = v;
-    largest_rise = std::max(largest_rise, v - previous);
-    previous = v;
-  }
-  // RK4 at 1 ms: the local error of V is O(dt^5) ~ 1e-15 relative per step;
-  // 1e-10 of V(0) per step is integration error, any real increase is not.
-  EXPECT_LE(largest_rise, 1e-10 * v0);
-  EXPECT_LT(previous, 1e-3 * v0);  // and it decays: the manoeuvre completes
-}
-
 struct ConfigRun {
   config::RunConfig rc;
   SimulationResult result;
-  cli::StepStatistics stats;  // what GacMetrics reads, sampled at every step
+  StepStatistics stats;  // what GacMetrics reads, sampled at every step
 };
 
 ConfigRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {},
@@ -76,7 +39,7 @@ ConfigRun RunConfigFile(const std::string& name, const std::vector<std::string>&
   ConfigRun run{config::LoadRunConfig(Config(name), overrides), {}, {}};
   SimulationOptions o = run.rc.scenario.simulation;
   o.record_every = record_every;
-  run.stats = cli::MetricsStatistics(run.rc);
+  run.stats = MetricsStatistics(run.rc.scenario, run.rc.controller);
   run.result = SimulateScenario(run.rc.scenario, run.rc.controller, o, &run.stats);
   return run;
 }
@@ -106,16 +69,19 @@ TEST(GacPublishedCase, AvoidsEveryConeConvergesAndEstimatesTheDisturbance) {
             << Column(tr, last, "Delta_bar3") << "]\n";
 
   // The report: the start is outside D (Psi0 = 2.25 > h1), so no certificate.
-  const auto metrics = cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), r, run.stats);
-  const auto& ly = metrics.at("lyapunov");
-  EXPECT_NEAR(ly.at("Psi0").get<double>(), 2.25, 0.01);
-  EXPECT_FALSE(ly.at("in_domain").get<bool>());
-  EXPECT_FALSE(ly.at("certificate").get<bool>());
-  EXPECT_EQ(metrics.at("min_constraint_angle_deg").size(), 4u);
+  const RunMetrics metrics =
+      MeasureGac(run.rc.scenario, std::get<GacSpec>(run.rc.controller), r, run.stats);
+  // value_or(NAN): a missing number fails every comparison below.
+  EXPECT_NEAR(metrics.Number("lyapunov.Psi0").value_or(NAN), 2.25, 0.01);
+  EXPECT_EQ(metrics.Bool("lyapunov.in_domain"), false);
+  EXPECT_EQ(metrics.Bool("lyapunov.certificate"), false);
+  const RunMetrics* angles = metrics.Find("min_constraint_angle_deg");
+  ASSERT_NE(angles, nullptr);
+  EXPECT_EQ(angles->size(), 4u);
   // The metric is over every step, the recomputation above over the rows
   // recorded every 10 steps: a superset, so a margin as small or smaller,
   // and (the path being smooth) by little.
-  const double every_step = metrics.at("min_constraint_margin_deg").get<double>();
+  const double every_step = metrics.Number("min_constraint_margin_deg").value_or(NAN);
   EXPECT_LE(every_step, min_margin);
   EXPECT_GT(every_step, min_margin - 1e-2);
   // Recorded at every step, the rows give the metric exactly.
@@ -157,13 +123,15 @@ TEST(GacPublishedCase, WithoutAdaptationTheErrorSettlesAtDeltaOverKR) {
 TEST(GacTuneCase, StartsAndStaysInsideTheBoundsDomain) {
   const ConfigRun run = RunConfigFile("gac_tune.yaml");
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
-  const auto metrics =
-      cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
-  const auto& ly = metrics.at("lyapunov");
-  EXPECT_LT(ly.at("Psi0").get<double>(), ly.at("psi_bar").get<double>());
-  EXPECT_TRUE(ly.at("in_domain").get<bool>());
-  EXPECT_GT(metrics.at("min_constraint_margin_deg").get<double>(), 0.0);
-  std::cout << "  tune: " << metrics.dump() << "\n";
+  const RunMetrics metrics =
+      MeasureGac(run.rc.scenario, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
+  EXPECT_LT(metrics.Number("lyapunov.Psi0").value_or(NAN),
+            metrics.Number("lyapunov.psi_bar").value_or(NAN));
+  EXPECT_EQ(metrics.Bool("lyapunov.in_domain"), true);
+  EXPECT_GT(metrics.Number("min_constraint_margin_deg").value_or(NAN), 0.0);
+  std::cout << "  tune: min margin " << metrics.Number("min_constraint_margin_deg").value_or(NAN)
+            << " deg, Lyapunov margin " << metrics.Number("lyapunov.margin").value_or(NAN)
+            << ", Psi0 " << metrics.Number("lyapunov.Psi0").value_or(NAN) << "\n";
 }
 
 TEST(GacTuneCase, CertifiedGainsMakeTheAdaptiveLyapunovFunctionNonIncreasing) {
@@ -174,12 +142,14 @@ TEST(GacTuneCase, CertifiedGainsMakeTheAdaptiveLyapunovFunctionNonIncreasing) {
   ConfigRun run{config::LoadRunConfig(Config("gac_tune.yaml"), {"controller.gac.c=0.5"}), {}, {}};
   SimulationOptions o = run.rc.scenario.simulation;
   o.record_every = 1;
-  run.stats = cli::MetricsStatistics(run.rc);
+  run.stats = MetricsStatistics(run.rc.scenario, run.rc.controller);
   run.result = SimulateScenario(run.rc.scenario, run.rc.controller, o, &run.stats);
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
   const GacSpec& spec = std::get<GacSpec>(run.rc.controller);
-  const auto metrics = cli::GacMetrics(run.rc, spec, run.result, run.stats);
-  ASSERT_TRUE(metrics.at("lyapunov").at("certificate").get<bool>()) << metrics.dump(1);
+  const RunMetrics metrics = MeasureGac(run.rc.scenario, spec, run.result, run.stats);
+  ASSERT_EQ(metrics.Bool("lyapunov.certificate"), true)
+      << "in_domain " << metrics.Bool("lyapunov.in_domain").value_or(false) << ", margin "
+      << metrics.Number("lyapunov.margin").value_or(NAN);
   const Trajectory& tr = run.result.trajectory;
   const VehicleParams& p = run.rc.scenario.model;
   const double j[3] = {p.Ixx, p.Iyy, p.Izz};
@@ -233,24 +203,25 @@ TEST(GacPublishedCase, TrajectoryAndMetricsCarryTheColumnsAndKeysOfTheIssue) {
                  z = row[run.result.trajectory.Column("sensor_z")];
     EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-9);  // R stays on SO(3) to ~1e-12
   }
-  const auto m =
-      cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
+  const RunMetrics m =
+      MeasureGac(run.rc.scenario, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
   for (const char* key : {"final_Psi", "min_constraint_angle_deg", "min_constraint_margin_deg",
                           "final_disturbance_estimate", "lyapunov"})
-    EXPECT_TRUE(m.contains(key)) << key;
+    EXPECT_NE(m.Find(key), nullptr) << key;
   for (const char* key : {"H", "c_max", "c", "margin", "psi_bar", "beta", "Psi0", "max_Psi",
                           "max_cos_to_constraint", "in_domain", "certificate", "limits_included"})
-    EXPECT_TRUE(m.at("lyapunov").contains(key)) << key;
+    EXPECT_NE(m.Find(std::string("lyapunov.") + key), nullptr) << key;
 }
 
 TEST(GacThesisCase, RunsInsideTheFullPlantWithoutEnteringACone) {
   const ConfigRun run = RunConfigFile("gac_thesis.yaml");
   ASSERT_FALSE(run.result.diverged) << run.result.divergence_reason;
-  const auto metrics =
-      cli::GacMetrics(run.rc, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
-  EXPECT_GT(metrics.at("min_constraint_margin_deg").get<double>(), 0.0);
-  std::cout << "  thesis (full plant): min margin " << metrics.at("min_constraint_margin_deg")
-            << " deg, final_Psi " << metrics.at("final_Psi") << "\n";
+  const RunMetrics metrics =
+      MeasureGac(run.rc.scenario, std::get<GacSpec>(run.rc.controller), run.result, run.stats);
+  EXPECT_GT(metrics.Number("min_constraint_margin_deg").value_or(NAN), 0.0);
+  std::cout << "  thesis (full plant): min margin "
+            << metrics.Number("min_constraint_margin_deg").value_or(NAN) << " deg, final_Psi "
+            << metrics.Number("final_Psi").value_or(NAN) << "\n";
 }
 
 // The GAC section's reader rules are tests/config/gac_config_test.cc.

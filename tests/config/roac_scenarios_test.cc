@@ -5,9 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "cli/io/controller_metrics.h"
 #include "config/controller_configs.h"
 #include "config/run_config.h"
+#include "problems/controller_metrics.h"
 #include "problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"
 
@@ -94,15 +94,16 @@ TEST(RoacUncertaintyConfig,
 struct NdoRun {
   config::RunConfig rc;
   SimulationResult result;
-  nlohmann::ordered_json metrics;
+  RunMetrics metrics;  // MeasureRoac
 };
 
 NdoRun RunConfigFile(const std::string& name, const std::vector<std::string>& overrides = {}) {
   NdoRun run{config::LoadRunConfig(ConfigPath(name), overrides), {}, {}};
-  cli::StepStatistics stats = cli::MetricsStatistics(run.rc);
+  StepStatistics stats = MetricsStatistics(run.rc.scenario, run.rc.controller);
   run.result =
       SimulateScenario(run.rc.scenario, run.rc.controller, run.rc.scenario.simulation, &stats);
-  run.metrics = cli::RoacMetrics(run.rc, std::get<RoacSpec>(run.rc.controller), run.result, stats);
+  run.metrics =
+      MeasureRoac(run.rc.scenario, std::get<RoacSpec>(run.rc.controller), run.result, stats);
   return run;
 }
 
@@ -115,8 +116,9 @@ TEST(RoacNdoConfigs, ObserverAtLeastHalvesTheTrackingRmsOfEveryOutput) {
   ASSERT_FALSE(on.result.diverged);
   ASSERT_FALSE(off.result.diverged);
   for (const std::string& name : AltitudeAttitudeOutputNames()) {
-    const double rms_on = on.metrics["rms_tracking_error"][name].get<double>();
-    const double rms_off = off.metrics["rms_tracking_error"][name].get<double>();
+    // value_or(NAN): a missing number fails the comparison.
+    const double rms_on = on.metrics.Number("rms_tracking_error." + name).value_or(NAN);
+    const double rms_off = off.metrics.Number("rms_tracking_error." + name).value_or(NAN);
     EXPECT_LE(rms_on, 0.5 * rms_off) << name;
     std::cout << name << ": rms with NDO " << rms_on << ", without " << rms_off << " (ratio "
               << rms_on / rms_off << ")\n";
@@ -126,7 +128,7 @@ TEST(RoacNdoConfigs, ObserverAtLeastHalvesTheTrackingRmsOfEveryOutput) {
   EXPECT_GE(on.result.trajectory.Column("d4_hat"), 0);
   EXPECT_EQ(off.result.trajectory.Column("d1_hat"), -1);
   EXPECT_GE(off.result.trajectory.Column("D1_hat"), 0);
-  EXPECT_FALSE(off.metrics.contains("rms_disturbance_estimate_error"));
+  EXPECT_EQ(off.metrics.Find("rms_disturbance_estimate_error"), nullptr);
 }
 
 // metrics.json's keys, recomputed independently from a trajectory recorded
@@ -138,8 +140,8 @@ TEST(RoacMetrics, ReportTrackingAndDisturbanceErrorsOverTheConfiguredWindow) {
   for (const char* c : {"m_hat", "Ixx_hat", "Iyy_hat", "Izz_hat", "s1", "s2", "s3", "s4", "d1",
                         "d4", "d1_hat", "d4_hat"})
     EXPECT_GE(tr.Column(c), 0) << c;
-  EXPECT_EQ(run.metrics["metrics_window_s"][0].get<double>(), 0.0);
-  EXPECT_EQ(run.metrics["metrics_window_s"][1].get<double>(), 7.5);
+  EXPECT_EQ(run.metrics.Number("metrics_window_s.0"), 0.0);
+  EXPECT_EQ(run.metrics.Number("metrics_window_s.1"), 7.5);
   double sum_z = 0.0, sum_d1 = 0.0, max_z = 0.0;
   int n = 0;
   for (const auto& row : tr.rows) {
@@ -154,13 +156,14 @@ TEST(RoacMetrics, ReportTrackingAndDisturbanceErrorsOverTheConfiguredWindow) {
     ++n;
   }
   EXPECT_EQ(n, 7500);  // steps starting at 0, 1 ms, ..., 7.499 s
-  EXPECT_NEAR(run.metrics["rms_tracking_error"]["z"].get<double>(), std::sqrt(sum_z / n), 1e-15);
-  EXPECT_NEAR(run.metrics["max_abs_tracking_error"]["z"].get<double>(), max_z, 0.0);
-  EXPECT_NEAR(run.metrics["rms_disturbance_estimate_error"]["d1"].get<double>(),
+  EXPECT_NEAR(run.metrics.Number("rms_tracking_error.z").value_or(NAN), std::sqrt(sum_z / n),
+              1e-15);
+  EXPECT_NEAR(run.metrics.Number("max_abs_tracking_error.z").value_or(NAN), max_z, 0.0);
+  EXPECT_NEAR(run.metrics.Number("rms_disturbance_estimate_error.d1").value_or(NAN),
               std::sqrt(sum_d1 / n), 1e-12);
   // The observer, fast against the disturbance, explains most of it: an RMS
   // error well under the RMS of d1 itself (2 / sqrt 2 = 1.41 m/s^2).
-  EXPECT_LT(run.metrics["rms_disturbance_estimate_error"]["d1"].get<double>(), 0.2);
+  EXPECT_LT(run.metrics.Number("rms_disturbance_estimate_error.d1").value_or(NAN), 0.2);
 }
 
 TEST(RoacSetpointConfig, RunsOnTheFullPlantWithLimitsDisturbanceAndUncertainty) {
