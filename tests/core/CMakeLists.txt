@@ -10,7 +10,8 @@ quadtune_add_test(gac_tests
 quadtune_add_test(roac_tests
   SOURCES roac_test.cc roac_projection_test.cc
   LIBS quadtune::core)
-# The worked example of docs/extending.md: the PD-on-SO(3) controller.
+# The worked example of docs/extending.md: the PD-on-SO(3) controller (its
+# spec is tests/problems/pd_so3_spec_test.cc).
 quadtune_add_test(pd_so3_tests
   SOURCES pd_so3_test.cc
-  LIBS quadtune::problems)
+  LIBS quadtune::core)

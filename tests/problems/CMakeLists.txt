@@ -3,5 +3,5 @@
 # Links only the module (and, through it, core and optim).
 quadtune_add_test(problems_tests
   SOURCES cost_evaluator_test.cc gains_test.cc tuning_problem_test.cc run_metrics_test.cc
-          step_statistics_test.cc
+          step_statistics_test.cc pd_so3_spec_test.cc
   LIBS quadtune::problems)
