@@ -5,7 +5,7 @@ add_library(quadtune_cli
   commands/robustness.cc commands/simulate.cc commands/sweep.cc commands/tune.cc interrupt.cc
   io/checkpoint.cc io/digest.cc io/gac_metrics.cc io/metrics_json.cc io/numbers.cc io/output.cc
   io/progress.cc io/roac_metrics.cc io/table.cc io/tune_report.cc mpi/batch_problem.cc
-  mpi/context.cc mpi/work_queue.cc
+  mpi/context.cc mpi/work_queue.cc io/compare_report.cc io/sweep_report.cc
 )
 add_library(quadtune::cli ALIAS quadtune_cli)
 target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})

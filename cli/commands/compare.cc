@@ -15,6 +15,7 @@
 #include "cli/commands/evaluate.h"
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
+#include "cli/io/compare_report.h"
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/io/tune_report.h"
@@ -64,9 +65,9 @@ std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::
 // been loaded and checked, so that a refusal leaves nothing behind.
 using PrepareDir = std::function<fs::path()>;
 
-int CompareOptimizers(const config::OptimizerComparison& spec, const config::CompareSpec& compare,
-                      const CompareArgs& args, const PrepareDir& prepare) {
-  const std::string& source = compare.source;
+OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& spec,
+                                            const config::CompareSpec& compare,
+                                            const CompareArgs& args, const PrepareDir& prepare) {
   const std::string& base = spec.base;
   const std::vector<std::string>& optimizers = spec.optimizers;
   const std::vector<double>& seeds = spec.seeds;
@@ -89,7 +90,14 @@ int CompareOptimizers(const config::OptimizerComparison& spec, const config::Com
   }
   const fs::path dir = prepare();
 
-  std::vector<Run> runs;
+  OptimizerComparisonReport out;
+  out.source = compare.source;
+  out.budget = budget;
+  out.seeds = seeds.size();
+  out.cost_kind = cost_kind;
+  out.target_relative = target_relative;
+  out.optimizers = optimizers;
+  std::vector<OptimizerRun>& runs = out.runs;
   size_t next_config = 0;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
@@ -97,141 +105,95 @@ int CompareOptimizers(const config::OptimizerComparison& spec, const config::Com
       const config::RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
       const TuneReport report = RunTuning(rc, targs);
-      const TuneFiles out = RenderTuneReport(report);
+      const TuneFiles files = RenderTuneReport(report);
       const fs::path run_dir =
           dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
       fs::create_directories(run_dir);
-      WriteFileAtomic(run_dir / "result.json", out.json.dump(2) + "\n");
-      WriteFileAtomic(run_dir / "history.csv", out.history_csv);
-      Run r;
+      WriteFileAtomic(run_dir / "result.json", files.json.dump(2) + "\n");
+      WriteFileAtomic(run_dir / "history.csv", files.history_csv);
+      OptimizerRun r;
       r.optimizer = optimizer;
       r.seed = static_cast<uint64_t>(seed);
       r.feasible = report.result.feasible;
       r.best = report.result.feasible ? report.result.best_cost : NAN;
-      r.wall = report.result.wall_time_seconds;
-      for (const auto& c : out.json["constraints"]) {
-        const double mg = c["margin"].get<double>();
-        r.margin = std::isnan(r.margin) ? mg : std::min(r.margin, mg);
-      }
+      r.wall_time_s = report.result.wall_time_seconds;
+      for (const ConstraintReport& c : report.constraints)
+        r.margin = std::isnan(r.margin) ? c.margin : std::min(r.margin, c.margin);
       for (const auto& h : report.result.history)
         r.history.emplace_back(h.evaluations, h.best_cost);
-      for (const auto& [name, side] : out.json["best"]["at_bound"].items())
-        if (side.is_string()) r.at_bound.push_back(name + "=" + side.get<std::string>());
+      for (const TunedGainReport& g : report.gains)
+        if (!g.at_bound.empty()) r.at_bound.push_back(g.gain.name + "=" + g.at_bound);
       runs.push_back(r);
     }
   }
 
   double best_any = INFINITY;
-  for (const Run& r : runs)
+  for (const OptimizerRun& r : runs)
     if (std::isfinite(r.best)) best_any = std::min(best_any, r.best);
   const double target = best_any + target_relative * std::fabs(best_any);
-  auto evals_to_target = [&](const Run& r) -> double {
+  out.best_J = best_any;
+  out.target_J = target;
+  auto evals_to_target = [&](const OptimizerRun& r) -> double {
     for (const auto& [e, j] : r.history)
       if (j <= target) return static_cast<double>(e);
     return NAN;
   };
 
-  std::ostringstream csv, md, profile;
-  csv << "optimizer,runs,median_J,min_J,max_J,median_ci_low,median_ci_high,reached_target,median_"
-         "evals_to_target,"
-         "median_wall_time_s,min_constraint_margin,runs_at_bound\n";
-  md << "# Optimiser comparison: " << source << "\n\n"
-     << "Budget " << budget << " evaluations per run, " << seeds.size() << " seeds, " << cost_kind
-     << " cost. Target J = " << Significant(target) << " (best J of any run "
-     << Significant(best_any) << " + " << target_relative * 100
-     << " %). NLopt evaluates one point at a time (serially), so its wall times are not"
-     << " comparable with the batch-parallel PSO and Ipopt gradients.\n\n"
-     << "| optimizer | runs | median J [95 % CI] | min J | max J | reached target | median evals "
-        "to target | median wall s | min margin | runs at a bound |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
-  bool any_at_bound = false;
   for (const std::string& optimizer : optimizers) {
     std::vector<double> bests, evals, walls, margins;
-    int reached = 0, count = 0, bounded = 0;
-    std::vector<std::string> bound_names;
-    for (const Run& r : runs) {
+    OptimizerSummary m;
+    m.optimizer = optimizer;
+    for (const OptimizerRun& r : runs) {
       if (r.optimizer != optimizer) continue;
-      ++count;
+      ++m.runs;
       if (std::isfinite(r.best)) bests.push_back(r.best);
-      walls.push_back(r.wall);
+      walls.push_back(r.wall_time_s);
       if (!std::isnan(r.margin)) margins.push_back(r.margin);
-      if (!r.at_bound.empty()) ++bounded;
+      if (!r.at_bound.empty()) ++m.runs_at_bound;
       for (const std::string& b : r.at_bound)
-        if (std::find(bound_names.begin(), bound_names.end(), b) == bound_names.end())
-          bound_names.push_back(b);
+        if (std::find(m.bound_gains.begin(), m.bound_gains.end(), b) == m.bound_gains.end())
+          m.bound_gains.push_back(b);
       const double e = evals_to_target(r);
-      if (!std::isnan(e)) ++reached, evals.push_back(e);
+      if (!std::isnan(e)) ++m.reached_target, evals.push_back(e);
     }
-    const auto [lo, hi] = BootstrapMedianInterval(bests, 2000, 0.95, 12345);
-    const double med = Median(bests);
-    const double mn = bests.empty() ? NAN : *std::min_element(bests.begin(), bests.end());
-    const double mx = bests.empty() ? NAN : *std::max_element(bests.begin(), bests.end());
-    const double margin = margins.empty() ? NAN : *std::min_element(margins.begin(), margins.end());
-    csv << optimizer << "," << count << "," << CsvNumber(med) << "," << CsvNumber(mn) << ","
-        << CsvNumber(mx) << "," << CsvNumber(lo) << "," << CsvNumber(hi) << "," << reached << ","
-        << CsvNumber(Median(evals)) << "," << CsvNumber(Median(walls)) << "," << CsvNumber(margin)
-        << "," << bounded << "\n";
-    std::string bounds = std::to_string(bounded) + "/" + std::to_string(count);
-    for (size_t b = 0; b < bound_names.size(); ++b) bounds += (b ? ", " : " (") + bound_names[b];
-    if (!bound_names.empty()) bounds += ")\\*", any_at_bound = true;
-    md << "| " << optimizer << " | " << count << " | " << Significant(med) << " ["
-       << Significant(lo) << ", " << Significant(hi) << "] | " << Significant(mn) << " | "
-       << Significant(mx) << " | " << reached << "/" << count << " | " << Significant(Median(evals))
-       << " | " << Significant(Median(walls), 3) << " | " << Significant(margin) << " | " << bounds
-       << " |\n";
+    std::tie(m.ci_low, m.ci_high) = BootstrapMedianInterval(bests, 2000, 0.95, 12345);
+    m.median_J = Median(bests);
+    m.min_J = bests.empty() ? NAN : *std::min_element(bests.begin(), bests.end());
+    m.max_J = bests.empty() ? NAN : *std::max_element(bests.begin(), bests.end());
+    m.min_constraint_margin =
+        margins.empty() ? NAN : *std::min_element(margins.begin(), margins.end());
+    m.median_evals_to_target = Median(evals);
+    m.median_wall_time_s = Median(walls);
+    out.summaries.push_back(m);
   }
-  if (any_at_bound)
-    md << "\n\\* runs whose best has a gain within 1 % of a bound of its box (on its search "
-          "scale): the box, "
-          "not the cost, chose it.\n";
   // Data profile: the share of each optimiser's runs that reached the target
-  // within e evaluations.
-  profile << "evaluations";
-  for (const auto& o : optimizers) profile << "," << o;
-  profile << "\n";
+  // within e evaluations. Convergence: best J against evaluations, median
+  // over seeds (Fig. 4.6).
   const int steps = static_cast<int>(std::min<long>(40, budget));
   for (int k = 1; k <= steps; ++k) {
     const long e = budget * k / steps;
-    profile << e;
+    out.evaluations.push_back(e);
+    std::vector<double> shares, medians;
     for (const auto& o : optimizers) {
       int n = 0, ok = 0;
-      for (const Run& r : runs) {
+      std::vector<double> at;
+      for (const OptimizerRun& r : runs) {
         if (r.optimizer != o) continue;
         ++n;
         const double et = evals_to_target(r);
         if (!std::isnan(et) && et <= e) ++ok;
-      }
-      profile << "," << FormatDouble(n ? static_cast<double>(ok) / n : 0.0);
-    }
-    profile << "\n";
-  }
-  // Convergence: best J against evaluations, median over seeds (Fig. 4.6).
-  std::ostringstream conv;
-  conv << "evaluations";
-  for (const auto& o : optimizers) conv << "," << o;
-  conv << "\n";
-  for (int k = 1; k <= steps; ++k) {
-    const long e = budget * k / steps;
-    conv << e;
-    for (const auto& o : optimizers) {
-      std::vector<double> at;
-      for (const Run& r : runs) {
-        if (r.optimizer != o) continue;
         double b = NAN;
         for (const auto& [ev, j] : r.history)
           if (ev <= e && std::isfinite(j)) b = j;
         if (!std::isnan(b)) at.push_back(b);
       }
-      conv << "," << CsvNumber(Median(at));
+      shares.push_back(n ? static_cast<double>(ok) / n : 0.0);
+      medians.push_back(Median(at));
     }
-    conv << "\n";
+    out.reached_share.push_back(shares);
+    out.median_best_J.push_back(medians);
   }
-  WriteFileAtomic(dir / "compare.csv", csv.str());
-  WriteFileAtomic(dir / "compare.md", md.str());
-  WriteFileAtomic(dir / "data_profile.csv", profile.str());
-  WriteFileAtomic(dir / "convergence.csv", conv.str());
-  std::cout << md.str() << "\nresults in " << dir.string() << "/\n";
-  return InterruptRequested() ? InterruptExitCode() : 0;
+  return out;
 }
 
 // Settling and overshoot measured at every simulation step in the same
@@ -239,12 +201,6 @@ int CompareOptimizers(const config::OptimizerComparison& spec, const config::Com
 // outputs: ROAC phi, theta, psi and z; GAC the attitude error angle), with
 // the band of the thesis cost: relative * |step|, at least the floor.
 using Band = config::SettlingBand;
-
-struct ControllerMetrics {
-  double att_settle = NAN, att_over = NAN, alt_settle = NAN, alt_over = NAN;
-  double J = NAN, SIVCL = NAN, SST = NAN, SLRS = NAN, run_ms = NAN;
-  bool diverged = false;
-};
 
 // Last time the column leaves ref +- band (NaN: never inside at the end),
 // and the overshoot past ref in % of the step.
@@ -291,9 +247,9 @@ std::vector<double> AttitudeErrorDeg(const Trajectory& tr) {
   return out;
 }
 
-ControllerMetrics MeasureController(const config::RunConfig& rc, long repetitions, const Band& band,
-                                    Trajectory* trajectory) {
-  ControllerMetrics m;
+ControllerMeasurement MeasureController(const config::RunConfig& rc, long repetitions,
+                                        const Band& band, Trajectory* trajectory) {
+  ControllerMeasurement m;
   // Settling and overshoot are read off the trajectory, so it is recorded at
   // every step: the figures must not depend on simulation.record_every
   // (J does not: the cost integrals are accumulated per step).
@@ -332,48 +288,26 @@ ControllerMetrics MeasureController(const config::RunConfig& rc, long repetition
   return m;
 }
 
-// t, then <name>_z and <name>_attitude_error_deg per controller: the overlay
-// of the thesis's Fig. 4.18 (plot draws it).
-std::string OverlayCsv(const std::vector<std::string>& names, const std::vector<Trajectory>& trs) {
-  std::ostringstream os;
-  os << "t";
-  for (const auto& n : names) os << "," << n << "_z," << n << "_attitude_error_deg";
-  os << "\n";
+// The overlay of `trs`, one trajectory per controller.
+ControllerOverlay MakeOverlay(const std::vector<Trajectory>& trs) {
+  ControllerOverlay o;
   size_t rows = 0;
   const Trajectory* longest = nullptr;
-  std::vector<std::vector<double>> errors;
   for (const Trajectory& t : trs) {
-    errors.push_back(AttitudeErrorDeg(t));
+    o.attitude_error_deg.push_back(AttitudeErrorDeg(t));
+    std::vector<double> z;
+    if (const int c = t.Column("z"); c >= 0)
+      for (const auto& row : t.rows) z.push_back(row[c]);
+    o.z.push_back(z);
     if (t.rows.size() > rows) rows = t.rows.size(), longest = &t;
   }
-  for (size_t i = 0; i < rows; ++i) {
-    os << FormatDouble(longest->rows[i][0]);
-    for (size_t k = 0; k < trs.size(); ++k) {
-      const int z = trs[k].Column("z");
-      const bool have = i < trs[k].rows.size() && z >= 0;
-      os << "," << (have ? FormatDouble(trs[k].rows[i][z]) : "") << ","
-         << (i < errors[k].size() ? FormatDouble(errors[k][i]) : "");
-    }
-    os << "\n";
-  }
-  return os.str();
+  for (size_t i = 0; i < rows; ++i) o.t.push_back(longest->rows[i][0]);
+  return o;
 }
 
-std::string Spread(const std::vector<double>& v, int precision) {
-  std::vector<double> finite;
-  for (double x : v)
-    if (std::isfinite(x)) finite.push_back(x);
-  if (finite.empty()) return "never";
-  std::string s = Significant(Median(finite), precision) + " [" +
-                  Significant(*std::min_element(finite.begin(), finite.end()), precision) + ", " +
-                  Significant(*std::max_element(finite.begin(), finite.end()), precision) + "]";
-  if (finite.size() < v.size()) s += " (" + std::to_string(v.size() - finite.size()) + " never)";
-  return s;
-}
-
-int CompareControllers(config::ControllerComparison spec, const config::CompareSpec& compare,
-                       const CompareArgs& args, const PrepareDir& prepare) {
-  const std::string& source = compare.source;
+ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
+                                              const config::CompareSpec& compare,
+                                              const CompareArgs& args, const PrepareDir& prepare) {
   const long repetitions = spec.repetitions;
   const Band band = spec.settling;
   const bool tune = spec.tune.present;
@@ -390,64 +324,6 @@ int CompareControllers(config::ControllerComparison spec, const config::CompareS
       ApplyGainsFile(e.gains_from, &e.rc.controller,
                      "gains_from");  // names the file and the field it refuses
 
-  std::ostringstream csv, md;
-  csv << "block,controller,seed,attitude_settling_time_s,altitude_settling_time_s,attitude_"
-         "overshoot_pct,"
-         "altitude_overshoot_pct,J,SIVCL,SST,SLRS,diverged,run_time_ms,gains,at_bound\n";
-  auto csv_row = [&](const std::string& block, const std::string& name, const std::string& seed,
-                     const ControllerMetrics& x, const std::string& gains,
-                     const std::string& at_bound) {
-    csv << block << "," << name << "," << seed << "," << CsvNumber(x.att_settle) << ","
-        << CsvNumber(x.alt_settle) << "," << CsvNumber(x.att_over) << "," << CsvNumber(x.alt_over)
-        << "," << CsvNumber(x.J) << "," << CsvNumber(x.SIVCL) << "," << CsvNumber(x.SST) << ","
-        << CsvNumber(x.SLRS) << "," << (x.diverged ? "true" : "false") << "," << CsvNumber(x.run_ms)
-        << "," << gains << "," << at_bound << "\n";
-  };
-  auto gains_text = [](const nlohmann::ordered_json& gains, const nlohmann::ordered_json& at_bound,
-                       bool markdown) {
-    std::string s;
-    for (const auto& [name, v] : gains.items()) {
-      s += (s.empty()  ? ""
-            : markdown ? ", "
-                       : ";") +
-           name + (markdown ? " " : "=") + Significant(v.get<double>());
-      if (markdown && at_bound.contains(name) && at_bound[name].is_string()) s += "\\*";
-    }
-    return s;
-  };
-  auto bound_text = [](const nlohmann::ordered_json& at_bound) {
-    std::string s;
-    for (const auto& [name, v] : at_bound.items())
-      if (v.is_string()) s += (s.empty() ? "" : ";") + name + "=" + v.get<std::string>();
-    return s;
-  };
-  md << "# Controller comparison: " << source << "\n\n"
-     << "Settling (response) time: the last exit from the 2 % band (relative " << band.relative
-     << " of the step, "
-     << "at least " << band.floor_position << " m or " << band.floor_angle * 180.0 / M_PI
-     << " deg), measured at every simulation step in the same way for every controller; attitude = "
-        "the slowest of "
-        "phi, theta, psi; overshoot past the reference in % of the step (the largest of the three "
-        "angles). "
-        "J, SIVCL, SST, SLRS: each controller's own cost (ROAC regulates z, phi, theta, psi; GAC "
-        "its attitude error "
-        "angle), so J compares tunings of one controller, not the two controllers. Run time: "
-        "median wall time of "
-        "one simulation over "
-     << repetitions << " repetitions (this machine, C++; the thesis reports MATLAB seconds).\n\n";
-  const std::string header =
-      "| controller | attitude settling s | attitude overshoot % | altitude settling s | altitude "
-      "overshoot % | J | "
-      "SIVCL | SST | SLRS | run time ms | gains |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  bool any_at_bound = false;
-  std::vector<Trajectory> tuned_tr;
-  if (tune) {
-    md << "## Tuned: " << optimizer << ", " << budget << " evaluations, seeds";
-    for (double s : seeds) md << " " << static_cast<long>(s);
-    md << ", " << cost_kind
-       << " cost\n\nMedian [min, max] over the seeds; gains of the seed with the lowest J.\n\n"
-       << header;
-  }
   // Every tuning's config, loaded and checked before anything runs or is
   // written, so that a refusal leaves nothing behind.
   TuneArgs targs;
@@ -464,10 +340,16 @@ int CompareControllers(config::ControllerComparison spec, const config::CompareS
   }
   const fs::path dir = prepare();
 
+  ControllerComparisonReport out;
+  out.source = compare.source;
+  out.repetitions = repetitions;
+  out.settling = band;
+  out.tune = spec.tune;
+  std::vector<Trajectory> tuned_tr, published_tr;
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     const Entry& e = entries[i];
-    std::vector<ControllerMetrics> per_seed;
-    std::vector<nlohmann::ordered_json> results;
+    TunedController tuned;
+    tuned.name = e.name;
     for (size_t k = 0; k < seeds.size(); ++k) {
       if (InterruptRequested()) break;
       const double seed = seeds[k];
@@ -475,84 +357,53 @@ int CompareControllers(config::ControllerComparison spec, const config::CompareS
       if (!args.quiet)
         std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
       const TuneReport report = RunTuning(rc, targs);
-      const TuneFiles out = RenderTuneReport(report);
+      const TuneFiles files = RenderTuneReport(report);
       const fs::path run_dir =
           dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
       fs::create_directories(run_dir);
-      WriteFileAtomic(run_dir / "result.json", out.json.dump(2) + "\n");
-      WriteFileAtomic(run_dir / "history.csv", out.history_csv);
-      WriteFileAtomic(run_dir / "gains.csv", out.gains_csv);
-      config::RunConfig tuned = rc;
+      WriteFileAtomic(run_dir / "result.json", files.json.dump(2) + "\n");
+      WriteFileAtomic(run_dir / "history.csv", files.history_csv);
+      WriteFileAtomic(run_dir / "gains.csv", files.gains_csv);
+      config::RunConfig measured = rc;
       for (int i = 0; i < report.best_natural.size(); ++i)
-        SetGain(&tuned.controller, rc.tuning.gains[i].name, report.best_natural[i]);
-      per_seed.push_back(MeasureController(tuned, repetitions, band, nullptr));
-      results.push_back(out.json);
-      const auto& best = out.json["best"];
-      csv_row("tuned", e.name, std::to_string(static_cast<long>(seed)), per_seed.back(),
-              gains_text(best["gains"], best["at_bound"], false), bound_text(best["at_bound"]));
+        SetGain(&measured.controller, rc.tuning.gains[i].name, report.best_natural[i]);
+      TunedControllerRun run;
+      run.seed = static_cast<long>(seed);
+      run.measured = MeasureController(measured, repetitions, band, nullptr);
+      run.best_J = report.result.best_cost;
+      for (const TunedGainReport& g : report.gains) {
+        run.gains.emplace_back(g.gain.name, g.best);
+        run.at_bound.emplace_back(g.gain.name, g.at_bound);
+      }
+      tuned.runs.push_back(std::move(run));
     }
-    if (per_seed.empty()) continue;
-    size_t best_seed = 0;
-    for (size_t k = 1; k < per_seed.size(); ++k)
-      if (results[k]["best"]["J"].get<double>() < results[best_seed]["best"]["J"].get<double>())
-        best_seed = k;
+    if (tuned.runs.empty()) continue;
+    for (size_t k = 1; k < tuned.runs.size(); ++k)
+      if (tuned.runs[k].best_J < tuned.runs[tuned.best_run].best_J) tuned.best_run = k;
     // The figure's trajectory: the best seed's gains, recorded once more.
     config::RunConfig best_rc = e.rc;
-    for (const auto& [name, v] : results[best_seed]["best"]["gains"].items())
-      SetGain(&best_rc.controller, name, v.get<double>());
+    for (const auto& [name, v] : tuned.runs[tuned.best_run].gains)
+      SetGain(&best_rc.controller, name, v);
     Trajectory tr;
     MeasureController(best_rc, 0, band, &tr);
     tuned_tr.push_back(tr);
-    auto col = [&](double ControllerMetrics::*f) {
-      std::vector<double> v;
-      for (const auto& x : per_seed) v.push_back(x.*f);
-      return v;
-    };
-    const auto& bb = results[best_seed]["best"];
-    for (const auto& [name, v] : bb["at_bound"].items())
-      any_at_bound = any_at_bound || v.is_string();
-    md << "| " << e.name << " | " << Spread(col(&ControllerMetrics::att_settle), 3) << " | "
-       << Spread(col(&ControllerMetrics::att_over), 3) << " | "
-       << Spread(col(&ControllerMetrics::alt_settle), 3) << " | "
-       << Spread(col(&ControllerMetrics::alt_over), 3) << " | "
-       << Spread(col(&ControllerMetrics::J), 5) << " | "
-       << Spread(col(&ControllerMetrics::SIVCL), 4) << " | "
-       << Spread(col(&ControllerMetrics::SST), 4) << " | "
-       << Spread(col(&ControllerMetrics::SLRS), 4) << " | "
-       << Spread(col(&ControllerMetrics::run_ms), 3) << " | "
-       << gains_text(bb["gains"], bb["at_bound"], true) << " |\n";
+    out.tuned.push_back(std::move(tuned));
   }
-  if (tune && any_at_bound)
-    md << "\n\\* at a bound of its box (within 1 % of the box on its search scale): the box, not "
-          "the cost, chose it.\n";
 
-  md << (tune ? "\n## Published gains (each config's own)\n\n" : "") << header;
-  std::vector<Trajectory> published_tr;
   for (const Entry& e : entries) {
+    PublishedController published;
+    published.name = e.name;
     Trajectory tr;
-    const ControllerMetrics x = MeasureController(e.rc, repetitions, band, &tr);
+    published.measured = MeasureController(e.rc, repetitions, band, &tr);
     published_tr.push_back(tr);
-    nlohmann::ordered_json gains = nlohmann::ordered_json::object();
-    for (const TunedGain& g : e.rc.tuning.gains) gains[g.name] = GetGain(e.rc.controller, g.name);
-    csv_row("published", e.name, "", x, gains_text(gains, {}, false), "");
-    md << "| " << e.name << " | "
-       << (std::isnan(x.att_settle) ? "never" : Significant(x.att_settle, 3)) << " | "
-       << Significant(x.att_over, 3) << " | "
-       << (std::isnan(x.alt_settle) ? "never" : Significant(x.alt_settle, 3)) << " | "
-       << Significant(x.alt_over, 3) << " | " << Significant(x.J, 5) << " | "
-       << Significant(x.SIVCL, 4) << " | " << Significant(x.SST, 4) << " | "
-       << Significant(x.SLRS, 4) << " | " << Significant(x.run_ms, 3) << " | "
-       << gains_text(gains, {}, true) << " |\n";
+    for (const TunedGain& g : e.rc.tuning.gains)
+      published.gains.emplace_back(g.name, GetGain(e.rc.controller, g.name));
+    out.published.push_back(std::move(published));
+    out.names.push_back(e.name);
   }
-  std::vector<std::string> names;
-  for (const Entry& e : entries) names.push_back(e.name);
-  WriteFileAtomic(dir / "controllers.csv", csv.str());
-  WriteFileAtomic(dir / "controllers.md", md.str());
-  WriteFileAtomic(dir / "overlay_published.csv", OverlayCsv(names, published_tr));
-  if (tune && tuned_tr.size() == entries.size())
-    WriteFileAtomic(dir / "overlay.csv", OverlayCsv(names, tuned_tr));
-  std::cout << md.str() << "\nresults in " << dir.string() << "/\n";
-  return InterruptRequested() ? InterruptExitCode() : 0;
+  out.published_overlay = MakeOverlay(published_tr);
+  if (tune && tuned_tr.size() == entries.size()) out.tuned_overlay = MakeOverlay(tuned_tr);
+  return out;
 }
 
 }  // namespace
@@ -576,19 +427,28 @@ std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& val
   return {quantile((1.0 - level) / 2.0), quantile((1.0 + level) / 2.0)};
 }
 
+CompareReport RunComparison(config::CompareSpec spec, const CompareArgs& args,
+                            const PrepareDir& prepare) {
+  if (auto* c = std::get_if<config::ControllerComparison>(&spec.comparison))
+    return CompareControllers(std::move(*c), spec, args, prepare);
+  return CompareOptimizers(std::get<config::OptimizerComparison>(spec.comparison), spec, args,
+                           prepare);
+}
+
 int RunCompare(const CompareArgs& args) {
+  // --out first: a compare config loads every controller's config (and
+  // reads its gains_from files), and an unusable folder is known without them.
+  CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);
   config::CompareSpec spec = config::LoadCompareSpec(args.config, args.overrides);
-  CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);  // before any work
-  fs::path created;
+  fs::path dir, created;
   const PrepareDir prepare = [&] {
-    return PrepareOutputDir(args.out, args.force, "compare", &created);
+    dir = PrepareOutputDir(args.out, args.force, "compare", &created);
+    return dir;
   };
   InstallInterruptHandlers();
+  CompareReport report;
   try {
-    if (auto* c = std::get_if<config::ControllerComparison>(&spec.comparison))
-      return CompareControllers(std::move(*c), spec, args, prepare);
-    return CompareOptimizers(std::get<config::OptimizerComparison>(spec.comparison), spec, args,
-                             prepare);
+    report = RunComparison(std::move(spec), args, prepare);
   } catch (const config::ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
     DiscardOutputDir(created);
     throw;
@@ -596,6 +456,10 @@ int RunCompare(const CompareArgs& args) {
     DiscardOutputDir(created);
     throw;
   }
+  WriteCompareFiles(dir, RenderCompareReport(report));
+  PrintCompareSummary(report, std::cout);
+  std::cout << "\nresults in " << dir.string() << "/\n";
+  return InterruptRequested() ? InterruptExitCode() : 0;
 }
 
 }  // namespace quadtune::cli
