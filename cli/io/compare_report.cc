@@ -57,10 +57,7 @@ std::string GainsText(const std::vector<std::pair<std::string, double>>& gains,
                       bool markdown) {
   std::string s;
   for (const auto& [name, v] : gains) {
-    s += (s.empty()  ? ""
-          : markdown ? ", "
-                     : ";") +
-         name + (markdown ? " " : "=") + Significant(v);
+    s += (s.empty() ? "" : markdown ? ", " : ";") + name + (markdown ? " " : "=") + Significant(v);
     if (markdown)
       for (const auto& [bound_name, side] : at_bound)
         if (bound_name == name && !side.empty()) {
@@ -126,8 +123,7 @@ std::string ControllerMarkdown(const ControllerComparisonReport& r) {
         "angle), so J compares tunings of one controller, not the two controllers. Run time: "
         "median wall time of "
         "one simulation over "
-     << r.repetitions
-     << " repetitions (this machine, C++; the thesis reports MATLAB seconds).\n\n";
+     << r.repetitions << " repetitions (this machine, C++; the thesis reports MATLAB seconds).\n\n";
   bool any_at_bound = false;
   if (tune) {
     md << "## Tuned: " << r.tune.optimizer << ", " << r.tune.max_evaluations
@@ -207,11 +203,11 @@ Table OptimizerSummaryTable(const OptimizerComparisonReport& r) {
                                    "median_evals_to_target", "median_wall_time_s",
                                    "min_constraint_margin", "runs_at_bound"});
   for (const OptimizerSummary& s : r.summaries)
-    t.AddRow({s.optimizer, Table::Count(s.runs), Table::Number(s.median_J),
-              Table::Number(s.min_J), Table::Number(s.max_J), Table::Number(s.ci_low),
-              Table::Number(s.ci_high), Table::Count(s.reached_target),
-              Table::Number(s.median_evals_to_target), Table::Number(s.median_wall_time_s),
-              Table::Number(s.min_constraint_margin), Table::Count(s.runs_at_bound)});
+    t.AddRow({s.optimizer, Table::Count(s.runs), Table::Number(s.median_J), Table::Number(s.min_J),
+              Table::Number(s.max_J), Table::Number(s.ci_low), Table::Number(s.ci_high),
+              Table::Count(s.reached_target), Table::Number(s.median_evals_to_target),
+              Table::Number(s.median_wall_time_s), Table::Number(s.min_constraint_margin),
+              Table::Count(s.runs_at_bound)});
   return t;
 }
 
@@ -244,8 +240,8 @@ Table ControllersTable(const ControllerComparisonReport& r) {
                                 GainsText(run.gains, run.at_bound, false),
                                 BoundText(run.at_bound)));
   for (const PublishedController& c : r.published)
-    t.AddRow(MeasurementCells("published", c.name, "", c.measured, GainsText(c.gains, {}, false),
-                              ""));
+    t.AddRow(
+        MeasurementCells("published", c.name, "", c.measured, GainsText(c.gains, {}, false), ""));
   return t;
 }
 
@@ -283,7 +279,8 @@ CompareFiles RenderCompareReport(const CompareReport& report) {
   f.files = {{"controllers.csv", ControllersTable(r).Csv()},
              {"controllers.md", ControllerMarkdown(r)},
              {"overlay_published.csv", OverlayTable(r.names, r.published_overlay).Csv()}};
-  if (r.tuned_overlay) f.files.emplace_back("overlay.csv", OverlayTable(r.names, *r.tuned_overlay).Csv());
+  if (r.tuned_overlay)
+    f.files.emplace_back("overlay.csv", OverlayTable(r.names, *r.tuned_overlay).Csv());
   return f;
 }
 

@@ -160,7 +160,8 @@ SweepFiles RenderSweepReport(const SweepReport& r) {
     a["group"] = g.group;
     a["runs"] = g.runs;
     for (const auto& [name, st] : g.quantities)
-      if (st) a[name] = {{"median", st->median}, {"min", st->min}, {"max", st->max}, {"std", st->std}};
+      if (st)
+        a[name] = {{"median", st->median}, {"min", st->min}, {"max", st->max}, {"std", st->std}};
     aggregates.push_back(a);
   }
   f.json["sweep"] = r.source;

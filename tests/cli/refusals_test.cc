@@ -238,6 +238,21 @@ TEST(Refusals, AnUnusableOutIsExitTwoBeforeAnyWork) {
   EXPECT_FALSE(fs::exists("/proc/quadtune_refusal_test"));
 }
 
+// compare checks --out before it reads its config, which loads every
+// controller's config: here the config is broken too, and --out is named.
+TEST(Refusals, CompareChecksItsOutBeforeItReadsItsConfig) {
+  Scratch s("compare_out_first");
+  const std::string file = s.Write("a_file", "x");
+  const std::string controllers = s.Write(
+      "controllers.yaml", "compare:\n  controllers:\n    - {name: PD, config: missing.yaml}\n");
+  const Outcome r =
+      RunQuadtune("compare " + controllers + " --quiet --out '" + file + "/sub'", s.dir());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--out '" + file + "/sub': cannot create the folder"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("missing.yaml"), std::string::npos) << r.err;
+}
+
 TEST(Refusals, AReadOnlyOutFolderIsExitTwo) {
   if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders: nothing to refuse";
   Scratch s("read_only");

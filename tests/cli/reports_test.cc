@@ -16,6 +16,7 @@
 #include "cli/commands/tune.h"
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
+#include "cli/io/sweep_report.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
@@ -232,22 +233,22 @@ TEST(SweepTables, MarkGainsAtABound) {
   axis.key = "tuning.seed";
   axis.label = "seed";
   s.axes.push_back(axis);
-  auto row = [](int point, double gamma, const nlohmann::ordered_json& at_bound) {
-    nlohmann::ordered_json r;
-    r["point"] = point;
-    r["axes"] = {std::to_string(point + 1)};
-    r["optimizer"] = "pso";
-    r["seed"] = point + 1;
-    r["gains"] = {{"Lambda", 3.0}, {"Gamma1", gamma}};
-    r["at_bound"] = at_bound;
-    for (const char* k : {"J", "SIVCL", "SST", "SLRS", "wall_time_s"}) r[k] = 1.0;
-    r["evaluations"] = 10;
-    r["status"] = "max_evaluations";
+  auto row = [](int point, double gamma, const std::string& gamma_side) {
+    SweepPointReport r;
+    r.point = point;
+    r.axes = {std::to_string(point + 1)};
+    r.optimizer = "pso";
+    r.seed = point + 1;
+    r.gains = {{"Lambda", 3.0}, {"Gamma1", gamma}};
+    r.at_bound =
+        std::vector<std::pair<std::string, std::string>>{{"Lambda", ""}, {"Gamma1", gamma_side}};
+    r.J = r.SIVCL = r.SST = r.SLRS = r.wall_time_s = 1.0;
+    r.evaluations = 10;
+    r.status = "max_evaluations";
     return r;
   };
-  const SweepTables t =
-      MakeSweepTables(s, {row(0, 0.0500079, {{"Lambda", nullptr}, {"Gamma1", "lower"}}),
-                          row(1, 1.5, {{"Lambda", nullptr}, {"Gamma1", nullptr}})});
+  const SweepFiles t =
+      RenderSweepReport(MakeSweepReport(s, {row(0, 0.0500079, "lower"), row(1, 1.5, "")}));
   EXPECT_NE(t.md.find("| 0.0500079\\* |"), std::string::npos) << t.md;
   EXPECT_NE(t.md.find("| 1.5 |"), std::string::npos) << t.md;
   EXPECT_NE(t.md.find("\\* at a bound of its box"), std::string::npos) << t.md;
