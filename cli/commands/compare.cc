@@ -36,17 +36,6 @@ std::string Slug(const std::string& s) {
   return out;
 }
 
-struct Run {
-  std::string optimizer;
-  uint64_t seed = 0;
-  double best = NAN;
-  double wall = 0.0;
-  double margin = NAN;  // smallest constraint margin (NaN without constraints)
-  bool feasible = false;
-  std::vector<std::pair<long, double>> history;  // (evaluations, best J)
-  std::vector<std::string> at_bound;             // gains at a bound of the box
-};
-
 // The --set list of one tuning run of a comparison: the comparison's own
 // overrides, then its optimiser, seed, budget and cost (swarm 0: the config's).
 std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::string& optimizer,
