@@ -31,6 +31,7 @@
 #include "core/disturbance.h"
 #include "core/measurement.h"
 #include "core/parameter_schedule.h"
+#include "core/plant_base.h"
 #include "core/quadrotor_plant.h"
 #include "core/rigid_body_dynamics.h"
 #include "core/rotor_drive.h"
@@ -41,7 +42,10 @@
 
 namespace quadtune {
 
-class DesignModelPlant {
+// params(), schedule(), disturbance(), MassPropertiesAt, rotors(),
+// has_motor_lag(), Actuate, ActuatorCost, TrimThrust and InitialRotorSpeed
+// come from RotorPlantBase (core/plant_base.h).
+class DesignModelPlant : public RotorPlantBase {
  public:
   static constexpr int kStateSize = 12;
   static constexpr int kZ = 0, kPhi = 2, kTheta = 4, kPsi = 6, kRotors = 8;
@@ -50,14 +54,6 @@ class DesignModelPlant {
   // schedule's multipliers). Throws std::invalid_argument if they are invalid.
   DesignModelPlant(const VehicleParams& true_params, const ParameterSchedule& schedule,
                    const Disturbance& disturbance);
-
-  const VehicleParams& params() const { return params_; }
-  const ParameterSchedule& schedule() const { return schedule_; }
-  const Disturbance& disturbance() const { return disturbance_; }
-  const RotorModel& rotors() const { return drive_.rotors(); }
-  bool has_motor_lag() const { return drive_.has_motor_lag(); }
-
-  MassProperties MassPropertiesAt(double t) const { return schedule_.At(params_, t); }
 
   // Starts from the same physical state as QuadrotorPlant would: z and z'
   // from the position and velocity, the Euler angles as given and their rates
@@ -82,15 +78,15 @@ class DesignModelPlant {
                   const std::array<double, 4>& disturbance_value, T* xdot) const {
     const std::array<double, 4> d = AsAcceleration(disturbance_value, mass);
     // (3.2) leaves out the yaw reaction -Jr Omega_r': rotor.omega_r_dot is unused.
-    const RotorOutput<T> rotor = drive_.Drive(x + kRotors, actuation, xdot + kRotors);
+    const RotorOutput<T> rotor = drive().Drive(x + kRotors, actuation, xdot + kRotors);
     const Wrench<T>& u = rotor.u;
     const T& omega_r = rotor.omega_r;
     const double ixx = mass.inertia[0], iyy = mass.inertia[1], izz = mass.inertia[2];
-    const double jr = params_.Jr;
+    const double jr = params().Jr;
     const T phi = x[kPhi], theta = x[kTheta];
     const T p = x[kPhi + 1], q = x[kTheta + 1], r = x[kPsi + 1];
     xdot[kZ] = x[kZ + 1];
-    xdot[kZ + 1] = Cos(phi) * Cos(theta) * u[0] * (1.0 / mass.mass) + (d[0] - params_.g);
+    xdot[kZ + 1] = Cos(phi) * Cos(theta) * u[0] * (1.0 / mass.mass) + (d[0] - params().g);
     xdot[kPhi] = p;
     xdot[kPhi + 1] = (q * r * (iyy - izz) - jr * q * omega_r + u[1]) * (1.0 / ixx) + d[1];
     xdot[kTheta] = q;
@@ -115,34 +111,20 @@ class DesignModelPlant {
     y.euler_rates = {x[kPhi + 1], x[kTheta + 1], x[kPsi + 1]};
     y.rotation = RotationFromEuler(y.euler.x, y.euler.y, y.euler.z);
     y.body_rates = BodyRatesFromEulerRates(y.euler, y.euler_rates);
-    drive_.MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);
+    drive().MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);
     return y;
   }
-
-  template <typename T>
-  Actuation<T> Actuate(const Wrench<T>& command) const {
-    return drive_.Actuate(command);
-  }
-  ActuatorCostConstants ActuatorCost() const { return drive_.ActuatorCost(); }
-  double TrimThrust(const MassProperties& mass) const { return mass.mass * params_.g; }
-  double InitialRotorSpeed() const { return drive_.HoverSpeed(MassPropertiesAt(0.0).mass); }
 
   // The disturbance at t as accelerations (m/s^2, rad/s^2), whatever kind
   // the scenario gave it in.
   std::array<double, 4> AccelerationDisturbance(double t, const MassProperties& mass) const {
-    return AsAcceleration(disturbance_.Evaluate(t), mass);
+    return AsAcceleration(disturbance().Evaluate(t), mass);
   }
   // A value of the disturbance, converted to accelerations.
   std::array<double, 4> AsAcceleration(const std::array<double, 4>& d,
                                        const MassProperties& mass) const {
-    return DisturbanceAcceleration(disturbance_.kind, d, mass);
+    return DisturbanceAcceleration(disturbance().kind, d, mass);
   }
-
- private:
-  VehicleParams params_;
-  ParameterSchedule schedule_;
-  Disturbance disturbance_;
-  RotorDrive drive_;
 };
 
 }  // namespace quadtune

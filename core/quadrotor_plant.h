@@ -23,6 +23,7 @@
 #include "core/disturbance.h"
 #include "core/measurement.h"
 #include "core/parameter_schedule.h"
+#include "core/plant_base.h"
 #include "core/rigid_body_dynamics.h"
 #include "core/rotor_drive.h"
 #include "core/rotors.h"
@@ -40,7 +41,10 @@ struct InitialCondition {
   Vec3<double> body_rates{};  // p, q, r
 };
 
-class QuadrotorPlant {
+// params(), schedule(), disturbance(), MassPropertiesAt, rotors(),
+// has_motor_lag(), Actuate, ActuatorCost, TrimThrust and InitialRotorSpeed
+// come from RotorPlantBase (core/plant_base.h).
+class QuadrotorPlant : public RotorPlantBase {
  public:
   static constexpr int kStateSize = 22;
   static constexpr int kPosition = 0, kVelocity = 3, kRotation = 6, kBodyRates = 15, kRotors = 18;
@@ -49,14 +53,6 @@ class QuadrotorPlant {
   // schedule's multipliers). Throws std::invalid_argument if they are invalid.
   QuadrotorPlant(const VehicleParams& true_params, const ParameterSchedule& schedule,
                  const Disturbance& disturbance);
-
-  const VehicleParams& params() const { return params_; }
-  const ParameterSchedule& schedule() const { return schedule_; }
-  const Disturbance& disturbance() const { return disturbance_; }
-  bool has_motor_lag() const { return drive_.has_motor_lag(); }
-
-  // True mass and inertia at time t.
-  MassProperties MassPropertiesAt(double t) const { return schedule_.At(params_, t); }
 
   template <typename T>
   void SetInitialState(const InitialCondition& ic, T* x) const {
@@ -90,29 +86,29 @@ class QuadrotorPlant {
 
     // Thrust, torques and net rotor speed from the applied speeds (ideal) or
     // from the motor state (lag).
-    const RotorOutput<T> rotor = drive_.Drive(x + kRotors, actuation, xdot + kRotors);
+    const RotorOutput<T> rotor = drive().Drive(x + kRotors, actuation, xdot + kRotors);
     const Wrench<T>& u = rotor.u;
     const T& omega_r = rotor.omega_r;
 
     // Translation (2.22).
     const double force_scale =
-        disturbance_.kind == DisturbanceKind::kAcceleration ? 1.0 : 1.0 / mass.mass;
+        disturbance().kind == DisturbanceKind::kAcceleration ? 1.0 : 1.0 / mass.mass;
     const T thrust_per_mass = u[0] * (1.0 / mass.mass);
     for (int i = 0; i < 3; ++i) {
       xdot[kPosition + i] = x[kVelocity + i];
       xdot[kVelocity + i] = r(i, 2) * thrust_per_mass;
     }
-    xdot[kVelocity + 2] += T(-params_.g + d[0] * force_scale);
+    xdot[kVelocity + 2] += T(-params().g + d[0] * force_scale);
 
     // Attitude kinematics (1.23).
     AttitudeKinematics(r, omega, xdot + kRotation);
 
     // Rotational dynamics (2.10) with the gyroscopic torque (2.20).
-    const T jr = T(params_.Jr);
+    const T jr = T(params().Jr);
     const Vec3<T> gyroscopic{-jr * omega_r * omega.y, jr * omega_r * omega.x,
                              -jr * rotor.omega_r_dot};
     RotationalDynamics(omega, inertia, mass, Vec3<T>{u[1], u[2], u[3]}, &gyroscopic,
-                       DisturbanceTorque(disturbance_.kind, inertia, d), xdot + kBodyRates);
+                       DisturbanceTorque(disturbance().kind, inertia, d), xdot + kBodyRates);
   }
 
   // Keeps R on SO(3) after an integration step.
@@ -142,7 +138,7 @@ class QuadrotorPlant {
     y.rotation = Rotation(x);
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     SetEulerAngles(psi_previous, with_euler, &y);
-    drive_.MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);
+    drive().MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);
   }
 
   // Measure(x, psi_previous, ...).euler.z alone, bit for bit (the yaw the
@@ -152,30 +148,13 @@ class QuadrotorPlant {
     return UnwrappedYawOfRotation(x + kRotation, psi_previous);
   }
 
-  const RotorModel& rotors() const { return drive_.rotors(); }
-
-  // Allocation of the commanded thrust and torques to rotor speeds, and
-  // saturation.
-  template <typename T>
-  Actuation<T> Actuate(const Wrench<T>& command) const {
-    return drive_.Actuate(command);
-  }
+  // Actuate written into *out (ActuatesInPlace), beside RotorPlantBase's
+  // returning form.
+  using RotorPlantBase::Actuate;
   template <typename T>
   void Actuate(const Wrench<T>& command, Actuation<T>* out) const {
-    drive_.Actuate(command, out);
+    drive().Actuate(command, out);
   }
-  ActuatorCostConstants ActuatorCost() const { return drive_.ActuatorCost(); }
-  // Effort is measured from trim: u1_trim = m g with the true mass in force.
-  double TrimThrust(const MassProperties& mass) const { return mass.mass * params_.g; }
-  // Hover speed for the true initial mass: the motors' start, and the
-  // "previous step" rotor speeds an ideal motor reports at t = 0.
-  double InitialRotorSpeed() const { return drive_.HoverSpeed(MassPropertiesAt(0.0).mass); }
-
- private:
-  VehicleParams params_;
-  ParameterSchedule schedule_;
-  Disturbance disturbance_;
-  RotorDrive drive_;
 };
 
 }  // namespace quadtune

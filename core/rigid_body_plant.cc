@@ -15,11 +15,9 @@ void RigidBodyOptions::Validate() const {
 
 RigidBodyPlant::RigidBodyPlant(const VehicleParams& true_params, const ParameterSchedule& schedule,
                                const Disturbance& disturbance, const RigidBodyOptions& options)
-    : params_(true_params), schedule_(schedule), disturbance_(disturbance), options_(options) {
-  params_.Validate();
-  schedule_.Validate();
+    : PlantBase(true_params, schedule, disturbance), options_(options) {
   options_.Validate();
-  if (!disturbance_.channels[0].IsZero())
+  if (!this->disturbance().channels[0].IsZero())
     throw std::invalid_argument(
         "Invalid RigidBodyPlant disturbance d1: must be zero (the attitude-only rigid body has no "
         "translation)");

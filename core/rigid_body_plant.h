@@ -23,6 +23,7 @@
 #include "core/disturbance.h"
 #include "core/measurement.h"
 #include "core/parameter_schedule.h"
+#include "core/plant_base.h"
 #include "core/quadrotor_plant.h"
 #include "core/rigid_body_dynamics.h"
 #include "core/rotors.h"
@@ -41,7 +42,9 @@ struct RigidBodyOptions {
   void Validate() const;
 };
 
-class RigidBodyPlant {
+// params(), schedule(), disturbance() and MassPropertiesAt come from
+// PlantBase (core/plant_base.h).
+class RigidBodyPlant : public PlantBase {
  public:
   static constexpr int kStateSize = 12;
   static constexpr int kRotation = 0, kBodyRates = 9;
@@ -51,11 +54,8 @@ class RigidBodyPlant {
   RigidBodyPlant(const VehicleParams& true_params, const ParameterSchedule& schedule,
                  const Disturbance& disturbance, const RigidBodyOptions& options = {});
 
-  const VehicleParams& params() const { return params_; }
-  const Disturbance& disturbance() const { return disturbance_; }
   const RigidBodyOptions& options() const { return options_; }
   bool has_motor_lag() const { return false; }
-  MassProperties MassPropertiesAt(double t) const { return schedule_.At(params_, t); }
 
   // Position and velocity of `ic` are ignored (there are none).
   template <typename T>
@@ -95,7 +95,7 @@ class RigidBodyPlant {
     RotationalDynamics(omega, inertia, mass,
                        Vec3<T>{actuation.applied[1], actuation.applied[2], actuation.applied[3]},
                        static_cast<const Vec3<T>*>(nullptr),
-                       DisturbanceTorque(disturbance_.kind, inertia, d), xdot + kBodyRates);
+                       DisturbanceTorque(disturbance().kind, inertia, d), xdot + kBodyRates);
   }
 
   template <typename T>
@@ -136,9 +136,6 @@ class RigidBodyPlant {
   double InitialRotorSpeed() const { return 0.0; }
 
  private:
-  VehicleParams params_;
-  ParameterSchedule schedule_;
-  Disturbance disturbance_;
   RigidBodyOptions options_;
 };
 

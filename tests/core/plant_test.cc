@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <string>
 
 #include "core/baseline_controller.h"
 #include "core/concepts.h"
+#include "core/design_model_plant.h"
 #include "core/quadrotor_plant.h"
 #include "core/rigid_body_plant.h"
 #include "core/simulator.h"
@@ -167,6 +170,96 @@ TEST(QuadrotorPlant, AccelerationDisturbanceEntersAsMassTimesAcceleration) {
   const SimulationResult r =
       Simulate(plant, hover, ZeroReferences(), InitialCondition{}, Options(2.0, 1e-3));
   EXPECT_NEAR(r.final_state[2], 0.5 * 0.5 * 4.0, 1e-9);
+}
+
+// The three plants hold the vehicle, its schedule and the disturbance in one
+// shared base (core/plant_base.h): each reads the schedule as
+// ParameterSchedule::At does and refuses what VehicleParams::Validate and
+// ParameterSchedule::Validate refuse, with their messages.
+template <class P>
+void ExpectHoldsAndReadsTheSchedule(const VehicleParams& p, const ParameterSchedule& s,
+                                    const Disturbance& d) {
+  const P plant(p, s, d);
+  EXPECT_EQ(plant.params().mass, p.mass);
+  EXPECT_EQ(plant.schedule().changes.size(), s.changes.size());
+  EXPECT_EQ(plant.disturbance().channels[3].constant, d.channels[3].constant);
+  for (double t : {0.0, 4.999, 5.0, 7.5, 100.0}) {
+    const MassProperties expected = s.At(p, t);
+    const MassProperties got = plant.MassPropertiesAt(t);
+    EXPECT_EQ(got.mass, expected.mass) << "t = " << t;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(got.inertia[k], expected.inertia[k]) << "t = " << t;
+  }
+}
+
+template <class P>
+std::string ConstructionError(const VehicleParams& p, const ParameterSchedule& s) {
+  try {
+    const P plant(p, s, {});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+template <class Validated>
+std::string ValidateError(const Validated& v) {
+  try {
+    v.Validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Plants, EveryPlantHoldsItsVehicleAndReadsTheScheduleAsParameterScheduleAt) {
+  VehicleParams p;
+  ParameterSchedule s;
+  s.changes = {{5.0, 1.5, {1.2, 1.3, 1.4}}};
+  Disturbance d;
+  d.channels[3] = Signal::Constant(0.25);
+  ExpectHoldsAndReadsTheSchedule<QuadrotorPlant>(p, s, d);
+  ExpectHoldsAndReadsTheSchedule<DesignModelPlant>(p, s, d);
+  ExpectHoldsAndReadsTheSchedule<RigidBodyPlant>(p, s, d);
+}
+
+TEST(Plants, EveryPlantRefusesInvalidParametersFirstThenAnInvalidSchedule) {
+  VehicleParams bad;
+  bad.mass = -1.0;
+  ParameterSchedule unsorted;
+  unsorted.changes = {{5.0, 2.0, {1.0, 1.0, 1.0}}, {4.0, 3.0, {1.0, 1.0, 1.0}}};
+  const std::string params_error = ValidateError(bad);
+  const std::string schedule_error = ValidateError(unsorted);
+  ASSERT_NE(params_error, "(no error)");
+  ASSERT_NE(schedule_error, "(no error)");
+  // Both wrong: the parameters are reported.
+  EXPECT_EQ(ConstructionError<QuadrotorPlant>(bad, unsorted), params_error);
+  EXPECT_EQ(ConstructionError<DesignModelPlant>(bad, unsorted), params_error);
+  EXPECT_EQ(ConstructionError<RigidBodyPlant>(bad, unsorted), params_error);
+  EXPECT_EQ(ConstructionError<QuadrotorPlant>(VehicleParams{}, unsorted), schedule_error);
+  EXPECT_EQ(ConstructionError<DesignModelPlant>(VehicleParams{}, unsorted), schedule_error);
+  EXPECT_EQ(ConstructionError<RigidBodyPlant>(VehicleParams{}, unsorted), schedule_error);
+}
+
+TEST(Plants, ThePlantsWithRotorsStartAtHoverAndMeasureEffortFromTrim) {
+  VehicleParams p;
+  ParameterSchedule s;
+  s.changes = {{0.0, 2.0, {1.0, 1.0, 1.0}}};  // in force from t = 0
+  const QuadrotorPlant full(p, s, {});
+  const DesignModelPlant design(p, s, {});
+  // Four rotors carry the true initial mass: 4 b w^2 = 2 m g.
+  const double hover = std::sqrt(2.0 * p.mass * p.g / (4.0 * p.thrust_coeff));
+  EXPECT_DOUBLE_EQ(full.InitialRotorSpeed(), hover);
+  EXPECT_EQ(design.InitialRotorSpeed(), full.InitialRotorSpeed());
+  const MassProperties mass = full.MassPropertiesAt(0.0);
+  EXPECT_DOUBLE_EQ(full.TrimThrust(mass), 2.0 * p.mass * p.g);
+  EXPECT_EQ(design.TrimThrust(mass), full.TrimThrust(mass));
+  const ActuatorCostConstants a = full.ActuatorCost(), b = design.ActuatorCost();
+  EXPECT_EQ(a.thrust_coeff, p.thrust_coeff);
+  EXPECT_EQ(a.w2_min, p.w_min * p.w_min);
+  EXPECT_EQ(a.w2_max, p.w_max * p.w_max);
+  EXPECT_EQ(b.thrust_coeff, a.thrust_coeff);
+  EXPECT_EQ(b.w2_min, a.w2_min);
+  EXPECT_EQ(b.w2_max, a.w2_max);
 }
 
 }  // namespace
