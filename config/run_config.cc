@@ -1,6 +1,7 @@
 #include "config/run_config.h"
 
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <utility>
 
@@ -264,47 +265,23 @@ Signal ReadSignal(ConfigMap& parent, const std::string& key, double scale) {
 }
 
 ControllerSpec ReadController(ConfigMap m, const Scenario& scenario) {
-  const std::string type = m.Choice("type", "baseline", {"baseline", "roac", "gac", "pd_so3"});
+  // The types, their order in the message and the default (the first) are
+  // the table's (config/controller_configs.h).
+  const std::span<const ControllerReader> readers = ControllerReaders();
+  std::vector<std::string> types;
+  for (const ControllerReader& reader : readers) types.push_back(reader.type);
+  const std::string type = m.Choice("type", types.front(), types);
   // Only the chosen type's section may appear.
-  for (const char* other : {"baseline", "roac", "gac", "pd_so3"}) {
+  for (const std::string& other : types) {
     if (other != type && m.Has(other))
-      m.Fail(other,
-             "is a section for controller.type = " + std::string(other) + ", but type is " + type);
+      m.Fail(other, "is a section for controller.type = " + other + ", but type is " + type);
     m.Ignore(other);
   }
   ControllerSpec result;
-  if (type == "roac") {
-    result = ReadRoacSpec(m.Map("roac"), scenario);
-  } else if (type == "gac") {
-    result = ReadGacSpec(m.Map("gac"), scenario);
-  } else if (type == "pd_so3") {
-    result = ReadPdSo3Spec(m.Map("pd_so3"), scenario);
-  } else {
-    ConfigMap g = m.Map("baseline");
-    BaselineSpec spec;
-    BaselineGains& b = spec.gains;
-    // The ranges are BaselineGains::Validate's.
-    b.kp_z = g.Number("kp_z", b.kp_z);
-    b.kd_z = g.Number("kd_z", b.kd_z);
-    const std::vector<double> kp =
-        g.NumberOrNumbers("kp_attitude", {b.kp_attitude.begin(), b.kp_attitude.end()}, 3);
-    const std::vector<double> kd =
-        g.NumberOrNumbers("kd_attitude", {b.kd_attitude.begin(), b.kd_attitude.end()}, 3);
-    for (int i = 0; i < 3; ++i) b.kp_attitude[i] = kp[i], b.kd_attitude[i] = kd[i];
-    std::vector<FieldKey> keys;
-    for (const char* key : {"kp_z", "kd_z", "kp_attitude", "kd_attitude"})
-      keys.push_back({key, &g, key});
-    ValidateAt(g, keys, [&b] { b.Validate(); });
-    g.Finish();
-    result = spec;
-  }
+  for (const ControllerReader& reader : readers)
+    if (reader.type == type) result = reader.read(m.Map(type), scenario);
   m.Finish();
   return result;
-}
-
-std::vector<std::string> ControllerOutputNames(const ControllerSpec& spec) {
-  if (std::holds_alternative<GacSpec>(spec)) return {"attitude_error"};
-  return AltitudeAttitudeOutputNames();
 }
 
 RunConfig ReadRunConfigTree(ConfigValue tree, const std::string& source) {

@@ -9,7 +9,8 @@
 //   initial:     position, velocity, euler_deg (or euler), body_rates_deg (or body_rates)
 //   reference:   z, phi_deg | phi, theta_deg | theta, psi_deg | psi (signals)
 //   simulation:  time_step, horizon, integrator, cvode, control, record_every, envelope
-//   controller:  type (baseline | roac | gac) and a map named after the type
+//   controller:  type (baseline | roac | gac | pd_so3: config/controller_configs.h)
+//                and a map named after the type
 //   cost:        kind, weights, channel_weights, references, unsettled_penalty, settling
 //   measurement: sensor noise and delay of the nominal scenario
 //   scenarios:   sampled variants for robust costs, and their aggregation

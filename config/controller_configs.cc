@@ -1,0 +1,52 @@
+#include "config/controller_configs.h"
+
+#include <iterator>
+#include <utility>
+#include <variant>
+
+#include "core/check.h"
+#include "core/controller.h"
+#include "problems/controller_registry.h"
+
+namespace quadtune::config {
+namespace {
+
+// GAC regulates R itself: its one output is the attitude error.
+std::vector<std::string> AttitudeErrorOutputNames() { return {"attitude_error"}; }
+
+// The row for Spec: the registry's name for it, its section reader and its
+// output names.
+template <class Spec, Spec (*kRead)(ConfigMap, const Scenario&),
+          std::vector<std::string> (*kOutputNames)() = AltitudeAttitudeOutputNames>
+constexpr ControllerReader ReaderFor() {
+  return {internal::ControllerEntry<Spec>::kName,
+          [](ConfigMap section, const Scenario& scenario) -> ControllerSpec {
+            return kRead(std::move(section), scenario);
+          },
+          kOutputNames};
+}
+
+constexpr ControllerReader kControllerReaders[] = {
+    ReaderFor<BaselineSpec, ReadBaselineSpec>(),
+    ReaderFor<RoacSpec, ReadRoacSpec>(),
+    ReaderFor<GacSpec, ReadGacSpec, AttitudeErrorOutputNames>(),
+    ReaderFor<PdSo3Spec, ReadPdSo3Spec>(),
+};
+// A spec added to the variant without a row here fails to compile.
+static_assert(std::size(kControllerReaders) == std::variant_size_v<ControllerSpec>,
+              "one ControllerReader per ControllerSpec alternative");
+
+}  // namespace
+
+std::span<const ControllerReader> ControllerReaders() { return kControllerReaders; }
+
+std::vector<std::string> ControllerOutputNames(const ControllerSpec& spec) {
+  const std::string type = ControllerTypeName(spec);
+  const ControllerReader* row = nullptr;
+  for (const ControllerReader& reader : kControllerReaders)
+    if (type == reader.type) row = &reader;
+  QUADTUNE_DEMAND(row != nullptr, "every ControllerSpec alternative has a ControllerReader");
+  return row->output_names();
+}
+
+}  // namespace quadtune::config
