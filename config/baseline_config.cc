@@ -22,10 +22,8 @@ BaselineSpec ReadBaselineSpec(ConfigMap g, const Scenario&) {
   const std::vector<double> kd =
       g.NumberOrNumbers("kd_attitude", {b.kd_attitude.begin(), b.kd_attitude.end()}, 3);
   for (int i = 0; i < 3; ++i) b.kp_attitude[i] = kp[i], b.kd_attitude[i] = kd[i];
-  std::vector<FieldKey> keys;
-  for (const char* key : {"kp_z", "kd_z", "kp_attitude", "kd_attitude"})
-    keys.push_back({key, &g, key});
-  ValidateAt(g, keys, [&b] { b.Validate(); });
+  ValidateAt(g, FieldKeys(&g, {"kp_z", "kd_z", "kp_attitude", "kd_attitude"}),
+             [&b] { b.Validate(); });
   g.Finish();
   return spec;
 }

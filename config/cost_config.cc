@@ -29,7 +29,7 @@ Distribution ReadDistribution(ConfigMap& parent, const std::string& key, const s
   }
   // Distribution::Validate's rules (the order of the ends, a standard
   // deviation >= 0) hold in degrees as in radians: the scale is positive.
-  ValidateAt(m, {{field + ".uniform", &m, "uniform"}, {field + ".normal", &m, "normal"}},
+  ValidateAt(m, FieldKeys(&m, {"uniform", "normal"}, field + "."),
              [&d, &field] { d.Validate("ScenarioSampling", field); });
   m.Finish();
   return d;
@@ -84,16 +84,10 @@ CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs,
   ref.Finish();
   o.unsettled_penalty = m.Number("unsettled_penalty", 1.0);
   ValidateAt(m,
-             {{"sivcl_weight", &w, "sivcl"},
-              {"sst_weight", &w, "sst"},
-              {"slrs_weight", &w, "slrs"},
-              {"sivcl_channel_weights", &cw, "sivcl"},
-              {"sst_channel_weights", &cw, "sst"},
-              {"slrs_channel_weights", &cw, "slrs"},
-              {"sivcl_reference", &ref, "sivcl"},
-              {"sst_reference", &ref, "sst"},
-              {"slrs_reference", &ref, "slrs"},
-              {"unsettled_penalty", &m, "unsettled_penalty"}},
+             Concat({FieldKeys(&w, {"sivcl", "sst", "slrs"}, "", "_weight"),
+                     FieldKeys(&cw, {"sivcl", "sst", "slrs"}, "", "_channel_weights"),
+                     FieldKeys(&ref, {"sivcl", "sst", "slrs"}, "", "_reference"),
+                     FieldKeys(&m, {"unsettled_penalty"})}),
              [&o, &outputs] { o.Validate(static_cast<int>(outputs.size())); });
   ConfigMap st = m.Map("settling");
   const double relative = st.Number("relative", 0.02, {0.0, 1.0, false, false});

@@ -100,9 +100,8 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   GacGains<double>& g = spec.gains;
   // The ranges of the gains, G, alpha, the altitude gains and torque_limit are
   // GacSpec::Validate's, placed at these keys.
-  std::vector<FieldKey> keys;
-  for (const char* key : {"k_R", "k_Omega", "c", "k_Delta", "G", "alpha", "W", "torque_limit"})
-    keys.push_back({key, &map, key});
+  std::vector<FieldKey> keys =
+      FieldKeys(&map, {"k_R", "k_Omega", "c", "k_Delta", "G", "alpha", "W", "torque_limit"});
   g.k_R = map.Number("k_R", g.k_R);
   g.k_Omega = map.Number("k_Omega", g.k_Omega);
   g.c = map.Number("c", g.c);
@@ -197,7 +196,7 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   a.kp_z = alt.Number("kp_z", a.kp_z);
   a.kd_z = alt.Number("kd_z", a.kd_z);
   a.tilt_guard = alt.Number("tilt_guard", a.tilt_guard);
-  for (const char* key : {"kp_z", "kd_z", "tilt_guard"}) keys.push_back({key, &alt, key});
+  keys = Concat({keys, FieldKeys(&alt, {"kp_z", "kd_z", "tilt_guard"})});
   alt.Finish();
   // The rigid body has no altitude loop: its resolved form leaves the section
   // out, or it would be refused by the rule above (config_tree.h).

@@ -16,9 +16,8 @@ PdSo3Spec ReadPdSo3Spec(ConfigMap map, const Scenario& scenario) {
   PdSo3Spec spec;
   PdSo3Gains<double>& g = spec.gains;
   // The ranges are PdSo3Spec::Validate's, placed at these keys.
-  std::vector<FieldKey> keys;
-  for (const char* key : {"k_R", "k_Omega", "kp_z", "kd_z", "torque_limit"})
-    keys.push_back({key, &map, key});
+  const std::vector<FieldKey> keys =
+      FieldKeys(&map, {"k_R", "k_Omega", "kp_z", "kd_z", "torque_limit"});
   g.k_R = map.Number("k_R", g.k_R);
   g.k_Omega = map.Number("k_Omega", g.k_Omega);
 

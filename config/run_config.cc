@@ -91,16 +91,10 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
   env.Finish();
   m.Finish();
   ValidateAt(m,
-             {{"time_step", &m, "time_step"},
-              {"horizon", &m, "horizon"},
-              {"record_every", &m, "record_every"},
-              {"control_rate_hz", &control, "rate_hz"},
-              {"control_mode", &control, "mode"},
-              {"max_tilt_deg", &env, "max_tilt_deg"},
-              {"max_body_rate", &env, "max_body_rate"},
-              {"min_altitude", &env, "min_altitude"},
-              {"max_altitude", &env, "max_altitude"},
-              {"max_horizontal", &env, "max_horizontal"}},
+             Concat({FieldKeys(&m, {"time_step", "horizon", "record_every"}),
+                     FieldKeys(&control, {"rate_hz", "mode"}, "control_"),
+                     FieldKeys(&env, {"max_tilt_deg", "max_body_rate", "min_altitude",
+                                      "max_altitude", "max_horizontal"})}),
              [o] { o->Validate(); });
 }
 
@@ -143,9 +137,8 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
     change.inertia_factor = {f[0], f[1], f[2]};
     c.Finish();
     s.schedule.changes.push_back(change);
-    const std::string field = Indexed("changes", i);
-    for (const char* key : {"time", "mass_factor", "inertia_factor"})
-      change_keys.push_back({field + "." + key, &c, key});
+    change_keys = Concat({change_keys, FieldKeys(&c, {"time", "mass_factor", "inertia_factor"},
+                                                 Indexed("changes", i) + ".")});
   }
   ValidateAt(plant, change_keys, [&s] { s.schedule.Validate(); });
   plant.Finish();

@@ -18,6 +18,7 @@
 // fallback map with Validate's whole message.
 #pragma once
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,6 +35,26 @@ struct FieldKey {
   ConfigMap* map;     // must outlive the ValidateAt call
   std::string key;    // "time_step", "a_min", "time"
 };
+
+// The rows for `keys` of `map`, each setting the field named prefix + key +
+// suffix: most fields are named as their key; simulation.control's
+// "rate_hz" sets "control_rate_hz" (prefix "control_"), cost.weights'
+// "sivcl" sets "sivcl_weight" (suffix "_weight").
+inline std::vector<FieldKey> FieldKeys(ConfigMap* map, std::initializer_list<const char*> keys,
+                                       const std::string& prefix = "",
+                                       const std::string& suffix = "") {
+  std::vector<FieldKey> rows;
+  for (const char* key : keys) rows.push_back({prefix + key + suffix, map, key});
+  return rows;
+}
+
+// Several sections' rows as one table, in order.
+inline std::vector<FieldKey> Concat(std::initializer_list<std::vector<FieldKey>> parts) {
+  std::vector<FieldKey> table;
+  for (const std::vector<FieldKey>& part : parts)
+    table.insert(table.end(), part.begin(), part.end());
+  return table;
+}
 
 // Throws the ConfigError for `error` (see above).
 [[noreturn]] inline void FailAtKey(const CheckError& error, const std::vector<FieldKey>& table,

@@ -2,6 +2,8 @@
 // ControllerSpec alternative, named as the problems layer's registry names
 // it, and the one source of controller.type's valid values, its default, its
 // error message and its did-you-mean.
+#include "config/controller_configs.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,7 +11,6 @@
 #include <variant>
 #include <vector>
 
-#include "config/controller_configs.h"
 #include "config/run_config.h"
 #include "problems/controller_spec.h"
 #include "tests/testing/matchers.h"
