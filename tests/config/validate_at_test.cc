@@ -14,50 +14,50 @@
 namespace quadtune::config {
 namespace {
 
-constexpr const char* kText = "weights:\n  sivcl: -1\n  sst: 2\nunsettled_penalty: 3\n";
+// A cost-like config: a weights section and a top-level key.
+class FieldTable : public ::testing::Test {
+ protected:
+  ConfigValue tree_ =
+      ParseConfigText("weights:\n  sivcl: -1\n  sst: 2\nunsettled_penalty: 3\n", "t.yaml");
+  ConfigMap root_{&tree_, "", ResolvedTree(), Location{"t.yaml", 1, 1}};
+  ConfigMap weights_ = root_.Map("weights");
+};
 
-TEST(FieldKeys, NamesEachFieldPrefixKeySuffixAtTheGivenMap) {
-  ConfigValue tree = ParseConfigText(kText, "t.yaml");
-  ConfigMap root(&tree, "", ResolvedTree(), Location{"t.yaml", 1, 1});
-  ConfigMap w = root.Map("weights");
-  const std::vector<FieldKey> rows = FieldKeys(&w, {"sivcl", "sst"}, "cost.", "_weight");
+void ExpectRow(const FieldKey& row, const std::string& field, const ConfigMap* map,
+               const std::string& key) {
+  EXPECT_EQ(row.field, field);
+  EXPECT_EQ(row.map, map) << field;
+  EXPECT_EQ(row.key, key) << field;
+}
+
+TEST_F(FieldTable, FieldKeysNamesEachFieldPrefixKeySuffixAtTheGivenMap) {
+  const std::vector<FieldKey> rows = FieldKeys(&weights_, {"sivcl", "sst"}, "cost.", "_weight");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].field, "cost.sivcl_weight");
-  EXPECT_EQ(rows[0].key, "sivcl");
-  EXPECT_EQ(rows[0].map, &w);
-  EXPECT_EQ(rows[1].field, "cost.sst_weight");
-  EXPECT_EQ(rows[1].key, "sst");
+  ExpectRow(rows[0], "cost.sivcl_weight", &weights_, "sivcl");
+  ExpectRow(rows[1], "cost.sst_weight", &weights_, "sst");
   // Without prefix and suffix the field is the key.
-  const std::vector<FieldKey> same = FieldKeys(&root, {"unsettled_penalty"});
+  const std::vector<FieldKey> same = FieldKeys(&root_, {"unsettled_penalty"});
   ASSERT_EQ(same.size(), 1u);
-  EXPECT_EQ(same[0].field, "unsettled_penalty");
-  EXPECT_EQ(same[0].map, &root);
+  ExpectRow(same[0], "unsettled_penalty", &root_, "unsettled_penalty");
 }
 
-TEST(Concat, KeepsEveryRowOfEveryPartInOrder) {
-  ConfigValue tree = ParseConfigText(kText, "t.yaml");
-  ConfigMap root(&tree, "", ResolvedTree(), Location{"t.yaml", 1, 1});
-  ConfigMap w = root.Map("weights");
-  const std::vector<FieldKey> table = Concat({FieldKeys(&w, {"sivcl", "sst"}, "", "_weight"),
+TEST_F(FieldTable, ConcatKeepsEveryRowOfEveryPartInOrder) {
+  const std::vector<FieldKey> table = Concat({FieldKeys(&weights_, {"sivcl", "sst"}, "", "_weight"),
                                               {},
-                                              FieldKeys(&root, {"unsettled_penalty"})});
+                                              FieldKeys(&root_, {"unsettled_penalty"})});
   ASSERT_EQ(table.size(), 3u);
-  EXPECT_EQ(table[0].field, "sivcl_weight");
-  EXPECT_EQ(table[1].field, "sst_weight");
-  EXPECT_EQ(table[2].field, "unsettled_penalty");
-  EXPECT_EQ(table[2].map, &root);
+  ExpectRow(table[0], "sivcl_weight", &weights_, "sivcl");
+  ExpectRow(table[1], "sst_weight", &weights_, "sst");
+  ExpectRow(table[2], "unsettled_penalty", &root_, "unsettled_penalty");
 }
 
-TEST(ValidateAt, PlacesTheRuleOfARenamedFieldAtTheKeyThatSetIt) {
-  ConfigValue tree = ParseConfigText(kText, "t.yaml");
-  ConfigMap root(&tree, "", ResolvedTree(), Location{"t.yaml", 1, 1});
-  ConfigMap w = root.Map("weights");
-  const double sivcl = w.Number("sivcl", 1.0);
-  w.Number("sst", 1.0);
-  root.Number("unsettled_penalty", 1.0);
-  EXPECT_THROW_MESSAGE(ValidateAt(root,
-                                  Concat({FieldKeys(&w, {"sivcl", "sst"}, "", "_weight"),
-                                          FieldKeys(&root, {"unsettled_penalty"})}),
+TEST_F(FieldTable, ValidateAtPlacesTheRuleOfARenamedFieldAtTheKeyThatSetIt) {
+  const double sivcl = weights_.Number("sivcl", 1.0);
+  weights_.Number("sst", 1.0);
+  root_.Number("unsettled_penalty", 1.0);
+  EXPECT_THROW_MESSAGE(ValidateAt(root_,
+                                  Concat({FieldKeys(&weights_, {"sivcl", "sst"}, "", "_weight"),
+                                          FieldKeys(&root_, {"unsettled_penalty"})}),
                                   [sivcl] { CheckPositive("CostOptions", "sivcl_weight", sivcl); }),
                        "^t\\.yaml:2:10: weights\\.sivcl = -1: must be > 0$");
 }
