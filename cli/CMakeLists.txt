@@ -3,7 +3,8 @@
 add_library(quadtune_cli
   commands/bench.cc commands/check.cc commands/compare.cc commands/evaluate.cc commands/plot.cc
   commands/robustness.cc commands/simulate.cc commands/sweep.cc commands/tune.cc interrupt.cc
-  io/checkpoint.cc io/compare_report.cc io/controller_metrics.cc io/digest.cc io/metrics_json.cc
+  io/checkpoint.cc io/compare_report.cc io/controller_metrics.cc io/digest.cc io/evaluate_report.cc
+  io/metrics_json.cc
   io/numbers.cc io/output.cc io/progress.cc io/sweep_report.cc io/table.cc io/tune_report.cc
   mpi/batch_problem.cc mpi/context.cc mpi/work_queue.cc
 )

@@ -24,6 +24,7 @@
 #include "cli/commands/evaluate.h"
 #include "cli/commands/simulate.h"
 #include "cli/commands/tune.h"
+#include "cli/io/evaluate_report.h"
 #include "cli/io/tune_report.h"
 #include "cli/version.h"
 #include "config/run_config.h"
@@ -206,20 +207,19 @@ py::dict Tune(const Config& c, const std::string& optimizer, std::optional<uint6
 
 py::object Evaluate(const Config& c, const std::optional<std::string>& gains_file, int samples,
                     std::optional<uint64_t> seed, double cvar_level, std::optional<int> threads) {
-  config::RunConfig rc = c.rc;
   cli::EvaluateArgs args;
   args.config = c.path;
+  args.gains = gains_file.value_or("");
   args.samples = samples;
   args.seed = seed;
   args.cvar_level = cvar_level;
   args.threads = threads;
-  if (gains_file) cli::ApplyGainsFile(*gains_file, &rc.controller, "gains");
-  cli::EvaluateOutcome outcome;
+  cli::EvaluateReport report;
   {
     py::gil_scoped_release release;
-    outcome = cli::EvaluateGains(rc, args);
+    report = cli::EvaluateGains(c.rc, args);  // validates args as the command does
   }
-  return JsonToPython(outcome.json);
+  return JsonToPython(cli::EvaluateJson(report));
 }
 
 int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
@@ -247,7 +247,12 @@ class CostFunction {
     }
     problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains);
     int n = threads.value_or(rc_.tuning.optimizer.threads);
+    if (threads && *threads < 1)
+      throw py::value_error("threads=" + std::to_string(*threads) + ": must be >= 1");
     if (n <= 0) n = DefaultThreads();
+    if (n > rc_.limits.max_threads)
+      throw config::ConfigError("threads=" + std::to_string(n) + ": " +
+                                config::RaiseLimitHint("max_threads", rc_.limits.max_threads));
     pool_ = std::make_unique<optim::ThreadPool>(n);
   }
 

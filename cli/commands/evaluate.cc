@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/io/evaluate_report.h"
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "config/cost_config.h"
@@ -100,7 +101,38 @@ void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::st
   }
 }
 
-EvaluateOutcome EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs& args) {
+namespace {
+
+// The checks that need no config, made before it is read.
+void ValidateArguments(const EvaluateArgs& args) {
+  if (args.samples < 1)
+    throw config::ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
+  if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
+    throw config::ConfigError("--cvar-level: must be in [0, 1)");
+  if (args.threads && *args.threads < 1)
+    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
+}
+
+}  // namespace
+
+void ValidateEvaluate(const config::RunConfig& rc, const EvaluateArgs& args) {
+  ValidateArguments(args);
+  // The same workload caps as a config's (docs/troubleshooting.md, Limits).
+  if (args.threads && *args.threads > rc.limits.max_threads)
+    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": " +
+                              config::RaiseLimitHint("max_threads", rc.limits.max_threads));
+  if (args.samples > config::kMaxScenarioSamples)
+    throw config::ConfigError("--samples " + std::to_string(args.samples) +
+                              ": must be <= " + std::to_string(config::kMaxScenarioSamples) +
+                              " (the cap of scenarios.samples)");
+  if (!args.gains.empty()) {
+    ControllerSpec spec = rc.controller;
+    ApplyGainsFile(args.gains, &spec);
+  }
+}
+
+EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs& args) {
+  ValidateEvaluate(rc_in, args);
   config::RunConfig rc = rc_in;
   if (!args.gains.empty()) ApplyGainsFile(args.gains, &rc.controller);
   ScenarioSampling sampling = rc.sampling;
@@ -108,7 +140,7 @@ EvaluateOutcome EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs
   // Held out: a seed the tuning did not use.
   sampling.seed = args.seed.value_or(rc.sampling.seed + 1000003);
   sampling.include_nominal = false;
-  EvaluateOutcome out;
+  EvaluateReport out;
   if (AllFixed(sampling)) {
     // The config samples nothing: use a default robustness set, stated in the output.
     sampling.mass_factor = {Distribution::Kind::kUniform, 0.8, 1.2};
@@ -122,16 +154,12 @@ EvaluateOutcome EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs
       args.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   optim::ThreadPool pool(threads);
   AggregationOptions mean;  // members are read individually below
-  nlohmann::ordered_json j;
-  j["config"] = rc.source;
-  j["gains_from"] = args.gains;
-  j["samples"] = args.samples;
-  j["seed"] = sampling.seed;
-  j["cost_kind"] = ToString(rc.cost.kind);
-  j["default_distributions"] = out.default_distributions;
-  j["cvar_level"] = args.cvar_level;
-  std::ostringstream csv;
-  csv << "mode,sample,J,diverged\n";
+  out.config_source = rc.source;
+  out.gains_from = args.gains;
+  out.samples = args.samples;
+  out.seed = sampling.seed;
+  out.cost_kind = rc.cost.kind;
+  out.cvar_level = args.cvar_level;
   for (const bool sampled : {false, true}) {
     Scenario nominal = rc.scenario;
     if (sampled) nominal.simulation.control_mode = ControlMode::kSampled;
@@ -140,57 +168,32 @@ EvaluateOutcome EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs
     evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
                        std::span<AggregatedCost>(&a, 1), &pool);
     const Summary s = Summarise(a, args.cvar_level);
-    const std::string mode = sampled ? "sampled" : "continuous";
-    nlohmann::ordered_json m = {
-        {"mean_J", s.mean}, {"worst_J", s.worst}, {"cvar_J", s.cvar}, {"diverged", s.diverged}};
-    if (sampled) m["control_rate_hz"] = nominal.simulation.control_rate_hz;
-    j[mode] = m;
-    for (size_t i = 0; i < s.costs.size(); ++i)
-      csv << mode << "," << i + 1 << "," << FormatDouble(s.costs[i]) << ","
-          << (a.members[i].diverged ? "true" : "false") << "\n";
+    EvaluateModeReport m;
+    m.mode = sampled ? "sampled" : "continuous";
+    m.mean_J = s.mean;
+    m.worst_J = s.worst;
+    m.cvar_J = s.cvar;
+    m.diverged = s.diverged;
+    m.control_rate_hz = nominal.simulation.control_rate_hz;
+    m.costs = s.costs;
+    for (const CostBreakdown& member : a.members) m.sample_diverged.push_back(member.diverged);
+    out.modes.push_back(std::move(m));
   }
-  out.json = j;
-  out.csv = csv.str();
   return out;
 }
 
 int RunEvaluate(const EvaluateArgs& args) {
-  if (args.samples < 1)
-    throw config::ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
-  if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
-    throw config::ConfigError("--cvar-level: must be in [0, 1)");
-  if (args.threads && *args.threads < 1)
-    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
+  ValidateArguments(args);
   const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
-  // The same workload caps as a config's (docs/troubleshooting.md, Limits).
-  if (args.threads && *args.threads > rc.limits.max_threads)
-    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": " +
-                              config::RaiseLimitHint("max_threads", rc.limits.max_threads));
-  if (args.samples > config::kMaxScenarioSamples)
-    throw config::ConfigError("--samples " + std::to_string(args.samples) +
-                              ": must be <= " + std::to_string(config::kMaxScenarioSamples) +
-                              " (the cap of scenarios.samples)");
-  // Every refusal before the folder exists: the gains file (read again by
-  // EvaluateGains, cheaply), and --out itself before the work.
-  if (!args.gains.empty()) {
-    ControllerSpec spec = rc.controller;
-    ApplyGainsFile(args.gains, &spec);
-  }
+  // Every refusal before the folder exists: the arguments and the gains
+  // file (read again by EvaluateGains, cheaply), and --out itself before
+  // the work.
+  ValidateEvaluate(rc, args);
   CheckOutputDir(ResolveOutputDir(args.out, "evaluate"), args.force);
-  const EvaluateOutcome out = EvaluateGains(rc, args);
+  const EvaluateReport report = EvaluateGains(rc, args);
   const fs::path dir = PrepareOutputDir(args.out, args.force, "evaluate");
-  WriteFileAtomic(dir / "evaluate.json", out.json.dump(2) + "\n");
-  WriteFileAtomic(dir / "evaluate.csv", out.csv);
-  const auto& j = out.json;
-  std::cout << "evaluated " << (args.gains.empty() ? "the config's gains" : args.gains) << " on "
-            << args.samples << " held-out scenarios (seed " << j["seed"]
-            << (out.default_distributions ? ", default distributions" : "") << ")\n";
-  for (const char* mode : {"continuous", "sampled"}) {
-    std::cout << "  " << mode << ": mean J " << Significant(j[mode]["mean_J"].get<double>())
-              << ", worst " << Significant(j[mode]["worst_J"].get<double>()) << ", CVaR("
-              << args.cvar_level << ") " << Significant(j[mode]["cvar_J"].get<double>())
-              << ", diverged " << j[mode]["diverged"] << "\n";
-  }
+  WriteEvaluateFiles(dir, report);
+  PrintEvaluateSummary(report, std::cout);
   std::cout << "results in " << dir.string() << "/\n";
   return 0;
 }

@@ -95,3 +95,40 @@ def test_ctrl_c_during_minimize_raises_keyboard_interrupt():
             quadtune.minimize(slow, [(-1, 1)] * 2, max_evaluations=10**8, swarm_size=10)
     finally:
         timer.cancel()
+
+
+def test_evaluate_checks_its_arguments_as_the_cli_does():
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"simulation.horizon": 1.0})
+    with pytest.raises(quadtune.ConfigError, match="--samples 0: must be >= 1"):
+        quadtune.evaluate(cfg, samples=0)
+    with pytest.raises(quadtune.ConfigError, match="--cvar-level: must be in"):
+        quadtune.evaluate(cfg, samples=2, cvar_level=1.5)
+    with pytest.raises(quadtune.ConfigError, match="--threads 0: must be >= 1"):
+        quadtune.evaluate(cfg, samples=2, threads=0)
+    with pytest.raises(quadtune.ConfigError, match="cannot read the file"):
+        quadtune.evaluate(cfg, gains=ROOT / "no_such_result.json")
+
+
+def test_hostile_cost_function_inputs_are_answered_not_crashed():
+    import numpy as np
+
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml",
+                               {"simulation.horizon": 0.5, "tuning.pso.swarm_size": 8})
+    cost = quadtune.CostFunction(cfg, threads=1)
+    assert cost(np.empty((0, 3))).shape == (0,)
+    # Gains the controller cannot take are refused by name, as in a config.
+    with pytest.raises(ValueError, match=r"RoacGains::lambda\[0\] = nan: must be finite"):
+        cost(np.array([[np.nan, 1.0, 1.0]]))
+    with pytest.raises(ValueError, match=r"RoacGains::lambda\[0\] = -1: must be > 0"):
+        cost(np.array([[-1.0, 1.0, 1.0]]))
+    # Outside the box but valid: evaluated as given (a diverged run is charged its penalty).
+    far = cost(np.array([[1e300, 1.0, 1.0], [1.0, 1.0, 1e6]]))
+    assert far.shape == (2,) and not np.isnan(far).any()
+    with pytest.raises(ValueError, match="expected an array of shape"):
+        cost(np.ones((2, 3, 1)))
+    with pytest.raises(ValueError, match="threads=0: must be >= 1"):
+        quadtune.CostFunction(cfg, threads=0)
+    with pytest.raises(quadtune.ConfigError, match="max_threads"):
+        quadtune.CostFunction(cfg, threads=100000)
+    with pytest.raises(ValueError, match="lanes=3"):
+        quadtune.CostFunction(cfg, lanes=3)
