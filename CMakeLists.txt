@@ -89,6 +89,20 @@ if(QUADTUNE_BUILD_PYTHON)
   # does without -fPIC (nothing here is meant to be interposed).
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+  # The interpreter's own package folder, relative to the install prefix, so
+  # that `cmake --install` with the default prefix (/usr/local) puts the
+  # package where that interpreter looks: on Debian (scheme posix_local)
+  # lib/python3.X/dist-packages, which /usr/bin/python3 has on sys.path; for
+  # another interpreter its lib/python3.X/site-packages. Under another prefix
+  # P, PYTHONPATH=P/<this> imports it.
+  if(NOT DEFINED QUADTUNE_PYTHON_INSTALL_DIR)
+    execute_process(
+      COMMAND ${Python_EXECUTABLE} -c
+        "import os, sys, sysconfig; s = sysconfig.get_default_scheme(); p = sysconfig.get_path('platlib', s); b = sys.prefix + '/local' if s == 'posix_local' else sysconfig.get_config_var('platbase'); print(os.path.relpath(p, b))"
+      OUTPUT_VARIABLE quadtune_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(QUADTUNE_PYTHON_INSTALL_DIR ${quadtune_site} CACHE STRING
+      "Where cmake --install puts the quadtune package, relative to the prefix")
+  endif()
 endif()
 
 add_subdirectory(core)

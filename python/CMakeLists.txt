@@ -30,18 +30,7 @@ add_custom_target(quadtune_python_files ALL
   COMMENT "quadtune: Python package files")
 add_dependencies(quadtune_python quadtune_python_files)
 
-# site-packages relative to the install prefix, as the interpreter lays it
-# out for a prefix of its own (lib/python3.X/site-packages): with
-# --prefix P, PYTHONPATH=P/<this> imports it.
-if(NOT DEFINED QUADTUNE_PYTHON_INSTALL_DIR)
-  execute_process(
-    COMMAND ${Python_EXECUTABLE} -c
-      "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', {'platbase': '.', 'base': '.'}))"
-    OUTPUT_VARIABLE quadtune_site OUTPUT_STRIP_TRAILING_WHITESPACE)
-  string(REGEX REPLACE "^\\./" "" quadtune_site "${quadtune_site}")
-  set(QUADTUNE_PYTHON_INSTALL_DIR ${quadtune_site} CACHE STRING
-    "Where cmake --install puts the quadtune package, relative to the prefix")
-endif()
+# QUADTUNE_PYTHON_INSTALL_DIR: set in the top-level CMakeLists.txt.
 install(TARGETS quadtune_python LIBRARY DESTINATION ${QUADTUNE_PYTHON_INSTALL_DIR}/quadtune)
 install(FILES ${quadtune_python_sources} DESTINATION ${QUADTUNE_PYTHON_INSTALL_DIR}/quadtune)
 

@@ -50,8 +50,8 @@ void PrintEvaluateSummary(const EvaluateReport& report, std::ostream& os) {
      << (report.default_distributions ? ", default distributions" : "") << ")\n";
   for (const EvaluateModeReport& m : report.modes) {
     os << "  " << m.mode << ": mean J " << Significant(m.mean_J) << ", worst "
-       << Significant(m.worst_J) << ", CVaR(" << report.cvar_level << ") "
-       << Significant(m.cvar_J) << ", diverged " << m.diverged << "\n";
+       << Significant(m.worst_J) << ", CVaR(" << report.cvar_level << ") " << Significant(m.cvar_J)
+       << ", diverged " << m.diverged << "\n";
   }
 }
 

@@ -23,6 +23,9 @@ add_test(NAME package.install_and_consume
                  -DGENERATOR=${CMAKE_GENERATOR}
                  -DNATIVE=${QUADTUNE_NATIVE}
                  "-DPREFIX_PATH=${CMAKE_PREFIX_PATH}"
+                 "-DPYTHON=$<$<BOOL:${QUADTUNE_BUILD_PYTHON}>:${Python_EXECUTABLE}>"
+                 "-DPYTHON_INSTALL_DIR=${QUADTUNE_PYTHON_INSTALL_DIR}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-# It installs what the whole tree built: the four libraries and quadtune.
+# It installs what the whole tree built: the four libraries, quadtune and
+# the Python package.
 set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)

@@ -18,6 +18,9 @@
 #     configs/roac_setpoint.yaml with a short horizon and budget prints a
 #     finite J no worse than the config's own gains, equal bit for bit to
 #     the installed `quadtune tune` on the same config and overrides.
+#  7. (PYTHON set) the installed Python package imports from the prefix's
+#     PYTHON_INSTALL_DIR, not the build tree, and its CostFunction gives the
+#     installed CLI's best J of step 6 bit for bit.
 cmake_minimum_required(VERSION 3.25)
 
 foreach(var QUADTUNE_BUILD_DIR QUADTUNE_SOURCE_DIR WORK_DIR CXX_COMPILER GENERATOR)
@@ -158,3 +161,18 @@ if(NOT (best_j EQUAL cli_best_j AND initial_j EQUAL cli_initial_j))
 endif()
 message(STATUS "package: installed to ${prefix}; custom_problem f = ${f} at (${x0}, ${x1}); "
                "tune_config J ${initial_j} -> ${best_j}, equal to quadtune tune")
+
+# 7. The Python package, as installed.
+if(NOT "${PYTHON}" STREQUAL "")
+  set(site ${prefix}/${PYTHON_INSTALL_DIR})
+  set(script "import json, sys, quadtune\n\
+assert quadtune.__file__.startswith(sys.argv[1]), quadtune.__file__\n\
+r = json.load(open(sys.argv[2]))\n\
+cost = quadtune.CostFunction(quadtune.load_config(sys.argv[3], dict(o.split('=', 1) for o in sys.argv[4:])))\n\
+x = [[r['best']['gains'][n] for n in cost.names]]\n\
+assert cost(x)[0] == r['best']['J'], (cost(x)[0], r['best']['J'])\n\
+print('python: ok', quadtune.__file__)\n")
+  run_step("the installed Python package" ${CMAKE_COMMAND} -E env PYTHONPATH=${site}
+           ${PYTHON} -c "${script}" ${site} ${WORK_DIR}/cli_tune/result.json ${config} ${overrides})
+  message(STATUS "package: ${step_output}")
+endif()
