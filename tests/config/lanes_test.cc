@@ -15,6 +15,7 @@
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
+#include "tests/testing/simulation_result.h"
 
 namespace quadtune {
 namespace {
@@ -24,31 +25,6 @@ std::vector<int> BatchWidths() {
   for (int width : SupportedLaneWidths())
     if (width > 1) w.push_back(width);
   return w;
-}
-
-// Bitwise equality of everything a simulation reports (the wall time aside).
-void ExpectSameResult(const SimulationResult& lane, const SimulationResult& scalar,
-                      const std::string& what) {
-  SCOPED_TRACE(what);
-  EXPECT_EQ(lane.diverged, scalar.diverged);
-  EXPECT_EQ(lane.divergence_time, scalar.divergence_time);
-  EXPECT_EQ(lane.divergence_reason, scalar.divergence_reason);
-  EXPECT_EQ(lane.steps, scalar.steps);
-  EXPECT_EQ(lane.final_time, scalar.final_time);
-  EXPECT_EQ(lane.rhs_evaluations, scalar.rhs_evaluations);
-  EXPECT_EQ(lane.integral_names, scalar.integral_names);
-  EXPECT_EQ(lane.integrals, scalar.integrals);  // std::vector<double> ==: bitwise for non-NaN
-  EXPECT_EQ(lane.final_state, scalar.final_state);
-  EXPECT_EQ(lane.peak_rotor_speed, scalar.peak_rotor_speed);
-  ASSERT_EQ(lane.responses.size(), scalar.responses.size());
-  for (size_t k = 0; k < lane.responses.size(); ++k) {
-    const ResponseTracker &a = lane.responses[k], &b = scalar.responses[k];
-    EXPECT_EQ(a.settling().settled(), b.settling().settled());
-    EXPECT_EQ(a.settling().settling_time(), b.settling().settling_time());
-    EXPECT_EQ(a.overshoot_percent(), b.overshoot_percent());
-    EXPECT_EQ(a.rise_time(lane.horizon), b.rise_time(scalar.horizon));
-    EXPECT_EQ(a.peak_abs_error(), b.peak_abs_error());
-  }
 }
 
 // Runs `specs` on lanes of every supported width (packs of `width`, the
@@ -75,8 +51,9 @@ int ExpectLanesMatchScalar(const Scenario& scenario, const std::vector<Controlle
         return diverged;
       }
       for (size_t m = 0; m < pack.size(); ++m)
-        ExpectSameResult(lanes[m], scalar[begin + m],
-                         "width " + std::to_string(width) + ", spec " + std::to_string(begin + m));
+        quadtune::testing::ExpectSameSimulation(
+            lanes[m], scalar[begin + m],
+            "width " + std::to_string(width) + ", spec " + std::to_string(begin + m));
     }
   }
   return diverged;
@@ -156,7 +133,7 @@ TEST(Lanes, RecordingATrajectoryChangesNoResultForGacOrRoac) {
     const SimulationResult a = SimulateScenario(rc.scenario, rc.controller, recording);
     const SimulationResult b = SimulateScenario(rc.scenario, rc.controller, quiet);
     EXPECT_FALSE(a.trajectory.rows.empty()) << name;
-    ExpectSameResult(a, b, name);
+    quadtune::testing::ExpectSameSimulation(a, b, name);
   }
 }
 

@@ -14,6 +14,7 @@
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
+#include "tests/testing/simulation_result.h"
 
 namespace quadtune {
 namespace {
@@ -104,13 +105,8 @@ TEST(PdSo3Controller, LanesEqualTheScalarPathBitForBit) {
         ASSERT_EQ(lanes.size(), pack.size());
         for (size_t m = 0; m < pack.size(); ++m) {
           const SimulationResult &a = lanes[m], &b = scalar[begin + m];
-          SCOPED_TRACE("width " + std::to_string(width) + ", spec " + std::to_string(begin + m));
-          EXPECT_EQ(a.diverged, b.diverged);
-          EXPECT_EQ(a.divergence_time, b.divergence_time);
-          EXPECT_EQ(a.steps, b.steps);
-          EXPECT_EQ(a.final_state, b.final_state);
-          EXPECT_EQ(a.integrals, b.integrals);
-          EXPECT_EQ(a.peak_rotor_speed, b.peak_rotor_speed);
+          quadtune::testing::ExpectSameSimulation(
+              a, b, "width " + std::to_string(width) + ", spec " + std::to_string(begin + m));
         }
       }
     }
