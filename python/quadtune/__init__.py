@@ -107,12 +107,25 @@ def load_config(path, overrides=None):
     """Loads a config file (following ``extends:``) and checks it strictly.
 
     ``overrides`` maps dotted keys to values, exactly as ``--set`` does:
-    ``{"tuning.max_evaluations": 600, "simulation.horizon": 5.0}``. Lists
+    ``{"tuning.max_evaluations": 600, "simulation.horizon": 5.0}``; nested
+    dicts stand for dotted keys (``{"simulation": {"horizon": 5.0}}``). Lists
     become YAML flow lists. A bad key or value raises ``ConfigError`` with
     the file, line, key and rule of the CLI's message.
     """
-    overrides = _quadtune.override_list(dict(overrides) if overrides else None)
+    overrides = _quadtune.override_list(_flatten(overrides) if overrides else None)
     return Config(_quadtune.Config.load(_os.fspath(path), overrides))
+
+
+def _flatten(overrides, prefix=""):
+    """{"a": {"b": 1}} -> {"a.b": 1}: nested dicts name the same keys as dots."""
+    flat = {}
+    for key, value in dict(overrides).items():
+        path = f"{prefix}{key}"
+        if isinstance(value, dict):
+            flat.update(_flatten(value, path + "."))
+        else:
+            flat[path] = value
+    return flat
 
 
 class Simulation:
@@ -181,7 +194,9 @@ def tune(config, optimizer=None, seed=None, max_evaluations=None, threads=None, 
     ``quadtune tune`` does (same seed, same numbers), and returns a
     ``TuningResult``. ``None`` keeps the config's own setting. ``progress``
     prints the progress line on stderr. Ctrl-C stops at the next batch and
-    raises ``KeyboardInterrupt``."""
+    raises ``KeyboardInterrupt``. The config file is read again, with these
+    settings applied as its ``--set`` overrides are (and ``with_gains`` on top),
+    so that they are checked and placed as the CLI's are."""
     native = _native(config)
     raw = _quadtune.tune(native, optimizer or "", seed, max_evaluations, threads, lanes,
                          bool(progress))

@@ -58,6 +58,11 @@ def test_overrides_take_python_values():
                                 "scenarios.samples": 0})
     assert "horizon: 0.5" in cfg.to_yaml()
     assert "adapt_disturbance: false" in cfg.to_yaml()
+    nested = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml",
+                                  {"simulation": {"horizon": 0.5},
+                                   "controller": {"roac": {"adapt_disturbance": False}},
+                                   "scenarios.samples": 0})
+    assert nested.to_yaml() == cfg.to_yaml()
 
 
 def interrupt_after(seconds):
