@@ -185,6 +185,11 @@ int Main(int argc, char** argv) {
   ben->add_option(
       "--pagmo", bench.pagmo,
       "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)");
+  ben->add_flag("--scaling", bench.scaling,
+                "How cost grows: time and peak memory against horizon, swarm size, scenarios and "
+                "threads, with log-log fits and plots (minutes; --quick: seconds)");
+  ben->add_option("--out", bench.out, "Folder for --scaling's scaling.json, .csv and PNGs")
+      ->capture_default_str();
 
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");

@@ -12,6 +12,11 @@
 //   bench/pagmo_bench run as a child (pagmo2 is an optional, benchmark-only
 //   dependency this command does not link: null where it was not built).
 // --quick shortens every horizon and the tuning so that it runs in seconds.
+//
+// --scaling measures instead how a small PSO tuning on roac_setpoint.yaml
+// grows with horizon, swarm size, scenarios per candidate and threads
+// (bench/scaling.h), and writes DIR/scaling.json, DIR/scaling.csv and one
+// log-log PNG per factor (through gnuplot, as `quadtune plot` does).
 #include "cli/commands/bench.h"
 
 #include <sys/resource.h>
@@ -33,6 +38,7 @@
 #include <thread>
 
 #include "bench/harness.h"
+#include "bench/scaling.h"
 #include "cli/io/output.h"
 #include "cli/version.h"
 #include "core/simd.h"
@@ -64,6 +70,200 @@ std::string FindConfigDir(const std::string& given) {
   return QUADTUNE_DEFAULT_CONFIG_DIR;
 }
 
+// The 1, 5 and 15 minute load averages (what `uptime` prints).
+std::vector<double> LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::vector<double> v(3, 0.0);
+  in >> v[0] >> v[1] >> v[2];
+  return v;
+}
+
+std::string Quote(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+// What each factor is called on a plot's x axis.
+std::string AxisLabel(const std::string& factor) {
+  if (factor == "horizon") return "horizon (s)";
+  if (factor == "swarm_size") return "swarm size (particles, fixed generations)";
+  if (factor == "scenarios") return "scenarios per candidate";
+  return "threads";
+}
+
+// One PNG per factor, wall time and peak RSS side by side on log-log axes,
+// each with its fitted line and exponent in the title. Rendered to a
+// temporary file and renamed, as `quadtune plot` does, so that a failed
+// gnuplot never leaves half a figure. Returns the PNGs made.
+std::vector<std::string> PlotScaling(const std::filesystem::path& out,
+                                     const bench::ScalingStudy& study) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> made;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    std::cerr << "quadtune bench --scaling: gnuplot is not installed (Debian: gnuplot-nox); "
+                 "no plots\n";
+    return made;
+  }
+  for (const bench::ScalingFit& fit : study.fits) {
+    std::ostringstream data;
+    for (const bench::ScalingPoint& p : study.points)
+      if (p.factor == fit.factor)
+        data << std::setprecision(17) << p.value << " " << p.wall_s << " " << p.peak_rss_mib << " "
+             << p.cpu_s << "\n";
+    const fs::path png = out / ("scaling_" + fit.factor + ".png");
+    const fs::path tmp = out / (".scaling_" + fit.factor + ".tmp.png");
+    const fs::path gp = out / (".scaling_" + fit.factor + ".gp");
+    std::ostringstream os;
+    os << std::setprecision(17) << "set terminal pngcairo noenhanced size 1200,500 font 'Sans,10'\n"
+       << "set output " << Quote(tmp) << "\n"
+       << "$data << EOD\n"
+       << data.str() << "EOD\n"
+       << "set grid\nset logscale xy\nset key top left\nset format y '%g'\n"
+       << "set xlabel '" << AxisLabel(fit.factor) << "'\n"
+       << "set multiplot layout 1,2\n"
+       << "set title 'wall time against " << fit.factor << ": exponent "
+       << Fixed(fit.time.exponent, 3) << " (r^2 " << Fixed(fit.time.r_squared, 3)
+       << ")'\nset ylabel 'wall time (s)'\n"
+       << "plot $data using 1:2 with linespoints pt 7 title 'wall, measured', "
+       << fit.time.coefficient << " * x ** " << fit.time.exponent
+       << " with lines dt 2 title 'wall, fit', $data using 1:4 with linespoints pt 6 title 'CPU "
+          "(all threads), exponent "
+       << Fixed(fit.cpu.exponent, 3) << "'\n"
+       << "set title 'peak RSS against " << fit.factor << ": exponent "
+       << Fixed(fit.memory.exponent, 3) << "'\n"
+       << "set ylabel 'peak RSS (MiB)'\n"
+       << "plot $data using 1:3 with linespoints pt 7 title 'measured', " << fit.memory.coefficient
+       << " * x ** " << fit.memory.exponent << " with lines dt 2 title 'fit'\n"
+       << "unset multiplot\n";
+    WriteFileAtomic(gp.string(), os.str());
+    const fs::path log = out / (".scaling_" + fit.factor + ".log");
+    const std::string cmd = "gnuplot " + Quote(gp) + " >" + Quote(log) + " 2>&1";
+    if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
+      std::cerr << "quadtune bench --scaling: gnuplot failed on " << gp.string() << " (see "
+                << log.string() << ")\n";
+      fs::remove(tmp);
+      continue;
+    }
+    fs::rename(tmp, png);
+    fs::remove(gp);
+    fs::remove(log);
+    made.push_back(png.string());
+  }
+  return made;
+}
+
+nlohmann::ordered_json FitJson(const bench::LogLogFit& f) {
+  return {{"exponent", f.exponent},
+          {"coefficient", f.coefficient},
+          {"r_squared", f.r_squared},
+          {"points", f.points}};
+}
+
+int RunScalingBench(const BenchArgs& args, const std::string& dir, int lanes) {
+  namespace fs = std::filesystem;
+  const bool quick = args.quick;
+  const std::string config = dir + "/roac_setpoint.yaml";
+  const config::RunConfig rc = config::LoadRunConfig(config, {});
+  bench::ScalingOptions options;
+  options.lanes = lanes;
+  if (quick) {  // the same factors on a tenth of the horizons and two generations
+    options.horizons_s = {0.5, 1.0, 2.0, 4.0};
+    options.base_horizon_s = 1.0;
+    options.swarm_sizes = {10, 20, 40};
+    options.scenario_counts = {1, 4, 16};
+    options.generations = 2;
+    options.repetitions = 1;
+  }
+  const fs::path out = args.out;
+  fs::create_directories(out);
+  const std::vector<double> load_start = LoadAverage();
+  std::cout << "quadtune bench --scaling" << (quick ? " --quick" : "") << ": PSO on " << config
+            << ", " << options.generations << " generations, base point horizon "
+            << options.base_horizon_s << " s, swarm " << options.base_swarm_size << ", "
+            << options.base_scenarios << " scenario, " << options.base_threads << " threads, "
+            << lanes << " lanes; load average " << load_start[0] << "\n";
+  const auto start = Clock::now();
+  const bench::ScalingStudy study =
+      bench::MeasureScaling(rc, options, [](const bench::ScalingPoint& p) {
+        std::cout << std::setprecision(4) << "  " << std::setw(10) << std::left << p.factor
+                  << std::right << " " << std::setw(5) << p.value << ": " << std::setw(8)
+                  << p.wall_s << " s (CPU " << std::setw(8) << p.cpu_s << " s), " << std::setw(9)
+                  << p.steps << " steps, " << std::setw(6) << 1e9 * p.wall_s / p.steps
+                  << " ns/step, peak RSS " << std::setw(6) << p.peak_rss_mib << " MiB\n"
+                  << std::flush;
+      });
+  const double total_s = Seconds(start);
+  const std::vector<double> load_end = LoadAverage();
+
+  nlohmann::ordered_json j;
+  j["quadtune_version"] = kVersion;
+  j["quick"] = quick;
+  j["config"] = config;
+  j["machine"] = {{"cpu", CpuModel()},
+                  {"cores", std::thread::hardware_concurrency()},
+                  {"instruction_set", InstructionSetName()},
+                  {"lanes", lanes}};
+  j["load_average"] = {{"start", load_start}, {"end", load_end}};
+  j["workload"] = {{"optimizer", "pso"},
+                   {"generations", options.generations},
+                   {"repetitions", options.repetitions},
+                   {"time_step_s", rc.scenario.simulation.time_step},
+                   {"base",
+                    {{"horizon_s", options.base_horizon_s},
+                     {"swarm_size", options.base_swarm_size},
+                     {"scenarios", options.base_scenarios},
+                     {"threads", options.base_threads}}},
+                   {"scenario_variants", "nominal plus mass_factor uniform in [0.9, 1.1]"}};
+  j["fork_rss_mib"] = study.fork_rss_mib;
+  j["total_wall_s"] = total_s;
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  std::ostringstream csv;
+  csv << "factor,value,horizon_s,swarm_size,scenarios,threads,evaluations,steps,wall_s,cpu_s,"
+         "ns_per_step,peak_rss_mib,best_J\n"
+      << std::setprecision(17);
+  for (const bench::ScalingPoint& p : study.points) {
+    const double ns = 1e9 * p.wall_s / p.steps;
+    points.push_back({{"factor", p.factor},
+                      {"value", p.value},
+                      {"horizon_s", p.horizon_s},
+                      {"swarm_size", p.swarm_size},
+                      {"scenarios", p.scenarios},
+                      {"threads", p.threads},
+                      {"evaluations", p.evaluations},
+                      {"steps", p.steps},
+                      {"wall_s", p.wall_s},
+                      {"cpu_s", p.cpu_s},
+                      {"ns_per_step", ns},
+                      {"peak_rss_mib", p.peak_rss_mib},
+                      {"best_J", p.best_J}});
+    csv << p.factor << "," << p.value << "," << p.horizon_s << "," << p.swarm_size << ","
+        << p.scenarios << "," << p.threads << "," << p.evaluations << "," << p.steps << ","
+        << p.wall_s << "," << p.cpu_s << "," << ns << "," << p.peak_rss_mib << "," << p.best_J
+        << "\n";
+  }
+  j["points"] = points;
+  nlohmann::ordered_json fits = nlohmann::ordered_json::object();
+  std::cout << "  fitted exponents (log-log least squares):\n";
+  for (const bench::ScalingFit& f : study.fits) {
+    fits[f.factor] = {
+        {"time", FitJson(f.time)}, {"cpu", FitJson(f.cpu)}, {"memory", FitJson(f.memory)}};
+    std::cout << "    " << std::setw(10) << std::left << f.factor << std::right << " time "
+              << Fixed(f.time.exponent, 3) << " (r^2 " << Fixed(f.time.r_squared, 3) << "), CPU "
+              << Fixed(f.cpu.exponent, 3) << ", memory " << Fixed(f.memory.exponent, 3) << "\n";
+  }
+  j["fits"] = fits;
+  WriteFileAtomic((out / "scaling.json").string(), j.dump(2) + "\n");
+  WriteFileAtomic((out / "scaling.csv").string(), csv.str());
+  std::cout << "wrote " << (out / "scaling.json").string() << ", "
+            << (out / "scaling.csv").string();
+  for (const std::string& png : PlotScaling(out, study)) std::cout << ", " << png;
+  std::cout << " in " << Fixed(total_s, 1) << " s; load average " << load_end[0] << " at the end\n";
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(const BenchArgs& args) {
@@ -71,6 +271,7 @@ int RunBench(const BenchArgs& args) {
   const int lanes = args.lanes ? *args.lanes : NativeLaneWidth();
   if (!IsSupportedLaneWidth(lanes))
     DispatchLaneWidth(lanes, []<int W>() {});  // throws, naming the widths
+  if (args.scaling) return RunScalingBench(args, dir, lanes);
   const bool quick = args.quick;
   const double budget = quick ? 0.05 : 0.5;
   const std::string horizon = quick ? "simulation.horizon=1.0" : "simulation.horizon=10.0";

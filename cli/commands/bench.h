@@ -1,6 +1,6 @@
 // quadtune bench: the performance figures (ns per step, lanes, threads,
-// the reference tuning, CVODE against RK4, flops, pagmo2). Returns the exit
-// status.
+// the reference tuning, CVODE against RK4, flops, pagmo2), or with
+// --scaling how the cost of a tuning grows. Returns the exit status.
 #pragma once
 
 #include <optional>
@@ -15,6 +15,12 @@ struct BenchArgs {
   std::string
       config_dir;  // where roac_setpoint.yaml etc. live (default: ./configs or the source tree's)
   std::string pagmo;  // bench/pagmo_bench (default: next to this executable's build tree)
+  // --scaling: measure how a tuning's time and memory grow with horizon,
+  // swarm size, scenarios and threads (bench/scaling.h) instead of the
+  // figures above, and write scaling.json, scaling.csv and one PNG per
+  // factor to `out`.
+  bool scaling = false;
+  std::string out = "results/scaling";
 };
 int RunBench(const BenchArgs& args);
 
