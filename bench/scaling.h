@@ -18,10 +18,10 @@
 namespace quadtune::bench {
 
 struct ScalingOptions {
-  std::vector<double> horizons_s = {5.0, 10.0, 20.0, 40.0};   // factor "horizon"
-  std::vector<int> swarm_sizes = {10, 20, 40, 80, 120};       // factor "swarm_size"
-  std::vector<int> scenario_counts = {1, 4, 16, 64};          // factor "scenarios"
-  std::vector<int> thread_counts = {1, 2};                    // factor "threads"
+  std::vector<double> horizons_s = {5.0, 10.0, 20.0, 40.0};  // factor "horizon"
+  std::vector<int> swarm_sizes = {10, 20, 40, 80, 120};      // factor "swarm_size"
+  std::vector<int> scenario_counts = {1, 4, 16, 64};         // factor "scenarios"
+  std::vector<int> thread_counts = {1, 2};                   // factor "threads"
   // The base point: every factor but the one that varies stays here.
   double base_horizon_s = 10.0;
   int base_swarm_size = 30;
@@ -49,7 +49,7 @@ struct ScalingPoint {
   // evaluations x scenarios x horizon / time step: the steps a run takes
   // when no candidate diverges (a diverged simulation stops sooner).
   double steps = 0.0;
-  double wall_s = 0.0;        // the optimiser's wall time, fastest repetition
+  double wall_s = 0.0;  // the optimiser's wall time, fastest repetition
   // The child's CPU time (user + system, every thread), least repetition:
   // what the work costs whatever else the machine runs, where wall time
   // also holds the waits for a busy core.
