@@ -162,6 +162,11 @@ nlohmann::ordered_json FitJson(const bench::LogLogFit& f) {
           {"points", f.points}};
 }
 
+// What scaling.json says about its load average.
+constexpr const char* kLoadNote =
+    "1, 5 and 15 minute load averages (/proc/loadavg, as uptime prints them) at the start and "
+    "the end; the machine may be shared, and wall times then include waits for a core";
+
 int RunScalingBench(const BenchArgs& args, const std::string& dir, int lanes) {
   namespace fs = std::filesystem;
   const bool quick = args.quick;
@@ -206,7 +211,7 @@ int RunScalingBench(const BenchArgs& args, const std::string& dir, int lanes) {
                   {"cores", std::thread::hardware_concurrency()},
                   {"instruction_set", InstructionSetName()},
                   {"lanes", lanes}};
-  j["load_average"] = {{"start", load_start}, {"end", load_end}};
+  j["load_average"] = {{"start", load_start}, {"end", load_end}, {"note", kLoadNote}};
   j["workload"] = {{"optimizer", "pso"},
                    {"generations", options.generations},
                    {"repetitions", options.repetitions},
