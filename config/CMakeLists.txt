@@ -2,7 +2,7 @@
 # `--set` overrides become typed specs (RunConfig and what it holds,
 # SweepSpec, CompareSpec), with errors located at file, line, column and key.
 add_library(quadtune_config
-  baseline_config.cc compare_spec.cc config_tree.cc controller_configs.cc cost_config.cc
+  baseline_config.cc compare_spec.cc config_tree.cc controller_configs.cc cost_config.cc cost_references.cc
   gac_config.cc pd_config.cc roac_config.cc run_config.cc sweep_spec.cc tuning_config.cc
 )
 add_library(quadtune::config ALIAS quadtune_config)

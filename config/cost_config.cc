@@ -61,7 +61,7 @@ MeasurementNoise ReadNoise(ConfigMap& m, bool with_seed) {
 }  // namespace
 
 CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs,
-                     std::vector<SettlingBand>* bands) {
+                     std::vector<SettlingBand>* bands, bool* auto_references) {
   CostOptions o;
   const std::string kind = m.Choice("kind", "thesis", {"thesis", "itae"});
   o.kind = kind == "thesis" ? CostKind::kThesis : CostKind::kItae;
@@ -77,11 +77,25 @@ CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs,
   o.sst_channel_weights = cw.Numbers("sst", {}, outputs.size());
   o.slrs_channel_weights = cw.Numbers("slrs", {}, 4);
   cw.Finish();
-  ConfigMap ref = m.Map("references");
+  // references: a map of numbers (default 1 each: raw units), or `auto`
+  // (config/cost_references.h: the reader keeps 1 here and the run-config
+  // reader replaces them once the scenario and the initial gains are known).
+  const bool is_auto = m.Has("references") && !m.IsMap("references");
+  if (is_auto) {
+    const ConfigValue* v = m.Raw("references");
+    if (v->kind != ConfigValue::Kind::kScalar || v->scalar != "auto")
+      m.Fail("references",
+             "must be auto (each term divided by its value at the initial gains) or a map "
+             "{sivcl, sst, slrs} of numbers > 0");
+    m.String("references", "auto");  // the resolved form keeps `auto`
+  }
+  ConfigMap ref =
+      is_auto ? ConfigMap(nullptr, "", ResolvedTree(), m.location()) : m.Map("references");
   o.sivcl_reference = ref.Number("sivcl", 1.0);
   o.sst_reference = ref.Number("sst", 1.0);
   o.slrs_reference = ref.Number("slrs", 1.0);
   ref.Finish();
+  if (auto_references != nullptr) *auto_references = is_auto;
   o.unsettled_penalty = m.Number("unsettled_penalty", 1.0);
   ValidateAt(m,
              Concat({FieldKeys(&w, {"sivcl", "sst", "slrs"}, "", "_weight"),

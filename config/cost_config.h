@@ -5,6 +5,7 @@
 //     weights: {sivcl: 1, sst: 1, slrs: 1}            # the thesis's a, b, c
 //     channel_weights: {sivcl: [4], sst: [n], slrs: [4]}   # optional
 //     references: {sivcl: 1, sst: 1, slrs: 1}         # each term is divided by its reference
+//     references: auto     # or: each term's value at the initial gains (config/cost_references.h)
 //     unsettled_penalty: 1.0           # s, added to T for an output that never settles
 //     settling: {relative: 0.02, floor_position: 0.01, floor_angle_deg: 0.5}
 //   measurement: {position_std, velocity_std, attitude_std_deg, body_rate_std_deg, delay_steps,
@@ -32,9 +33,11 @@ namespace quadtune::config {
 inline constexpr int kMaxScenarioSamples = 100000;
 
 // Also fills one settling band per output (positions get floor_position,
-// angles floor_angle_deg).
+// angles floor_angle_deg). `auto_references`, when given, is set to whether
+// the config says `references: auto` (the references are then left at 1
+// for ResolveAutoReferences to replace).
 CostOptions ReadCost(ConfigMap map, const std::vector<std::string>& outputs,
-                     std::vector<SettlingBand>* bands);
+                     std::vector<SettlingBand>* bands, bool* auto_references = nullptr);
 MeasurementNoise ReadMeasurementNoise(ConfigMap map);
 void ReadScenarioSampling(ConfigMap map, ScenarioSampling* sampling,
                           AggregationOptions* aggregation);

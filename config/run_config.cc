@@ -7,6 +7,7 @@
 
 #include "config/controller_configs.h"
 #include "config/cost_config.h"
+#include "config/cost_references.h"
 #include "config/validate_at.h"
 #include "core/format.h"
 
@@ -187,7 +188,8 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   ValidateAt(root, {{"plant.w_max", &vehicle, "w_max"}}, [&s] { s.Validate(); });
   rc.controller = ReadController(root.Map("controller"), s);
   const std::vector<std::string> outputs = ControllerOutputNames(rc.controller);
-  rc.cost = ReadCost(root.Map("cost"), outputs, &s.simulation.settling_bands);
+  bool auto_references = false;
+  rc.cost = ReadCost(root.Map("cost"), outputs, &s.simulation.settling_bands, &auto_references);
   ReadScenarioSampling(root.Map("scenarios"), &rc.sampling, &rc.aggregation);
   if (root.Has("tuning"))
     rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits);
@@ -196,6 +198,8 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   ReadLimits(root.Map("limits"));
   for (const std::string& extra : extra_sections) root.Ignore(extra);
   root.Finish();
+  // Last: it needs the scenario, the controller and the tuning's start point.
+  if (auto_references) rc.auto_references = ResolveAutoReferences(&rc);
   rc.tree = std::move(tree);
   return rc;
 }

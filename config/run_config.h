@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "config/config_tree.h"
+#include "config/cost_references.h"
 #include "config/tuning_config.h"
 #include "core/cost.h"
 #include "core/scenario.h"
@@ -40,12 +41,13 @@ struct RunConfig {
   std::string source;  // the file it was read from
   Scenario scenario;
   ControllerSpec controller;
-  CostOptions cost;                // cost:
-  ScenarioSampling sampling;       // scenarios: (variants of the nominal scenario)
-  AggregationOptions aggregation;  // scenarios.aggregation
-  TuningConfig tuning;             // tuning: (present only in tuning configs)
-  WorkloadLimits limits;           // limits:
-  ResolvedTree resolved;           // every key in force, defaults included (EmitYaml)
+  CostOptions cost;                    // cost:
+  AutoCostReferences auto_references;  // what cost.references: auto resolved to
+  ScenarioSampling sampling;           // scenarios: (variants of the nominal scenario)
+  AggregationOptions aggregation;      // scenarios.aggregation
+  TuningConfig tuning;                 // tuning: (present only in tuning configs)
+  WorkloadLimits limits;               // limits:
+  ResolvedTree resolved;               // every key in force, defaults included (EmitYaml)
   // Sections other commands read (tuning, cost, ...) stay in the tree.
   ConfigValue tree;
 };

@@ -236,7 +236,8 @@ class CostFunction {
                          : std::vector<std::string>{"tuning.optimizer=" + optimizer})) {
     if (!rc_.tuning.present || rc_.tuning.gains.empty())
       throw config::ConfigError(rc_.source + ": no tuning: section with gains to tune");
-    rc_.cost.kind = config::ResolveCostKind(rc_.tuning.cost_kind, rc_.tuning.optimizer.optimizer);
+    config::SetCostKind(
+        &rc_, config::ResolveCostKind(rc_.tuning.cost_kind, rc_.tuning.optimizer.optimizer));
     evaluator_ = std::make_unique<CostEvaluator>(
         CostEvaluator::FromSampling(rc_.scenario, rc_.sampling, rc_.cost, rc_.aggregation));
     if (lanes) {

@@ -110,7 +110,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   optim::OptimizerOptions options = rc.tuning.optimizer;
   if (options.threads == 0)
     options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  rc.cost.kind = config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
+  config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
   try {
     options.Validate();
   } catch (const std::invalid_argument& e) {

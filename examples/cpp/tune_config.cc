@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     if (options.threads == 0)  // the config's "every hardware thread"
       options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     // tuning.cost_kind "auto" means the thesis cost for PSO.
-    rc.cost.kind = qt::config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
+    qt::config::SetCostKind(&rc,
+                            qt::config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
 
     // The scenario set (the nominal one plus any sampled variants) and its
     // cost; the problem: the config's controller with the tuned gains free.
