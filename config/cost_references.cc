@@ -29,8 +29,8 @@ double TermReference(const char* name, double raw, double weight, bool diverged,
   else if (!(raw > 0.0))
     why = "0 at the initial gains";
   if (why.empty()) return raw / weight;  // so that the term is `weight` there
-  notes->push_back(std::string(name) + ": " + why + "; reference " + FormatDouble(fallback) +
-                   " (" + fallback_unit + ")");
+  notes->push_back(std::string(name) + ": " + why + "; reference " + FormatDouble(fallback) + " (" +
+                   fallback_unit + ")");
   return fallback;
 }
 
