@@ -84,6 +84,16 @@ cost:
   settling: {relative: 0.02, floor_position: 0.01, floor_angle_deg: 0.5}
   unsettled_penalty: 1.0
 tuning:
+  # What a short tuning gives (`quadtune tune configs/nano_setpoint.yaml
+  # --max-evals 300`, seed 1): J 3 -> 0.400 (SIVCL 0, SST 0.294, SLRS
+  # 0.105) with Lambda 2.95, Gamma1_z 0.0070, K_D 0.108 / 0.0078 / 0.0008 /
+  # 0.0029 (z, phi, theta, psi); the hover linearisation's slowest mode is
+  # -2.0 1/s with min damping 0.40, no unstable modes, no gain at a bound.
+  # The theta K_D falls to a third of its start: nothing in J asks for
+  # damping, which is what issue 19's requirements (hover.min_damping) are
+  # for. The auto
+  # references at the start are SIVCL 4.9e-5 N s, SST 15.8 s, SLRS 1.38 N s.
+  #
   # Lambda, the z channel's Gamma1 and each channel's K_D, on a log scale
   # over the same span around the rescaled start as configs/roac_setpoint.yaml
   # gives around Table 4.2's (x 1/6 to x 16); the attitude Gamma1 stay at

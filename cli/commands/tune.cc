@@ -162,6 +162,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   out.interrupted = InterruptRequested() || interrupted;
   out.scenario_name = rc.scenario.name;
   out.cost_kind = rc.cost.kind;
+  out.cost_references = rc.auto_references;
   out.threads = options.threads;
   out.lanes = evaluator.lanes();
   out.instruction_set = InstructionSetName();

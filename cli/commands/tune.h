@@ -83,6 +83,8 @@ struct TuneReport {
   bool interrupted = false;  // a signal stopped the run (status "interrupted")
   std::string scenario_name;
   CostKind cost_kind = CostKind::kThesis;
+  // What cost.references: auto resolved to (enabled false: numeric references).
+  config::AutoCostReferences cost_references;
   int threads = 1;  // worker threads the optimiser used
   int lanes = 1;    // SIMD lanes per batch of simulations
   std::string instruction_set;

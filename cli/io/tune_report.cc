@@ -44,6 +44,13 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
   j["status"] = Status(r);
   j["message"] = r.result.message;
   j["cost_kind"] = ToString(r.cost_kind);
+  // Only for cost.references: auto (config.resolved.yaml says `auto`; the
+  // numbers it resolved to are here), so other results keep their keys.
+  if (r.cost_references.enabled)
+    j["cost_references"] = {{"sivcl", JsonNumber(r.cost_references.sivcl)},
+                            {"sst", JsonNumber(r.cost_references.sst)},
+                            {"slrs", JsonNumber(r.cost_references.slrs)},
+                            {"notes", r.cost_references.notes}};
   j["feasible"] = r.result.feasible;
   nlohmann::ordered_json best;
   best["gains"] = GainsJson(r, true);

@@ -5,6 +5,8 @@
 // value is refused at its key. The truths are independent of the resolver:
 // the raw-unit config's own terms, TuningProblem's start point as tune
 // evaluates it, and the vehicle's m g.
+#include "config/cost_references.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "config/cost_references.h"
 #include "config/run_config.h"
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_scenario.h"
@@ -59,9 +60,10 @@ TEST(AutoReferences, MakeJAtTheInitialGainsTheSumOfTheWeightsOnTheThesisVehicle)
   EXPECT_EQ(rc.cost.sst_reference, r.SST);
   EXPECT_EQ(rc.cost.slrs_reference, r.SLRS);
   // Other weights: each term is its weight at the start.
-  const RunConfig w = LoadRunConfig(Config("roac_setpoint.yaml"),
-                                    {"cost.references=auto", "cost.weights={sivcl: 2, sst: 3, "
-                                                             "slrs: 0.5}"});
+  const RunConfig w =
+      LoadRunConfig(Config("roac_setpoint.yaml"), {"cost.references=auto",
+                                                   "cost.weights={sivcl: 2, sst: 3, "
+                                                   "slrs: 0.5}"});
   const AggregatedCost cw = CostAtStart(w);
   ExpectNear(cw.J, 5.5);
   ExpectNear(cw.SIVCL, 2.0);
@@ -122,8 +124,8 @@ TEST(AutoReferences, GiveATermThatIsZeroAtTheStartTheVehiclesUnit) {
       EvaluateCost(SimulateScenario(hard.scenario, hard.controller), hard.cost);
   EXPECT_EQ(violating.SIVCL, violating_raw.SIVCL / m_g);
   // A zero weight keeps the raw reference and says so.
-  const RunConfig z = LoadRunConfig(Config("roac_setpoint.yaml"),
-                                    {"cost.references=auto", "cost.weights.slrs=0"});
+  const RunConfig z =
+      LoadRunConfig(Config("roac_setpoint.yaml"), {"cost.references=auto", "cost.weights.slrs=0"});
   EXPECT_EQ(z.cost.slrs_reference, 1.0);
   ASSERT_EQ(z.auto_references.notes.size(), 1u);
   EXPECT_EQ(z.auto_references.notes[0], "slrs: weight 0; reference 1 (raw units)");
