@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "config/controller_configs.h"
@@ -199,7 +200,16 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   for (const std::string& extra : extra_sections) root.Ignore(extra);
   root.Finish();
   // Last: it needs the scenario, the controller and the tuning's start point.
-  if (auto_references) rc.auto_references = ResolveAutoReferences(&rc);
+  // Every input was validated above, so this should not throw; if the
+  // simulation still refuses, the error is a ConfigError like every other.
+  if (auto_references) {
+    try {
+      rc.auto_references = ResolveAutoReferences(&rc);
+    } catch (const std::invalid_argument& e) {
+      root.Fail("cost",
+                std::string("references: auto could not run the initial gains: ") + e.what());
+    }
+  }
   rc.tree = std::move(tree);
   return rc;
 }
