@@ -110,7 +110,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   optim::OptimizerOptions options = rc.tuning.optimizer;
   if (options.threads == 0)
     options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  rc.cost.kind = config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer);
+  config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
   try {
     options.Validate();
   } catch (const std::invalid_argument& e) {
@@ -162,6 +162,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   out.interrupted = InterruptRequested() || interrupted;
   out.scenario_name = rc.scenario.name;
   out.cost_kind = rc.cost.kind;
+  out.cost_references = rc.auto_references;
   out.threads = options.threads;
   out.lanes = evaluator.lanes();
   out.instruction_set = InstructionSetName();
