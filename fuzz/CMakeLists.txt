@@ -12,6 +12,8 @@ endif()
 
 set(QUADTUNE_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(QUADTUNE_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+# The Python module is not fuzzed (and a sanitized module could not load).
+set(QUADTUNE_BUILD_PYTHON OFF CACHE BOOL "" FORCE)
 set(QUADTUNE_NATIVE OFF CACHE BOOL "" FORCE)
 # Sanitizers here, not through QUADTUNE_SANITIZE: libFuzzer's coverage
 # instrumentation goes on every quadtune object, and UB aborts (a finding).

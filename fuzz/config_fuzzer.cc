@@ -36,6 +36,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (end == std::string::npos) break;
     at = end + 1;
   }
+  // `cost.references: auto` simulates the nominal scenario while the config
+  // is read. The loader is what is fuzzed, not the simulator: a cap on the
+  // steps (the last override, so it wins) keeps every input within the
+  // fuzzer's time limit under the sanitizers; a longer run is refused by
+  // the same limit a user meets.
+  overrides.push_back("limits.max_steps_per_simulation=50000");
   std::string resolved;
   try {
     resolved = quadtune::config::EmitYaml(
