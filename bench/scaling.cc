@@ -127,31 +127,21 @@ ScalingStudy MeasureScaling(const config::RunConfig& rc, const ScalingOptions& o
   base.swarm_size = options.base_swarm_size;
   base.scenarios = options.base_scenarios;
   base.threads = options.base_threads;
+  // One factor moved at a time from the base point.
   std::vector<ScalingPoint> plan;
-  for (double h : options.horizons_s) {
-    ScalingPoint p = base;
-    p.factor = "horizon";
-    p.value = p.horizon_s = h;
-    plan.push_back(p);
-  }
-  for (int n : options.swarm_sizes) {
-    ScalingPoint p = base;
-    p.factor = "swarm_size";
-    p.value = p.swarm_size = n;
-    plan.push_back(p);
-  }
-  for (int s : options.scenario_counts) {
-    ScalingPoint p = base;
-    p.factor = "scenarios";
-    p.value = p.scenarios = s;
-    plan.push_back(p);
-  }
-  for (int t : options.thread_counts) {
-    ScalingPoint p = base;
-    p.factor = "threads";
-    p.value = p.threads = t;
-    plan.push_back(p);
-  }
+  const auto vary = [&](const char* factor, const auto& values, auto set) {
+    for (const auto v : values) {
+      ScalingPoint p = base;
+      p.factor = factor;
+      p.value = v;
+      set(&p, v);
+      plan.push_back(p);
+    }
+  };
+  vary("horizon", options.horizons_s, [](ScalingPoint* p, double h) { p->horizon_s = h; });
+  vary("swarm_size", options.swarm_sizes, [](ScalingPoint* p, int n) { p->swarm_size = n; });
+  vary("scenarios", options.scenario_counts, [](ScalingPoint* p, int s) { p->scenarios = s; });
+  vary("threads", options.thread_counts, [](ScalingPoint* p, int t) { p->threads = t; });
   const double dt = rc.scenario.simulation.time_step;
   for (ScalingPoint& p : plan) {
     for (int rep = 0; rep < options.repetitions; ++rep)
