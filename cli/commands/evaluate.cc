@@ -32,25 +32,21 @@ bool AllFixed(const ScenarioSampling& s) {
   return s.noise.IsIdentity();
 }
 
-struct Summary {
-  double mean = 0.0, worst = 0.0, cvar = 0.0;
-  int diverged = 0;
-  std::vector<double> costs;
-};
-
-Summary Summarise(const AggregatedCost& a, double cvar_level) {
-  Summary s;
+// A mode's mean, worst and CVaR of J over the samples, and which diverged.
+EvaluateModeReport Summarise(const AggregatedCost& a, double cvar_level) {
+  EvaluateModeReport s;
   for (const CostBreakdown& m : a.members) {
     s.costs.push_back(m.J);
+    s.sample_diverged.push_back(m.diverged);
     s.diverged += m.diverged ? 1 : 0;
   }
-  s.worst = *std::max_element(s.costs.begin(), s.costs.end());
-  for (double j : s.costs) s.mean += j / s.costs.size();
+  s.worst_J = *std::max_element(s.costs.begin(), s.costs.end());
+  for (double j : s.costs) s.mean_J += j / s.costs.size();
   AggregationOptions cv;
   cv.rule = Aggregation::kCvar;
   cv.cvar_level = cvar_level;
   const std::vector<double> w = AggregationShares(s.costs, cv);
-  for (size_t i = 0; i < w.size(); ++i) s.cvar += w[i] * s.costs[i];
+  for (size_t i = 0; i < w.size(); ++i) s.cvar_J += w[i] * s.costs[i];
   return s;
 }
 
@@ -167,16 +163,9 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs&
     AggregatedCost a;
     evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
                        std::span<AggregatedCost>(&a, 1), &pool);
-    const Summary s = Summarise(a, args.cvar_level);
-    EvaluateModeReport m;
+    EvaluateModeReport m = Summarise(a, args.cvar_level);
     m.mode = sampled ? "sampled" : "continuous";
-    m.mean_J = s.mean;
-    m.worst_J = s.worst;
-    m.cvar_J = s.cvar;
-    m.diverged = s.diverged;
     m.control_rate_hz = nominal.simulation.control_rate_hz;
-    m.costs = s.costs;
-    for (const CostBreakdown& member : a.members) m.sample_diverged.push_back(member.diverged);
     out.modes.push_back(std::move(m));
   }
   return out;
