@@ -382,6 +382,16 @@ size_t EditDistance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string ClosestMatch(const std::string& text, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  for (const std::string& c : candidates) {
+    const size_t d = EditDistance(text, c);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return !best.empty() && best_distance <= std::max<size_t>(2, text.size() / 3) ? best : "";
+}
+
 std::string Location::ToString() const {
   std::ostringstream os;
   os << file;
@@ -641,17 +651,11 @@ std::string ConfigMap::Choice(const std::string& key, const std::string& default
                               const std::vector<std::string>& choices) {
   const std::string s = String(key, default_value);
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
-    std::string list, best;
-    size_t best_distance = std::numeric_limits<size_t>::max();
-    for (const auto& c : choices) {
-      list += (list.empty() ? "" : ", ") + c;
-      const size_t d = EditDistance(s, c);
-      if (d < best_distance) best_distance = d, best = c;
-    }
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
     std::string rule = "must be one of: " + list;
-    // The same closeness rule as for unknown keys (Finish).
-    if (!best.empty() && best_distance <= std::max<size_t>(2, s.size() / 3))
-      rule += " (did you mean '" + best + "'?)";
+    const std::string best = ClosestMatch(s, choices);
+    if (!best.empty()) rule += " (did you mean '" + best + "'?)";
     Fail(key, rule);
   }
   return s;
@@ -754,15 +758,10 @@ void ConfigMap::Finish() const {
   if (value_ == nullptr) return;
   for (const auto& [key, v] : value_->map) {
     if (read_.count(key)) continue;
-    std::string best;
-    size_t best_distance = std::numeric_limits<size_t>::max();
-    for (const std::string& known : read_) {
-      const size_t d = EditDistance(key, known);
-      if (d < best_distance) best_distance = d, best = known;
-    }
+    const std::string best =
+        ClosestMatch(key, std::vector<std::string>(read_.begin(), read_.end()));
     std::string message = v.key_location.ToString() + ": unknown key '" + KeyPath(key) + "'";
-    if (!best.empty() && best_distance <= std::max<size_t>(2, key.size() / 3))
-      message += " (did you mean '" + best + "'?)";
+    if (!best.empty()) message += " (did you mean '" + best + "'?)";
     std::string known_list;
     for (const std::string& k : read_) known_list += (known_list.empty() ? "" : ", ") + k;
     if (!known_list.empty()) message += "; known keys here: " + known_list;

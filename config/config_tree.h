@@ -125,6 +125,7 @@ class ResolvedTree {
  private:
   friend class ConfigMap;
   friend std::string EmitYaml(const ResolvedTree& tree);
+
   struct Node;  // holds the YAML::Node
   explicit ResolvedTree(std::shared_ptr<Node> node);
   std::shared_ptr<Node> node_;
@@ -195,5 +196,9 @@ class ConfigMap {
 
 // Renders the resolved tree as YAML text (config.resolved.yaml).
 std::string EmitYaml(const ResolvedTree& tree);
+
+// The "did you mean" of every message here: the candidate closest to `text`
+// by edit distance when it is within max(2, |text| / 3) edits, else "".
+std::string ClosestMatch(const std::string& text, const std::vector<std::string>& candidates);
 
 }  // namespace quadtune::config

@@ -193,7 +193,11 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
   rc.cost = ReadCost(root.Map("cost"), outputs, &s.simulation.settling_bands, &auto_references);
   ReadScenarioSampling(root.Map("scenarios"), &rc.sampling, &rc.aggregation);
   if (root.Has("tuning"))
-    rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits);
+    rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits, [&rc, &s] {
+      // What requirements may name: the keys of a two-step run of the
+      // scenario (read and validated above) at the config's gains.
+      return MetricCatalog::Probe(s, rc.controller, rc.cost);
+    });
   else
     root.Ignore("tuning");
   ReadLimits(root.Map("limits"));

@@ -40,7 +40,39 @@ std::string RaiseLimitHint(const std::string& limit_key, long limit) {
          "=N; see docs/troubleshooting.md)";
 }
 
-TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadLimits& limits) {
+namespace {
+
+// One entry of tuning.requirements: {metric: KEY, min: X} or {metric: KEY, max: X}.
+Requirement ReadRequirement(ConfigMap& r, const MetricCatalog& catalog) {
+  Requirement q;
+  if (!r.Has("metric")) r.Fail("metric", "is required (a metrics.json key or hover.*)");
+  q.metric = r.String("metric", "");
+  const std::optional<Requirement::Source> source = catalog.SourceOf(q.metric);
+  if (!source) {
+    const std::string best = ClosestMatch(q.metric, catalog.keys);
+    std::string hover;
+    for (const std::string& k : catalog.keys)
+      if (k.rfind("hover.", 0) == 0) hover += (hover.empty() ? "" : ", ") + k;
+    r.Fail("metric", "'" + q.metric + "' is not a metric of this run" +
+                         (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                         "; a requirement bounds a number metrics.json holds (dotted key, as "
+                         "overshoot_pct.z) or one of " +
+                         hover);
+  }
+  q.source = *source;
+  const bool has_min = r.Has("min"), has_max = r.Has("max");
+  if (has_min == has_max) r.Fail(has_min ? "max" : "metric", "give exactly one of min and max");
+  q.bound = has_min ? Requirement::Bound::kMin : Requirement::Bound::kMax;
+  q.limit = r.RequiredNumber(has_min ? "min" : "max");
+  r.Ignore(has_min ? "max" : "min");
+  r.Finish();
+  return q;
+}
+
+}  // namespace
+
+TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadLimits& limits,
+                        const std::function<MetricCatalog()>& metrics) {
   TuningConfig t;
   t.present = true;
   optim::OptimizerOptions& o = t.optimizer;
@@ -93,6 +125,15 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     t.gains.push_back(tg);
   }
   if (t.present && t.gains.empty()) m.Fail("gains", "must list at least one gain");
+
+  if (m.Has("requirements")) {
+    std::vector<ConfigMap> entries = m.MapList("requirements");
+    if (!entries.empty() && !metrics) m.Fail("requirements", "cannot be checked here");
+    const MetricCatalog catalog = entries.empty() ? MetricCatalog{} : metrics();
+    for (ConfigMap& r : entries) t.requirements.push_back(ReadRequirement(r, catalog));
+  } else {
+    m.Ignore("requirements");
+  }
 
   ConfigMap p = m.Map("pso");
   optim::PsoOptions& pso = o.pso;

@@ -12,6 +12,9 @@
 //                               #   the thesis cost otherwise
 //     gains:                    # what is searched, in the gains' own units
 //       - {name: kp_attitude, lower: 1, upper: 100, scale: log, initial: 16}
+//     requirements:             # constraints on the tuned loop (none by default):
+//       - {metric: hover.min_damping, min: 0.3}   # a metrics.json key or hover.*;
+//       - {metric: overshoot_pct.z, max: 5}       # exactly one of min, max
 //     pso: {swarm_size, velocity_rule, inertia_start, inertia_end, cognitive, social,
 //           topology, ring_neighbours, max_velocity_fraction, boundary,
 //           initialization, stall_iterations, stall_relative_tolerance}
@@ -20,6 +23,7 @@
 //     ipopt: {starts, finite_difference_relative_step, tolerance, options: {name: value}}
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,12 +57,17 @@ struct TuningConfig {
   optim::OptimizerOptions optimizer;  // seed, budgets, threads, per-method options
   std::string cost_kind = "auto";     // as written
   std::vector<TunedGain> gains;
-  bool present = false;  // the config has a tuning: section
+  std::vector<Requirement> requirements;  // in the config's order
+  bool present = false;                   // the config has a tuning: section
 };
 
-// `spec` is the config's controller, for checking gain names.
+// `spec` is the config's controller, for checking gain names; `metrics`
+// gives what requirements may name (MetricCatalog::Probe of the config's
+// scenario), called only when the config lists requirements. Without it a
+// config with requirements is refused.
 TuningConfig ReadTuning(ConfigMap map, const ControllerSpec& spec,
-                        const WorkloadLimits& limits = {});
+                        const WorkloadLimits& limits = {},
+                        const std::function<MetricCatalog()>& metrics = {});
 
 // The cost a run minimises: the config's choice, or for "auto" the thesis
 // cost for population and global methods and the ITAE surrogate for local

@@ -3,7 +3,7 @@
 add_library(quadtune_problems
   controller_metrics.cc cost_evaluator.cc gac_gains.cc gains.cc pd_so3.cc roac_gains.cc
   run_metrics.cc simulate_gac.cc simulate_roac.cc simulate_scenario.cc step_statistics.cc
-  tuning_problem.cc
+  requirement.cc tuning_problem.cc
 )
 add_library(quadtune::problems ALIAS quadtune_problems)
 # Includes are written from the repository root ("problems/...h"), here and once

@@ -7,8 +7,11 @@
 namespace quadtune {
 
 TuningProblem::TuningProblem(const CostEvaluator& evaluator, ControllerSpec base,
-                             std::vector<TunedGain> gains)
-    : evaluator_(evaluator), base_(std::move(base)), gains_(std::move(gains)) {
+                             std::vector<TunedGain> gains, std::vector<Requirement> requirements)
+    : evaluator_(evaluator),
+      base_(std::move(base)),
+      gains_(std::move(gains)),
+      requirements_(std::move(requirements)) {
   if (gains_.empty()) throw std::invalid_argument("TuningProblem: no gains to tune");
   for (size_t i = 0; i < gains_.size(); ++i) {
     const TunedGain& g = gains_[i];
@@ -24,6 +27,10 @@ TuningProblem::TuningProblem(const CostEvaluator& evaluator, ControllerSpec base
       throw std::invalid_argument(where + ": initial value lies outside [lower, upper]");
   }
   constraints_ = GainConstraints(base_);
+  for (const Requirement& r : requirements_)
+    if (!std::isfinite(r.limit))
+      throw std::invalid_argument("TuningProblem requirement '" + r.metric +
+                                  "': the limit must be finite");
 }
 
 Eigen::VectorXd TuningProblem::LowerBounds() const {
@@ -47,6 +54,7 @@ std::vector<std::string> TuningProblem::ParameterNames() const {
 std::vector<std::string> TuningProblem::ConstraintNames() const {
   std::vector<std::string> n;
   for (const GainConstraint& c : constraints_) n.push_back(c.name);
+  for (const Requirement& r : requirements_) n.push_back(r.Name());
   return n;
 }
 
@@ -65,9 +73,69 @@ std::vector<GainConstraintValue> TuningProblem::ConstraintDetails(const Eigen::V
 }
 
 std::vector<double> TuningProblem::EvaluateConstraints(const Eigen::VectorXd& x) const {
+  // With requirements on the run, its constraints are those of a whole
+  // evaluation (the simulation included).
+  if (NeedsRun()) return Evaluate(x).constraints;
   std::vector<double> g;
   for (const GainConstraintValue& c : ConstraintDetails(x)) g.push_back(c.g());
+  std::vector<std::optional<double>> values(requirements_.size());
+  MeasureHover(SpecFor(x), &values);
+  for (size_t r = 0; r < requirements_.size(); ++r)
+    g.push_back(requirements_[r].Constraint(values[r]));
   return g;
+}
+
+std::vector<std::optional<double>> TuningProblem::RequirementValues(
+    const Eigen::VectorXd& x) const {
+  const ControllerSpec spec = SpecFor(x);
+  std::vector<std::optional<double>> values(requirements_.size());
+  MeasureHover(spec, &values);
+  if (NeedsRun()) MeasureAfterRun(spec, evaluator_.Evaluate(spec), &values);
+  return values;
+}
+
+bool TuningProblem::NeedsRun() const {
+  return std::any_of(requirements_.begin(), requirements_.end(),
+                     [](const Requirement& r) { return r.source != Requirement::Source::kHover; });
+}
+
+void TuningProblem::MeasureHover(const ControllerSpec& spec,
+                                 std::vector<std::optional<double>>* values) const {
+  bool any = false;
+  for (const Requirement& r : requirements_) any |= r.source == Requirement::Source::kHover;
+  if (!any) return;
+  // The linearisation is on the controller's model (the one result.json
+  // reports), which a scenario set shares: once per candidate.
+  const RunMetrics hover = HoverMetrics(HoverModes(evaluator_.scenarios().front(), spec));
+  for (size_t r = 0; r < requirements_.size(); ++r)
+    if (requirements_[r].source == Requirement::Source::kHover)
+      (*values)[r] = hover.Number(requirements_[r].metric);
+}
+
+void TuningProblem::MeasureAfterRun(const ControllerSpec& spec, const AggregatedCost& cost,
+                                    std::vector<std::optional<double>>* values) const {
+  const std::vector<Scenario>& scenarios = evaluator_.scenarios();
+  for (size_t s = 0; s < scenarios.size(); ++s) {
+    RunMetrics cost_metrics, run_metrics;
+    bool have_cost = false, have_run = false;
+    for (size_t r = 0; r < requirements_.size(); ++r) {
+      const Requirement& req = requirements_[r];
+      if (req.source == Requirement::Source::kHover) continue;
+      RunMetrics* from = nullptr;
+      if (req.source == Requirement::Source::kCost) {
+        if (!have_cost) cost_metrics = MeasureCost(cost.members[s]), have_cost = true;
+        from = &cost_metrics;
+      } else {
+        if (!have_run) {
+          run_metrics = MeasureRun(scenarios[s], spec, evaluator_.cost(), scenarios[s].simulation);
+          have_run = true;
+        }
+        from = &run_metrics;
+      }
+      const std::optional<double> v = from->Number(req.metric);
+      (*values)[r] = s == 0 ? v : req.Worse((*values)[r], v);
+    }
+  }
 }
 
 Eigen::VectorXd TuningProblem::InitialPoint() const {
@@ -84,13 +152,26 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
                                   const optim::EvaluateOptions& options) const {
   if (xs.size() != out.size())
     throw std::invalid_argument("TuningProblem::EvaluateBatch: size mismatch");
-  // Cheap constraints first; only the points that need a cost are simulated.
+  // Cheap constraints first (the gains', then the hover requirements'); only
+  // the points that need a cost are simulated.
+  const size_t first_requirement = constraints_.size();
+  std::vector<std::vector<std::optional<double>>> values(
+      xs.size(), std::vector<std::optional<double>>(requirements_.size()));
+  const auto hover = [&](int64_t i) { MeasureHover(SpecFor(xs[i]), &values[i]); };
+  if (options.pool != nullptr)
+    options.pool->ParallelFor(static_cast<int64_t>(xs.size()), hover);
+  else
+    for (size_t i = 0; i < xs.size(); ++i) hover(static_cast<int64_t>(i));
   std::vector<ControllerSpec> specs;
   std::vector<size_t> simulated;
   for (size_t i = 0; i < xs.size(); ++i) {
     optim::Evaluation& e = out[i];
     e = optim::Evaluation{};
-    e.constraints = EvaluateConstraints(xs[i]);
+    for (const GainConstraintValue& c : ConstraintDetails(xs[i])) e.constraints.push_back(c.g());
+    for (size_t r = 0; r < requirements_.size(); ++r)
+      e.constraints.push_back(requirements_[r].source == Requirement::Source::kHover
+                                  ? requirements_[r].Constraint(values[i][r])
+                                  : 0.0);
     if (options.skip_cost_when_infeasible &&
         optim::TotalViolation(e.constraints) > options.constraint_tolerance) {
       e.status = optim::EvaluationStatus::kSkippedInfeasible;
@@ -101,6 +182,20 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
   }
   std::vector<AggregatedCost> costs(specs.size());
   evaluator_.Evaluate(specs, costs, options.pool);
+  if (NeedsRun()) {
+    const auto measure = [&](int64_t k) {
+      MeasureAfterRun(specs[k], costs[k], &values[simulated[k]]);
+    };
+    if (options.pool != nullptr)
+      options.pool->ParallelFor(static_cast<int64_t>(specs.size()), measure);
+    else
+      for (size_t k = 0; k < specs.size(); ++k) measure(static_cast<int64_t>(k));
+    for (size_t k = 0; k < simulated.size(); ++k)
+      for (size_t r = 0; r < requirements_.size(); ++r)
+        if (requirements_[r].source != Requirement::Source::kHover)
+          out[simulated[k]].constraints[first_requirement + r] =
+              requirements_[r].Constraint(values[simulated[k]][r]);
+  }
   for (size_t k = 0; k < simulated.size(); ++k) {
     optim::Evaluation& e = out[simulated[k]];
     const AggregatedCost& c = costs[k];

@@ -1,7 +1,16 @@
 // A tuning problem: a controller spec whose named gains are searched inside
 // bounds, scored by a CostEvaluator (scenario set, cost, aggregation) and
-// constrained by the controller's gain constraints. This is what the
-// optimisers in optim/ minimise; they see only the optim::Problem interface.
+// constrained by the controller's gain constraints and the user's
+// requirements (problems/requirement.h). This is what the optimisers in
+// optim/ minimise; they see only the optim::Problem interface.
+//
+// Constraints, in this order: the gain constraints (GAC's Lyapunov bound),
+// then one per requirement in the order given. The gain constraints and the
+// hover requirements are measured before any simulation, so a point that
+// fails them is never simulated when the optimiser asks to skip infeasible
+// points; its cost and run requirements are then not measured and count 0
+// in its violation (it is infeasible whatever they are, so it is never the
+// answer).
 //
 // Parameters are in the gains' own units; wrap the problem in an
 // optim::TransformedProblem to search some of them on a log scale.
@@ -16,6 +25,7 @@
 #include "problems/controller_spec.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
+#include "problems/requirement.h"
 
 namespace quadtune {
 
@@ -30,14 +40,18 @@ struct TunedGain {
 class TuningProblem : public optim::Problem {
  public:
   // Throws std::invalid_argument for unknown gain names, empty or inverted
-  // bounds, or a log-scale gain with lower <= 0.
-  TuningProblem(const CostEvaluator& evaluator, ControllerSpec base, std::vector<TunedGain> gains);
+  // bounds, a log-scale gain with lower <= 0, or a requirement on a
+  // non-finite limit.
+  TuningProblem(const CostEvaluator& evaluator, ControllerSpec base, std::vector<TunedGain> gains,
+                std::vector<Requirement> requirements = {});
 
   int Dimension() const override { return static_cast<int>(gains_.size()); }
   Eigen::VectorXd LowerBounds() const override;
   Eigen::VectorXd UpperBounds() const override;
   std::vector<std::string> ParameterNames() const override;
-  int NumConstraints() const override { return static_cast<int>(constraints_.size()); }
+  int NumConstraints() const override {
+    return static_cast<int>(constraints_.size() + requirements_.size());
+  }
   std::vector<std::string> ConstraintNames() const override;
   std::vector<std::string> ComponentNames() const override { return {"SIVCL", "SST", "SLRS"}; }
   std::vector<double> EvaluateConstraints(const Eigen::VectorXd& x) const override;
@@ -46,8 +60,13 @@ class TuningProblem : public optim::Problem {
 
   // The controller spec for a parameter vector (natural units).
   ControllerSpec SpecFor(const Eigen::VectorXd& x) const;
-  // Constraint values with their limits, for reports.
+  // Gain constraint values with their limits, for reports.
   std::vector<GainConstraintValue> ConstraintDetails(const Eigen::VectorXd& x) const;
+  // Each requirement's value at x (the worst over the scenario set; nullopt
+  // when it does not exist), for reports. Simulates unless every
+  // requirement is a hover one.
+  std::vector<std::optional<double>> RequirementValues(const Eigen::VectorXd& x) const;
+  const std::vector<Requirement>& requirements() const { return requirements_; }
   const std::vector<TunedGain>& gains() const { return gains_; }
   const ControllerSpec& base() const { return base_; }
   const CostEvaluator& evaluator() const { return evaluator_; }
@@ -61,7 +80,16 @@ class TuningProblem : public optim::Problem {
   const CostEvaluator& evaluator_;
   ControllerSpec base_;
   std::vector<TunedGain> gains_;
+  // values[r] for each requirement of source kHover.
+  void MeasureHover(const ControllerSpec& spec, std::vector<std::optional<double>>* values) const;
+  // values[r] for each requirement of source kCost or kRun, from the
+  // candidate's cost (kRun simulates each scenario again, observed).
+  void MeasureAfterRun(const ControllerSpec& spec, const AggregatedCost& cost,
+                       std::vector<std::optional<double>>* values) const;
+  bool NeedsRun() const;  // a requirement of source kCost or kRun
+
   std::vector<GainConstraint> constraints_;
+  std::vector<Requirement> requirements_;
   mutable std::atomic<int64_t> diverged_{0};
 };
 

@@ -106,8 +106,11 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
       r.feasible = report.result.feasible;
       r.best = report.result.feasible ? report.result.best_cost : NAN;
       r.wall_time_s = report.result.wall_time_seconds;
+      // The gain constraints' margin (GAC's Lyapunov bound); requirements,
+      // in their own units, are in each run's result.json.
       for (const ConstraintReport& c : report.constraints)
-        r.margin = std::isnan(r.margin) ? c.margin : std::min(r.margin, c.margin);
+        if (!c.requirement)
+          r.margin = std::isnan(r.margin) ? c.margin : std::min(r.margin, c.margin);
       for (const auto& h : report.result.history)
         r.history.emplace_back(h.evaluations, h.best_cost);
       for (const TunedGainReport& g : report.gains)

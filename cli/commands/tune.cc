@@ -65,7 +65,7 @@ void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
         CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
     if (const auto* roac = std::get_if<RoacSpec>(&rc.controller))
       for (const Scenario& s : evaluator.scenarios()) CheckRoacBoundsContainTruth(s, *roac);
-    const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
+    const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains, rc.tuning.requirements);
     std::vector<optim::Scale> scales;
     for (const TunedGain& g : rc.tuning.gains)
       scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
@@ -77,7 +77,8 @@ void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
         options.optimizer.find("MLSL") != std::string::npos && problem.NumConstraints() > 0)
       why << "tuning.optimizer = " << options.optimizer << ": MLSL cannot handle the "
           << problem.NumConstraints()
-          << " gain constraint(s); use nlopt:LN_COBYLA, nlopt:GN_ISRES or pso";
+          << " constraint(s) (gain constraints and requirements); use nlopt:LN_COBYLA, "
+             "nlopt:GN_ISRES or pso";
     if (resume_from && options.optimizer != "pso")
       throw config::ConfigError(checkpoint_file +
                                 ": a PSO checkpoint, but tuning.optimizer = " + options.optimizer);
@@ -120,7 +121,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   if (args.lanes) evaluator.set_lanes(*args.lanes);  // default: the widest SIMD register
-  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
+  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains, rc.tuning.requirements);
   std::vector<optim::Scale> scales;
   for (const TunedGain& g : rc.tuning.gains)
     scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
@@ -175,6 +176,12 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   for (size_t i = 0; i < details.size(); ++i)
     out.constraints.push_back(
         {names[i], details[i].value, details[i].limit, details[i].limit - details[i].value});
+  const std::vector<std::optional<double>> values = problem.RequirementValues(out.best_natural);
+  for (size_t r = 0; r < values.size(); ++r) {
+    const Requirement& q = problem.requirements()[r];
+    const double v = values[r].value_or(NAN);
+    out.constraints.push_back({q.Name(), v, q.limit, q.Margin(v), q});
+  }
   // The tuned loop linearised at hover (GAC: at R_d): what a control
   // engineer checks before trusting a gain set.
   out.hover_modes =

@@ -70,9 +70,14 @@ struct TunedGainReport {
 
 // A gain constraint at the best (GAC's Lyapunov bound c): margin = limit -
 // value, >= 0 when it holds.
+// A constraint at the best point: a gain constraint (value <= limit) or a
+// requirement (tuning.requirements; value is the worst over the scenario
+// set, NaN when it does not exist). margin > 0 means met, in the value's
+// units.
 struct ConstraintReport {
   std::string name;
   double value = 0.0, limit = 0.0, margin = 0.0;
+  std::optional<Requirement> requirement;  // none for a gain constraint
 };
 
 // What a tuning produced, typed. tune writes it (cli/io/tune_report.h:

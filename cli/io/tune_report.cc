@@ -67,9 +67,16 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
                   {"J", JsonNumber(r.initial_cost)},
                   {"feasible", r.initial_feasible}};
   nlohmann::ordered_json constraints = nlohmann::ordered_json::array();
-  for (const ConstraintReport& c : r.constraints)
-    constraints.push_back(
-        {{"name", c.name}, {"value", c.value}, {"limit", c.limit}, {"margin", c.margin}});
+  for (const ConstraintReport& c : r.constraints) {
+    nlohmann::ordered_json entry = {
+        {"name", c.name}, {"value", c.value}, {"limit", c.limit}, {"margin", c.margin}};
+    if (c.requirement) {
+      entry["metric"] = c.requirement->metric;
+      entry["bound"] = c.requirement->bound == Requirement::Bound::kMin ? "min" : "max";
+      entry["met"] = c.margin >= 0.0;
+    }
+    constraints.push_back(entry);
+  }
   j["constraints"] = constraints;
   const ModalSummary& modes = r.hover_modes;
   nlohmann::ordered_json eig = nlohmann::ordered_json::array();
@@ -79,6 +86,8 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
       {"slowest_mode", {{"re", modes.slowest.real()}, {"im", modes.slowest.imag()}}},
       {"slowest_damping", modes.slowest_damping},
       {"slowest_time_constant_s", modes.slowest_time_constant_s},
+      // What the hover.* requirements read (problems/requirement.h).
+      {"min_damping", JsonNumber(HoverMetrics(modes).Number("hover.min_damping").value_or(NAN))},
       {"unstable_modes", modes.unstable_modes},
       {"marginal_modes", modes.marginal_modes},
       {"eigenvalues", eig}};
@@ -175,10 +184,17 @@ void PrintTuneSummary(const TuneReport& r, std::ostream& os) {
     os << "  " << std::left << std::setw(14) << g.gain.name << "  " << std::setw(12)
        << Significant(g.best, d) << "  " << Significant(g.initial, d) << std::right << "\n";
   os << "  closed loop at hover: slowest mode " << Significant(r.hover_modes.slowest.real(), d)
-     << " (damping " << Significant(r.hover_modes.slowest_damping, d) << "), "
-     << r.hover_modes.unstable_modes << " unstable modes\n";
-  for (const ConstraintReport& c : r.constraints)
-    os << "  constraint " << c.name << ": margin " << Significant(c.margin, d) << "\n";
+     << " (damping " << Significant(r.hover_modes.slowest_damping, d) << "), min damping "
+     << Significant(HoverMetrics(r.hover_modes).Number("hover.min_damping").value_or(NAN), d)
+     << ", " << r.hover_modes.unstable_modes << " unstable modes\n";
+  for (const ConstraintReport& c : r.constraints) {
+    os << "  " << (c.requirement ? "requirement " : "constraint ") << c.name << ": ";
+    if (c.requirement)
+      os << "value " << (std::isnan(c.value) ? std::string("none") : Significant(c.value, d))
+         << ", ";
+    os << "margin " << Significant(c.margin, d)
+       << (c.requirement && !(c.margin >= 0.0) ? " (NOT MET)" : "") << "\n";
+  }
   PrintTuneReport(TuneResultJson(r), os);
 }
 

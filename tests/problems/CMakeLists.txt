@@ -1,7 +1,7 @@
 # Tests for problems/: the cost engine, the gain layout, TuningProblem and
-# the run metrics (RunMetrics, StepStatistics).
+# the run metrics (RunMetrics, StepStatistics) and the requirements.
 # Links only the module (and, through it, core and optim).
 quadtune_add_test(problems_tests
   SOURCES cost_evaluator_test.cc gains_test.cc tuning_problem_test.cc run_metrics_test.cc
-          step_statistics_test.cc pd_so3_spec_test.cc
+          step_statistics_test.cc pd_so3_spec_test.cc requirement_test.cc
   LIBS quadtune::problems)

@@ -1,0 +1,100 @@
+// Requirements on a tuned closed loop: bounds on scalars a run reports, such
+// as "no mode at hover below damping 0.3" or "at most 5 % overshoot in z",
+// which a TuningProblem turns into inequality constraints g <= 0.
+//
+// A requirement's metric is a dotted key of the run's metrics
+// (metrics.json: "overshoot_pct.z", "saturation_fraction",
+// "lyapunov.margin") or of the closed loop linearised at hover
+// ("hover.min_damping", "hover.slowest_real_part", "hover.unstable_modes").
+// Over a scenario set a requirement holds on its worst scenario.
+//
+// Where a metric comes from decides what it costs per candidate:
+//   kHover: one linearisation per scenario, before any simulation (cheap
+//           next to a run: a candidate that fails it is never simulated by
+//           the optimisers that skip infeasible points);
+//   kCost:  the cost's own breakdown (free: the cost simulation gives it);
+//   kRun:   the simulation's and the controller's sections, which need a
+//           scalar run per scenario with every step observed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/cost.h"
+#include "core/linearize.h"
+#include "core/scenario.h"
+#include "problems/controller_spec.h"
+#include "problems/run_metrics.h"
+
+namespace quadtune {
+
+struct Requirement {
+  enum class Bound { kMin, kMax };  // metric >= limit, metric <= limit
+  enum class Source { kHover, kCost, kRun };
+
+  std::string metric;  // a dotted key (see above)
+  Bound bound = Bound::kMax;
+  double limit = 0.0;
+  Source source = Source::kRun;  // where the metric is read (MetricSource)
+
+  // "hover.min_damping >= 0.3": the constraint's name in results.
+  std::string Name() const;
+
+  // The normalised constraint value, <= 0 exactly when the requirement is
+  // met: (value - limit) / scale for a max, (limit - value) / scale for a
+  // min, scale = |limit| (1 when the limit is 0), so that Deb's rules and
+  // penalty methods weigh a 10 % miss of one requirement like a 10 % miss of
+  // another whatever their units. A value that does not exist (nullopt: a
+  // settling time that never came, a run that diverged before the metric
+  // could be measured) counts as kUnmeasurableViolation.
+  double Constraint(std::optional<double> value) const;
+  // How far inside the bound `value` lies, in the metric's units: positive
+  // when met (limit - value for a max, value - limit for a min).
+  double Margin(double value) const;
+  // The worse of two values for this bound (the larger for a max).
+  std::optional<double> Worse(std::optional<double> a, std::optional<double> b) const;
+};
+
+// The violation charged when a metric has no value: large next to any
+// normalised miss, so an optimiser leaves such points first.
+inline constexpr double kUnmeasurableViolation = 1e3;
+
+// The hover record of a linearisation, as the requirements read it (under
+// the key "hover"): min_damping (over every mode with |lambda| above the
+// marginal tolerance, so an undamped or unstable oscillation counts, with
+// damping <= 0), slowest_real_part (the largest real part of those modes:
+// the slowest decay rate, or > 0 when a mode is unstable) and
+// unstable_modes.
+RunMetrics HoverMetrics(const ModalSummary& modes);
+
+// The closed loop linearised at hover for `scenario` (its own vehicle), as
+// HoverMetrics reads it.
+ModalSummary HoverModes(const Scenario& scenario, const ControllerSpec& controller);
+
+// The numbers of one run that metrics.json holds, as one record: the
+// simulation's section, then the cost's (MeasureCost of `cost` applied to
+// the run, replacing the keys both have, as metrics.json does), then the
+// controller's. `options` replaces scenario.simulation.
+RunMetrics MeasureRun(const Scenario& scenario, const ControllerSpec& controller,
+                      const CostOptions& cost, const SimulationOptions& options);
+
+// The dotted key of every number, integer or null leaf of `metrics` (the
+// values a requirement may bound), in record order; `prefix` is prepended.
+std::vector<std::string> MetricKeys(const RunMetrics& metrics, const std::string& prefix = "");
+
+// What a config's requirements may name for this scenario and controller: the
+// keys of a short probe run (two steps: the keys do not depend on the
+// horizon), each with the source it is read from, and the hover keys.
+struct MetricCatalog {
+  std::vector<std::string> keys;
+  std::vector<Requirement::Source> sources;  // one per key
+
+  static MetricCatalog Probe(const Scenario& scenario, const ControllerSpec& controller,
+                             const CostOptions& cost);
+  // The key's source, or nullopt for a key the catalog does not hold.
+  std::optional<Requirement::Source> SourceOf(std::string_view key) const;
+};
+
+}  // namespace quadtune
