@@ -90,6 +90,18 @@ std::string OverrideText(const std::string& key, py::handle value) {
       first = false;
     }
     text += "]";
+  } else if (py::isinstance<py::dict>(value)) {
+    // A map inside a list (a top-level dict names dotted keys instead):
+    // tuning.requirements' {metric: ..., min: ...} entries.
+    text = "{";
+    bool first = true;
+    for (auto item : value.cast<py::dict>()) {
+      const std::string name = py::str(item.first).cast<std::string>();
+      text +=
+          (first ? "" : ", ") + name + ": " + OverrideText(key, item.second).substr(key.size() + 1);
+      first = false;
+    }
+    text += "}";
   } else {
     throw config::ConfigError(
         "overrides['" + key + "']: expected a number, bool, string or list, got " +

@@ -15,6 +15,7 @@
 #include "cli/commands/tune.h"
 #include "cli/io/tune_report.h"
 #include "config/run_config.h"
+#include "core/cost.h"
 #include "problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"
 
@@ -146,6 +147,46 @@ INSTANTIATE_TEST_SUITE_P(Requirements, EveryConstrainedOptimizer,
                              name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
                            return name;
                          });
+
+TEST(Requirements, CostRequirementsHoldOnTheReturnedGainsRunAgain) {
+  // The cost optimum overshoots 1.7 % in roll with a rotor at 385 rad/s.
+  TuneArgs args;
+  args.quiet = true;
+  const config::RunConfig rc = config::LoadRunConfig(
+      Config("baseline_tune.yaml"),
+      SmallTuning({"tuning.requirements=[{metric: overshoot_pct.phi, max: 0.2}, "
+                   "{metric: peak_rotor_speed, max: 380}]"}));
+  const TuneReport report = RunTuning(rc, args);
+  ASSERT_TRUE(report.result.feasible) << report.result.message;
+  const CostBreakdown truth =
+      EvaluateCost(SimulateScenario(rc.scenario, TunedSpec(rc, report)), rc.cost);
+  EXPECT_LE(truth.overshoot_pct[1], 0.2);
+  EXPECT_LE(truth.peak_rotor_speed, 380.0);
+  ASSERT_EQ(report.constraints.size(), 2u);
+  EXPECT_EQ(report.constraints[0].value, truth.overshoot_pct[1]);
+  EXPECT_EQ(report.constraints[1].value, truth.peak_rotor_speed);
+}
+
+TEST(Requirements, ANanoTuningMeetsItsDampingRequirementOrSaysItDidNot) {
+  // configs/nano_tune.yaml, briefly: a 3 s horizon and 48 evaluations.
+  TuneArgs args;
+  args.quiet = true;
+  const config::RunConfig rc = config::LoadRunConfig(
+      Config("nano_tune.yaml"),
+      {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=8"});
+  ASSERT_EQ(rc.tuning.requirements.size(), 1u);
+  const TuneReport report = RunTuning(rc, args);
+  const nlohmann::ordered_json j = RenderTuneReport(report).json;
+  ASSERT_EQ(j["constraints"].size(), 1u);
+  const nlohmann::ordered_json& c = j["constraints"][0];
+  EXPECT_EQ(c["metric"], "hover.min_damping");
+  const double truth = MinDampingAtHover(rc, TunedSpec(rc, report));
+  EXPECT_NEAR(c["value"].get<double>(), truth, 1e-12);
+  EXPECT_NEAR(c["margin"].get<double>(), truth - 0.3, 1e-12);
+  EXPECT_EQ(c["met"].get<bool>(), truth >= 0.3);
+  // Feasible exactly when every requirement is met.
+  EXPECT_EQ(report.result.feasible, truth >= 0.3);
+}
 
 TEST(Requirements, ARequirementNoGainsCanMeetIsReportedAsNotMet) {
   // Damping at most 0.05 and at least 0.9 at once: no gains meet both, so

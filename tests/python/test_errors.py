@@ -65,6 +65,23 @@ def test_overrides_take_python_values():
     assert nested.to_yaml() == cfg.to_yaml()
 
 
+def test_a_dict_inside_a_list_is_a_yaml_map():
+    # tuning.requirements' entries, as the YAML text would write them.
+    as_dicts = quadtune.load_config(
+        ROOT / "configs/baseline_tune.yaml",
+        {"tuning.requirements": [{"metric": "hover.min_damping", "min": 0.3},
+                                 {"metric": "overshoot_pct.z", "max": 5}]})
+    as_text = quadtune.load_config(
+        ROOT / "configs/baseline_tune.yaml",
+        {"tuning.requirements": "[{metric: hover.min_damping, min: 0.3}, "
+                                "{metric: overshoot_pct.z, max: 5}]"})
+    assert "metric: hover.min_damping" in as_dicts.to_yaml()
+    assert as_dicts.to_yaml() == as_text.to_yaml()
+    with pytest.raises(quadtune.ConfigError, match="did you mean 'overshoot_pct.z'"):
+        quadtune.load_config(ROOT / "configs/baseline_tune.yaml",
+                             {"tuning.requirements": [{"metric": "overshot_pct.z", "max": 5}]})
+
+
 def interrupt_after(seconds):
     timer = threading.Timer(seconds, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
