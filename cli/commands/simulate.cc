@@ -61,6 +61,8 @@ SimulationReport RunSimulation(const config::RunConfig& rc) {
   metrics.update(SimulationMetrics(result));
   report.cost = EvaluateCost(result, rc.cost);
   metrics.update(CostMetrics(report.cost));
+  if (rc.auto_references.enabled)
+    metrics["cost_references"] = CostReferencesJson(rc.auto_references);
   if (rc.sampling.samples > 0) metrics["scenario_set"] = ScenarioSetMetrics(rc);
   if (const auto* roac = std::get_if<RoacSpec>(&rc.controller))
     metrics.update(RoacMetrics(rc, *roac, result, stats));

@@ -33,4 +33,11 @@ nlohmann::ordered_json CostMetrics(const CostBreakdown& cost) {
   return MetricsJson(MeasureCost(cost));
 }
 
+nlohmann::ordered_json CostReferencesJson(const config::AutoCostReferences& references) {
+  return {{"sivcl", JsonNumber(references.sivcl)},
+          {"sst", JsonNumber(references.sst)},
+          {"slrs", JsonNumber(references.slrs)},
+          {"notes", references.notes}};
+}
+
 }  // namespace quadtune::cli

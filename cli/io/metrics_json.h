@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/cost_references.h"
 #include "core/cost.h"
 #include "core/simulation_options.h"
 #include "problems/run_metrics.h"
@@ -31,5 +32,11 @@ nlohmann::ordered_json SimulationMetrics(const SimulationResult& result);
 // iae, ise, itae; sivcl_per_rotor, slrs_per_input, peak_rotor_speed,
 // saturation_fraction. MeasureCost.
 nlohmann::ordered_json CostMetrics(const CostBreakdown& cost);
+
+// What cost.references: auto resolved to (config.resolved.yaml says `auto`):
+// sivcl, sst, slrs and the notes on terms that did not take their value at
+// the initial gains. metrics.json and result.json write it under
+// cost_references, only when auto is in force.
+nlohmann::ordered_json CostReferencesJson(const config::AutoCostReferences& references);
 
 }  // namespace quadtune::cli

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands/robustness.h"
+#include "cli/io/metrics_json.h"
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/version.h"
@@ -46,11 +47,7 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
   j["cost_kind"] = ToString(r.cost_kind);
   // Only for cost.references: auto (config.resolved.yaml says `auto`; the
   // numbers it resolved to are here), so other results keep their keys.
-  if (r.cost_references.enabled)
-    j["cost_references"] = {{"sivcl", JsonNumber(r.cost_references.sivcl)},
-                            {"sst", JsonNumber(r.cost_references.sst)},
-                            {"slrs", JsonNumber(r.cost_references.slrs)},
-                            {"notes", r.cost_references.notes}};
+  if (r.cost_references.enabled) j["cost_references"] = CostReferencesJson(r.cost_references);
   j["feasible"] = r.result.feasible;
   nlohmann::ordered_json best;
   best["gains"] = GainsJson(r, true);

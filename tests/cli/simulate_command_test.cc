@@ -61,6 +61,32 @@ int RunBinary(const std::string& args, std::string* err) {
   return WEXITSTATUS(status);
 }
 
+TEST(SimulateCommand, MetricsNameTheAutoReferencesTheCostWasDividedBy) {
+  // nano_setpoint.yaml has cost.references: auto: at its start each term is
+  // its own reference, so each counts 1 (weights 1) and J = 3.
+  const fs::path dir = FreshDir("sim_auto");
+  SimulateArgs args;
+  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/nano_setpoint.yaml";
+  args.overrides = {"simulation.horizon=3"};
+  args.out = dir.string();
+  ASSERT_EQ(RunSimulate(args), 0);
+  const nlohmann::json m = nlohmann::json::parse(ReadFile(dir / "metrics.json"));
+  ASSERT_TRUE(m.contains("cost_references"));
+  const nlohmann::json& r = m["cost_references"];
+  for (const char* key : {"sivcl", "sst", "slrs"}) EXPECT_GT(r[key].get<double>(), 0.0) << key;
+  EXPECT_TRUE(r["notes"].empty());  // every term measured at the start
+  for (const char* term : {"SIVCL", "SST", "SLRS"})
+    EXPECT_NEAR(m[term].get<double>(), 1.0, 1e-12) << term;
+  EXPECT_NEAR(m["J"].get<double>(), 3.0, 1e-12);
+  // Raw units: no such key.
+  const fs::path raw = FreshDir("sim_raw");
+  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/hover.yaml";
+  args.overrides = {};
+  args.out = raw.string();
+  ASSERT_EQ(RunSimulate(args), 0);
+  EXPECT_FALSE(nlohmann::json::parse(ReadFile(raw / "metrics.json")).contains("cost_references"));
+}
+
 TEST(QuadtuneBinary, ExitStatusesFollowTheContract) {
   std::string err;
   const std::string hover = std::string(QUADTUNE_SOURCE_DIR) + "/configs/hover.yaml";
