@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "optim/minimize.h"
+#include "optim/parallel_for.h"
 #include "optim/transform.h"
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
@@ -55,8 +56,7 @@ ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes
   const optim::TransformedProblem search(problem, scales);
   const TimedProblem timed(search);
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0)
-    options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
   options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
   const optim::Result result = optim::Minimize(timed, options);
   ReferenceTuningFigures f;

@@ -1,5 +1,6 @@
 #include "optim/parallel_for.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -138,6 +139,10 @@ void ThreadPool::WorkerLoop() {
     --active_workers_;
     if (active_workers_ == 0 && unfinished_ == 0) work_done_.notify_all();
   }
+}
+
+int DefaultThreadCount() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 void ParallelFor(ThreadPool* pool, int64_t n, const std::function<void(int64_t)>& fn) {

@@ -67,6 +67,13 @@ class ThreadPool {
   int64_t error_index_ = -1;
 };
 
+// The thread count a run uses when its caller names none: one per hardware
+// thread, as std::thread::hardware_concurrency() reports them, and 1 where
+// the system cannot tell (it returns 0 then). The CLI, the Python module and
+// the examples all default to this one value, so that they agree. Results
+// never depend on it (see ParallelFor above), only wall times do.
+int DefaultThreadCount();
+
 // Runs fn(i) for i in [0, n) on `pool`, or inline in index order when pool is
 // null.
 void ParallelFor(ThreadPool* pool, int64_t n, const std::function<void(int64_t)>& fn);

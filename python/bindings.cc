@@ -31,6 +31,7 @@
 #include "config/tuning_config.h"
 #include "core/simd.h"
 #include "optim/minimize.h"
+#include "optim/parallel_for.h"
 #include "optim/problem.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
@@ -222,7 +223,7 @@ py::object Evaluate(const Config& c, const std::optional<std::string>& gains_fil
   return JsonToPython(cli::EvaluateJson(report));
 }
 
-int DefaultThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+int DefaultThreads() { return optim::DefaultThreadCount(); }
 
 // The cost tune minimises, as a batched function of the tuned gains in their
 // natural units (the columns of gains.csv), evaluated exactly as tune

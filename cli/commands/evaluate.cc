@@ -17,6 +17,7 @@
 #include "cli/io/output.h"
 #include "config/cost_config.h"
 #include "config/run_config.h"
+#include "optim/parallel_for.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
 
@@ -146,8 +147,7 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs&
                                      5.0 * M_PI / 180.0};
     out.default_distributions = true;
   }
-  const int threads =
-      args.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const int threads = args.threads.value_or(optim::DefaultThreadCount());
   optim::ThreadPool pool(threads);
   AggregationOptions mean;  // members are read individually below
   out.config_source = rc.source;

@@ -11,6 +11,7 @@
 #include "cli/version.h"
 #include "config/controller_configs.h"
 #include "config/run_config.h"
+#include "optim/parallel_for.h"
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_scenario.h"
 
@@ -21,7 +22,7 @@ namespace {
 nlohmann::ordered_json ScenarioSetMetrics(const config::RunConfig& rc) {
   const CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
-  optim::ThreadPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  optim::ThreadPool pool(optim::DefaultThreadCount());
   AggregatedCost agg;
   evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
                      std::span<AggregatedCost>(&agg, 1), &pool);

@@ -25,6 +25,7 @@
 #include "config/run_config.h"
 #include "core/linearize.h"
 #include "core/simd.h"
+#include "optim/parallel_for.h"
 #include "optim/transform.h"
 #include "problems/roac_spec.h"
 #include "problems/simulate_scenario.h"
@@ -48,8 +49,7 @@ void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
                               supported);
   }
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0)
-    options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
   try {
     // The budget rules that depend on the dimension too (a swarm larger than
     // the budget, Ipopt's starts * (2 n + 1), NLopt's starts).
@@ -108,8 +108,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   config::RunConfig rc = rc_in;
   ValidateTuning(rc, args, resume_from ? &*resume_from : nullptr, checkpoint_path.string());
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0)
-    options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
   config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
   try {
     options.Validate();

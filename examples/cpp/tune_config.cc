@@ -17,6 +17,7 @@
 #include "config/run_config.h"
 #include "config/tuning_config.h"
 #include "optim/minimize.h"
+#include "optim/parallel_for.h"
 #include "optim/transform.h"
 #include "problems/cost_evaluator.h"
 #include "problems/tuning_problem.h"
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     qt::optim::OptimizerOptions options = rc.tuning.optimizer;
     options.optimizer = "pso";
     if (options.threads == 0)  // the config's "every hardware thread"
-      options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      options.threads = qt::optim::DefaultThreadCount();
     // tuning.cost_kind "auto" means the thesis cost for PSO.
     qt::config::SetCostKind(&rc,
                             qt::config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
