@@ -3,7 +3,9 @@ quadtune_add_test(cli_tests
           compare_command_test.cc plot_command_test.cc bad_configs_test.cc bench_command_test.cc
           reliability_test.cc reports_test.cc refusals_test.cc checkpoint_test.cc
           round_trip_test.cc input_bounds_test.cc metrics_record_test.cc
-  LIBS quadtune::cli)
+  LIBS quadtune::cli
+  # Its tests run tunings, sweeps and comparisons: the suite's longest, first.
+  COST 10)
 # The binary tests run the executable.
 add_dependencies(cli_tests quadtune)
 

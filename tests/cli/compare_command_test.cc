@@ -32,7 +32,7 @@ nlohmann::json Json(const fs::path& p) { return nlohmann::json::parse(ReadFile(p
 TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   const fs::path dir = FreshDir("compare");
   CompareArgs args;
-  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/compare_small.yaml";
+  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/tests/data/compare_tiny.yaml";
   args.out = dir.string();
   args.quiet = true;
   ASSERT_EQ(RunCompare(args), 0);
@@ -59,11 +59,13 @@ TEST(CompareCommand, OptimizerComparisonWritesARowPerOptimizerAndADataProfile) {
   fs::remove_all(dir);
 }
 
-fs::path WriteCompareConfig(const fs::path& dir, const std::string& tune) {
+fs::path WriteCompareConfig(const fs::path& dir, const std::string& tune,
+                            const std::string& horizon = "2") {
   const std::string configs = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
   fs::create_directories(dir);
   const fs::path p = dir / "compare.yaml";
-  std::ofstream(p) << "compare:\n  repetitions: 1\n  set: [\"simulation.horizon=2\"]\n"
+  std::ofstream(p) << "compare:\n  repetitions: 1\n  set: [\"simulation.horizon=" << horizon
+                   << "\"]\n"
                    << tune << "  controllers:\n    - {name: ROAC, config: " << configs
                    << "roac_setpoint.yaml}\n"
                    << "    - {name: GAC, config: " << configs << "gac_setpoint_tune.yaml}\n";
@@ -113,9 +115,12 @@ TEST(CompareCommand, ControllerComparisonAtPublishedGainsMatchesSimulate) {
 TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) {
   const fs::path dir = FreshDir("compare_fair");
   CompareArgs args;
-  args.config = WriteCompareConfig(dir / "cfg",
-                                   "  tune: {seeds: [1, 2], max_evaluations: 12, swarm_size: 6}\n")
-                    .string();
+  // One generation of 6 on a 1 s horizon: the assertions are about which runs
+  // were made and what each row reports, not about how far they got.
+  args.config =
+      WriteCompareConfig(dir / "cfg",
+                         "  tune: {seeds: [1, 2], max_evaluations: 6, swarm_size: 6}\n", "1")
+          .string();
   args.out = (dir / "out").string();
   args.quiet = true;
   std::string md;
@@ -133,13 +138,13 @@ TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) 
       // The tuned row's J is the J its tuning reported, simulated again.
       const auto r = Json(dir / "out" / "runs" /
                           (std::string(names[c]) + "-seed" + std::to_string(seed)) / "result.json");
-      EXPECT_EQ(r["evaluations"].get<int>(), 12);
+      EXPECT_EQ(r["evaluations"].get<int>(), 6);
       EXPECT_EQ(r["seed"].get<int>(), seed);
       EXPECT_EQ(std::stod(row[7]), r["best"]["J"].get<double>()) << csv[1 + 2 * c + (seed - 1)];
     }
   }
   EXPECT_EQ(csv[5].rfind("published,ROAC,", 0), 0u);
-  EXPECT_NE(md.find("## Tuned: pso, 12 evaluations, seeds 1 2"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Tuned: pso, 6 evaluations, seeds 1 2"), std::string::npos) << md;
   EXPECT_NE(md.find("## Published gains"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(dir / "out" / "overlay.csv"));
   fs::remove_all(dir);

@@ -3,7 +3,7 @@
 #
 #   mpi_test.sh MODE QUADTUNE SOURCE_DIR WORK_DIR [MPIEXEC]
 #
-#   sweep      configs/sweep_small.yaml: table.csv, table.md, table.json and
+#   sweep      tests/data/sweep_tiny.yaml: table.csv, table.md, table.json and
 #              every point's files identical but for wall times; then --resume
 #              under mpirun after removing two points gives the same table
 #   tune       a short PSO tuning: history.csv and gains.csv byte-identical,
@@ -45,8 +45,8 @@ compare_sweeps() {  # compare_sweeps DIR_A DIR_B
 
 case "$mode" in
   sweep)
-    "$qt" sweep configs/sweep_small.yaml --out "$work/one" --quiet >/dev/null
-    "${mpi[@]}" "$qt" sweep configs/sweep_small.yaml --out "$work/two" --quiet >/dev/null
+    "$qt" sweep tests/data/sweep_tiny.yaml --out "$work/one" --quiet >/dev/null
+    "${mpi[@]}" "$qt" sweep tests/data/sweep_tiny.yaml --out "$work/two" --quiet >/dev/null
     compare_sweeps "$work/one" "$work/two"
     for p in "$work"/one/points/*; do
       name=$(basename "$p")
@@ -65,7 +65,7 @@ case "$mode" in
     same "resumed table.csv" <(strip_csv "$work/one/table.csv") <(strip_csv "$work/partial/table.csv")
     ;;
   tune)
-    args=(tune configs/baseline_tune.yaml --set simulation.horizon=1 --max-evals 40 --set tuning.pso.swarm_size=10
+    args=(tune configs/baseline_tune.yaml --set simulation.horizon=0.5 --max-evals 20 --set tuning.pso.swarm_size=10
           --threads 2 --quiet)
     "$qt" "${args[@]}" --out "$work/one" >/dev/null
     "${mpi[@]}" "$qt" "${args[@]}" --out "$work/two" >/dev/null

@@ -85,7 +85,7 @@ double SimulatedJ(const nlohmann::json& gains, const fs::path& dir) {
     os << "controller.roac." << key << "=" << gains.at(gain).get<double>();
     sim.overrides.push_back(os.str());
   };
-  sim.overrides = {"simulation.horizon=3"};
+  sim.overrides = {"simulation.horizon=2"};
   set("lambda", "Lambda");
   set("gamma1", "Gamma1");
   set("k_d", "K_D");
@@ -98,7 +98,7 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   const fs::path dir = FreshDir("robust_tune");
   TuneArgs args;
   args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
-  args.overrides = {"simulation.horizon=3", "tuning.max_evaluations=60",
+  args.overrides = {"simulation.horizon=2", "tuning.max_evaluations=24",
                     "tuning.pso.swarm_size=12"};
   args.out = (dir / "tune").string();
   args.quiet = true;

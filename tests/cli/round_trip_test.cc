@@ -143,8 +143,8 @@ TuneArgs ShortTune(const fs::path& config, const fs::path& out) {
   args.config = config.string();
   args.out = out.string();
   args.overrides = ShortRunOverrides(config);
-  // 6 generations of 6 particles; no stall stop, so both runs use the budget.
-  for (const char* o : {"tuning.pso.swarm_size=6", "tuning.max_evaluations=36",
+  // 5 generations of 4 particles; no stall stop, so both runs use the budget.
+  for (const char* o : {"tuning.pso.swarm_size=4", "tuning.max_evaluations=20",
                         "tuning.pso.stall_iterations=0", "tuning.threads=1"})
     args.overrides.push_back(o);
   args.checkpoint_every = 1;

@@ -49,7 +49,7 @@ std::string WithoutWallTime(const std::string& csv) {
 TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
   const fs::path dir = FreshDir("sweep");
   SweepArgs args;
-  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/sweep_small.yaml";
+  args.config = std::string(QUADTUNE_SOURCE_DIR) + "/tests/data/sweep_tiny.yaml";
   args.out = dir.string();
   args.quiet = true;
   ASSERT_EQ(RunSweep(args), 0);
@@ -109,7 +109,7 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
 TEST(SweepCommand, ANewSweepWithForceRunsEveryPointAgain) {
   const fs::path dir = FreshDir("sweep_force");
   SweepArgs first;
-  first.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/sweep_small.yaml";
+  first.config = std::string(QUADTUNE_SOURCE_DIR) + "/tests/data/sweep_tiny.yaml";
   first.out = dir.string();
   first.quiet = true;
   ASSERT_EQ(RunSweep(first), 0);

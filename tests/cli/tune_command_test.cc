@@ -56,11 +56,16 @@ TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
 TEST(TuneCommand, TheSameSeedGivesTheSameHistoryAtOneAndTwoThreads) {
   TuneArgs args;
   args.quiet = true;
-  const TuneFiles one = RenderTuneReport(RunTuning(ShortTuning({"tuning.threads=1"}), args));
-  const TuneFiles two = RenderTuneReport(RunTuning(ShortTuning({"tuning.threads=2"}), args));
+  // Two generations of 12 on a 1 s horizon: each generation's batch is split
+  // over the two threads, which is what could change the history.
+  auto tuning = [](const std::string& extra) {
+    return ShortTuning({"simulation.horizon=1", "tuning.max_evaluations=24", extra});
+  };
+  const TuneFiles one = RenderTuneReport(RunTuning(tuning("tuning.threads=1"), args));
+  const TuneFiles two = RenderTuneReport(RunTuning(tuning("tuning.threads=2"), args));
   EXPECT_EQ(one.history_csv, two.history_csv);
   EXPECT_EQ(one.gains_csv, two.gains_csv);
-  const TuneFiles other = RenderTuneReport(RunTuning(ShortTuning({"tuning.seed=2"}), args));
+  const TuneFiles other = RenderTuneReport(RunTuning(tuning("tuning.seed=2"), args));
   EXPECT_NE(other.history_csv, one.history_csv);
 }
 
@@ -135,11 +140,11 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
   args.quiet = true;
   const config::RunConfig rc =
       config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
-                            {"simulation.horizon=1", "tuning.max_evaluations=40",
-                             "tuning.pso.swarm_size=10", "tuning.optimizer=" + optimizer});
+                            {"simulation.horizon=1", "tuning.max_evaluations=20",
+                             "tuning.pso.swarm_size=5", "tuning.optimizer=" + optimizer});
   const TuneReport report = RunTuning(rc, args);
   const TuneFiles out = RenderTuneReport(report);
-  EXPECT_LE(report.result.evaluations, 40);
+  EXPECT_LE(report.result.evaluations, 20);
   EXPECT_TRUE(std::isfinite(report.result.best_cost));
   EXPECT_EQ(out.json["optimizer"], optimizer);
   // Local methods minimise the smooth surrogate by default, the others the

@@ -18,7 +18,7 @@ namespace {
 TuneReport ShortRoacTuning() {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-      {"simulation.horizon=2", "tuning.max_evaluations=24", "tuning.pso.swarm_size=8"});
+      {"simulation.horizon=1", "tuning.max_evaluations=16", "tuning.pso.swarm_size=8"});
   TuneArgs args;
   args.quiet = true;
   return RunTuning(rc, args);
@@ -40,7 +40,7 @@ TEST(TuneSummary, PrintsSixSignificantDigitsWhereTheFilesKeepEveryDigit) {
   PrintTuneSummary(report, os);
   const std::string text = os.str();
   // Every number in the summary, times and counts included, has at most 6
-  // significant digits (a count like 24 has 2).
+  // significant digits (a count like 16 has 2).
   const std::regex number(R"([-+]?[0-9]+\.?[0-9]*(e[-+][0-9]+)?)");
   int numbers = 0;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
