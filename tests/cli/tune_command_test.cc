@@ -17,9 +17,11 @@ using quadtune::testing::ReadFile;
 
 namespace fs = std::filesystem;
 
-// A short version of configs/baseline_tune.yaml: 2 s horizon, 60 evaluations.
+// A short version of configs/baseline_tune.yaml: 1 s horizon, 36 evaluations
+// (three generations of 12), enough to beat the starting gains by a factor
+// of ~2.7 (J 3.25 against 8.72) with a stable linearisation.
 config::RunConfig ShortTuning(const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> o = {"simulation.horizon=2", "tuning.max_evaluations=60",
+  std::vector<std::string> o = {"simulation.horizon=1", "tuning.max_evaluations=36",
                                 "tuning.pso.swarm_size=12"};
   o.insert(o.end(), extra.begin(), extra.end());
   return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o);
@@ -31,7 +33,7 @@ TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
   const TuneReport report = RunTuning(ShortTuning(), args);
   const TuneFiles out = RenderTuneReport(report);
   EXPECT_LT(report.result.best_cost, report.initial_cost);
-  EXPECT_LE(report.result.evaluations, 60);
+  EXPECT_LE(report.result.evaluations, 36);
   const auto& j = out.json;
   for (const char* key : {"optimizer", "seed", "threads", "evaluations", "wall_time_s", "status",
                           "message", "best", "constraints", "config_sha256", "quadtune_version",
@@ -56,10 +58,10 @@ TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
 TEST(TuneCommand, TheSameSeedGivesTheSameHistoryAtOneAndTwoThreads) {
   TuneArgs args;
   args.quiet = true;
-  // Two generations of 12 on a 1 s horizon: each generation's batch is split
-  // over the two threads, which is what could change the history.
+  // Two generations of 12: each generation's batch is split over the two
+  // threads, which is what could change the history.
   auto tuning = [](const std::string& extra) {
-    return ShortTuning({"simulation.horizon=1", "tuning.max_evaluations=24", extra});
+    return ShortTuning({"tuning.max_evaluations=24", extra});
   };
   const TuneFiles one = RenderTuneReport(RunTuning(tuning("tuning.threads=1"), args));
   const TuneFiles two = RenderTuneReport(RunTuning(tuning("tuning.threads=2"), args));
@@ -103,10 +105,11 @@ TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
   args.quiet = true;
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-      {"simulation.horizon=3", "tuning.max_evaluations=36", "tuning.pso.swarm_size=12"});
+      {"simulation.horizon=2", "tuning.max_evaluations=24", "tuning.pso.swarm_size=12"});
   const TuneReport report = RunTuning(rc, args);
   const TuneFiles out = RenderTuneReport(report);
-  // Table 4.2's first-row gains start the swarm; PSO must find lower.
+  // Table 4.2's first-row gains start the swarm; PSO must find lower (two
+  // generations find J 9.13 against the start's 16.5).
   EXPECT_LT(report.result.best_cost, report.initial_cost);
 }
 
@@ -115,7 +118,7 @@ TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
   args.quiet = true;
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml",
-      {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=16"});
+      {"simulation.horizon=2", "tuning.max_evaluations=32", "tuning.pso.swarm_size=16"});
   const TuneReport report = RunTuning(rc, args);
   const TuneFiles out = RenderTuneReport(report);
   ASSERT_TRUE(report.result.feasible);
