@@ -115,11 +115,12 @@ TEST(CompareCommand, ControllerComparisonAtPublishedGainsMatchesSimulate) {
 TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) {
   const fs::path dir = FreshDir("compare_fair");
   CompareArgs args;
-  // One generation of 6 on a 1 s horizon: the assertions are about which runs
-  // were made and what each row reports, not about how far they got.
+  // Two generations of 3 on a 1 s horizon: the assertions are about which runs
+  // were made and what each row reports, not about how far they got. A small
+  // swarm keeps each run's robustness check small (32 simulations a particle).
   args.config =
       WriteCompareConfig(dir / "cfg",
-                         "  tune: {seeds: [1, 2], max_evaluations: 6, swarm_size: 6}\n", "1")
+                         "  tune: {seeds: [1, 2], max_evaluations: 6, swarm_size: 3}\n", "1")
           .string();
   args.out = (dir / "out").string();
   args.quiet = true;

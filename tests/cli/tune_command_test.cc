@@ -58,10 +58,12 @@ TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
 TEST(TuneCommand, TheSameSeedGivesTheSameHistoryAtOneAndTwoThreads) {
   TuneArgs args;
   args.quiet = true;
-  // Two generations of 12: each generation's batch is split over the two
-  // threads, which is what could change the history.
+  // Three generations of 4: each generation's batch is split over the two
+  // threads, which is what could change the history. A small swarm also keeps
+  // the robustness check after each run small (32 simulations a candidate,
+  // one candidate a particle: cli/commands/robustness.h).
   auto tuning = [](const std::string& extra) {
-    return ShortTuning({"tuning.max_evaluations=24", extra});
+    return ShortTuning({"tuning.max_evaluations=12", "tuning.pso.swarm_size=4", extra});
   };
   const TuneFiles one = RenderTuneReport(RunTuning(tuning("tuning.threads=1"), args));
   const TuneFiles two = RenderTuneReport(RunTuning(tuning("tuning.threads=2"), args));

@@ -18,7 +18,7 @@ namespace {
 TuneReport ShortRoacTuning() {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
-      {"simulation.horizon=1", "tuning.max_evaluations=16", "tuning.pso.swarm_size=8"});
+      {"simulation.horizon=1", "tuning.max_evaluations=16", "tuning.pso.swarm_size=4"});
   TuneArgs args;
   args.quiet = true;
   return RunTuning(rc, args);
