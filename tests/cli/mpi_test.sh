@@ -65,7 +65,10 @@ case "$mode" in
     same "resumed table.csv" <(strip_csv "$work/one/table.csv") <(strip_csv "$work/partial/table.csv")
     ;;
   tune)
-    args=(tune configs/baseline_tune.yaml --set simulation.horizon=0.5 --max-evals 20 --set tuning.pso.swarm_size=10
+    # Three generations of 4 particles, each generation split over the two
+    # ranks; a small swarm keeps the robustness check after the run (32
+    # simulations a particle) small.
+    args=(tune configs/baseline_tune.yaml --set simulation.horizon=0.5 --max-evals 12 --set tuning.pso.swarm_size=4
           --threads 2 --quiet)
     "$qt" "${args[@]}" --out "$work/one" >/dev/null
     "${mpi[@]}" "$qt" "${args[@]}" --out "$work/two" >/dev/null

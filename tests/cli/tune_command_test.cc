@@ -143,9 +143,12 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
   const auto& [config, optimizer] = GetParam();
   TuneArgs args;
   args.quiet = true;
+  // Short: what is checked is the budget and the report, not the optimum. The
+  // robustness check after the run (up to 10 candidates, 32 simulations each)
+  // costs more than the 20 evaluations; the 0.5 s horizon halves both.
   const config::RunConfig rc =
       config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
-                            {"simulation.horizon=1", "tuning.max_evaluations=20",
+                            {"simulation.horizon=0.5", "tuning.max_evaluations=20",
                              "tuning.pso.swarm_size=5", "tuning.optimizer=" + optimizer});
   const TuneReport report = RunTuning(rc, args);
   const TuneFiles out = RenderTuneReport(report);
