@@ -143,8 +143,10 @@ TuneArgs ShortTune(const fs::path& config, const fs::path& out) {
   args.config = config.string();
   args.out = out.string();
   args.overrides = ShortRunOverrides(config);
-  // 5 generations of 4 particles; no stall stop, so both runs use the budget.
-  for (const char* o : {"tuning.pso.swarm_size=4", "tuning.max_evaluations=20",
+  // 5 generations of 3 particles; no stall stop, so both runs use the budget.
+  // A small swarm also keeps the robustness check after the whole and the
+  // resumed run small (32 simulations a particle).
+  for (const char* o : {"tuning.pso.swarm_size=3", "tuning.max_evaluations=15",
                         "tuning.pso.stall_iterations=0", "tuning.threads=1"})
     args.overrides.push_back(o);
   args.checkpoint_every = 1;
