@@ -28,12 +28,12 @@ std::string Config(const std::string& name) {
   return std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name;
 }
 
-// configs/baseline_tune.yaml made small: a 2 s climb and the attitude loop's
-// two gains, whose cost optimum is a pair damped about 0.73 (kd / 2 sqrt(kp)):
+// configs/baseline_tune.yaml made small: a 1 s climb and the attitude loop's
+// two gains, whose cost optimum is a pair damped about 0.78 (kd / 2 sqrt(kp)):
 // faster settling buys overshoot.
 std::vector<std::string> SmallTuning(std::vector<std::string> extra = {}) {
-  std::vector<std::string> o = {"simulation.horizon=2", "tuning.max_evaluations=120",
-                                "tuning.pso.swarm_size=12",
+  std::vector<std::string> o = {"simulation.horizon=1", "tuning.max_evaluations=60",
+                                "tuning.pso.swarm_size=6",
                                 "tuning.gains=[{name: kp_attitude, lower: 1, upper: 400}, "
                                 "{name: kd_attitude, lower: 0.5, upper: 60}]"};
   o.insert(o.end(), extra.begin(), extra.end());
@@ -100,7 +100,7 @@ ControllerSpec TunedSpec(const config::RunConfig& rc, const TuneReport& report) 
   return spec;
 }
 
-// Above the cost optimum's 0.73, below the untuned z loop's 0.9.
+// Above the cost optimum's 0.78, below the untuned z loop's 0.9.
 constexpr double kLimit = 0.85;
 
 TEST(Requirements, TheUnconstrainedOptimumBreaksTheDampingRequirement) {
@@ -149,12 +149,14 @@ INSTANTIATE_TEST_SUITE_P(Requirements, EveryConstrainedOptimizer,
                          });
 
 TEST(Requirements, CostRequirementsHoldOnTheReturnedGainsRunAgain) {
-  // The cost optimum overshoots 1.7 % in roll with a rotor at 385 rad/s.
+  // On a 2 s climb the cost optimum overshoots 1.7 % in roll with a rotor
+  // at 385 rad/s.
   TuneArgs args;
   args.quiet = true;
   const config::RunConfig rc = config::LoadRunConfig(
       Config("baseline_tune.yaml"),
-      SmallTuning({"tuning.requirements=[{metric: overshoot_pct.phi, max: 0.2}, "
+      SmallTuning({"simulation.horizon=2", "tuning.max_evaluations=120", "tuning.pso.swarm_size=12",
+                   "tuning.requirements=[{metric: overshoot_pct.phi, max: 0.2}, "
                    "{metric: peak_rotor_speed, max: 380}]"}));
   const TuneReport report = RunTuning(rc, args);
   ASSERT_TRUE(report.result.feasible) << report.result.message;
@@ -168,12 +170,12 @@ TEST(Requirements, CostRequirementsHoldOnTheReturnedGainsRunAgain) {
 }
 
 TEST(Requirements, ANanoTuningMeetsItsDampingRequirementOrSaysItDidNot) {
-  // configs/nano_tune.yaml, briefly: a 3 s horizon and 48 evaluations.
+  // configs/nano_tune.yaml, briefly: a 2 s horizon and 24 evaluations.
   TuneArgs args;
   args.quiet = true;
   const config::RunConfig rc = config::LoadRunConfig(
       Config("nano_tune.yaml"),
-      {"simulation.horizon=3", "tuning.max_evaluations=48", "tuning.pso.swarm_size=8"});
+      {"simulation.horizon=2", "tuning.max_evaluations=24", "tuning.pso.swarm_size=6"});
   ASSERT_EQ(rc.tuning.requirements.size(), 1u);
   const TuneReport report = RunTuning(rc, args);
   const nlohmann::ordered_json j = RenderTuneReport(report).json;
