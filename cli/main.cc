@@ -130,6 +130,8 @@ int Main(int argc, char** argv) {
                   "Evaluation budget (overrides tuning.max_evaluations)");
   tun->add_option("--lanes", tune.lanes,
                   "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)");
+  tun->add_flag("--no-early-stop{false}", tune.early_stop,
+                "Simulate every candidate to the end (same results, slower)");
   AddOutputOptions(tun, &tune.out, &tune.force);
   AddOverrides(tun, &tune.overrides);
   tun->add_flag("--quiet", tune.quiet, "No progress on stderr");

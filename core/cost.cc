@@ -94,4 +94,27 @@ CostBreakdown EvaluateCost(const SimulationResult& r, const CostOptions& o) {
   return c;
 }
 
+double CostLowerBound(const CostOptions& o, const double* integrals, const double* settling_times,
+                      int num_outputs) {
+  // Indices of RunningCostLayout<num_outputs> (core/running_cost.h).
+  const int n = num_outputs;
+  const int kSivcl = 0, kSlrs = 4, kItae = 8 + 2 * n;
+  // Finite() as EvaluateCost applies it: a non-finite integral is a run that
+  // diverges at this step (costing more than the cap), and the cap is then
+  // a valid bound.
+  double sivcl = 0.0;
+  for (int i = 0; i < 4; ++i)
+    sivcl += Weight(o.sivcl_channel_weights, o.sivcl_weight, i) * Finite(integrals[kSivcl + i]);
+  double slrs = 0.0;
+  for (int i = 0; i < 4; ++i)
+    slrs += Weight(o.slrs_channel_weights, o.slrs_weight, i) * Finite(integrals[kSlrs + i]);
+  double sst = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double w = Weight(o.sst_channel_weights, o.sst_weight, j);
+    sst += w * (o.kind == CostKind::kThesis ? settling_times[j] : Finite(integrals[kItae + j]));
+  }
+  return std::fmin(sivcl / o.sivcl_reference + sst / o.sst_reference + slrs / o.slrs_reference,
+                   kFinishedCostCap);
+}
+
 }  // namespace quadtune

@@ -82,4 +82,22 @@ struct CostBreakdown {
 
 CostBreakdown EvaluateCost(const SimulationResult& result, const CostOptions& options);
 
+// A lower bound on EvaluateCost(...).J of a run still in progress, valid at
+// every step (exact early stopping, docs/performance.md):
+//   - `integrals` are the running integrals so far (RunningCostLayout order:
+//     4 SIVCL, 4 SLRS, then IAE, ISE, ITAE per output): their integrands are
+//     non-negative, so they only grow;
+//   - `settling_times[j]` is output j's tracker time so far
+//     (BasicSettlingTracker::settling_time(): the last band exit, or the last
+//     sample's time while outside the band): a later exit only moves it
+//     later, and an output unsettled at T is charged T + unsettled_penalty,
+//     no less;
+//   - a diverged run costs at least kDivergedCostBase > kFinishedCostCap.
+// The bound is the same arithmetic as EvaluateCost, in the same order, on
+// values no larger than the final ones; IEEE rounding is monotone, so the
+// bound never exceeds J in floating point either (not only in exact
+// arithmetic). At the end of a finished run it equals J bit for bit.
+double CostLowerBound(const CostOptions& options, const double* integrals,
+                      const double* settling_times, int num_outputs);
+
 }  // namespace quadtune

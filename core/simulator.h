@@ -43,6 +43,53 @@ class StepObserver {
   virtual void Row(long k, const std::vector<double>& row) = 0;
 };
 
+// Exact early stopping (problems/cost_evaluator.cc): a rule the simulator
+// asks, every check_every steps, whether a lane's run may stop because its
+// cost is already proven too high to matter. A stopped lane is frozen like a
+// diverged one (so it neither affects nor is affected by the others), its
+// result holds the state and integrals at the stop (steps, final_time), and
+// the rule alone knows that it stopped: the result is not a finished run's.
+// Checks happen at fixed steps of each lane's own run, so whether and when a
+// lane stops does not depend on the lane width or the thread.
+class EarlyStopRule {
+ public:
+  virtual ~EarlyStopRule() = default;
+  // Steps between checks, > 0: a check costs a few dozen flops per lane
+  // against thousands per step.
+  virtual long check_every() const { return 32; }
+  // Lane `lane` of the batch after the step that ends at t: its running
+  // integrals (RunningCostLayout order) and each regulated output's
+  // settling-tracker time (BasicSettlingTracker::settling_time), of
+  // `num_outputs` outputs. True stops the lane.
+  virtual bool ShouldStop(int lane, double t, const double* integrals, const double* settling_times,
+                          int num_outputs) = 0;
+};
+
+namespace internal {
+// The rule of the runs on this thread (null: none). Set by ScopedEarlyStop
+// only: the rule belongs to the cost evaluator's work item, and passing it
+// through every controller's simulate entry point would widen them all for
+// the one caller that uses it.
+inline EarlyStopRule*& ThreadEarlyStopRule() {
+  thread_local EarlyStopRule* rule = nullptr;
+  return rule;
+}
+}  // namespace internal
+
+// While alive, the simulations this thread runs consult `rule`.
+class ScopedEarlyStop {
+ public:
+  explicit ScopedEarlyStop(EarlyStopRule* rule) : previous_(internal::ThreadEarlyStopRule()) {
+    internal::ThreadEarlyStopRule() = rule;
+  }
+  ~ScopedEarlyStop() { internal::ThreadEarlyStopRule() = previous_; }
+  ScopedEarlyStop(const ScopedEarlyStop&) = delete;
+  ScopedEarlyStop& operator=(const ScopedEarlyStop&) = delete;
+
+ private:
+  EarlyStopRule* previous_;
+};
+
 namespace internal {
 
 template <class Loop>
@@ -302,6 +349,20 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
     r.integrals.assign(r.final_state.begin() + Loop::kCostOffset, r.final_state.end());
   };
 
+  // Early stopping: the thread's rule, for runs that record nothing (a
+  // recorded or observed run is wanted whole).
+  EarlyStopRule* const stop_rule = record || observer != nullptr ? nullptr : ThreadEarlyStopRule();
+  const long check_every = stop_rule != nullptr ? stop_rule->check_every() : 0;
+  constexpr int kCostSize = Loop::kSize - Loop::kCostOffset;
+  // A lane stopped after step k: its result at t_{k+1}, not finished.
+  auto finish_stopped = [&](int l, long k, double when) {
+    SimulationResult& r = results[l];
+    r.steps = k + 1;
+    r.final_time = when;
+    for (int i = 0; i < Loop::kSize; ++i) r.final_state.push_back(LaneValue(x[i], l));
+    r.integrals.assign(r.final_state.begin() + Loop::kCostOffset, r.final_state.end());
+  };
+
   long k = 0;
   for (; k < n_steps; ++k) {
     const double t = k * dt;
@@ -370,6 +431,32 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
       if (!AnyTrue(active)) {
         ++k;
         break;
+      }
+    }
+    if (check_every > 0 && (k + 1) % check_every == 0) {
+      // x is finite in every active lane here (checked above).
+      std::array<double, kLanes> stop_now{};  // 1 where the lane stops
+      bool any_stop = false;
+      std::array<double, kCostSize> integrals;
+      std::array<double, kOut> settling;
+      for (int l = 0; l < kLanes; ++l) {
+        if (!LaneMask<T>(active, l)) continue;
+        for (int i = 0; i < kCostSize; ++i) integrals[i] = LaneValue(x[Loop::kCostOffset + i], l);
+        for (int j = 0; j < kOut; ++j)
+          settling[j] = LaneValue(responses[j].settling().settling_time(), l);
+        if (stop_rule->ShouldStop(l, t + dt, integrals.data(), settling.data(), kOut)) {
+          finish_stopped(l, k, t + dt);
+          stop_now[l] = 1.0;
+          any_stop = true;
+        }
+      }
+      if (any_stop) {
+        const M early = PackLanes<T>(stop_now.data()) > T(0.5);
+        active = active && !early;
+        if (!AnyTrue(active)) {
+          ++k;
+          break;
+        }
       }
     }
     if constexpr (!kScalar) {

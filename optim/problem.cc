@@ -44,6 +44,7 @@ std::string ToString(EvaluationStatus status) {
     case EvaluationStatus::kOk: return "ok";
     case EvaluationStatus::kSkippedInfeasible: return "skipped_infeasible";
     case EvaluationStatus::kDiverged: return "diverged";
+    case EvaluationStatus::kStopped: return "stopped";
   }
   return "unknown";
 }

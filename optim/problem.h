@@ -26,6 +26,10 @@ enum class EvaluationStatus {
   kOk,                 // cost, components and constraints are all valid
   kSkippedInfeasible,  // constraints valid, cost skipped: point is infeasible
   kDiverged,           // the evaluation ran but its cost is not finite; cost = +inf
+  // Early stopping: the cost is >= the threshold the optimiser passed
+  // (EvaluateOptions::thresholds), proven by a bound or found at the end;
+  // cost = +inf and components empty, constraints filled.
+  kStopped,
 };
 std::string ToString(EvaluationStatus status);
 
@@ -40,6 +44,10 @@ struct Evaluation {
   std::vector<double> components;
   // g_j(x), j < NumConstraints(); the point is feasible when every g_j <= 0.
   std::vector<double> constraints;
+  // The threshold that stopped it, when status == kStopped (0 otherwise):
+  // the threshold, not the bound at the stop, so that the record does not
+  // depend on when the stop happened.
+  double stopped_above = 0.0;
 
   bool evaluated() const { return status == EvaluationStatus::kOk; }
 };
@@ -59,6 +67,14 @@ struct EvaluateOptions {
   // Where the batch may run in parallel; null runs it on the caller. Owned by
   // the optimiser run, which makes one per run.
   ThreadPool* pool = nullptr;
+  // Early stopping: empty (none), or one threshold per point of the batch
+  // (+inf: none for that point). A problem may stop computing a point's cost
+  // once it is proven >= its threshold and report kStopped; it must report
+  // kStopped for a point exactly when its cost is >= a finite threshold, so
+  // that the outcome does not depend on when the proof came. A problem may
+  // also ignore thresholds. Optimisers pass only thresholds whose points
+  // cannot change their decisions (PSO: a feasible personal best).
+  std::span<const double> thresholds;
 };
 
 class Problem {

@@ -106,7 +106,21 @@ Result MinimizePso(const Problem& problem, const RunOptions& run, const PsoOptio
   int64_t stall = 0;
   std::optional<Status> stop;
 
+  // Early stopping: a particle's new position replaces its personal best
+  // only if DebBetter, and when that best is feasible no cost >= its cost
+  // can be (whatever the new point's feasibility), so it is the threshold.
+  // An infeasible personal best loses to any feasible point, whatever its
+  // cost: no threshold. The first generation has no personal bests.
+  std::vector<double> thresholds;
   auto evaluate_swarm = [&] {
+    thresholds.clear();
+    if (run.early_stop && pbest.size() == static_cast<size_t>(swarm)) {
+      thresholds.assign(swarm, INFINITY);
+      for (int i = 0; i < swarm; ++i)
+        if (pbest[i].status == EvaluationStatus::kOk && TotalViolation(pbest[i].constraints) <= tol)
+          thresholds[i] = pbest[i].cost;
+    }
+    evaluate_options.thresholds = thresholds;
     problem.EvaluateBatch(x, evaluations, evaluate_options);
     for (int i = 0; i < swarm; ++i) tracker.Record(x[i], evaluations[i]);
   };

@@ -1,6 +1,7 @@
 #include "optim/random_search.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -32,6 +33,7 @@ Result MinimizeRandomSearch(const Problem& problem, const RunOptions& run,
   size_t next_initial = 0;
   std::vector<Eigen::VectorXd> xs;
   std::vector<Evaluation> out;
+  std::vector<double> thresholds;
   std::optional<Status> stop;
   while (!stop) {
     const int64_t size = std::min<int64_t>(options.batch_size, tracker.RemainingEvaluations());
@@ -41,6 +43,12 @@ Result MinimizeRandomSearch(const Problem& problem, const RunOptions& run,
       xs[i] = next_initial < run.initial_points.size() ? run.initial_points[next_initial++]
                                                        : UniformInBox(rng, lower, upper);
     }
+    // Early stopping: no point costing >= the best feasible cost so far can
+    // become the best (DebBetter is strict), so that cost is every point's
+    // threshold.
+    const double best = tracker.BestFeasibleCost();
+    thresholds.assign(run.early_stop && best < INFINITY ? size : 0, best);
+    evaluate_options.thresholds = thresholds;
     problem.EvaluateBatch(xs, out, evaluate_options);
     for (int64_t i = 0; i < size; ++i) tracker.Record(xs[i], out[i]);
     // A cut last batch is fine here, so only an empty budget stops us.

@@ -47,6 +47,14 @@ struct RunOptions {
   // rounding (COBYLA, Ipopt) are not declared infeasible.
   double constraint_tolerance = 1e-8;
 
+  // Exact early stopping: PSO and random search pass each point a threshold
+  // (EvaluateOptions::thresholds) that no cost at or above it could beat,
+  // and a problem that honours it cuts those evaluations short. Results
+  // (best point, best cost, history) are the same either way; only the
+  // records of the stopped points and the time taken differ. Methods that
+  // need every cost (NLopt, Ipopt) ignore it.
+  bool early_stop = true;
+
   // Throws std::invalid_argument naming the first invalid field, e.g.
   // "Invalid RunOptions::max_evaluations = 0: must be > 0".
   void Validate() const;

@@ -71,6 +71,9 @@ RunTracker::RunTracker(const Problem& problem, const RunOptions& options, std::s
 
 bool RunTracker::Record(const Eigen::VectorXd& x, const Evaluation& evaluation) {
   ++evaluations_;
+  // A stopped point costs at least its threshold, which a best already
+  // seen meets: it is never the best (and its cost is unknown).
+  if (evaluation.status == EvaluationStatus::kStopped) return false;
   if (!has_best_ || DebBetter(evaluation, best_, options_.constraint_tolerance)) {
     best_x_ = x;
     best_ = evaluation;

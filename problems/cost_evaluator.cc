@@ -1,8 +1,12 @@
 #include "problems/cost_evaluator.h"
 
+#include <algorithm>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "core/simd.h"
+#include "core/simulator.h"
 #include "problems/simulate_scenario.h"
 
 namespace quadtune {
@@ -29,10 +33,113 @@ CostEvaluator CostEvaluator::FromSampling(const Scenario& nominal, const Scenari
   return CostEvaluator(SampleScenarios(nominal, sampling), std::move(cost), std::move(aggregation));
 }
 
+namespace {
+
+// sum_s shares_s * costs_s in set order, as Evaluate aggregates: a
+// non-decreasing function of every cost (non-negative shares; max and CVaR
+// as sums over the worst), so on lower bounds of the costs it is a lower
+// bound of the aggregate.
+double Aggregate(const std::vector<double>& costs, const AggregationOptions& aggregation) {
+  const std::vector<double> shares = AggregationShares(costs, aggregation);
+  double J = 0.0;
+  for (size_t s = 0; s < costs.size(); ++s) J += shares[s] * costs[s];
+  return J;
+}
+
+// The early-stopping state of one Evaluate call: per spec its threshold,
+// the latest lower bound of each scenario's cost (exact once the scenario
+// has finished), and whether the spec is proven >= its threshold. Work
+// items of one spec's scenarios run on any thread in any order; what they
+// share is monotone (bounds only grow, `stopped` only turns true), so a
+// stale read only makes a bound weaker, never wrong.
+class StopState {
+ public:
+  StopState(std::span<const double> thresholds, size_t n_scen, const CostOptions& cost,
+            const AggregationOptions& aggregation)
+      : thresholds_(thresholds),
+        n_scen_(n_scen),
+        cost_(cost),
+        aggregation_(aggregation),
+        bounds_(thresholds.size() * n_scen),
+        stopped_(thresholds.size()) {
+    for (auto& b : bounds_) b.store(0.0, std::memory_order_relaxed);  // every J >= 0
+    for (auto& f : stopped_) f.store(false, std::memory_order_relaxed);
+  }
+
+  bool HasThreshold(size_t spec) const { return thresholds_[spec] < kNoThreshold; }
+  bool Stopped(size_t spec) const { return stopped_[spec].load(std::memory_order_relaxed); }
+
+  // Records scenario s's bound `b` for `spec`; true when the spec is proven
+  // to cost >= its threshold.
+  bool Update(size_t spec, size_t s, double b) {
+    if (Stopped(spec)) return true;
+    bounds_[spec * n_scen_ + s].store(b, std::memory_order_relaxed);
+    std::vector<double> costs(n_scen_);
+    for (size_t k = 0; k < n_scen_; ++k)
+      costs[k] = bounds_[spec * n_scen_ + k].load(std::memory_order_relaxed);
+    double bound = Aggregate(costs, aggregation_);
+    if (n_scen_ > 1) {
+      // Max and CVaR pick their worst members from the bounds, not from the
+      // final costs, and sum them in set order: exact arithmetic orders the
+      // two sums, rounding might not by a few ulps. This margin, far above
+      // n * 2^-53, keeps the bound below the aggregate in floating point.
+      bound -= 1e-12 * bound;
+    }
+    if (bound >= thresholds_[spec]) {
+      stopped_[spec].store(true, std::memory_order_relaxed);
+      return true;
+    }
+    return false;
+  }
+  double Bound(const double* integrals, const double* settling_times, int num_outputs) const {
+    return CostLowerBound(cost_, integrals, settling_times, num_outputs);
+  }
+
+  static constexpr double kNoThreshold = std::numeric_limits<double>::infinity();
+
+ private:
+  std::span<const double> thresholds_;
+  size_t n_scen_;
+  const CostOptions& cost_;
+  const AggregationOptions& aggregation_;
+  std::vector<std::atomic<double>> bounds_;
+  std::vector<std::atomic<bool>> stopped_;
+};
+
+// The simulator's view of StopState for one batch: lane l is spec
+// first + l of scenario s; lanes beyond `count` are padding, stopped at once.
+class BatchStopRule : public EarlyStopRule {
+ public:
+  BatchStopRule(StopState* state, size_t first, int count, size_t scenario)
+      : state_(state), first_(first), count_(count), scenario_(scenario) {}
+  bool ShouldStop(int lane, double, const double* integrals, const double* settling_times,
+                  int num_outputs) override {
+    if (lane >= count_) return true;
+    const size_t spec = first_ + static_cast<size_t>(lane);
+    if (!state_->HasThreshold(spec)) return false;
+    const bool stop =
+        state_->Update(spec, scenario_, state_->Bound(integrals, settling_times, num_outputs));
+    if (stop) stopped_lanes_ |= 1u << lane;
+    return stop;
+  }
+  bool LaneStopped(int lane) const { return (stopped_lanes_ >> lane) & 1u; }
+
+ private:
+  StopState* state_;
+  size_t first_;
+  int count_;
+  size_t scenario_;
+  uint32_t stopped_lanes_ = 0;
+};
+
+}  // namespace
+
 void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
-                             optim::ThreadPool* pool) const {
+                             optim::ThreadPool* pool, std::span<const double> thresholds) const {
   if (specs.size() != out.size())
     throw std::invalid_argument("CostEvaluator::Evaluate: size mismatch");
+  if (!thresholds.empty() && thresholds.size() != specs.size())
+    throw std::invalid_argument("CostEvaluator::Evaluate: thresholds size mismatch");
   const size_t n_scen = scenarios_.size();
   std::vector<CostBreakdown> pair_costs(specs.size() * n_scen);
   // Packs of consecutive specs that may share a batch (at most lanes_ each).
@@ -48,6 +155,13 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     packs.push_back({i, j});
     i = j;
   }
+  bool early_stop = false;
+  for (double t : thresholds) early_stop = early_stop || t < StopState::kNoThreshold;
+  std::optional<StopState> stop;
+  if (early_stop) {
+    stop.emplace(thresholds, n_scen, cost_, aggregation_);
+  }
+  AtomicCounts& counts = *counts_;
   // One work item per (pack, scenario); each writes its own slots.
   optim::ParallelFor(pool, static_cast<int64_t>(packs.size() * n_scen), [&](int64_t k) {
     const Pack& pack = packs[static_cast<size_t>(k) / n_scen];
@@ -57,22 +171,64 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     SimulationOptions options = scenario.simulation;
     options.record_every = 0;
     const size_t n = pack.end - pack.begin;
+    if (stop) {
+      bool all_stopped = true;
+      for (size_t i = pack.begin; i < pack.end; ++i) all_stopped = all_stopped && stop->Stopped(i);
+      if (all_stopped) {
+        counts.skipped_runs.fetch_add(static_cast<int64_t>(n), std::memory_order_relaxed);
+        return;
+      }
+    }
+    // The exact cost of a finished run is its scenario's best bound.
+    auto finished = [&](size_t i, const CostBreakdown& c) {
+      if (stop && stop->HasThreshold(i)) stop->Update(i, s, c.J);
+    };
     if (n == 1 || options.integrator != IntegratorKind::kRk4) {
-      for (size_t i = pack.begin; i < pack.end; ++i)
-        pair_costs[i * n_scen + s] =
-            EvaluateCost(SimulateScenario(scenario, specs[i], options), cost_);
+      for (size_t i = pack.begin; i < pack.end; ++i) {
+        if (stop && stop->Stopped(i)) {
+          counts.skipped_runs.fetch_add(1, std::memory_order_relaxed);
+          continue;
+        }
+        BatchStopRule rule(stop ? &*stop : nullptr, i, 1, s);
+        const ScopedEarlyStop scope(stop ? &rule : nullptr);
+        const SimulationResult r = SimulateScenario(scenario, specs[i], options);
+        counts.lane_steps.fetch_add(r.steps, std::memory_order_relaxed);
+        counts.pack_steps.fetch_add(r.steps, std::memory_order_relaxed);
+        if (rule.LaneStopped(0)) {
+          counts.stopped_runs.fetch_add(1, std::memory_order_relaxed);
+          continue;
+        }
+        pair_costs[i * n_scen + s] = EvaluateCost(r, cost_);
+        finished(i, pair_costs[i * n_scen + s]);
+      }
       return;
     }
     std::vector<const ControllerSpec*> members;
     for (size_t i = pack.begin; i < pack.end; ++i) members.push_back(&specs[i]);
+    BatchStopRule rule(stop ? &*stop : nullptr, pack.begin, static_cast<int>(n), s);
+    const ScopedEarlyStop scope(stop ? &rule : nullptr);
     const std::vector<SimulationResult> results =
         SimulateScenarioLanes(scenario, members, options, lanes_);
-    for (size_t m = 0; m < n; ++m)
+    long longest = 0;
+    for (size_t m = 0; m < n; ++m) {
+      counts.lane_steps.fetch_add(results[m].steps, std::memory_order_relaxed);
+      longest = std::max(longest, results[m].steps);
+      if (rule.LaneStopped(static_cast<int>(m))) {
+        counts.stopped_runs.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
       pair_costs[(pack.begin + m) * n_scen + s] = EvaluateCost(results[m], cost_);
+      finished(pack.begin + m, pair_costs[(pack.begin + m) * n_scen + s]);
+    }
+    counts.pack_steps.fetch_add(longest * lanes_, std::memory_order_relaxed);
   });
   for (size_t i = 0; i < specs.size(); ++i) {
     AggregatedCost& a = out[i];
     a = AggregatedCost{};
+    if (stop && stop->Stopped(i)) {
+      a.stopped = true;
+      continue;
+    }
     a.members.assign(pair_costs.begin() + i * n_scen, pair_costs.begin() + (i + 1) * n_scen);
     std::vector<double> costs;
     for (const CostBreakdown& c : a.members) {
@@ -87,7 +243,29 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
       a.SST += w * a.members[s].SST;
       a.SLRS += w * a.members[s].SLRS;
     }
+    // Found >= the threshold only at the end: stopped all the same, so that
+    // the record does not depend on whether the bound caught it in time.
+    if (stop && a.J >= thresholds[i]) {
+      a = AggregatedCost{};
+      a.stopped = true;
+    }
   }
+}
+
+SimulationCounts CostEvaluator::counts() const {
+  SimulationCounts c;
+  c.lane_steps = counts_->lane_steps.load();
+  c.pack_steps = counts_->pack_steps.load();
+  c.stopped_runs = counts_->stopped_runs.load();
+  c.skipped_runs = counts_->skipped_runs.load();
+  return c;
+}
+
+void CostEvaluator::ResetCounts() const {
+  counts_->lane_steps = 0;
+  counts_->pack_steps = 0;
+  counts_->stopped_runs = 0;
+  counts_->skipped_runs = 0;
 }
 
 AggregatedCost CostEvaluator::Evaluate(const ControllerSpec& spec) const {

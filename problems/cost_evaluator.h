@@ -11,8 +11,20 @@
 // (core/simd.h, SimulateLanes); the last pack is padded with copies of its
 // last spec. Every lane equals the scalar run bit for bit, so the result
 // does not depend on the lane width either. CVODE scenarios run one lane.
+//
+// Exact early stopping: given a threshold per spec, a simulation stops as
+// soon as a lower bound on the spec's aggregated cost (core/cost.h
+// CostLowerBound per scenario, combined over the set as the aggregation
+// allows) reaches it. The spec is then reported as stopped, and so is every
+// spec whose exact cost turns out >= its threshold: whether a spec is
+// stopped depends on its cost alone, never on when (or whether) the bound
+// caught it, so the result stays bit-identical at any thread count and lane
+// width.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +43,20 @@ struct AggregatedCost {
   bool any_diverged = false;
   std::vector<CostBreakdown> members;  // one per scenario, in set order
   std::vector<double> shares;          // each member's share in the aggregate
+  // J >= the spec's threshold (Evaluate with thresholds): every other field
+  // is then left at its default (the run may have been cut short).
+  bool stopped = false;
+};
+
+// Integration work done by a CostEvaluator, for the early-stopping figures.
+struct SimulationCounts {
+  int64_t lane_steps = 0;  // RK4 steps of the specs' own runs (padding excluded)
+  // Steps the machine did: per batch, its longest lane's steps times the
+  // lane width (a scalar run: its steps). pack_steps - lane_steps is what
+  // padding, diverged and stopped lanes cost by keeping a batch alive.
+  int64_t pack_steps = 0;
+  int64_t stopped_runs = 0;  // (spec, scenario) runs cut short by the bound
+  int64_t skipped_runs = 0;  // runs never started: their spec was already stopped
 };
 
 class CostEvaluator {
@@ -51,16 +77,28 @@ class CostEvaluator {
   void set_lanes(int lanes);
   int lanes() const { return lanes_; }
 
-  // out[i] for specs[i]; pool may be null (runs inline).
+  // out[i] for specs[i]; pool may be null (runs inline). `thresholds`,
+  // empty or one per spec (+inf: none), turns on early stopping: out[i] is
+  // stopped when its cost is >= thresholds[i].
   void Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
-                optim::ThreadPool* pool) const;
+                optim::ThreadPool* pool, std::span<const double> thresholds = {}) const;
   AggregatedCost Evaluate(const ControllerSpec& spec) const;
+
+  // Work done by Evaluate so far (all threads); ResetCounts zeroes it.
+  SimulationCounts counts() const;
+  void ResetCounts() const;
 
  private:
   std::vector<Scenario> scenarios_;
   CostOptions cost_;
   AggregationOptions aggregation_;
   int lanes_ = 1;
+  struct AtomicCounts {
+    std::atomic<int64_t> lane_steps{0}, pack_steps{0}, stopped_runs{0}, skipped_runs{0};
+  };
+  // Shared so that the evaluator stays copyable; counts are bookkeeping,
+  // not part of its value.
+  std::shared_ptr<AtomicCounts> counts_ = std::make_shared<AtomicCounts>();
 };
 
 // --- The batched simulation behind Evaluate (one file per controller) -----

@@ -85,8 +85,11 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
   if (xs.size() != out.size())
     throw std::invalid_argument("TuningProblem::EvaluateBatch: size mismatch");
   // Cheap constraints first; only the points that need a cost are simulated.
+  if (!options.thresholds.empty() && options.thresholds.size() != xs.size())
+    throw std::invalid_argument("TuningProblem::EvaluateBatch: thresholds size mismatch");
   std::vector<ControllerSpec> specs;
   std::vector<size_t> simulated;
+  std::vector<double> thresholds;
   for (size_t i = 0; i < xs.size(); ++i) {
     optim::Evaluation& e = out[i];
     e = optim::Evaluation{};
@@ -98,12 +101,18 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
     }
     specs.push_back(SpecFor(xs[i]));
     simulated.push_back(i);
+    if (!options.thresholds.empty()) thresholds.push_back(options.thresholds[i]);
   }
   std::vector<AggregatedCost> costs(specs.size());
-  evaluator_.Evaluate(specs, costs, options.pool);
+  evaluator_.Evaluate(specs, costs, options.pool, thresholds);
   for (size_t k = 0; k < simulated.size(); ++k) {
     optim::Evaluation& e = out[simulated[k]];
     const AggregatedCost& c = costs[k];
+    if (c.stopped) {  // cost >= the threshold (early stopping)
+      e.status = optim::EvaluationStatus::kStopped;
+      e.stopped_above = thresholds[k];
+      continue;
+    }
     // A diverged run keeps its finite ranking cost (core/cost.h): optimisers
     // see a large number, never NaN or infinity.
     e.status = optim::EvaluationStatus::kOk;

@@ -147,6 +147,11 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
     };
   }
   options.pso.resume_from = resume_from;
+  // Early stopping in PSO only: random search's robustness check ranks
+  // every point it evaluated (CandidateOptima), and a stopped point has no
+  // cost to rank. PSO's candidates are its personal bests, which stopping
+  // never changes.
+  options.early_stop = args.early_stop && options.optimizer == "pso";
 
   TuneReport out;
   out.initial_cost = evaluator.Evaluate(problem.SpecFor(x0)).J;

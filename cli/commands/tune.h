@@ -36,6 +36,9 @@ struct TuneArgs {
   std::optional<int> lanes;
   bool force = false;
   bool quiet = false;
+  // Exact early stopping in PSO (optim::RunOptions::early_stop); false:
+  // --no-early-stop. Results are the same either way.
+  bool early_stop = true;
   // PSO writes DIR/checkpoint.json every K generations (0: never).
   int checkpoint_every = 0;
   // Continue the run in DIR from its checkpoint.json and config.resolved.yaml.

@@ -64,6 +64,7 @@ void PutEvaluation(Writer& w, const optim::Evaluation& e) {
   w.Put<double>(e.cost);
   w.PutDoubles(e.components.data(), e.components.size());
   w.PutDoubles(e.constraints.data(), e.constraints.size());
+  w.Put<double>(e.stopped_above);
 }
 
 optim::Evaluation GetEvaluation(Reader& r) {
@@ -72,6 +73,7 @@ optim::Evaluation GetEvaluation(Reader& r) {
   e.cost = r.Get<double>();
   e.components = r.GetDoubles();
   e.constraints = r.GetDoubles();
+  e.stopped_above = r.Get<double>();
   return e;
 }
 
@@ -109,12 +111,23 @@ void DistributedBatchProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
     w.Put<uint64_t>(n <= static_cast<size_t>(r) ? 0 : (n - 1 - r) / ranks + 1);
     for (size_t i = r; i < n; i += ranks)
       w.PutDoubles(xs[i].data(), static_cast<size_t>(xs[i].size()));
+    // Each point's early-stopping threshold travels with it (none: empty).
+    std::vector<double> slice;
+    if (!options.thresholds.empty())
+      for (size_t i = r; i < n; i += ranks) slice.push_back(options.thresholds[i]);
+    w.PutDoubles(slice.data(), slice.size());
     mpi_.Send(r, MpiTag::kBatch, w.bytes());
   }
   std::vector<Eigen::VectorXd> mine;
-  for (size_t i = 0; i < n; i += ranks) mine.push_back(xs[i]);
+  std::vector<double> mine_thresholds;
+  for (size_t i = 0; i < n; i += ranks) {
+    mine.push_back(xs[i]);
+    if (!options.thresholds.empty()) mine_thresholds.push_back(options.thresholds[i]);
+  }
   std::vector<optim::Evaluation> mine_out(mine.size());
-  inner_.EvaluateBatch(mine, mine_out, options);
+  optim::EvaluateOptions mine_options = options;
+  mine_options.thresholds = mine_thresholds;
+  inner_.EvaluateBatch(mine, mine_out, mine_options);
   for (size_t k = 0; k < mine.size(); ++k) out[k * ranks] = std::move(mine_out[k]);
   for (int r = 1; r < ranks; ++r) {
     const std::string reply = mpi_.Receive(r, MpiTag::kSlice);
@@ -145,6 +158,10 @@ void DistributedBatchProblem::Serve(int threads, const std::function<int64_t()>&
         const std::vector<double> v = rd.GetDoubles();
         x = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
       }
+      const std::vector<double> thresholds = rd.GetDoubles();
+      if (!thresholds.empty() && thresholds.size() != xs.size())
+        throw std::runtime_error("batch message: thresholds do not match the points");
+      options.thresholds = thresholds;
       std::vector<optim::Evaluation> out(xs.size());
       const int64_t before = counter ? counter() : 0;
       inner_.EvaluateBatch(xs, out, options);

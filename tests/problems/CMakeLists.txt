@@ -5,3 +5,9 @@ quadtune_add_test(problems_tests
   SOURCES cost_evaluator_test.cc gains_test.cc tuning_problem_test.cc run_metrics_test.cc
           step_statistics_test.cc pd_so3_spec_test.cc
   LIBS quadtune::problems)
+
+# Exact early stopping: the cost bound, stopped records, and bit-identical
+# optimiser results with stopping on and off (the shipped configs).
+quadtune_add_test(early_stop_tests
+  SOURCES early_stop_test.cc
+  LIBS quadtune::problems quadtune::config quadtune::optim)
