@@ -44,7 +44,7 @@ class TimedProblem : public optim::ForwardingProblem {
 
 }  // namespace
 
-ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes) {
+ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes, bool early_stop) {
   CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   evaluator.set_lanes(lanes);
@@ -58,6 +58,8 @@ ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes
   if (options.threads == 0)
     options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
+  options.early_stop = early_stop;
+  evaluator.ResetCounts();
   const optim::Result result = optim::Minimize(timed, options);
   ReferenceTuningFigures f;
   f.wall_s = result.wall_time_seconds;
@@ -65,6 +67,9 @@ ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes
   f.best_J = result.best_cost;
   f.evaluations = result.evaluations;
   f.threads = options.threads;
+  const SimulationCounts counts = evaluator.counts();
+  f.lane_steps = counts.lane_steps;
+  f.pack_steps = counts.pack_steps;
   return f;
 }
 
@@ -158,15 +163,15 @@ bool CaptureChild(const std::function<int(int)>& child, std::string* text) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes) {
+TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes, bool early_stop) {
   std::string text;
   const bool ok = CaptureChild(
       [&](int fd) {
         try {
-          const ReferenceTuningFigures f = RunReferenceTuning(rc, lanes);
+          const ReferenceTuningFigures f = RunReferenceTuning(rc, lanes, early_stop);
           std::ostringstream os;
           os << std::setprecision(17) << f.wall_s << " " << f.evaluation_s << " " << f.best_J << " "
-             << f.evaluations << " " << f.threads;
+             << f.evaluations << " " << f.threads << " " << f.lane_steps << " " << f.pack_steps;
           const std::string s = os.str();
           return write(fd, s.data(), s.size()) == static_cast<ssize_t>(s.size()) ? 0 : 1;
         } catch (const std::exception& e) {
@@ -177,7 +182,8 @@ TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes) {
       &text);
   if (!ok) throw std::runtime_error("bench: the reference tuning failed");
   TuningFigures f;
-  std::istringstream(text) >> f.wall_s >> f.evaluation_s >> f.best_J >> f.evaluations >> f.threads;
+  std::istringstream(text) >> f.wall_s >> f.evaluation_s >> f.best_J >> f.evaluations >>
+      f.threads >> f.lane_steps >> f.pack_steps;
   rusage usage{};
   getrusage(RUSAGE_CHILDREN, &usage);
   f.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux

@@ -57,15 +57,17 @@ struct ReferenceTuningFigures {
   double best_J = 0.0;
   long evaluations = 0;
   int threads = 0;
+  // RK4 steps (problems/cost_evaluator.h SimulationCounts): of the
+  // candidates' own runs, and what the batches of lanes took.
+  long lane_steps = 0;
+  long pack_steps = 0;
 };
 
 // Tunes `rc` with its own optimiser settings (threads 0: every core) on
-// SIMD batches of `lanes`. Throws what Minimize throws.
-ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes);
-
-// Tunes `rc` with its own optimiser settings (threads 0: every core) on
-// SIMD batches of `lanes`. Throws what Minimize throws.
-ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes);
+// SIMD batches of `lanes`, with exact early stopping or without. Throws
+// what Minimize throws.
+ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes,
+                                          bool early_stop = true);
 
 struct TuningFigures : ReferenceTuningFigures {
   double peak_rss_mib = 0.0;
@@ -78,7 +80,8 @@ bool CaptureChild(const std::function<int(int)>& child, std::string* text);
 
 // RunReferenceTuning in a child process, so that its peak RSS is the
 // tuning's own.
-TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes);
+TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes,
+                                     bool early_stop = true);
 
 struct CvodeFigures {
   double rk4_s = 0.0, cvode_s = 0.0, rk4_error = 0.0, cvode_error = 0.0, relative_tolerance = 0.0;

@@ -145,6 +145,8 @@ int Main(int argc, char** argv) {
   AddOverrides(swp, &sweep.overrides, "a key of every point's config");
   AddBatchOptions(swp, &sweep.threads, &sweep.lanes);
   swp->add_flag("--quiet", sweep.quiet, "No progress on stderr");
+  swp->add_flag("--no-early-stop{false}", sweep.early_stop,
+                "Simulate every candidate to the end (same results, slower)");
 
   CompareArgs compare;
   CLI::App* cmp = app.add_subcommand(
@@ -155,6 +157,8 @@ int Main(int argc, char** argv) {
   AddOverrides(cmp, &compare.overrides, "a key of every run's config");
   AddBatchOptions(cmp, &compare.threads, &compare.lanes);
   cmp->add_flag("--quiet", compare.quiet, "No progress on stderr");
+  cmp->add_flag("--no-early-stop{false}", compare.early_stop,
+                "Simulate every candidate to the end (same results, slower)");
 
   EvaluateArgs evaluate;
   CLI::App* evl = app.add_subcommand(

@@ -295,6 +295,8 @@ int RunBench(const BenchArgs& args) {
     tune_overrides.push_back("tuning.max_evaluations=150");  // 30 particles x 5 generations
   const config::RunConfig roac = config::LoadRunConfig(dir + "/roac_setpoint.yaml", tune_overrides);
   const TuningFigures tuning = ReferenceTuningInChild(roac, lanes);
+  // The same tuning without early stopping, for its figures.
+  const TuningFigures tuning_full = ReferenceTuningInChild(roac, lanes, false);
 
   // 2. ns per step.
   const StepTimes roac_steps = TimeSteps(roac, lanes, budget);
@@ -345,6 +347,25 @@ int RunBench(const BenchArgs& args) {
                        {"threads", tuning.threads},
                        {"best_J", tuning.best_J},
                        {"horizon_s", roac.scenario.simulation.horizon}};
+  // Exact early stopping: the share of the machine's RK4 steps it saves
+  // (batch steps times lanes), the wall times with and without it, and what
+  // lanes that stopped (or diverged, or pad a batch) cost by keeping their
+  // batch alive.
+  auto share = [](double part, double whole) { return whole > 0.0 ? part / whole : 0.0; };
+  j["early_stop_fraction"] = 1.0 - share(static_cast<double>(tuning.pack_steps),
+                                         static_cast<double>(tuning_full.pack_steps));
+  j["reference_tuning_wall_s"] = {{"early_stop", tuning.wall_s},
+                                  {"no_early_stop", tuning_full.wall_s}};
+  j["early_stop"] = {
+      {"same_best_J", tuning.best_J == tuning_full.best_J},
+      {"lane_steps",
+       {{"early_stop", tuning.lane_steps}, {"no_early_stop", tuning_full.lane_steps}}},
+      {"pack_steps",
+       {{"early_stop", tuning.pack_steps}, {"no_early_stop", tuning_full.pack_steps}}},
+      {"idle_lane_fraction",
+       {{"early_stop", share(tuning.pack_steps - tuning.lane_steps, tuning.pack_steps)},
+        {"no_early_stop",
+         share(tuning_full.pack_steps - tuning_full.lane_steps, tuning_full.pack_steps)}}}};
   j["cvode_vs_rk4_time_ratio"] = cvode.cvode_s / cvode.rk4_s;
   j["cvode_vs_rk4"] = {{"scenario", dir + "/baseline_tune.yaml"},
                        {"rk4_s", cvode.rk4_s},

@@ -69,6 +69,7 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
   TuneArgs targs;
   targs.quiet = args.quiet;
   targs.lanes = args.lanes;
+  targs.early_stop = args.early_stop;
   std::vector<config::RunConfig> configs;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
@@ -318,6 +319,7 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
   TuneArgs targs;
   targs.quiet = args.quiet;
   targs.lanes = args.lanes;
+  targs.early_stop = args.early_stop;
   std::vector<std::vector<config::RunConfig>> tune_configs(entries.size());
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {

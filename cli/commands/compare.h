@@ -43,6 +43,8 @@ struct CompareArgs {
   std::optional<int> lanes;  // SIMD lanes per batch of simulations (default: the widest; 1: scalar)
   bool force = false;
   bool quiet = false;
+  // PSO's exact early stopping (--no-early-stop: off); results are the same.
+  bool early_stop = true;
 };
 int RunCompare(const CompareArgs& args);
 

@@ -151,6 +151,7 @@ SweepReport RunSweepPoints(const config::SweepSpec& sweep, const SweepArgs& args
   TuneArgs targs;
   targs.quiet = args.quiet || mpi.size() > 1;  // one progress line per rank would interleave
   targs.lanes = args.lanes;
+  targs.early_stop = args.early_stop;
   queue.work = [&](size_t i) {
     const TuneReport report = RunTuning(config::LoadSweepPoint(sweep, i, args.threads), targs);
     const TuneFiles out = RenderTuneReport(report);

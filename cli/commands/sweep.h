@@ -30,6 +30,8 @@ struct SweepArgs {
   std::optional<int> lanes;  // SIMD lanes per batch of simulations (default: the widest; 1: scalar)
   bool force = false;
   bool quiet = false;
+  // PSO's exact early stopping (--no-early-stop: off); results are the same.
+  bool early_stop = true;
 };
 int RunSweep(const SweepArgs& args);
 

@@ -2,7 +2,7 @@ quadtune_add_test(cli_tests
   SOURCES simulate_command_test.cc tune_command_test.cc sweep_command_test.cc
           compare_command_test.cc plot_command_test.cc bad_configs_test.cc bench_command_test.cc
           reliability_test.cc reports_test.cc refusals_test.cc checkpoint_test.cc
-          round_trip_test.cc input_bounds_test.cc metrics_record_test.cc
+          round_trip_test.cc input_bounds_test.cc metrics_record_test.cc early_stop_cli_test.cc
   LIBS quadtune::cli)
 # The binary tests run the executable.
 add_dependencies(cli_tests quadtune)

@@ -38,12 +38,17 @@ std::vector<ControllerSpec> Spread(const config::RunConfig& rc, int n, double lo
   for (int i = 0; i < n; ++i) {
     ControllerSpec s = rc.controller;
     for (const TunedGain& g : rc.tuning.gains) {
-      const double v = std::clamp(GetGain(rc.controller, g.name) * std::exp(u(rng)), g.lower,
-                                  g.upper);
+      const double v =
+          std::clamp(GetGain(rc.controller, g.name) * std::exp(u(rng)), g.lower, g.upper);
       SetGain(&s, g.name, v);
     }
     specs.push_back(s);
   }
+  // And one far outside the bounds, which diverges.
+  ControllerSpec wild = rc.controller;
+  for (const TunedGain& g : rc.tuning.gains)
+    SetGain(&wild, g.name, GetGain(rc.controller, g.name) * 1e3);
+  specs.push_back(wild);
   return specs;
 }
 
@@ -107,7 +112,7 @@ void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cos
       }
     }
   }
-  EXPECT_EQ(checked, 4);
+  EXPECT_EQ(checked, 5);
   if (expect_divergence) EXPECT_GT(diverged, 0) << "no diverging candidate in " << rc.source;
   // Lanes: the same bounds lane by lane.
   const int width = NativeLaneWidth();

@@ -1,0 +1,36 @@
+// `tune --no-early-stop` against the default: the same files, timings and
+// the diverged count aside (issue 18 part 1).
+#include <gtest/gtest.h>
+
+#include "cli/commands/tune.h"
+#include "cli/io/tune_report.h"
+
+namespace quadtune::cli {
+namespace {
+
+config::RunConfig Short(const std::string& name) {
+  return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name,
+                               {"simulation.horizon=3", "tuning.max_evaluations=48",
+                                "tuning.pso.swarm_size=8", "tuning.threads=2"});
+}
+
+TEST(TuneEarlyStop, NoEarlyStopWritesTheSameResults) {
+  for (const char* name : {"roac_setpoint.yaml", "baseline_tune.yaml"}) {
+    SCOPED_TRACE(name);
+    TuneArgs on, off;
+    on.quiet = off.quiet = true;
+    off.early_stop = false;
+    const TuneFiles a = RenderTuneReport(RunTuning(Short(name), on));
+    const TuneFiles b = RenderTuneReport(RunTuning(Short(name), off));
+    EXPECT_EQ(a.history_csv, b.history_csv);
+    EXPECT_EQ(a.gains_csv, b.gains_csv);
+    EXPECT_EQ(a.json["best"], b.json["best"]);
+    EXPECT_EQ(a.json["evaluations"], b.json["evaluations"]);
+    EXPECT_EQ(a.json["status"], b.json["status"]);
+    EXPECT_EQ(a.json.value("robustness", nlohmann::ordered_json()),
+              b.json.value("robustness", nlohmann::ordered_json()));
+  }
+}
+
+}  // namespace
+}  // namespace quadtune::cli
