@@ -27,8 +27,12 @@ TEST(TuneEarlyStop, NoEarlyStopWritesTheSameResults) {
     EXPECT_EQ(a.json["best"], b.json["best"]);
     EXPECT_EQ(a.json["evaluations"], b.json["evaluations"]);
     EXPECT_EQ(a.json["status"], b.json["status"]);
-    EXPECT_EQ(a.json.value("robustness", nlohmann::ordered_json()),
-              b.json.value("robustness", nlohmann::ordered_json()));
+    nlohmann::ordered_json ra = a.json.value("robustness", nlohmann::ordered_json());
+    nlohmann::ordered_json rb = b.json.value("robustness", nlohmann::ordered_json());
+    ASSERT_TRUE(ra.is_object());  // the check ran
+    ra.erase("wall_time_s");
+    rb.erase("wall_time_s");
+    EXPECT_EQ(ra, rb);
   }
 }
 
