@@ -37,6 +37,16 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
   EXPECT_EQ(j["default_tune"]["evaluations"].get<long>(),
             150);  // --quick: 30 particles x 5 generations
   EXPECT_GT(j["cvode_vs_rk4_time_ratio"].get<double>(), 0.0);
+  // Exact early stopping: the reference tuning with and without it, in the
+  // same run, ending at the same best J; a share of steps saved in [0, 1).
+  EXPECT_GT(j["reference_tuning_wall_s"]["early_stop"].get<double>(), 0.0);
+  EXPECT_GT(j["reference_tuning_wall_s"]["no_early_stop"].get<double>(), 0.0);
+  const double saved = j["early_stop_fraction"].get<double>();
+  EXPECT_GE(saved, 0.0);
+  EXPECT_LT(saved, 1.0);
+  EXPECT_TRUE(j["early_stop"]["same_best_J"].get<bool>());
+  EXPECT_LE(j["early_stop"]["lane_steps"]["early_stop"].get<long>(),
+            j["early_stop"]["lane_steps"]["no_early_stop"].get<long>());
   // pagmo2's comparison where bench/pagmo_bench was built: the same
   // evaluations on both sides; null (never missing) elsewhere.
   ASSERT_TRUE(j.contains("pagmo_ratio"));
