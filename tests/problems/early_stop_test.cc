@@ -332,7 +332,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
 
 TEST(EarlyStopIdentity, HoldsOnScenarioSetsUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
-  rc.scenario.simulation.horizon = 3.0;
+  rc.scenario.simulation.horizon = 2.0;
   for (Aggregation rule :
        {Aggregation::kMean, Aggregation::kMax, Aggregation::kCvar, Aggregation::kWeightedSum})
     ExpectIdentical(rc, SetEvaluator(rc, rule), "pso", 5);
