@@ -152,6 +152,8 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
                                   const optim::EvaluateOptions& options) const {
   if (xs.size() != out.size())
     throw std::invalid_argument("TuningProblem::EvaluateBatch: size mismatch");
+  if (!options.thresholds.empty() && options.thresholds.size() != xs.size())
+    throw std::invalid_argument("TuningProblem::EvaluateBatch: thresholds size mismatch");
   // Cheap constraints first (the gains', then the hover requirements'); only
   // the points that need a cost are simulated.
   const size_t first_requirement = constraints_.size();
@@ -164,6 +166,7 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
     for (size_t i = 0; i < xs.size(); ++i) hover(static_cast<int64_t>(i));
   std::vector<ControllerSpec> specs;
   std::vector<size_t> simulated;
+  std::vector<double> thresholds;
   for (size_t i = 0; i < xs.size(); ++i) {
     optim::Evaluation& e = out[i];
     e = optim::Evaluation{};
@@ -179,12 +182,16 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
     }
     specs.push_back(SpecFor(xs[i]));
     simulated.push_back(i);
+    if (!options.thresholds.empty()) thresholds.push_back(options.thresholds[i]);
   }
   std::vector<AggregatedCost> costs(specs.size());
-  evaluator_.Evaluate(specs, costs, options.pool);
+  evaluator_.Evaluate(specs, costs, options.pool, thresholds);
   if (NeedsRun()) {
+    // A stopped candidate (early stopping) has no run to read: it cannot
+    // beat the feasible personal best that stopped it, whatever its
+    // requirements, so they stay unmeasured.
     const auto measure = [&](int64_t k) {
-      MeasureAfterRun(specs[k], costs[k], &values[simulated[k]]);
+      if (!costs[k].stopped) MeasureAfterRun(specs[k], costs[k], &values[simulated[k]]);
     };
     if (options.pool != nullptr)
       options.pool->ParallelFor(static_cast<int64_t>(specs.size()), measure);
@@ -192,13 +199,18 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
       for (size_t k = 0; k < specs.size(); ++k) measure(static_cast<int64_t>(k));
     for (size_t k = 0; k < simulated.size(); ++k)
       for (size_t r = 0; r < requirements_.size(); ++r)
-        if (requirements_[r].source != Requirement::Source::kHover)
+        if (requirements_[r].source != Requirement::Source::kHover && !costs[k].stopped)
           out[simulated[k]].constraints[first_requirement + r] =
               requirements_[r].Constraint(values[simulated[k]][r]);
   }
   for (size_t k = 0; k < simulated.size(); ++k) {
     optim::Evaluation& e = out[simulated[k]];
     const AggregatedCost& c = costs[k];
+    if (c.stopped) {  // cost >= the threshold (early stopping)
+      e.status = optim::EvaluationStatus::kStopped;
+      e.stopped_above = thresholds[k];
+      continue;
+    }
     // A diverged run keeps its finite ranking cost (core/cost.h): optimisers
     // see a large number, never NaN or infinity.
     e.status = optim::EvaluationStatus::kOk;
