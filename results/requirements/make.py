@@ -61,6 +61,11 @@ LEVELS = [("none", None), ("damping>=0.3", 0.3), ("damping>=0.7", 0.7)]
 OUTPUTS = ["z", "phi", "theta", "psi"]
 
 
+def g3(x):
+    """Three significant digits; 0 for rounding noise (an overshoot of 1e-14 %)."""
+    return f"{x:.3g}" if abs(x) >= 1e-9 else "0"
+
+
 def run(path, overrides, limit, seed):
     o = dict(overrides)
     o["tuning.max_evaluations"] = BUDGET
@@ -124,7 +129,7 @@ def main():
             md.append(f"| {level} | {sum(r['feasible'] for r in sel)}/{len(sel)} | "
                       f"{med['J']:.4g} | {med['SIVCL']:.4g} | {med['SST']:.4g} | "
                       f"{med['SLRS']:.4g} | {med['min_damping']:.3f} | "
-                      f"{med['overshoot_pct_z']:.3g} | {med['overshoot_pct_phi']:.3g} | "
+                      f"{g3(med['overshoot_pct_z'])} | {g3(med['overshoot_pct_phi'])} | "
                       f"{100.0 * (med['J'] / base - 1.0):+.1f} % |")
         md += ["", "Gains of the best feasible seed:", ""]
         names = [f[5:] for f in fields if f.startswith("gain_")
