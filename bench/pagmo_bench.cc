@@ -68,7 +68,7 @@ struct BatchUdp : ScalarUdp {
     for (size_t i = 0; i < dvs.size(); i += n)
       xs.push_back(Eigen::Map<const Eigen::VectorXd>(dvs.data() + i, static_cast<Eigen::Index>(n)));
     std::vector<quadtune::optim::Evaluation> out(xs.size());
-    static quadtune::optim::ThreadPool pool(optim::DefaultThreadCount());
+    static quadtune::optim::ThreadPool pool(quadtune::optim::DefaultThreadCount());
     quadtune::optim::EvaluateOptions options;
     options.pool = &pool;
     g_problem->EvaluateBatch(xs, out, options);
