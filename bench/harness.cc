@@ -49,7 +49,7 @@ ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes
   CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   evaluator.set_lanes(lanes);
-  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
+  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains, rc.tuning.requirements);
   std::vector<optim::Scale> scales;
   for (const TunedGain& g : rc.tuning.gains)
     scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);

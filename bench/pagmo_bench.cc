@@ -112,7 +112,8 @@ int main(int argc, char** argv) {
     const quadtune::config::RunConfig rc = quadtune::config::LoadRunConfig(argv[1], overrides);
     quadtune::CostEvaluator evaluator =
         quadtune::CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
-    const quadtune::TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
+    const quadtune::TuningProblem problem(evaluator, rc.controller, rc.tuning.gains,
+                                          rc.tuning.requirements);
     g_problem = &problem;
     const int particles = rc.tuning.optimizer.pso.swarm_size;
     const int generations = static_cast<int>(rc.tuning.optimizer.max_evaluations / particles);

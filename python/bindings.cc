@@ -259,7 +259,8 @@ class CostFunction {
                               ": not a width this build supports");
       evaluator_->set_lanes(*lanes);
     }
-    problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains);
+    problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains,
+                                               rc_.tuning.requirements);
     int n = threads.value_or(rc_.tuning.optimizer.threads);
     if (threads && *threads < 1)
       throw py::value_error("threads=" + std::to_string(*threads) + ": must be >= 1");

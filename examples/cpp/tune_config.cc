@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
     // cost; the problem: the config's controller with the tuned gains free.
     const qt::CostEvaluator evaluator =
         qt::CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
-    const qt::TuningProblem problem(evaluator, rc.controller, rc.tuning.gains);
+    const qt::TuningProblem problem(evaluator, rc.controller, rc.tuning.gains,
+                                    rc.tuning.requirements);
     // Gains marked `scale: log` are searched on log10.
     std::vector<qt::optim::Scale> scales;
     for (const qt::TunedGain& g : rc.tuning.gains)

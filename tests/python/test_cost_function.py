@@ -68,6 +68,21 @@ def test_cost_function_details_add_up():
                                               rel=1e-12)
 
 
+def test_cost_function_has_the_requirements_tune_reports():
+    # configs/nano_tune.yaml: hover.min_damping >= 0.3. The constraint is
+    # (0.3 - value) / 0.3 of the value result.json reports at the best gains.
+    config = quadtune.load_config(ROOT / "configs/nano_tune.yaml",
+                                  {"simulation.horizon": 2.0, "tuning.pso.swarm_size": 6})
+    res = quadtune.tune(config, seed=2, max_evaluations=18, progress=False)
+    cost = quadtune.CostFunction(config)
+    assert cost.constraint_names == ["hover.min_damping >= 0.3"]
+    best = np.array([[res.gains[n] for n in cost.names]])
+    g = cost.evaluate(best)["constraints"][0, 0]
+    (entry,) = res.result["constraints"]
+    assert entry["metric"] == "hover.min_damping"
+    assert g == pytest.approx((0.3 - entry["value"]) / 0.3, rel=0, abs=1e-15)
+
+
 def test_python_tune_gives_the_clis_result(cli):
     config = "configs/roac_setpoint.yaml"
     overrides = TUNINGS[config]
