@@ -7,7 +7,7 @@
 #
 # Vehicle: the published system identification of the Crazyflie 2.0 (J.
 # Foerster, "System Identification of the Crazyflie 2.0 Nano Quadrocopter",
-# ETH Zurich, 2015), as issue 19 states it:
+# bachelor's thesis, ETH Zurich, 2015), as issue 19 states it:
 # - mass 0.027 kg; Ixx 1.395e-5, Iyy 1.436e-5, Izz 2.173e-5 kg m^2;
 #   arm 0.046 m from centre to motor;
 # - thrust coefficient 3.16e-10 N/rpm^2 = 2.88e-8 N/(rad/s)^2 and drag
