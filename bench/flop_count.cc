@@ -1,13 +1,16 @@
 // Floating-point operations per closed-loop RK4 step, counted, not
 // estimated: the physics is generic over its scalar type, so this program
 // runs it on `Counted`, a double that adds one to a counter for every
-// +, -, *, / and sqrt it performs (comparisons, selects and sign flips are
-// not counted: they are not arithmetic). The loop runs on the batched path
-// with one lane, so it does exactly the arithmetic a SIMD lane does.
+// +, -, *, / and sqrt it performs, and two for every fused multiply-add
+// (MulAdd, core/scalar.h), which it also counts on their own (comparisons,
+// selects and sign flips are not counted: they are not arithmetic). The
+// loop runs on the batched path with one lane, so it does exactly the
+// arithmetic a SIMD lane does.
 //
 //   flop_count [CONFIG_DIR]
 //
-// prints {"roac": F, "gac": F} (flops per step per lane) for
+// prints {"roac": F, "gac": F, "roac_fmas": N, "gac_fmas": N} (flops and
+// FMAs per step per lane) for
 // roac_setpoint.yaml (full plant) and gac_tune.yaml (rigid body), 1 s at
 // their configured step. `quadtune bench` runs it as a child and reports
 // the fraction of the machine's peak its measured ns per step reach.
@@ -18,7 +21,8 @@
 
 namespace quadtune::counting {
 
-inline uint64_t g_flops = 0;  // single-threaded program
+inline uint64_t g_flops = 0;  // single-threaded program; an fma counts 2
+inline uint64_t g_fmas = 0;   // fused multiply-adds (each also 2 in g_flops)
 
 struct Counted;
 
@@ -73,6 +77,11 @@ struct LaneOps<counting::Counted> {
   static T Abs(const T& x) { return T(std::fabs(x.v)); }
   static M SignBit(const T& x) { return M(std::signbit(x.v)); }
   static T Sqrt(const T& x) { return ++counting::g_flops, T(std::sqrt(x.v)); }
+  static T Fma(const T& a, const T& b, const T& c) {
+    counting::g_flops += 2;
+    ++counting::g_fmas;
+    return T(std::fma(a.v, b.v, c.v));
+  }
   static T Round(const T& x) { return T(std::nearbyint(x.v)); }
   static M IsFinite(const T& x) { return M(std::isfinite(x.v)); }
   static bool Any(const M& m) { return m.b; }
@@ -105,19 +114,28 @@ namespace {
 using counting::Counted;
 
 // Flops per step of `plant` + `controller` over the scenario's horizon.
+struct Counts {
+  double flops = 0.0;  // per step, an FMA counted as 2
+  double fmas = 0.0;   // per step
+};
+
+// Flops and FMAs per step of `plant` + `controller` over the scenario's horizon.
 template <class Plant, class Controller>
-double FlopsPerStep(const Scenario& scenario, const Plant& plant, const Controller& controller) {
+Counts FlopsPerStep(const Scenario& scenario, const Plant& plant, const Controller& controller) {
   SimulationOptions options = scenario.simulation;
   options.record_every = 0;
   counting::g_flops = 0;
+  counting::g_fmas = 0;
   const auto results = SimulateLanes(plant, controller, scenario.references, scenario.initial,
                                      options, scenario.measurement);
   if (results[0].diverged)
     throw std::runtime_error("flop_count: the run diverged; the count would be short");
-  return static_cast<double>(counting::g_flops) / static_cast<double>(results[0].steps);
+  const double steps = static_cast<double>(results[0].steps);
+  return {static_cast<double>(counting::g_flops) / steps,
+          static_cast<double>(counting::g_fmas) / steps};
 }
 
-double RoacFlops(const config::RunConfig& rc) {
+Counts RoacFlops(const config::RunConfig& rc) {
   const Scenario& s = rc.scenario;
   const RoacSpec& spec = std::get<RoacSpec>(rc.controller);
   RoacOptions o;  // as problems/simulate_roac.cc builds them
@@ -138,7 +156,7 @@ double RoacFlops(const config::RunConfig& rc) {
   return FlopsPerStep(s, QuadrotorPlant(s.plant, s.schedule, s.disturbance), controller);
 }
 
-double GacFlops(const config::RunConfig& rc) {
+Counts GacFlops(const config::RunConfig& rc) {
   const Scenario& s = rc.scenario;
   const GacSpec& spec = std::get<GacSpec>(rc.controller);
   GacSettings settings = spec.settings;
@@ -161,11 +179,12 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : std::string(QUADTUNE_SOURCE_DIR) + "/configs";
   try {
     const std::vector<std::string> horizon = {"simulation.horizon=1.0"};
-    const double roac =
+    const quadtune::Counts roac =
         quadtune::RoacFlops(quadtune::config::LoadRunConfig(dir + "/roac_setpoint.yaml", horizon));
-    const double gac =
+    const quadtune::Counts gac =
         quadtune::GacFlops(quadtune::config::LoadRunConfig(dir + "/gac_tune.yaml", horizon));
-    std::cout << "{\"roac\": " << roac << ", \"gac\": " << gac << "}\n";
+    std::cout << "{\"roac\": " << roac.flops << ", \"gac\": " << gac.flops
+              << ", \"roac_fmas\": " << roac.fmas << ", \"gac_fmas\": " << gac.fmas << "}\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "flop_count: " << e.what() << "\n";

@@ -88,11 +88,13 @@ class DesignModelPlant : public RotorPlantBase {
     xdot[kZ] = x[kZ + 1];
     xdot[kZ + 1] = Cos(phi) * Cos(theta) * u[0] * (1.0 / mass.mass) + (d[0] - params().g);
     xdot[kPhi] = p;
-    xdot[kPhi + 1] = (q * r * (iyy - izz) - jr * q * omega_r + u[1]) * (1.0 / ixx) + d[1];
+    xdot[kPhi + 1] =
+        MulAdd(MulAdd(q * r, iyy - izz, NegMulAdd(jr * q, omega_r, u[1])), 1.0 / ixx, T(d[1]));
     xdot[kTheta] = q;
-    xdot[kTheta + 1] = (r * p * (izz - ixx) + jr * p * omega_r + u[2]) * (1.0 / iyy) + d[2];
+    xdot[kTheta + 1] =
+        MulAdd(MulAdd(r * p, izz - ixx, MulAdd(jr * p, omega_r, u[2])), 1.0 / iyy, T(d[2]));
     xdot[kPsi] = r;
-    xdot[kPsi + 1] = (p * q * (ixx - iyy) + u[3]) * (1.0 / izz) + d[3];
+    xdot[kPsi + 1] = MulAdd(MulAdd(p * q, ixx - iyy, u[3]), 1.0 / izz, T(d[3]));
   }
 
   // Nothing to keep on a manifold.

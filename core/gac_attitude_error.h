@@ -123,50 +123,91 @@ GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g, const Mat3<T>
   return EvaluateGacAttitudeError(g, GacConeCosines(g), R);
 }
 
+namespace internal {
+
+// R_d^T R, entry (i, j), with R_d in double (shared by every lane): no
+// matrix of broadcast constants is built.
 template <typename T>
-GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g,
-                                             const std::array<double, kMaxGacCones>& cone_cosines,
-                                             const Mat3<T>& R) {
-  GacAttitudeError<T> e;
-  const Vec3<T> G{T(g.G.x), T(g.G.y), T(g.G.z)};
-  const Mat3<T> rd_t = [&] {
-    Mat3<T> m;
-    for (int k = 0; k < 9; ++k) m.m[k] = T(g.R_d.Transpose().m[k]);
-    return m;
-  }();
-  const Mat3<T> q = rd_t * R;         // R_d^T R
-  const Mat3<T> k = DiagTimes(G, q);  // G R_d^T R
+inline T DesiredTransposeTimes(const Mat3<double>& rd, const Mat3<T>& R, int i, int j) {
+  return SumOfProducts(R(0, j), rd(0, i), R(1, j), rd(1, i), R(2, j), rd(2, i));
+}
+
+// A, B, e_RA and e_RB of (3.58)-(3.61), the cosines x_i into `cos_to_cone`
+// where it is not null. EvaluateGacAttitudeError and the controller's law
+// share it, so the two give the same bits; the law skips the cosines and
+// the struct's zero-filled array (an 8-lane GacAttitudeError is over a
+// kilobyte).
+template <typename T>
+void GacErrorTerms(const GacGeometry& g, const std::array<double, kMaxGacCones>& cone_cosines,
+                   const Mat3<T>& R, T* A, T* B, Vec3<T>* e_RA, Vec3<T>* e_RB, T* cos_to_cone) {
+  // K = G R_d^T R.
+  const Mat3<T> k = Mat3<T>::Generate(
+      [&](int i, int j) { return g.G[i] * internal::DesiredTransposeTimes(g.R_d, R, i, j); });
   // (3.58) A = 1/2 tr[G (I - R_d^T R)].
-  e.A = T(0.5) * ((G.x + G.y + G.z) - k.Trace());
+  *A = T(0.5) * ((g.G.x + g.G.y + g.G.z) - k.Trace());
   // (3.60) e_RA = 1/2 (K - K^T)^vee with K = G R_d^T R; Vee reads the skew
   // part (K - K^T)/2, so this is Vee(K).
-  e.e_RA = Vee(k);
+  *e_RA = Vee(k);
 
-  const Vec3<T> r{T(g.sensor.x), T(g.sensor.y), T(g.sensor.z)};
-  const Mat3<T> rt = R.Transpose();
+  const Vec3<double>& r = g.sensor;
   // (3.59) B_i - 1 = -(1/alpha) ln((cos theta_i - x_i) / (1 + cos theta_i)),
   // summed as one logarithm of the product of the arguments (each in
   // (0, 1] on the feasible set, so the product neither overflows nor, short
   // of the boundary, underflows): one Log a stage instead of one a cone.
   T product = T(1);
   Mask<T> outside = Mask<T>(false);  // some argument negative: B is not a number there
+  Vec3<T> e_rb{};
   for (int i = 0; i < g.num_cones; ++i) {
     const GacCone& cone = g.cones[i];
     const double cos_theta = cone_cosines[i];
-    const Vec3<T> u = rt * Vec3<T>{T(cone.v.x), T(cone.v.y), T(cone.v.z)};  // R^T v_i
-    const T x = Dot(r, u);
-    e.cos_to_cone[i] = x;
+    // u = R^T v_i, read off R's columns.
+    const Vec3<T> u{SumOfProducts(R(0, 0), cone.v.x, R(1, 0), cone.v.y, R(2, 0), cone.v.z),
+                    SumOfProducts(R(0, 1), cone.v.x, R(1, 1), cone.v.y, R(2, 1), cone.v.z),
+                    SumOfProducts(R(0, 2), cone.v.x, R(1, 2), cone.v.y, R(2, 2), cone.v.z)};
+    const T x = SumOfProducts(u.x, r.x, u.y, r.y, u.z, r.z);
+    if (cos_to_cone != nullptr) cos_to_cone[i] = x;
     const T argument = (cos_theta - x) * (1.0 / (1.0 + cos_theta));
     outside = outside || !(argument >= T(0));
     product = product * argument;
     // (3.61) e_RB_i = (R^T v)^ r / (alpha (x - cos theta)).
-    e.e_RB += (T(1) / (g.alpha * (x - cos_theta))) * Cross(u, r);
+    const Vec3<T> w{MulAdd(u.y, r.z, -(u.z * r.y)), MulAdd(u.z, r.x, -(u.x * r.z)),
+                    MulAdd(u.x, r.y, -(u.y * r.x))};  // Cross(u, r)
+    e_rb += (T(1) / (g.alpha * (x - cos_theta))) * w;
   }
-  e.B = g.num_cones > 0 ? T(1) + (-1.0 / g.alpha) * Log(product) : T(1);
-  e.B = Select(outside, T(NAN), e.B);  // two violated cones must not cancel in the product
+  *e_RB = e_rb;
+  T b = g.num_cones > 0 ? MulAdd(quadtune::Log(product), -1.0 / g.alpha, T(1)) : T(1);
+  *B = Select(outside, T(NAN), b);  // two violated cones must not cancel in the product
+}
+
+// (3.56) e_R = e_RA B + A e_RB.
+template <typename T>
+inline Vec3<T> GacGradient(const T& A, const T& B, const Vec3<T>& e_RA, const Vec3<T>& e_RB) {
+  return {MulAdd(B, e_RA.x, A * e_RB.x), MulAdd(B, e_RA.y, A * e_RB.y),
+          MulAdd(B, e_RA.z, A * e_RB.z)};
+}
+
+}  // namespace internal
+
+template <typename T>
+GacAttitudeError<T> EvaluateGacAttitudeError(const GacGeometry& g,
+                                             const std::array<double, kMaxGacCones>& cone_cosines,
+                                             const Mat3<T>& R) {
+  GacAttitudeError<T> e;
+  internal::GacErrorTerms(g, cone_cosines, R, &e.A, &e.B, &e.e_RA, &e.e_RB, e.cos_to_cone.data());
   e.Psi = e.A * e.B;
-  e.e_R = e.B * e.e_RA + e.A * e.e_RB;  // (3.56)
+  e.e_R = internal::GacGradient(e.A, e.B, e.e_RA, e.e_RB);
   return e;
+}
+
+// EvaluateGacAttitudeError(g, cone_cosines, R).e_R alone, bit for bit.
+template <typename T>
+Vec3<T> GacAttitudeGradient(const GacGeometry& g,
+                            const std::array<double, kMaxGacCones>& cone_cosines,
+                            const Mat3<T>& R) {
+  T A, B;
+  Vec3<T> e_RA, e_RB;
+  internal::GacErrorTerms(g, cone_cosines, R, &A, &B, &e_RA, &e_RB, static_cast<T*>(nullptr));
+  return internal::GacGradient(A, B, e_RA, e_RB);
 }
 
 // (3.73) E(R, R_d) = 1/2 (tr[R^T R_d G] I - R^T R_d G): d/dt e_RA = E Omega.
@@ -209,9 +250,8 @@ Mat3<T> GacErrorMatrixF(const GacGeometry& g, const Mat3<T>& R) {
 // The rotation angle of R_d^T R in [0, pi], rad (atan2: accurate at 0 and pi).
 template <typename T>
 T GacAttitudeAngle(const GacGeometry& g, const Mat3<T>& R) {
-  Mat3<T> rd_t;
-  for (int k = 0; k < 9; ++k) rd_t.m[k] = T(g.R_d.Transpose().m[k]);
-  const Mat3<T> q = rd_t * R;
+  const Mat3<T> q = Mat3<T>::Generate(
+      [&](int i, int j) { return internal::DesiredTransposeTimes(g.R_d, R, i, j); });
   return Atan2(Norm(Vee(q)), T(0.5) * (q.Trace() - 1.0));
 }
 

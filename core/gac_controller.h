@@ -116,38 +116,45 @@ class GacController {
     for (int i = 0; i < 3; ++i) xc[i] = T(settings_.initial_estimate[i]);
   }
 
-  Evaluation Evaluate(double, const Measurement<T>& y, const ReferenceSample& r,
+  Evaluation Evaluate(double t, const Measurement<T>& y, const ReferenceSample& r,
                       const T* xc) const {
     Evaluation ev;
-    const GacAttitudeError<T> err =
-        EvaluateGacAttitudeError(settings_.geometry, cone_cosines_, y.rotation);
-    ev.e_R = err.e_R;
+    Evaluate(t, y, r, xc, &ev);
+    return ev;
+  }
+  // The same, written into *out (every field): an 8-lane Evaluation is
+  // 448 bytes, not to be zero-filled and copied at every stage.
+  void Evaluate(double, const Measurement<T>& y, const ReferenceSample& r, const T* xc,
+                Evaluation* out) const {
+    Evaluation& ev = *out;
+    ev.e_R = GacAttitudeGradient(settings_.geometry, cone_cosines_, y.rotation);
     const Vec3<T>& omega = y.body_rates;  // e_Omega = Omega (Omega_d = 0)
     const Vec3<T> j_omega = CwiseProduct(Inertia(), omega);
     const Vec3<T> delta_bar{xc[0], xc[1], xc[2]};
-    // (3.94)
-    const Vec3<T> u = (-gains_.k_R) * err.e_R - gains_.k_Omega * omega + Cross(omega, j_omega) -
-                      WTimes(delta_bar);
-    ev.command[1] = u.x;
-    ev.command[2] = u.y;
-    ev.command[3] = u.z;
+    // (3.94) u = -k_R e_R - k_Omega Omega + Omega x J Omega - W Delta_bar.
+    const Vec3<T> gyro = Cross(omega, j_omega) - WTimes(delta_bar);
+    for (int i = 0; i < 3; ++i)
+      ev.command[i + 1] =
+          NegMulAdd(gains_.k_Omega, omega[i], NegMulAdd(gains_.k_R, ev.e_R[i], gyro[i]));
+    ev.command[0] = T(0);
     if (settings_.thrust_from_altitude_loop) {
       const SignalSample& z = r.channel[0];
       const GacAltitudeGains& a = settings_.altitude;
-      const T az =
-          z.acceleration + a.kp_z * (z.value - y.position.z) + a.kd_z * (z.rate - y.velocity.z);
+      const T az = MulAdd(z.rate - y.velocity.z, a.kd_z,
+                          MulAdd(z.value - y.position.z, a.kp_z, T(z.acceleration)));
       ev.command[0] = model_.mass * (model_.g + az) / Max(y.rotation(2, 2), T(a.tilt_guard));
     }
-    return ev;
   }
 
   void Derivative(double, const Measurement<T>& y, const ReferenceSample&, const T*,
                   const Evaluation& ev, const Actuation<T>&, T* xc_dot) const {
     // (3.95) Delta_bar' = k_Delta W^T (e_Omega + c e_R).
-    const Vec3<T> s = y.body_rates + gains_.c * ev.e_R;
+    const Vec3<T> s{MulAdd(gains_.c, ev.e_R.x, y.body_rates.x),
+                    MulAdd(gains_.c, ev.e_R.y, y.body_rates.y),
+                    MulAdd(gains_.c, ev.e_R.z, y.body_rates.z)};
     const Mat3<double>& w = settings_.W;
     for (int j = 0; j < 3; ++j)
-      xc_dot[j] = gains_.k_Delta * (w(0, j) * s.x + w(1, j) * s.y + w(2, j) * s.z);
+      xc_dot[j] = gains_.k_Delta * SumOfProducts(s.x, w(0, j), s.y, w(1, j), s.z, w(2, j));
   }
 
   std::array<T, 1> Outputs(const Measurement<T>& y) const {
@@ -187,9 +194,9 @@ class GacController {
   Vec3<T> Inertia() const { return {T(model_.Ixx), T(model_.Iyy), T(model_.Izz)}; }
   Vec3<T> WTimes(const Vec3<T>& v) const {
     const Mat3<double>& w = settings_.W;
-    return {w(0, 0) * v.x + w(0, 1) * v.y + w(0, 2) * v.z,
-            w(1, 0) * v.x + w(1, 1) * v.y + w(1, 2) * v.z,
-            w(2, 0) * v.x + w(2, 1) * v.y + w(2, 2) * v.z};
+    return {SumOfProducts(v.x, w(0, 0), v.y, w(0, 1), v.z, w(0, 2)),
+            SumOfProducts(v.x, w(1, 0), v.y, w(1, 1), v.z, w(1, 2)),
+            SumOfProducts(v.x, w(2, 0), v.y, w(2, 1), v.z, w(2, 2))};
   }
 
   VehicleParams model_;

@@ -41,11 +41,13 @@ struct Vec3 {
 
 template <typename T>
 inline T Dot(const Vec3<T>& a, const Vec3<T>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
+  return SumOfProducts(a.x, b.x, a.y, b.y, a.z, b.z);
 }
+// Each component as one product and one fused multiply-subtract.
 template <typename T>
 inline Vec3<T> Cross(const Vec3<T>& a, const Vec3<T>& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  return {MulAdd(a.y, b.z, -(a.z * b.y)), MulAdd(a.z, b.x, -(a.x * b.z)),
+          MulAdd(a.x, b.y, -(a.y * b.x))};
 }
 template <typename T>
 inline T SquaredNorm(const Vec3<T>& a) {
@@ -87,57 +89,58 @@ struct Mat3 {
   Vec3<T> Column(int j) const { return {m[j], m[3 + j], m[6 + j]}; }
   Vec3<T> Row(int i) const { return {m[3 * i], m[3 * i + 1], m[3 * i + 2]}; }
 
+  // The operators build their result in one aggregate initialisation, not
+  // by filling a zeroed matrix: for an 8-lane batch a Mat3 is 576 bytes, and
+  // the zero-fill and the copy were a tenth of a GAC step's time.
+  template <class F>
+  static Mat3 Generate(F&& f) {
+    return Mat3{{f(0, 0), f(0, 1), f(0, 2), f(1, 0), f(1, 1), f(1, 2), f(2, 0), f(2, 1), f(2, 2)}};
+  }
+  template <class F>
+  static Mat3 GenerateLinear(F&& f) {
+    return Mat3{{f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7), f(8)}};
+  }
+
   Mat3 Transpose() const {
-    Mat3 r;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r(i, j) = (*this)(j, i);
-    return r;
+    return Generate([this](int i, int j) { return (*this)(j, i); });
   }
   T Trace() const { return m[0] + m[4] + m[8]; }
 
   friend Mat3 operator+(const Mat3& a, const Mat3& b) {
-    Mat3 r;
-    for (int k = 0; k < 9; ++k) r.m[k] = a.m[k] + b.m[k];
-    return r;
+    return GenerateLinear([&](int k) { return a.m[k] + b.m[k]; });
   }
   friend Mat3 operator-(const Mat3& a, const Mat3& b) {
-    Mat3 r;
-    for (int k = 0; k < 9; ++k) r.m[k] = a.m[k] - b.m[k];
-    return r;
+    return GenerateLinear([&](int k) { return a.m[k] - b.m[k]; });
   }
   friend Mat3 operator*(const T& s, const Mat3& a) {
-    Mat3 r;
-    for (int k = 0; k < 9; ++k) r.m[k] = s * a.m[k];
-    return r;
+    return GenerateLinear([&](int k) { return s * a.m[k]; });
   }
   friend Mat3 operator*(const Mat3& a, const Mat3& b) {
-    Mat3 r;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        r(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
-    return r;
+    return Generate([&](int i, int j) { return RowTimesColumn(a, b, i, j); });
   }
   friend Vec3<T> operator*(const Mat3& a, const Vec3<T>& v) {
-    return {a(0, 0) * v.x + a(0, 1) * v.y + a(0, 2) * v.z,
-            a(1, 0) * v.x + a(1, 1) * v.y + a(1, 2) * v.z,
-            a(2, 0) * v.x + a(2, 1) * v.y + a(2, 2) * v.z};
+    return {SumOfProducts(a(0, 0), v.x, a(0, 1), v.y, a(0, 2), v.z),
+            SumOfProducts(a(1, 0), v.x, a(1, 1), v.y, a(1, 2), v.z),
+            SumOfProducts(a(2, 0), v.x, a(2, 1), v.y, a(2, 2), v.z)};
+  }
+
+ private:
+  static T RowTimesColumn(const Mat3& a, const Mat3& b, int i, int j) {
+    return SumOfProducts(a(i, 0), b(0, j), a(i, 1), b(1, j), a(i, 2), b(2, j));
   }
 };
 
 // Diagonal matrix times matrix, as used for G R in the geometric controller.
 template <typename T>
 inline Mat3<T> DiagTimes(const Vec3<T>& d, const Mat3<T>& a) {
-  Mat3<T> r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = d[i] * a(i, j);
-  return r;
+  return Mat3<T>::Generate([&](int i, int j) { return d[i] * a(i, j); });
 }
 
 // Frobenius norm.
 template <typename T>
 inline T FrobeniusNorm(const Mat3<T>& a) {
-  T s = T(0);
-  for (int k = 0; k < 9; ++k) s += a.m[k] * a.m[k];
+  T s = a.m[0] * a.m[0];
+  for (int k = 1; k < 9; ++k) s = MulAdd(a.m[k], a.m[k], s);
   return Sqrt(s);
 }
 

@@ -2,7 +2,8 @@
 // (double or a SIMD batch), so that the scalar path and every SIMD lane give
 // bit-identical results. glibc's sin/cos/atan2 and xsimd's differ from each
 // other by up to 1 ulp, and a PSO amplifies the smallest difference; here
-// both paths run the very same operations in the same order.
+// both paths run the very same operations in the same order. Multiply-adds
+// are fused explicitly (MulAdd, core/scalar.h: one rounding, in every path).
 //
 // The algorithms and coefficients are Cephes' (S. L. Moshier; Log is
 // fdlibm's, as in xsimd), restructured without branches: every case is
@@ -30,14 +31,14 @@ using Ops = LaneOps<T>;
 template <typename T, int N>
 inline T Polynomial(const T& x, const double (&c)[N]) {
   T y = T(c[0]);
-  for (int i = 1; i < N; ++i) y = y * x + c[i];
+  for (int i = 1; i < N; ++i) y = MulAdd(y, x, c[i]);
   return y;
 }
 // x^N + c[0] x^(N-1) + ... + c[N-1], as Cephes' p1evl.
 template <typename T, int N>
 inline T MonicPolynomial(const T& x, const double (&c)[N]) {
   T y = x + c[0];
-  for (int i = 1; i < N; ++i) y = y * x + c[i];
+  for (int i = 1; i < N; ++i) y = MulAdd(y, x, c[i]);
   return y;
 }
 
@@ -53,7 +54,7 @@ inline T SinPoly(const T& r) {
                                   2.75573136213857245213E-6,  -1.98412698295895385996E-4,
                                   8.33333333332211858878E-3,  -1.66666666666666307295E-1};
   const T z = r * r;
-  return r + r * (z * Polynomial(z, kS));
+  return MulAdd(r, z * Polynomial(z, kS), r);
 }
 template <typename T>
 inline T CosPoly(const T& r) {
@@ -61,7 +62,7 @@ inline T CosPoly(const T& r) {
                                   -2.75573141792967388112E-7,  2.48015872888517045348E-5,
                                   -1.38888888888730564116E-3,  4.16666666666665929218E-2};
   const T z = r * r;
-  return (T(1) - 0.5 * z) + (z * z) * Polynomial(z, kC);
+  return MulAdd(z * z, Polynomial(z, kC), NegMulAdd(z, 0.5, T(1)));
 }
 
 // x = q pi/2 + r with q integral and |r| <= pi/4; n = q mod 4 in {0,1,2,3}.
@@ -70,9 +71,9 @@ inline T CosPoly(const T& r) {
 template <typename T>
 inline T ReduceQuarterTurns(const T& x, T* n) {
   const T q = Ops<T>::Round(x * 6.36619772367581382433e-01);
-  T r = x - q * 1.57079632673412561417e+00;
-  r = r - q * 6.07710050630396597660e-11;
-  r = r - q * 2.02226624871116645580e-21;
+  T r = NegMulAdd(q, 1.57079632673412561417e+00, x);
+  r = NegMulAdd(q, 6.07710050630396597660e-11, r);
+  r = NegMulAdd(q, 2.02226624871116645580e-21, r);
   *n = q - 4.0 * Ops<T>::Round(q * 0.25 - 0.375);
   return r;
 }
@@ -124,7 +125,7 @@ inline T AtanRatio(const T& num, const T& den) {
   u = Ops<T>::Select(den == T(0) || both_infinite, T(0), u);
   const T z = u * u;
   const T p = z * Polynomial(z, kP) / MonicPolynomial(z, kQ);
-  const T w = u * p + u;
+  const T w = MulAdd(u, p, u);
   return Ops<T>::Select(big, T(kPiOver4) + (w + 0.5 * kMoreBits), w);
 }
 
@@ -168,8 +169,8 @@ T Asin(const T& x) {
   const T ratio = Ops<T>::Select(outer, zz * Polynomial(zz, kR), z * Polynomial(z, kP)) /
                   Ops<T>::Select(outer, MonicPolynomial(zz, kS), MonicPolynomial(z, kQ));
   const T s = Ops<T>::Sqrt(zz + zz);
-  const T high = ((T(kPiOver4) - s) - (s * ratio - kMoreBits)) + kPiOver4;
-  const T low = a * ratio + a;
+  const T high = ((T(kPiOver4) - s) - MulAdd(s, ratio, -kMoreBits)) + kPiOver4;
+  const T low = MulAdd(a, ratio, a);
   T r = Ops<T>::Select(outer, high, low);
   r = Ops<T>::Select(a > T(1), T(NAN), r);
   return CopySign(r, x);
@@ -198,8 +199,8 @@ T Exp(const T& x_in) {
                              Ops<T>::Select(x_in < T(kMinLog), T(kMinLog), x_in));
   // x = k ln2 + r, |r| <= ln2/2, ln2 in two parts (Cephes C1, C2).
   const T k = Ops<T>::Round(x * 1.4426950408889634073599);
-  T r = x - k * 6.93145751953125E-1;
-  r = r - k * 1.42860682030941723212E-6;
+  T r = NegMulAdd(k, 6.93145751953125E-1, x);
+  r = NegMulAdd(k, 1.42860682030941723212E-6, r);
   const T rr = r * r;
   const T px = r * Polynomial(rr, kP);
   const T e = T(1) + 2.0 * (px / (Polynomial(rr, kQ) - px));
@@ -234,10 +235,10 @@ T Log(const T& x_in) {
   const T hfsq = 0.5 * (f * f);
   const T s = f / (2.0 + f);
   const T z = s * s, w = z * z;
-  const T t1 = w * (kLg2 + w * (kLg4 + w * kLg6));
-  const T t2 = z * (kLg1 + w * (kLg3 + w * (kLg5 + w * kLg7)));
+  const T t1 = w * MulAdd(w, MulAdd(w, T(kLg6), kLg4), kLg2);
+  const T t2 = z * MulAdd(w, MulAdd(w, MulAdd(w, T(kLg7), kLg5), kLg3), kLg1);
   const T r = t2 + t1;
-  T out = k * kLn2Hi - ((hfsq - (s * (hfsq + r) + k * kLn2Lo)) - f);
+  T out = MulAdd(k, kLn2Hi, -((hfsq - MulAdd(s, hfsq + r, k * kLn2Lo)) - f));
   out = Ops<T>::Select(x_in == T(INFINITY), x_in, out);
   out = Ops<T>::Select(x_in == T(0), T(-INFINITY), out);
   out = Ops<T>::Select(x_in < T(0) || x_in != x_in, T(NAN), out);

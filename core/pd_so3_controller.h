@@ -108,8 +108,8 @@ class PdSo3Controller {
   Evaluation Evaluate(double, const Measurement<T>& y, const ReferenceSample& r, const T*) const {
     Evaluation ev;
     const SignalSample& z = r.channel[0];
-    const T az = z.acceleration + gains_.kp_z * (z.value - y.position.z) +
-                 gains_.kd_z * (z.rate - y.velocity.z);
+    const T az = MulAdd(z.rate - y.velocity.z, gains_.kd_z,
+                        MulAdd(z.value - y.position.z, gains_.kp_z, T(z.acceleration)));
     ev.command[0] = model_.mass * (model_.g + az) / Max(y.rotation(2, 2), T(0.2));
 
     const Vec3<double> euler_d{r.channel[1].value, r.channel[2].value, r.channel[3].value};
@@ -121,8 +121,9 @@ class PdSo3Controller {
     const Vec3<T> inertia{T(model_.Ixx), T(model_.Iyy), T(model_.Izz)};
     const Vec3<T> gyro = Cross(omega, CwiseProduct(inertia, omega));  // Omega x J Omega
     for (int k = 0; k < 3; ++k) {
-      const T pd = (-gains_.k_R) * ev.error.e_R[k] - gains_.k_Omega * ev.error.e_Omega[k];
-      ev.command[k + 1] = inertia[k] * pd + gyro[k];  // (16) with K = k J
+      const T pd =
+          NegMulAdd(T(gains_.k_Omega), ev.error.e_Omega[k], (-gains_.k_R) * ev.error.e_R[k]);
+      ev.command[k + 1] = MulAdd(inertia[k], pd, gyro[k]);  // (16) with K = k J
     }
     return ev;
   }

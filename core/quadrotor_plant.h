@@ -80,7 +80,7 @@ class QuadrotorPlant : public RotorPlantBase {
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   const std::array<double, 4>& d, T* xdot) const {
-    const Mat3<T> r = Rotation(x);
+    const T* r = x + kRotation;  // R, row-major: read in place
     const Vec3<T> omega{x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     const Vec3<T> inertia = InertiaDiagonal<T>(mass);
 
@@ -96,12 +96,12 @@ class QuadrotorPlant : public RotorPlantBase {
     const T thrust_per_mass = u[0] * (1.0 / mass.mass);
     for (int i = 0; i < 3; ++i) {
       xdot[kPosition + i] = x[kVelocity + i];
-      xdot[kVelocity + i] = r(i, 2) * thrust_per_mass;
+      xdot[kVelocity + i] = r[3 * i + 2] * thrust_per_mass;
     }
     xdot[kVelocity + 2] += T(-params().g + d[0] * force_scale);
 
     // Attitude kinematics (1.23).
-    AttitudeKinematics(r, omega, xdot + kRotation);
+    AttitudeKinematicsAt(r, omega, xdot + kRotation);
 
     // Rotational dynamics (2.10) with the gyroscopic torque (2.20).
     const T jr = T(params().Jr);
@@ -135,7 +135,7 @@ class QuadrotorPlant : public RotorPlantBase {
     Measurement<T>& y = *out;
     y.position = {x[kPosition], x[kPosition + 1], x[kPosition + 2]};
     y.velocity = {x[kVelocity], x[kVelocity + 1], x[kVelocity + 2]};
-    y.rotation = Rotation(x);
+    for (int k = 0; k < 9; ++k) y.rotation.m[k] = x[kRotation + k];  // no temporary to copy
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     SetEulerAngles(psi_previous, with_euler, &y);
     drive().MeasuredSpeeds(x + kRotors, held_rotor_speeds, &y.rotor_speeds, &y.net_rotor_speed);

@@ -29,18 +29,34 @@ Mat3<T> RotationAt(const T* r) {
   return m;
 }
 
-// R' = R Hat(Omega) (1.23), written row-major into r_dot[0..8].
+// R' = R Hat(Omega) (1.23) for the rotation stored row-major at r[0..8],
+// written row-major into r_dot[0..8]: row i is
+// (R_i1 w_z - R_i2 w_y, R_i2 w_x - R_i0 w_z, R_i0 w_y - R_i1 w_x), each one
+// product and one fused multiply-subtract (the product with Hat's zero
+// diagonal is not formed, nor is a matrix copied).
+template <typename T>
+void AttitudeKinematicsAt(const T* r, const Vec3<T>& omega, T* r_dot) {
+  for (int i = 0; i < 3; ++i) {
+    const T& r0 = r[3 * i];
+    const T& r1 = r[3 * i + 1];
+    const T& r2 = r[3 * i + 2];
+    r_dot[3 * i] = MulAdd(r1, omega.z, -(r2 * omega.y));
+    r_dot[3 * i + 1] = MulAdd(r2, omega.x, -(r0 * omega.z));
+    r_dot[3 * i + 2] = MulAdd(r0, omega.y, -(r1 * omega.x));
+  }
+}
 template <typename T>
 void AttitudeKinematics(const Mat3<T>& r, const Vec3<T>& omega, T* r_dot) {
-  const Mat3<T> d = r * Hat(omega);
-  for (int k = 0; k < 9; ++k) r_dot[k] = d.m[k];
+  AttitudeKinematicsAt(r.m.data(), omega, r_dot);
 }
 
-// The rotation at r[0..8] put back on SO(3) after an integration step.
+// The rotation at r[0..8] put back on SO(3) after an integration step
+// (Reorthonormalize in place).
 template <typename T>
 void ReorthonormalizeAt(T* r) {
-  const Mat3<T> m = Reorthonormalize(RotationAt(r));
-  for (int k = 0; k < 9; ++k) r[k] = m.m[k];
+  T out[9];
+  ReorthonormalizeRowMajor(r, out);
+  for (int k = 0; k < 9; ++k) r[k] = out[k];
 }
 
 // The diagonal of this step's inertia J, in the scalar type.

@@ -87,10 +87,9 @@ class RigidBodyPlant : public PlantBase {
   template <typename T>
   void Derivative(double t, const T* x, const Actuation<T>& actuation, const MassProperties& mass,
                   const std::array<double, 4>& d, T* xdot) const {
-    const Mat3<T> r = Rotation(x);
     const Vec3<T> omega{x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     const Vec3<T> inertia = InertiaDiagonal<T>(mass);
-    AttitudeKinematics(r, omega, xdot + kRotation);  // (3.47)
+    AttitudeKinematicsAt(x + kRotation, omega, xdot + kRotation);  // (3.47)
     // (3.46), without rotors: no gyroscopic torque.
     RotationalDynamics(omega, inertia, mass,
                        Vec3<T>{actuation.applied[1], actuation.applied[2], actuation.applied[3]},
@@ -117,7 +116,7 @@ class RigidBodyPlant : public PlantBase {
     Measurement<T>& y = *out;
     y.position = {T(0), T(0), T(0)};
     y.velocity = {T(0), T(0), T(0)};
-    y.rotation = Rotation(x);
+    for (int k = 0; k < 9; ++k) y.rotation.m[k] = x[kRotation + k];  // no temporary to copy
     y.body_rates = {x[kBodyRates], x[kBodyRates + 1], x[kBodyRates + 2]};
     SetEulerAngles(psi_previous, with_euler, &y);
     y.rotor_speeds = {T(0), T(0), T(0), T(0)};

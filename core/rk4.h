@@ -4,6 +4,8 @@
 #include <array>
 #include <utility>
 
+#include "core/scalar.h"
+
 namespace quadtune {
 
 // Advances x by h: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4) with
@@ -16,14 +18,16 @@ template <typename T, size_t N, typename F>
 void Rk4Step(double t, double h, std::array<T, N>* x, F&& f, double t_end) {
   std::array<T, N> k1, k2, k3, k4, tmp;
   f(t, *x, &k1, 0);
-  for (size_t i = 0; i < N; ++i) tmp[i] = (*x)[i] + (0.5 * h) * k1[i];
+  for (size_t i = 0; i < N; ++i) tmp[i] = MulAdd(k1[i], 0.5 * h, (*x)[i]);
   f(t + 0.5 * h, tmp, &k2, 1);
-  for (size_t i = 0; i < N; ++i) tmp[i] = (*x)[i] + (0.5 * h) * k2[i];
+  for (size_t i = 0; i < N; ++i) tmp[i] = MulAdd(k2[i], 0.5 * h, (*x)[i]);
   f(t + 0.5 * h, tmp, &k3, 2);
-  for (size_t i = 0; i < N; ++i) tmp[i] = (*x)[i] + h * k3[i];
+  for (size_t i = 0; i < N; ++i) tmp[i] = MulAdd(k3[i], h, (*x)[i]);
   f(t_end, tmp, &k4, 3);
   const double h6 = h / 6.0;
-  for (size_t i = 0; i < N; ++i) (*x)[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  // Fused: x + h k as one rounding (2 (k2 + k3) is exact either way).
+  for (size_t i = 0; i < N; ++i)
+    (*x)[i] = MulAdd(MulAdd(k2[i] + k3[i], 2.0, k1[i]) + k4[i], h6, (*x)[i]);
 }
 
 template <typename T, size_t N, typename F>

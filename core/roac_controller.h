@@ -348,9 +348,9 @@ class RoacController {
       // e and e' stay consistent.
       const T e = eta[i] - ref.value;
       const T e_dot = eta_dot[i] - ref.rate;
-      eta_r_dot[i] = ref.rate - gains_.lambda[i] * e;
-      eta_r_ddot[i] = ref.acceleration - gains_.lambda[i] * e_dot;
-      ev.s[i] = e_dot + gains_.lambda[i] * e;
+      eta_r_dot[i] = NegMulAdd(gains_.lambda[i], e, T(ref.rate));
+      eta_r_ddot[i] = NegMulAdd(gains_.lambda[i], e_dot, T(ref.acceleration));
+      ev.s[i] = MulAdd(gains_.lambda[i], e, e_dot);
     }
     ev.regressor = RoacRegressor(eta_dot, eta_r_dot, eta_r_ddot, model_.g);
     const RoacBounds& b = options_.bounds;
@@ -361,15 +361,20 @@ class RoacController {
     ev.d_hat = DisturbanceEstimate(eta_dot, xc);
     // C_gyro eta_r' with the net rotor speed the measurement holds (the
     // previous step's with an ideal motor: no algebraic loop).
+    // Its z and psi entries are 0, and not added.
     const T jw = model_.Jr * y.net_rotor_speed;
-    const Vec4<T> gyro = {T(0), jw * eta_r_dot[2], -jw * eta_r_dot[1], T(0)};
     Vec4<T> u;
+    const Vec4<T> inertia = ObserverInertia(ev);
     for (int i = 0; i < 4; ++i) {
-      T ya = T(0);
-      for (int j = 0; j < 4; ++j) ya += ev.regressor[4 * i + j] * ev.a_hat[j];
-      u[i] = ya + gyro[i] - ev.big_d[i] - gains_.k_d[i] * ev.s[i];
+      // (Y a_hat)_i over the regressor's nonzero pattern (RegressorColumns).
+      const int j0 = RegressorFirst(i), j1 = RegressorEnd(i);
+      T ya = ev.regressor[4 * i + j0] * ev.a_hat[j0];
+      for (int j = j0 + 1; j < j1; ++j) ya = MulAdd(ev.regressor[4 * i + j], ev.a_hat[j], ya);
+      if (i == 1) ya = MulAdd(jw, eta_r_dot[2], ya);
+      if (i == 2) ya = NegMulAdd(jw, eta_r_dot[1], ya);
+      u[i] = NegMulAdd(gains_.k_d[i], ev.s[i], ya - ev.big_d[i]);
       if (options_.observer.enabled)
-        u[i] -= ObserverInertia(ev)[i] * ev.d_hat[i];  // U_c = U - H d_hat
+        u[i] = NegMulAdd(inertia[i], ev.d_hat[i], u[i]);  // U_c = U - H d_hat
     }
     // c_phi c_theta = R22 (no trigonometry).
     ev.tilt = Max(y.rotation(2, 2), T(options_.min_tilt_cosine));
@@ -400,13 +405,14 @@ class RoacController {
       // du is dU (in v1 units for the first entry); u1 = v1 / tilt.
       const Wrench<T> dcmd = {du[0] / ev.tilt, du[1], du[2], du[3]};
       const RotorSquares<T> dw2 = rotors_.Allocate(dcmd);
-      T dot = T(0);
-      for (int k = 0; k < 4; ++k) dot += dw2[k] * excess[k];
-      return dot;
+      return MulAdd(dw2[3], excess[3],
+                    MulAdd(dw2[2], excess[2], MulAdd(dw2[1], excess[1], dw2[0] * excess[0])));
     };
     for (int i = 0; i < 4; ++i) {
-      T rate_a = T(0);
-      for (int j = 0; j < 4; ++j) rate_a += ev.regressor[4 * j + i] * ev.s[j];
+      // (Y^T s)_i over the regressor's nonzero pattern (it is symmetric).
+      const int j0 = RegressorFirst(i), j1 = RegressorEnd(i);
+      T rate_a = ev.regressor[4 * j0 + i] * ev.s[j0];
+      for (int j = j0 + 1; j < j1; ++j) rate_a = MulAdd(ev.regressor[4 * j + i], ev.s[j], rate_a);
       rate_a = -adaptation_gain_[i] * rate_a;
       T rate_d = gains_.gamma2[i] * ev.s[i];
       if (anti_windup) {
@@ -468,6 +474,12 @@ class RoacController {
   }
 
  private:
+  // The regressor's nonzero pattern (RoacRegressor): row and column z hold
+  // only entry (0, 0), rows and columns phi, theta, psi only entries 1..3.
+  // The products with its structural zeros are not formed.
+  static constexpr int RegressorFirst(int i) { return i == 0 ? 0 : 1; }
+  static constexpr int RegressorEnd(int i) { return i == 0 ? 1 : 4; }
+
   static Vec4<T> Rates(const Measurement<T>& y) {
     return {y.velocity.z, y.euler_rates.x, y.euler_rates.y, y.euler_rates.z};
   }
@@ -513,7 +525,8 @@ class RoacController {
     if (model_.motor_time_constant > 0.0) {
       omega_r = y.net_rotor_speed;
     } else {
-      for (int i = 0; i < 4; ++i) omega_r += model_.spin[i] * Sqrt(act.w2_applied[i]);
+      for (int i = 0; i < 4; ++i)
+        omega_r = MulAdd(Sqrt(act.w2_applied[i]), model_.spin[i], omega_r);
     }
     const Vec4<T> v = Rates(y);
     const T p = v[1], q = v[2], r = v[3];
@@ -527,17 +540,18 @@ class RoacController {
     for (int k = 0; k < 4; ++k)
       inv_a[k] = o.use_estimates ? T(1) / a[k] : T(1.0 / NominalParameters()[k]);
     const Vec4<T> f = {
-        y.rotation(2, 2) * u[0] * inv_a[0] - model_.g,  // c_phi c_theta = R22
-        ((a[2] - a[3]) * q * r - jr * q * omega_r + u[1]) * inv_a[1],
-        ((a[3] - a[1]) * r * p + jr * p * omega_r + u[2]) * inv_a[2],
-        ((a[1] - a[2]) * p * q + u[3]) * inv_a[3],
+        MulAdd(y.rotation(2, 2) * u[0], inv_a[0], T(-model_.g)),  // c_phi c_theta = R22
+        MulAdd((a[2] - a[3]) * q, r, NegMulAdd(jr * q, omega_r, u[1])) * inv_a[1],
+        MulAdd((a[3] - a[1]) * r, p, MulAdd(jr * p, omega_r, u[2])) * inv_a[2],
+        MulAdd((a[1] - a[2]) * p, q, u[3]) * inv_a[3],
     };
     for (int j = 0; j < 4; ++j) {
       const double l1 = o.l1[j], l2 = o.l2[j], w2 = o.frequency[j] * o.frequency[j];
       const T k1 = xc[kKappa + 2 * j], k2 = xc[kKappa + 2 * j + 1];
-      const T innovation = f[j] + l1 * v[j];
-      xc_dot[kKappa + 2 * j] = -l1 * k1 + k2 + l2 * v[j] - l1 * innovation;
-      xc_dot[kKappa + 2 * j + 1] = -(w2 + l2) * k1 - w2 * l1 * v[j] - l2 * innovation;
+      const T innovation = MulAdd(v[j], l1, f[j]);
+      xc_dot[kKappa + 2 * j] = NegMulAdd(innovation, l1, MulAdd(v[j], l2, MulAdd(k1, -l1, k2)));
+      xc_dot[kKappa + 2 * j + 1] =
+          NegMulAdd(innovation, l2, MulAdd(v[j], -w2 * l1, k1 * -(w2 + l2)));
     }
   }
 

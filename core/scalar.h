@@ -11,12 +11,16 @@
 // Acos, Exp, Log) are quadtune's own kernels (core/math_kernels.h), built
 // only from +, -, *, /, sqrt, rounding and exact exponent manipulation, so
 // that a double and every lane of a batch round identically: the scalar
-// path and the batched path agree bit for bit (the build uses
-// -ffp-contract=off, so no fused multiply-add changes a rounding either).
+// path and the batched path agree bit for bit. The build uses
+// -ffp-contract=off, so the compiler fuses no multiply-add behind the code's
+// back; the code fuses them itself, where it says so, with MulAdd: one
+// correctly rounded a * b + c (std::fma for double, the FMA instruction or a
+// lane-by-lane std::fma for a batch), the same bits in every path.
 #pragma once
 
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 namespace quadtune {
 
@@ -24,7 +28,8 @@ namespace quadtune {
 // mask type M: Select(M, T, T), Abs, SignBit, Sqrt, Round (to nearest, ties to
 // even), IsFinite, Any(M), All(M), Frexp (mantissa in [0.5, 1) and the
 // exponent as a T, for positive normal numbers), Pow2 (2^k for integral k
-// in [-1022, 1023]), Get(T, lane), GetMask(M, lane) and kWidth.
+// in [-1022, 1023]), Fma (a * b + c rounded once), Get(T, lane),
+// GetMask(M, lane) and kWidth.
 template <typename T>
 struct LaneOps;
 
@@ -35,6 +40,9 @@ struct LaneOps<double> {
   static double Abs(double x) { return std::fabs(x); }
   static bool SignBit(double x) { return std::signbit(x); }
   static double Sqrt(double x) { return std::sqrt(x); }
+  // One instruction where the target has FMA (-march=native here); a
+  // portable build calls libm's fma, as exact and slower.
+  static double Fma(double a, double b, double c) { return std::fma(a, b, c); }
   static double Round(double x) { return std::nearbyint(x); }
   static bool IsFinite(double x) { return std::isfinite(x); }
   static bool Any(bool m) { return m; }
@@ -85,6 +93,26 @@ template <typename T>
 inline T Sqrt(const T& x) {
   return LaneOps<T>::Sqrt(x);
 }
+// a * b + c with a single rounding (a fused multiply-add). b and c convert
+// to a's type, so a constant may stand there (a * 0.5 + c: MulAdd(a, 0.5, c)).
+template <typename T>
+inline T MulAdd(const T& a, const std::type_identity_t<T>& b, const std::type_identity_t<T>& c) {
+  return LaneOps<T>::Fma(a, b, c);
+}
+// c - a * b with a single rounding.
+template <typename T>
+inline T NegMulAdd(const T& a, const std::type_identity_t<T>& b, const std::type_identity_t<T>& c) {
+  return LaneOps<T>::Fma(-a, b, c);
+}
+// a0 b0 + a1 b1 + a2 b2 as fma(a2, b2, fma(a1, b1, a0 b0)): three
+// roundings where the unfused sum had five.
+template <typename T>
+inline T SumOfProducts(const T& a0, const std::type_identity_t<T>& b0, const T& a1,
+                       const std::type_identity_t<T>& b1, const T& a2,
+                       const std::type_identity_t<T>& b2) {
+  return MulAdd(a2, b2, MulAdd(a1, b1, a0 * b0));
+}
+
 template <typename T>
 inline T Round(const T& x) {
   return LaneOps<T>::Round(x);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -132,6 +133,24 @@ struct LaneOps<xsimd::batch<double, A>> {
     return xsimd::bool_cast(xsimd::bitwise_cast<I>(x) < I(int64_t{0}));
   }
   static T Sqrt(const T& x) { return xsimd::sqrt(x); }
+  // a * b + c rounded once, as std::fma in every lane. xsimd 8's fma is
+  // a * b + c unfused on these architectures (its generic fallback), so the
+  // instruction is named here; without it each lane calls std::fma.
+  static T Fma(const T& a, const T& b, const T& c) {
+#if defined(__AVX512F__)
+    if constexpr (kWidth == 8) return T(_mm512_fmadd_pd(a, b, c));
+#endif
+#if defined(__FMA__)
+    if constexpr (kWidth == 4) return T(_mm256_fmadd_pd(a, b, c));
+    if constexpr (kWidth == 2) return T(_mm_fmadd_pd(a, b, c));
+#endif
+    alignas(A::alignment()) std::array<double, kWidth> x, y, z;
+    a.store_aligned(x.data());
+    b.store_aligned(y.data());
+    c.store_aligned(z.data());
+    for (int l = 0; l < kWidth; ++l) x[l] = std::fma(x[l], y[l], z[l]);
+    return T::load_aligned(x.data());
+  }
   static T Round(const T& x) { return xsimd::nearbyint(x); }
   static M IsFinite(const T& x) { return xsimd::isfinite(x); }
   static bool Any(const M& m) { return xsimd::any(m); }

@@ -96,10 +96,29 @@ Vec3<T> Log(const Mat3<T>& r) {
 // One Newton-Schulz step towards the nearest rotation (polar factor):
 // R <- R (3 I - R^T R) / 2. The orthogonality error is squared each step,
 // so one step after every integration step keeps ||R^T R - I|| at round-off.
+// On row-major storage: out = r (3 I - r^T r) / 2 (out must not alias r).
+// r^T r is symmetric, and its (i, j) and (j, i) entries are the same
+// products summed in the same order, so the six distinct ones are formed
+// once; N = 3/2 I - 1/2 r^T r is fused on the diagonal.
+template <typename T>
+void ReorthonormalizeRowMajor(const T* r, T* out) {
+  T n[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      const T s = SumOfProducts(r[i], r[j], r[3 + i], r[3 + j], r[6 + i], r[6 + j]);
+      n[3 * i + j] = i == j ? NegMulAdd(s, 0.5, T(1.5)) : -(T(0.5) * s);
+      n[3 * j + i] = n[3 * i + j];
+    }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      out[3 * i + j] =
+          SumOfProducts(r[3 * i], n[j], r[3 * i + 1], n[3 + j], r[3 * i + 2], n[6 + j]);
+}
 template <typename T>
 Mat3<T> Reorthonormalize(const Mat3<T>& r) {
-  const Mat3<T> rtr = r.Transpose() * r;
-  return r * (T(1.5) * Mat3<T>::Identity() - T(0.5) * rtr);
+  Mat3<T> out;
+  ReorthonormalizeRowMajor(r.m.data(), out.m.data());
+  return out;
 }
 
 // ZYX Euler angles (phi, theta, psi) -> R = Rz(psi) Ry(theta) Rx(phi).
@@ -144,11 +163,14 @@ Vec3<T> EulerRatesFromBodyRates(const Vec3<T>& euler, const Vec3<T>& omega) {
 // Equal to EulerRatesFromBodyRates(EulerFromRotation(R), omega) up to rounding.
 template <typename T>
 Vec3<T> EulerRatesFromRotation(const Mat3<T>& r, const Vec3<T>& omega) {
+  // One division: 1/c_theta^2, and 1/c_theta = c_theta / c_theta^2.
   const T a = r(2, 1), b = r(2, 2);
-  const T ct2 = a * a + b * b;
-  const T ct = Sqrt(ct2);
-  const T yaw_part = a * omega.y + b * omega.z;
-  return {omega.x + yaw_part * (-r(2, 0)) / ct2, (b * omega.y - a * omega.z) / ct, yaw_part / ct2};
+  const T ct2 = MulAdd(a, a, b * b);
+  const T inv_ct2 = T(1) / ct2;
+  const T inv_ct = Sqrt(ct2) * inv_ct2;
+  const T yaw_rate = MulAdd(a, omega.y, b * omega.z) * inv_ct2;
+  return {MulAdd(yaw_rate, -r(2, 0), omega.x), MulAdd(b, omega.y, -(a * omega.z)) * inv_ct,
+          yaw_rate};
 }
 
 // Inverse of the above: Omega = W^-1 eta'.

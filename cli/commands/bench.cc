@@ -360,9 +360,11 @@ int RunBench(const BenchArgs& args) {
       RunHelperProgram("pagmo_bench", args.pagmo, pagmo_args, &pagmo_why);
   if (pagmo.is_null() && args.pagmo.empty()) pagmo_why += " (install libpagmo-dev and rebuild)";
 
-  // 5. Flops per step, counted (bench/flop_count), against the peak: the
-  // clock x lanes x 2 FMA pipes x 2 flops per FMA (the build contracts no
-  // FMA, so twice what the arithmetic here can reach).
+  // 5. Flops per step, counted (bench/flop_count: a fused multiply-add is 2
+  // of them, and its count is reported as well), against the peak: the
+  // clock x lanes x 2 FMA pipes x 2 flops per FMA (the build fuses only the
+  // multiply-adds the code names, so the peak is reached only where every
+  // operation is one of them).
   const nlohmann::ordered_json flops = RunHelperProgram("flop_count", "", {dir}, &flops_why);
   const double mhz = CpuMegahertz();
   const double peak_gflops = mhz * 1e-3 * lanes * 4.0;
@@ -370,6 +372,8 @@ int RunBench(const BenchArgs& args) {
     const double roac_gflops = flops["roac"].get<double>() / roac_steps.lane_ns;
     const double gac_gflops = flops["gac"].get<double>() / gac_steps.lane_ns;
     j["flops_per_step"] = {{"roac", flops["roac"]}, {"gac", flops["gac"]}};
+    j["fmas_per_step"] = {{"roac", flops.value("roac_fmas", nlohmann::ordered_json())},
+                          {"gac", flops.value("gac_fmas", nlohmann::ordered_json())}};
     j["gflops_per_core"] = {{"roac", roac_gflops}, {"gac", gac_gflops}};
     j["peak_gflops_per_core"] =
         peak_gflops > 0.0 ? nlohmann::ordered_json(peak_gflops) : nlohmann::ordered_json();
@@ -379,6 +383,7 @@ int RunBench(const BenchArgs& args) {
                              : nlohmann::ordered_json();
   } else {
     j["flops_per_step"] = nullptr;
+    j["fmas_per_step"] = nullptr;
   }
   j["pagmo_ratio"] = pagmo.is_null() ? nlohmann::ordered_json() : pagmo["pagmo_ratio"];
   j["pagmo"] = pagmo;
@@ -404,8 +409,12 @@ int RunBench(const BenchArgs& args) {
     std::cout << flops_why << "\n";
   } else {
     std::cout << "per step ROAC " << flops["roac"].get<double>() << ", GAC "
-              << flops["gac"].get<double>() << ": " << j["gflops_per_core"]["roac"].get<double>()
-              << " and " << j["gflops_per_core"]["gac"].get<double>() << " GFLOP/s per core";
+              << flops["gac"].get<double>();
+    if (flops.contains("roac_fmas"))
+      std::cout << " (of which " << flops["roac_fmas"].get<double>() << " and "
+                << flops["gac_fmas"].get<double>() << " FMAs, 2 flops each)";
+    std::cout << ": " << j["gflops_per_core"]["roac"].get<double>() << " and "
+              << j["gflops_per_core"]["gac"].get<double>() << " GFLOP/s per core";
     if (peak_gflops > 0.0)
       std::cout << ", " << 100.0 * j["peak_fraction"]["roac"].get<double>() << " % and "
                 << 100.0 * j["peak_fraction"]["gac"].get<double>() << " % of the " << peak_gflops

@@ -27,6 +27,24 @@ std::vector<int> BatchWidths() {
   return w;
 }
 
+// MulAdd rounds once: (1 + 2^-30)(1 - 2^-30) - 1 = -2^-60 exactly, where a
+// separate multiply rounds the product to 1 and the sum to 0. Every lane
+// of every width must fuse as well (xsimd 8's own fma does not).
+TEST(MathKernels, MulAddRoundsOnceInEveryPath) {
+  const double a = 1.0 + std::ldexp(1.0, -30), b = 1.0 - std::ldexp(1.0, -30);
+  const double exact = -std::ldexp(1.0, -60);
+  EXPECT_EQ(MulAdd(a, b, -1.0), exact);
+  EXPECT_EQ(NegMulAdd(a, b, 1.0), -exact);
+  EXPECT_EQ(SumOfProducts(1.0, -1.0, a, b, 0.0, 0.0), exact);  // the first product is rounded
+  for (int width : BatchWidths()) {
+    DispatchLaneWidth(width, [&]<int W>() {
+      using T = Lane<W>;
+      const T r = MulAdd(T(a), T(b), T(-1.0));
+      for (int l = 0; l < W; ++l) EXPECT_EQ(LaneValue(r, l), exact) << "width " << W;
+    });
+  }
+}
+
 TEST(MathKernels, AgreeWithGlibcWithinAFewUlpsOnThePhysicsRanges) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> angle(-20.0, 20.0), unit(-1.0, 1.0), positive(1e-6, 1e3);
