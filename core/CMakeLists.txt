@@ -4,7 +4,7 @@ add_library(quadtune_core
   concepts.cc cost.cc cvode_integrator.cc design_model_plant.cc disturbance.cc format.cc
   gac_lyapunov_bound.cc measurement_model.cc parameter_schedule.cc plant_base.cc
   quadrotor_plant.cc rigid_body_plant.cc roac_controller.cc rotors.cc scenario.cc
-  scenario_set.cc signal.cc simulation_options.cc vehicle.cc
+  scenario_set.cc signal.cc signal_table.cc simulation_options.cc vehicle.cc
 )
 add_library(quadtune::core ALIAS quadtune_core)
 # Includes are written from the repository root ("core/...h"), here and once

@@ -23,6 +23,7 @@
 #include "core/parameter_schedule.h"
 #include "core/running_cost.h"
 #include "core/signal.h"
+#include "core/signal_table.h"
 #include "core/time_memo.h"
 
 namespace quadtune {
@@ -83,10 +84,18 @@ class ClosedLoop {
   const P& plant() const { return plant_; }
   const C& controller() const { return controller_; }
 
-  ReferenceSample SampleReference(double t) const {
-    ReferenceSample r;
-    for (int i = 0; i < 4; ++i) r.channel[i] = references_[i].Evaluate(t);
-    return r;
+  ReferenceSample SampleReference(double t) const { return SampleReferences(references_, t); }
+
+  // Where the stages' signals come from: `table` (shared by every run of a
+  // scenario, core/signal_table.h) at the times it holds, if it was built
+  // from exactly this loop's references and disturbance at `time_step`;
+  // direct evaluation (through the memo) otherwise. Either way the values
+  // are the same bits. Returns whether the table is used.
+  bool UseSignalTable(const SignalTable* table, double time_step) {
+    signals_ = table != nullptr && table->Matches(references_, plant_.disturbance(), time_step)
+                   ? table
+                   : nullptr;
+    return signals_ != nullptr;
   }
 
   template <typename InitialCondition>
@@ -100,7 +109,8 @@ class ClosedLoop {
 
   // X' = f(t, X). `hold` is set in sampled-data mode. The stage is written
   // in place (a batch's Stage is kilobytes: no temporaries copied into it),
-  // and the reference and disturbance are evaluated once per distinct t.
+  // and the reference and disturbance come from the signal table or are
+  // evaluated once per distinct t.
   void Derivative(double t, const State& x, const DiscreteState& d, const MassProperties& mp,
                   State* xdot, Stage* stage, const Hold* hold = nullptr) const {
     Stage& s = *stage;
@@ -108,7 +118,12 @@ class ClosedLoop {
     s.offset = d.measurement_offset.active;
     if (s.offset) s.offset_measurement = ApplyOffset(s.truth, d.measurement_offset);
     const Measurement<T>& y = s.measurement();
-    s.reference = reference_memo_.Get(t, [this](double ts) { return SampleReference(ts); });
+    const SignalTable::Entry tabulated =
+        signals_ != nullptr ? signals_->At(t) : SignalTable::Entry{};
+    if (tabulated.reference != nullptr)
+      s.reference = *tabulated.reference;
+    else
+      s.reference = reference_memo_.Get(t, [this](double ts) { return SampleReference(ts); });
     const T* xc = x.data() + kControllerOffset;
     T* xc_dot = xdot->data() + kControllerOffset;
     if (hold == nullptr) {
@@ -120,8 +135,11 @@ class ClosedLoop {
       ActuateInto(s.evaluation.command, &s.actuation);
       for (int i = 0; i < kControllerSize; ++i) xc_dot[i] = hold->controller_rate[i];
     }
-    const std::array<double, 4>& disturbance =
-        disturbance_memo_.Get(t, [this](double ts) { return plant_.disturbance().Evaluate(ts); });
+    const std::array<double, 4>& disturbance = tabulated.disturbance != nullptr
+                                                   ? *tabulated.disturbance
+                                                   : disturbance_memo_.Get(t, [this](double ts) {
+                                                       return plant_.disturbance().Evaluate(ts);
+                                                     });
     plant_.Derivative(t, x.data(), s.actuation, mp, disturbance, xdot->data());
     // The cost measures the true response, not what the sensors reported.
     s.outputs = controller_.Outputs(s.truth);
@@ -173,6 +191,7 @@ class ClosedLoop {
   const C& controller_;
   std::array<Signal, 4> references_;
   bool measure_euler_ = true;
+  const SignalTable* signals_ = nullptr;  // shared, immutable; null: evaluate directly
   // Per run (a ClosedLoop is not shared between threads): the signals at
   // the last two distinct stage times.
   mutable TimeMemo<ReferenceSample> reference_memo_;

@@ -1,5 +1,6 @@
 #include "core/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -7,6 +8,33 @@
 #include "core/check.h"
 
 namespace quadtune {
+
+void AttachSignalTables(std::vector<Scenario>* scenarios, size_t max_total_bytes,
+                        const SignalTableOptions& options) {
+  std::vector<Scenario>& set = *scenarios;
+  for (Scenario& s : set) s.signal_table = nullptr;
+  size_t left = max_total_bytes;
+  for (size_t i = 0; i < set.size(); ++i) {
+    if (set[i].signal_table != nullptr) continue;  // shares an earlier one's
+    const double dt = set[i].simulation.time_step;
+    // The scenarios that can share this one's table, and their longest horizon.
+    auto same = [&](const Scenario& o) {
+      return SameSignalBits(o.simulation.time_step, dt) &&
+             SameSignals(o.references, o.disturbance, set[i].references, set[i].disturbance);
+    };
+    long num_steps = 0;
+    for (size_t j = i; j < set.size(); ++j)
+      if (same(set[j])) num_steps = std::max(num_steps, set[j].simulation.NumSteps());
+    SignalTableOptions o = options;
+    o.max_bytes = std::min(o.max_bytes, left);
+    std::shared_ptr<const SignalTable> table =
+        SignalTable::Build(set[i].references, set[i].disturbance, dt, num_steps, o);
+    if (table == nullptr) continue;
+    left -= table->bytes();
+    for (size_t j = i; j < set.size(); ++j)
+      if (same(set[j])) set[j].signal_table = table;
+  }
+}
 
 std::string ToString(PlantModel model) {
   switch (model) {

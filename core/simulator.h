@@ -194,13 +194,15 @@ Mat3<T> Broadcast(const Mat3<double>& m) {
 // state is held there, so it neither affects nor is affected by the others,
 // and every lane's result equals the one-lane run bit for bit. The loop ends
 // when every lane has diverged or at the horizon. `results` has one entry
-// per lane.
+// per lane. `signals`, when given, is the scenario's signal table
+// (core/signal_table.h), used where it matches `references` and the plant's
+// disturbance: the same values, computed once for every run.
 template <class P, class C, class Initial>
 requires Controller<C> && Plant<P, typename C::Scalar>
 void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 4>& references,
                   const Initial& initial, const SimulationOptions& options,
                   const MeasurementNoise& noise, SimulationResult* results,
-                  StepObserver* observer = nullptr) {
+                  StepObserver* observer = nullptr, const SignalTable* signals = nullptr) {
   using T = typename C::Scalar;
   constexpr bool kScalar = std::is_same_v<T, double>;
   constexpr int kLanes = kLaneWidth<T>;
@@ -227,6 +229,7 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
   const bool record = options.record_every > 0;
   const bool euler = Loop::kControllerReadsEuler || record || observer != nullptr;
   loop.set_measure_euler(euler);
+  loop.UseSignalTable(signals, options.time_step);
   State x;
   typename Loop::DiscreteState disc;
   loop.SetInitialState(initial, &x, &disc);
@@ -508,17 +511,19 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
 // (z, phi, theta, psi) from `initial`. Throws std::invalid_argument for bad
 // options; never returns NaN in its indices (a run that goes non-finite is
 // reported as diverged, with the integrals as they were before).
-// `observer`, when given, sees every step's row (StepObserver); it changes
-// nothing in the result.
+// `observer`, when given, sees every step's row (StepObserver); `signals`,
+// the scenario's signal table (core/signal_table.h), saves evaluating the
+// signals again in every run. Neither changes anything in the result.
 template <class P, class C, class Initial>
-requires Controller<C> && Plant<P, typename C::Scalar> SimulationResult
-Simulate(const P& plant, const C& controller, const std::array<Signal, 4>& references,
-         const Initial& initial, const SimulationOptions& options,
-         const MeasurementNoise& noise = {}, StepObserver* observer = nullptr) {
+requires Controller<C> && Plant<P, typename C::Scalar> SimulationResult Simulate(
+    const P& plant, const C& controller, const std::array<Signal, 4>& references,
+    const Initial& initial, const SimulationOptions& options, const MeasurementNoise& noise = {},
+    StepObserver* observer = nullptr, const SignalTable* signals = nullptr) {
   static_assert(std::is_same_v<typename C::Scalar, double>,
                 "Simulate runs one simulation; SIMD lanes go through SimulateLanes");
   SimulationResult result;
-  internal::SimulateLoop(plant, controller, references, initial, options, noise, &result, observer);
+  internal::SimulateLoop(plant, controller, references, initial, options, noise, &result, observer,
+                         signals);
   return result;
 }
 
@@ -526,15 +531,16 @@ Simulate(const P& plant, const C& controller, const std::array<Signal, 4>& refer
 // SIMD batch, core/simd.h), the lanes differing in the controller's gains.
 // Result i equals Simulate with lane i's gains bit for bit, divergence
 // included. RK4 only, and no trajectory (record_every = 0): throws
-// std::invalid_argument otherwise.
+// std::invalid_argument otherwise. `signals` as for Simulate.
 template <class P, class C, class Initial>
 requires Controller<C> && Plant<P, typename C::Scalar>
     std::array<SimulationResult, kLaneWidth<typename C::Scalar>> SimulateLanes(
         const P& plant, const C& controller, const std::array<Signal, 4>& references,
         const Initial& initial, const SimulationOptions& options,
-        const MeasurementNoise& noise = {}) {
+        const MeasurementNoise& noise = {}, const SignalTable* signals = nullptr) {
   std::array<SimulationResult, kLaneWidth<typename C::Scalar>> results;
-  internal::SimulateLoop(plant, controller, references, initial, options, noise, results.data());
+  internal::SimulateLoop(plant, controller, references, initial, options, noise, results.data(),
+                         nullptr, signals);
   return results;
 }
 

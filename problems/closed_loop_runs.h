@@ -17,7 +17,7 @@ SimulationResult SimulateClosedLoop(const Scenario& scenario, const SimulationOp
                                     StepObserver* observer, WithLoop&& with_loop) {
   return with_loop([&](const auto& plant, const auto& controller) {
     return Simulate(plant, controller, scenario.references, scenario.initial, options,
-                    scenario.measurement, observer);
+                    scenario.measurement, observer, scenario.signal_table.get());
   });
 }
 

@@ -20,6 +20,15 @@ CostEvaluator::CostEvaluator(std::vector<Scenario> scenarios, CostOptions cost,
   aggregation_.Validate(scenarios_.size());
   for (const Scenario& s : scenarios_) s.Validate();
   lanes_ = NativeLaneWidth();
+  set_signal_tables(true);
+}
+
+void CostEvaluator::set_signal_tables(bool on) {
+  if (on)
+    AttachSignalTables(&scenarios_);
+  else
+    for (Scenario& s : scenarios_) s.signal_table = nullptr;
+  signal_tables_ = on;
 }
 
 void CostEvaluator::set_lanes(int lanes) {

@@ -77,6 +77,12 @@ class CostEvaluator {
   void set_lanes(int lanes);
   int lanes() const { return lanes_; }
 
+  // Whether the scenarios' references and disturbances are tabulated once
+  // (core/scenario.h AttachSignalTables) rather than evaluated in every
+  // simulation; default true. The results are the same bits either way.
+  void set_signal_tables(bool on);
+  bool signal_tables() const { return signal_tables_; }
+
   // out[i] for specs[i]; pool may be null (runs inline). `thresholds`,
   // empty or one per spec (+inf: none), turns on early stopping: out[i] is
   // stopped when its cost is >= thresholds[i].
@@ -93,6 +99,7 @@ class CostEvaluator {
   CostOptions cost_;
   AggregationOptions aggregation_;
   int lanes_ = 1;
+  bool signal_tables_ = true;
   struct AtomicCounts {
     std::atomic<int64_t> lane_steps{0}, pack_steps{0}, stopped_runs{0}, skipped_runs{0};
   };

@@ -47,7 +47,7 @@ std::vector<SimulationResult> PdSo3Lanes(const Scenario& scenario,
   const PdSo3Controller<T> controller(scenario.model, gains);
   return WithPdSo3Plant(scenario, *specs[0], [&](const auto& plant) {
     const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
-                                 scenario.measurement);
+                                 scenario.measurement, scenario.signal_table.get());
     return std::vector<SimulationResult>(r.begin(), r.begin() + n);
   });
 }
@@ -69,7 +69,7 @@ SimulationResult SimulatePdSo3(const Scenario& scenario, const PdSo3Spec& spec,
   const PdSo3Controller<double> controller(scenario.model, spec.gains);
   return WithPdSo3Plant(scenario, spec, [&](const auto& plant) {
     return Simulate(plant, controller, scenario.references, scenario.initial, options,
-                    scenario.measurement, observer);
+                    scenario.measurement, observer, scenario.signal_table.get());
   });
 }
 

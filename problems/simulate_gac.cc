@@ -36,7 +36,7 @@ std::vector<SimulationResult> GacLanes(const Scenario& scenario,
   auto run = [&](const auto& plant) {
     const GacController<T> controller(scenario.model, gains, settings);
     const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
-                                 scenario.measurement);
+                                 scenario.measurement, scenario.signal_table.get());
     return std::vector<SimulationResult>(r.begin(), r.begin() + n);
   };
   switch (scenario.plant_model) {

@@ -49,7 +49,7 @@ std::vector<SimulationResult> RoacLanes(const Scenario& scenario,
   const RoacController<T> controller(scenario.model, gains, roac_options);
   auto run = [&](const auto& plant) {
     const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
-                                 scenario.measurement);
+                                 scenario.measurement, scenario.signal_table.get());
     return std::vector<SimulationResult>(r.begin(), r.begin() + n);
   };
   switch (scenario.plant_model) {

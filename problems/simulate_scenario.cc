@@ -30,7 +30,7 @@ std::vector<SimulationResult> BaselineLanes(const Scenario& scenario,
   const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
   const BaselineController<T> controller(scenario.model, gains);
   const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
-                               scenario.measurement);
+                               scenario.measurement, scenario.signal_table.get());
   return std::vector<SimulationResult>(r.begin(), r.begin() + n);
 }
 
@@ -110,7 +110,7 @@ SimulationResult SimulateBaseline(const Scenario& scenario, const BaselineSpec& 
   const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
   const BaselineController<double> c(scenario.model, baseline.gains);
   return Simulate(plant, c, scenario.references, scenario.initial, options, scenario.measurement,
-                  observer);
+                  observer, scenario.signal_table.get());
 }
 
 Eigen::MatrixXd LinearizeBaseline(const Scenario& scenario, const BaselineSpec& spec) {

@@ -2,7 +2,7 @@
 # shipped configs are tests/config (config_runs_tests).
 quadtune_add_test(core_tests
   SOURCES check_test.cc so3_test.cc rotors_test.cc plant_test.cc simulator_test.cc settling_test.cc cost_test.cc linearize_test.cc
-          math_kernels_test.cc
+          math_kernels_test.cc signal_table_test.cc
   LIBS quadtune::core)
 quadtune_add_test(gac_tests
   SOURCES gac_test.cc gac_bound_test.cc gac_closed_loop_test.cc

@@ -11,3 +11,9 @@ quadtune_add_test(problems_tests
 quadtune_add_test(early_stop_tests
   SOURCES early_stop_test.cc
   LIBS quadtune::problems quadtune::config quadtune::optim)
+
+# Scenario signal tables: the same bits with and without them, on the
+# shipped configs' runs and lanes and on a PSO tuning.
+quadtune_add_test(signal_table_tests
+  SOURCES signal_table_tuning_test.cc
+  LIBS quadtune::problems quadtune::config quadtune::optim)
