@@ -25,6 +25,10 @@ const config::RunConfig& Config(const std::string& name) {
   cache.emplace_back(
       name, config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name,
                                   {"simulation.horizon=2.0", "simulation.record_every=0"}));
+  // As a tuning runs it: with the signals tabulated once (core/signal_table.h).
+  std::vector<Scenario> one = {cache.back().second.scenario};
+  AttachSignalTables(&one);
+  cache.back().second.scenario = one[0];
   return cache.back().second;
 }
 
