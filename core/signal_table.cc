@@ -86,14 +86,16 @@ std::shared_ptr<const SignalTable> SignalTable::Build(const std::array<Signal, 4
     end = std::min(end, begin + fit);
     s.disturbance_begin_ = begin;
     s.disturbance_.reserve(static_cast<size_t>(std::max(0L, end - begin)));
-    for (long i = begin; i < end; ++i) s.disturbance_.push_back(disturbance.Evaluate(s.GridTime(i)));
+    for (long i = begin; i < end; ++i)
+      s.disturbance_.push_back(disturbance.Evaluate(s.GridTime(i)));
     budget -= s.disturbance_.size() * sizeof(std::array<double, 4>);
   }
   if (tabulate_references) {
     const long fit = static_cast<long>(budget / sizeof(ReferenceSample));
     const long end = std::min(entries, fit);
     s.references_.reserve(static_cast<size_t>(end));
-    for (long i = 0; i < end; ++i) s.references_.push_back(SampleReferences(references, s.GridTime(i)));
+    for (long i = 0; i < end; ++i)
+      s.references_.push_back(SampleReferences(references, s.GridTime(i)));
   }
   if (s.references_.empty() && s.disturbance_.empty()) return nullptr;
   return table;

@@ -5,6 +5,8 @@
 // outside the disturbance's window are not found; a table stands in only
 // for the very same signals; its memory is bounded; and scenarios with the
 // same signals share one table.
+#include "core/signal_table.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +15,6 @@
 
 #include "core/rk4.h"
 #include "core/scenario.h"
-#include "core/signal_table.h"
 
 namespace quadtune {
 namespace {
@@ -183,8 +184,8 @@ TEST(SignalTable, ScenariosWithTheSameSignalsShareOneTable) {
   a.disturbance = SomeDisturbance();
   a.simulation.horizon = 1.0;
   Scenario b = a;
-  b.plant.mass *= 1.1;           // a sampled variant: the same signals
-  b.simulation.horizon = 2.0;    // the longer horizon sets the length
+  b.plant.mass *= 1.1;         // a sampled variant: the same signals
+  b.simulation.horizon = 2.0;  // the longer horizon sets the length
   Scenario c = a;
   c.disturbance.channels[0].sinusoids[0].phase = 1.5;  // other signals
   Scenario d;                                          // nothing to tabulate

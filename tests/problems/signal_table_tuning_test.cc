@@ -48,7 +48,8 @@ TEST_P(SignalTableRuns, SimulateToTheSameBitsWithAndWithoutTheTable) {
   const SimulationOptions& o = plain.simulation;
   for (size_t i = 0; i < 2; ++i)
     testing::ExpectSameSimulation(SimulateScenario(tabled, specs[i], o),
-                                  SimulateScenario(plain, specs[i], o), "scalar " + std::to_string(i));
+                                  SimulateScenario(plain, specs[i], o),
+                                  "scalar " + std::to_string(i));
   std::vector<const ControllerSpec*> pack;
   for (const ControllerSpec& s : specs) pack.push_back(&s);
   for (int width : {2, 4, 8}) {
@@ -57,8 +58,8 @@ TEST_P(SignalTableRuns, SimulateToTheSameBitsWithAndWithoutTheTable) {
     const auto with = SimulateScenarioLanes(tabled, members, o, width);
     const auto without = SimulateScenarioLanes(plain, members, o, width);
     for (int l = 0; l < width; ++l)
-      testing::ExpectSameSimulation(with[l], without[l],
-                                    "width " + std::to_string(width) + " lane " + std::to_string(l));
+      testing::ExpectSameSimulation(
+          with[l], without[l], "width " + std::to_string(width) + " lane " + std::to_string(l));
   }
 }
 
@@ -90,7 +91,8 @@ TEST(SignalTableTuning, PsoEndsBitIdenticalWithTablesOnAndOff) {
     SCOPED_TRACE(name);
     config::RunConfig rc = Load(name);
     rc.scenario.simulation.horizon = std::min(rc.scenario.simulation.horizon, 4.0);
-    CostEvaluator on = CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+    CostEvaluator on =
+        CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
     ASSERT_TRUE(on.signal_tables());
     ASSERT_NE(on.scenarios()[0].signal_table, nullptr) << "vacuous: no table";
     CostEvaluator off = on;
