@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scalar.h"
 #include "core/simulation_options.h"
 
 namespace quadtune {
@@ -99,5 +100,50 @@ CostBreakdown EvaluateCost(const SimulationResult& result, const CostOptions& op
 // arithmetic). At the end of a finished run it equals J bit for bit.
 double CostLowerBound(const CostOptions& options, const double* integrals,
                       const double* settling_times, int num_outputs);
+
+// CostLowerBound on the lanes of T (a SIMD batch, core/simd.h, or double):
+// lane l is CostLowerBound of lane l's values, bit for bit (the same
+// operations in the same order: Finite as a Select, fmin(a, cap) as
+// Min(a, cap), which agree for every a, NaN included, because the cap is a
+// number). The simulator evaluates it on a batch's running integrals in
+// place, without taking the lanes apart.
+template <typename T>
+T CostLowerBoundLanes(const CostOptions& options, const T* integrals, const T* settling_times,
+                      int num_outputs);
+
+namespace internal {
+// A channel's weight: the per-channel list's entry, or the grouped weight.
+inline double CostWeight(const std::vector<double>& channel, double grouped, size_t i) {
+  return channel.empty() ? grouped : channel[i];
+}
+}  // namespace internal
+
+template <typename T>
+T CostLowerBoundLanes(const CostOptions& o, const T* integrals, const T* settling_times,
+                      int num_outputs) {
+  // Indices of RunningCostLayout<num_outputs> (core/running_cost.h).
+  const int n = num_outputs;
+  const int kSivcl = 0, kSlrs = 4, kItae = 8 + 2 * n;
+  const T cap(kFinishedCostCap);
+  // Finite() as EvaluateCost applies it: a non-finite integral is a run that
+  // diverges at this step (costing more than the cap), and the cap is then
+  // a valid bound.
+  auto finite = [&](const T& v) { return Select(IsFinite(v), v, cap); };
+  T sivcl(0.0);
+  for (int i = 0; i < 4; ++i)
+    sivcl = sivcl + internal::CostWeight(o.sivcl_channel_weights, o.sivcl_weight, i) *
+                        finite(integrals[kSivcl + i]);
+  T slrs(0.0);
+  for (int i = 0; i < 4; ++i)
+    slrs = slrs + internal::CostWeight(o.slrs_channel_weights, o.slrs_weight, i) *
+                      finite(integrals[kSlrs + i]);
+  T sst(0.0);
+  for (int j = 0; j < n; ++j) {
+    const double w = internal::CostWeight(o.sst_channel_weights, o.sst_weight, j);
+    sst =
+        sst + w * (o.kind == CostKind::kThesis ? settling_times[j] : finite(integrals[kItae + j]));
+  }
+  return Min(sivcl / o.sivcl_reference + sst / o.sst_reference + slrs / o.slrs_reference, cap);
+}
 
 }  // namespace quadtune

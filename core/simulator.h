@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/closed_loop.h"
+#include "core/cost.h"
 #include "core/cvode_integrator.h"
 #include "core/measurement_model.h"
 #include "core/rk4.h"
@@ -51,18 +52,28 @@ class StepObserver {
 // the rule alone knows that it stopped: the result is not a finished run's.
 // Checks happen at fixed steps of each lane's own run, so whether and when a
 // lane stops does not depend on the lane width or the thread.
+//
+// The simulator evaluates the bound itself, on the batch's lanes in place
+// (CostLowerBoundLanes of cost(): the same bits as CostLowerBound of each
+// lane's values), and asks the rule only about the lanes whose bound reached
+// their cutoff: a check of lanes that all stay is a few dozen vector flops
+// and one compare, with no lane taken apart and no call.
 class EarlyStopRule {
  public:
   virtual ~EarlyStopRule() = default;
-  // Steps between checks, > 0: a check costs a few dozen flops per lane
+  // Steps between checks, > 0: a check costs a few dozen flops per batch
   // against thousands per step.
   virtual long check_every() const { return 32; }
-  // Lane `lane` of the batch after the step that ends at t: its running
-  // integrals (RunningCostLayout order) and each regulated output's
-  // settling-tracker time (BasicSettlingTracker::settling_time), of
-  // `num_outputs` outputs. True stops the lane.
-  virtual bool ShouldStop(int lane, double t, const double* integrals, const double* settling_times,
-                          int num_outputs) = 0;
+  // The cost whose lower bound (core/cost.h) the checks evaluate; it must
+  // outlive the runs.
+  virtual const CostOptions& cost() const = 0;
+  // Lane `lane` may stop only where its bound is >= cutoff(lane): read once
+  // per run, so it must not change during one. -infinity (the default)
+  // asks at every check; +infinity never.
+  virtual double cutoff(int /*lane*/) const { return -std::numeric_limits<double>::infinity(); }
+  // Lane `lane` of the batch after the step that ends at t, its bound so far
+  // `bound` (>= cutoff(lane)). True stops the lane.
+  virtual bool ShouldStop(int lane, double t, double bound) = 0;
 };
 
 namespace internal {
@@ -353,7 +364,12 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
   // recorded or observed run is wanted whole).
   EarlyStopRule* const stop_rule = record || observer != nullptr ? nullptr : ThreadEarlyStopRule();
   const long check_every = stop_rule != nullptr ? stop_rule->check_every() : 0;
-  constexpr int kCostSize = Loop::kSize - Loop::kCostOffset;
+  T stop_cutoff(0.0);
+  if (stop_rule != nullptr) {
+    std::array<double, kLanes> c;
+    for (int l = 0; l < kLanes; ++l) c[l] = stop_rule->cutoff(l);
+    stop_cutoff = PackLanes<T>(c.data());
+  }
   // A lane stopped after step k: its result at t_{k+1}, not finished.
   auto finish_stopped = [&](int l, long k, double when) {
     SimulationResult& r = results[l];
@@ -435,27 +451,29 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
     }
     if (check_every > 0 && (k + 1) % check_every == 0) {
       // x is finite in every active lane here (checked above).
-      std::array<double, kLanes> stop_now{};  // 1 where the lane stops
-      bool any_stop = false;
-      std::array<double, kCostSize> integrals;
-      std::array<double, kOut> settling;
-      for (int l = 0; l < kLanes; ++l) {
-        if (!LaneMask<T>(active, l)) continue;
-        for (int i = 0; i < kCostSize; ++i) integrals[i] = LaneValue(x[Loop::kCostOffset + i], l);
-        for (int j = 0; j < kOut; ++j)
-          settling[j] = LaneValue(responses[j].settling().settling_time(), l);
-        if (stop_rule->ShouldStop(l, t + dt, integrals.data(), settling.data(), kOut)) {
-          finish_stopped(l, k, t + dt);
-          stop_now[l] = 1.0;
-          any_stop = true;
+      std::array<T, kOut> settling;
+      for (int j = 0; j < kOut; ++j) settling[j] = responses[j].settling().settling_time();
+      const T bound =
+          CostLowerBoundLanes<T>(stop_rule->cost(), &x[Loop::kCostOffset], settling.data(), kOut);
+      const M ask = active && bound >= stop_cutoff;
+      if (AnyTrue(ask)) {
+        std::array<double, kLanes> stop_now{};  // 1 where the lane stops
+        bool any_stop = false;
+        for (int l = 0; l < kLanes; ++l) {
+          if (!LaneMask<T>(ask, l)) continue;
+          if (stop_rule->ShouldStop(l, t + dt, LaneValue(bound, l))) {
+            finish_stopped(l, k, t + dt);
+            stop_now[l] = 1.0;
+            any_stop = true;
+          }
         }
-      }
-      if (any_stop) {
-        const M early = PackLanes<T>(stop_now.data()) > T(0.5);
-        active = active && !early;
-        if (!AnyTrue(active)) {
-          ++k;
-          break;
+        if (any_stop) {
+          const M early = PackLanes<T>(stop_now.data()) > T(0.5);
+          active = active && !early;
+          if (!AnyTrue(active)) {
+            ++k;
+            break;
+          }
         }
       }
     }

@@ -64,6 +64,11 @@ class StopState {
         stopped_(thresholds.size()) {
     for (auto& b : bounds_) b.store(0.0, std::memory_order_relaxed);  // every J >= 0
     for (auto& f : stopped_) f.store(false, std::memory_order_relaxed);
+    // One scenario: Update's aggregate is 0 + share * b, and the share does
+    // not depend on the cost; with share 1 (every rule but a weighted sum
+    // with another weight) that is b itself, so b >= threshold is exactly
+    // Update's test and the simulator may skip the lanes below it.
+    single_unit_share_ = n_scen == 1 && AggregationShares({0.0}, aggregation)[0] == 1.0;
   }
 
   bool HasThreshold(size_t spec) const { return thresholds_[spec] < kNoThreshold; }
@@ -91,8 +96,11 @@ class StopState {
     }
     return false;
   }
-  double Bound(const double* integrals, const double* settling_times, int num_outputs) const {
-    return CostLowerBound(cost_, integrals, settling_times, num_outputs);
+  const CostOptions& cost() const { return cost_; }
+  // A bound below this cannot make Update return true (EarlyStopRule::cutoff).
+  double Cutoff(size_t spec) const {
+    if (!HasThreshold(spec)) return kNoThreshold;
+    return single_unit_share_ ? thresholds_[spec] : -std::numeric_limits<double>::infinity();
   }
 
   static constexpr double kNoThreshold = std::numeric_limits<double>::infinity();
@@ -104,6 +112,7 @@ class StopState {
   const AggregationOptions& aggregation_;
   std::vector<std::atomic<double>> bounds_;
   std::vector<std::atomic<bool>> stopped_;
+  bool single_unit_share_ = false;
 };
 
 // The simulator's view of StopState for one batch: lane l is spec
@@ -112,13 +121,16 @@ class BatchStopRule : public EarlyStopRule {
  public:
   BatchStopRule(StopState* state, size_t first, int count, size_t scenario)
       : state_(state), first_(first), count_(count), scenario_(scenario) {}
-  bool ShouldStop(int lane, double, const double* integrals, const double* settling_times,
-                  int num_outputs) override {
+  const CostOptions& cost() const override { return state_->cost(); }
+  double cutoff(int lane) const override {
+    if (lane >= count_) return -std::numeric_limits<double>::infinity();
+    return state_->Cutoff(first_ + static_cast<size_t>(lane));
+  }
+  bool ShouldStop(int lane, double, double bound) override {
     if (lane >= count_) return true;
     const size_t spec = first_ + static_cast<size_t>(lane);
     if (!state_->HasThreshold(spec)) return false;
-    const bool stop =
-        state_->Update(spec, scenario_, state_->Bound(integrals, settling_times, num_outputs));
+    const bool stop = state_->Update(spec, scenario_, bound);
     if (stop) stopped_lanes_ |= 1u << lane;
     return stop;
   }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -20,9 +21,16 @@
 #include "problems/gains.h"
 #include "problems/simulate_scenario.h"
 #include "problems/tuning_problem.h"
+#include "tests/testing/sanitizers.h"
 
 namespace quadtune {
 namespace {
+
+// Under the sanitizers (the debug preset, some 20x slower) the identity
+// tests run a lighter version: one PSO seed where the Release suite runs
+// three, and two aggregations of the four (one sum, one pick of the worst).
+// The Release suite keeps the whole coverage.
+constexpr bool kLight = quadtune::testing::kAddressSanitizer;
 
 config::RunConfig Load(const std::string& name) {
   return config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + name, {});
@@ -52,15 +60,15 @@ std::vector<ControllerSpec> Spread(const config::RunConfig& rc, int n, double lo
   return specs;
 }
 
-// Never stops; records CostLowerBound per lane at every step.
+// Never stops; records each lane's bound at every step.
 class RecordingRule : public EarlyStopRule {
  public:
   explicit RecordingRule(CostOptions cost) : cost_(std::move(cost)) {}
   long check_every() const override { return 1; }
-  bool ShouldStop(int lane, double, const double* integrals, const double* settling_times,
-                  int num_outputs) override {
+  const CostOptions& cost() const override { return cost_; }
+  bool ShouldStop(int lane, double, double bound) override {
     if (static_cast<size_t>(lane) >= bounds.size()) bounds.resize(lane + 1);
-    bounds[lane].push_back(CostLowerBound(cost_, integrals, settling_times, num_outputs));
+    bounds[lane].push_back(bound);
     return false;
   }
   std::vector<std::vector<double>> bounds;
@@ -68,6 +76,8 @@ class RecordingRule : public EarlyStopRule {
  private:
   CostOptions cost_;
 };
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 double MaxOf(const std::vector<double>& v) {
   double m = -INFINITY;
@@ -83,6 +93,7 @@ void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cos
   options.record_every = 0;
   const std::vector<ControllerSpec> specs = Spread(rc, 4, 0.05, 20.0, 5);
   int diverged = 0, checked = 0;
+  std::vector<std::vector<double>> scalar_bounds;
   for (const ControllerSpec& spec : specs) {
     RecordingRule rule(cost);
     SimulationResult r;
@@ -94,6 +105,7 @@ void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cos
     ASSERT_EQ(rule.bounds.size(), 1u);
     ASSERT_FALSE(rule.bounds[0].empty());
     EXPECT_LE(MaxOf(rule.bounds[0]), c.J) << rc.source;
+    scalar_bounds.push_back(rule.bounds[0]);
     // Non-decreasing, as the proof says.
     for (size_t k = 1; k < rule.bounds[0].size(); ++k)
       ASSERT_LE(rule.bounds[0][k - 1], rule.bounds[0][k]) << "step " << k;
@@ -114,7 +126,8 @@ void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cos
   }
   EXPECT_EQ(checked, 5);
   if (expect_divergence) EXPECT_GT(diverged, 0) << "no diverging candidate in " << rc.source;
-  // Lanes: the same bounds lane by lane.
+  // Lanes: the scalar runs' bounds, bit for bit, lane by lane (the bound
+  // is evaluated on the batch in place).
   const int width = NativeLaneWidth();
   if (width > 1) {
     std::vector<const ControllerSpec*> members;
@@ -126,9 +139,60 @@ void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cos
       const ScopedEarlyStop scope(&rule);
       rs = SimulateScenarioLanes(rc.scenario, members, options, width);
     }
-    for (size_t m = 0; m < rs.size(); ++m)
+    for (size_t m = 0; m < rs.size(); ++m) {
       EXPECT_LE(MaxOf(rule.bounds.at(m)), EvaluateCost(rs[m], cost).J) << "lane " << m;
+      ASSERT_EQ(rule.bounds[m].size(), scalar_bounds[m].size()) << "lane " << m;
+      for (size_t k = 0; k < scalar_bounds[m].size(); ++k)
+        ASSERT_TRUE(SameBits(rule.bounds[m][k], scalar_bounds[m][k]))
+            << "lane " << m << " step " << k;
+    }
   }
+}
+
+// The lane form of the bound is CostLowerBound of each lane's values, bit
+// for bit, non-finite integrals, channel weights and both kinds included.
+TEST(EarlyStopBound, LaneFormIsTheScalarBoundLaneByLane) {
+  const int width = NativeLaneWidth();
+  if (width == 1) GTEST_SKIP() << "no SIMD lanes in this build";
+  constexpr int kOut = 3, kIntegrals = 8 + 3 * kOut;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  DispatchLaneWidth(width, [&]<int W>() {
+    using T = Lane<W>;
+    for (int trial = 0; trial < 200; ++trial) {
+      CostOptions o;
+      o.kind = trial % 2 == 0 ? CostKind::kThesis : CostKind::kItae;
+      o.sivcl_weight = 3.0 * u(rng);
+      o.slrs_weight = 0.1 + u(rng);
+      o.sst_weight = 7.0 * u(rng);
+      if (trial % 3 == 0) o.sst_channel_weights = {u(rng), 2.0 * u(rng), 0.0};
+      if (trial % 5 == 0) o.slrs_channel_weights = {u(rng), u(rng), 5.0 * u(rng), 0.3};
+      o.sivcl_reference = 0.1 + u(rng);
+      o.sst_reference = 0.5 + u(rng);
+      o.slrs_reference = 0.01 + u(rng);
+      // Lane-major values: finite ones over many magnitudes, some not finite,
+      // some huge (the cap).
+      std::vector<std::array<double, kIntegrals + kOut>> v(W);
+      for (int l = 0; l < W; ++l)
+        for (double& x : v[l]) {
+          const double r = u(rng);
+          x = r < 0.05 ? INFINITY : r < 0.1 ? NAN : r < 0.15 ? 1e9 : std::exp(30.0 * u(rng) - 15.0);
+        }
+      std::array<T, kIntegrals> integrals;
+      std::array<T, kOut> settling;
+      std::array<double, W> lanes;
+      for (int i = 0; i < kIntegrals + kOut; ++i) {
+        for (int l = 0; l < W; ++l) lanes[l] = v[l][i];
+        (i < kIntegrals ? integrals[i] : settling[i - kIntegrals]) = PackLanes<T>(lanes.data());
+      }
+      const T b = CostLowerBoundLanes<T>(o, integrals.data(), settling.data(), kOut);
+      for (int l = 0; l < W; ++l) {
+        const double expected = CostLowerBound(o, v[l].data(), v[l].data() + kIntegrals, kOut);
+        ASSERT_TRUE(SameBits(LaneValue(b, l), expected))
+            << "trial " << trial << " lane " << l << ": " << LaneValue(b, l) << " vs " << expected;
+      }
+    }
+  });
 }
 
 TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
@@ -155,8 +219,6 @@ CostEvaluator SetEvaluator(const config::RunConfig& rc, Aggregation rule) {
   if (rule == Aggregation::kWeightedSum) agg.weights = {0.5, 1.5, 0.25, 2.0};
   return CostEvaluator::FromSampling(rc.scenario, sampling, rc.cost, agg);
 }
-
-bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Thresholds around each spec's exact cost: just above it (must run to the
 // end and give J bit for bit), at it and below it (must stop).
@@ -322,7 +384,9 @@ TEST_P(EarlyStopIdentity, PsoAndRandomSearchEndBitIdenticalWithStoppingOnAndOff)
   rc.scenario.simulation.horizon = std::min(rc.scenario.simulation.horizon, 5.0);
   const CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
-  for (uint64_t seed : {1u, 2u, 3u}) ExpectIdentical(rc, evaluator, "pso", seed);
+  const std::vector<uint64_t> seeds =
+      kLight ? std::vector<uint64_t>{1} : std::vector<uint64_t>{1, 2, 3};
+  for (uint64_t seed : seeds) ExpectIdentical(rc, evaluator, "pso", seed);
   ExpectIdentical(rc, evaluator, "random", 4);
 }
 
@@ -333,9 +397,11 @@ INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
 TEST(EarlyStopIdentity, HoldsOnScenarioSetsUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
   rc.scenario.simulation.horizon = 2.0;
-  for (Aggregation rule :
-       {Aggregation::kMean, Aggregation::kMax, Aggregation::kCvar, Aggregation::kWeightedSum})
-    ExpectIdentical(rc, SetEvaluator(rc, rule), "pso", 5);
+  const std::vector<Aggregation> rules =
+      kLight ? std::vector<Aggregation>{Aggregation::kMean, Aggregation::kCvar}
+             : std::vector<Aggregation>{Aggregation::kMean, Aggregation::kMax, Aggregation::kCvar,
+                                        Aggregation::kWeightedSum};
+  for (Aggregation rule : rules) ExpectIdentical(rc, SetEvaluator(rc, rule), "pso", 5);
 }
 
 }  // namespace
