@@ -26,10 +26,12 @@
 namespace quadtune {
 namespace {
 
-// Under the sanitizers (the debug preset, some 20x slower) the identity
-// tests run a lighter version: one PSO seed where the Release suite runs
-// three, and two aggregations of the four (one sum, one pick of the worst).
-// The Release suite keeps the whole coverage.
+// Under the sanitizers (the debug preset, about 100x slower here) the
+// slow tests run a lighter version: one PSO seed where the Release suite
+// runs three, two aggregations of the four (mean: fixed shares; CVaR: the
+// worst members picked from the bounds), the bound on two configs of four
+// (ROAC's, with the diverging candidate, and GAC's), the thresholds at two
+// threads only. The Release suite keeps the whole coverage.
 constexpr bool kLight = quadtune::testing::kAddressSanitizer;
 
 config::RunConfig Load(const std::string& name) {
@@ -196,8 +198,11 @@ TEST(EarlyStopBound, LaneFormIsTheScalarBoundLaneByLane) {
 }
 
 TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
-  for (const char* name : {"roac_setpoint.yaml", "gac_setpoint_tune.yaml", "baseline_tune.yaml",
-                           "pd_so3_setpoint_tune.yaml"}) {
+  const std::vector<const char*> names =
+      kLight ? std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml"}
+             : std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml",
+                                        "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml"};
+  for (const char* name : names) {
     config::RunConfig rc = Load(name);
     rc.scenario.simulation.horizon = std::min(rc.scenario.simulation.horizon, 4.0);
     CheckBoundsNeverExceedJ(rc, rc.cost, std::string(name) == "roac_setpoint.yaml");
@@ -205,6 +210,11 @@ TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
     itae.kind = CostKind::kItae;
     CheckBoundsNeverExceedJ(rc, itae, false);
   }
+}
+
+std::vector<Aggregation> Aggregations() {
+  if (kLight) return {Aggregation::kMean, Aggregation::kCvar};
+  return {Aggregation::kMean, Aggregation::kMax, Aggregation::kCvar, Aggregation::kWeightedSum};
 }
 
 // A scenario set of the nominal plus three sampled variants.
@@ -226,8 +236,7 @@ TEST(EarlyStopBound, ScenarioSetsStopExactlyAtTheirCostUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
   rc.scenario.simulation.horizon = 3.0;
   const std::vector<ControllerSpec> specs = Spread(rc, 6, 0.05, 20.0, 9);
-  for (Aggregation rule :
-       {Aggregation::kMean, Aggregation::kMax, Aggregation::kCvar, Aggregation::kWeightedSum}) {
+  for (Aggregation rule : Aggregations()) {
     const CostEvaluator evaluator = SetEvaluator(rc, rule);
     std::vector<AggregatedCost> exact(specs.size());
     evaluator.Evaluate(specs, exact, nullptr);
@@ -240,7 +249,7 @@ TEST(EarlyStopBound, ScenarioSetsStopExactlyAtTheirCostUnderEveryAggregation) {
         thresholds.push_back(mode == 0   ? std::nextafter(a.J, INFINITY)
                              : mode == 1 ? a.J
                                          : 0.5 * a.J);
-      for (int threads : {1, 2}) {
+      for (int threads : kLight ? std::vector<int>{2} : std::vector<int>{1, 2}) {
         optim::ThreadPool pool(threads);
         std::vector<AggregatedCost> out(specs.size());
         evaluator.Evaluate(specs, out, &pool, thresholds);
@@ -397,11 +406,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
 TEST(EarlyStopIdentity, HoldsOnScenarioSetsUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
   rc.scenario.simulation.horizon = 2.0;
-  const std::vector<Aggregation> rules =
-      kLight ? std::vector<Aggregation>{Aggregation::kMean, Aggregation::kCvar}
-             : std::vector<Aggregation>{Aggregation::kMean, Aggregation::kMax, Aggregation::kCvar,
-                                        Aggregation::kWeightedSum};
-  for (Aggregation rule : rules) ExpectIdentical(rc, SetEvaluator(rc, rule), "pso", 5);
+  for (Aggregation rule : Aggregations()) ExpectIdentical(rc, SetEvaluator(rc, rule), "pso", 5);
 }
 
 }  // namespace
