@@ -2,8 +2,11 @@
 // the diverged count aside (issue 18 part 1).
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "cli/commands/tune.h"
 #include "cli/io/tune_report.h"
+#include "tests/testing/sanitizers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -15,7 +18,11 @@ config::RunConfig Short(const std::string& name) {
 }
 
 TEST(TuneEarlyStop, NoEarlyStopWritesTheSameResults) {
-  for (const char* name : {"roac_setpoint.yaml", "baseline_tune.yaml"}) {
+  // Under the sanitizers (the debug preset, about 30x slower) one config;
+  // the Release suite runs both.
+  std::vector<const char*> names = {"roac_setpoint.yaml", "baseline_tune.yaml"};
+  if (testing::kAddressSanitizer) names.resize(1);
+  for (const char* name : names) {
     SCOPED_TRACE(name);
     TuneArgs on, off;
     on.quiet = off.quiet = true;
