@@ -111,7 +111,7 @@ T Tan(const T& x) {
 // (num - den)/(num + den): one division for the reduction and one for the
 // rational, the costliest instructions here.
 template <typename T>
-inline T AtanRatio(const T& num, const T& den) {
+[[gnu::always_inline]] inline T AtanRatio(const T& num, const T& den) {
   static constexpr double kP[] = {-8.750608600031904122785E-1, -1.615753718733365076637E1,
                                   -7.500855792314704667340E1, -1.228866684490136173410E2,
                                   -6.485021904942025371773E1};
@@ -129,8 +129,13 @@ inline T AtanRatio(const T& num, const T& den) {
   return Ops<T>::Select(big, T(kPiOver4) + (w + 0.5 * kMoreBits), w);
 }
 
+// Atan2 and Log come in two forms with the same body: forced inline (a
+// batch's callers take these, so that their live registers are not spilled
+// around a call: every zmm register is caller-saved, and an 8-lane
+// attitude is nine of them) and an ordinary function (the double path
+// calls it, where the compiler's own choice was the faster).
 template <typename T>
-T Atan2(const T& y, const T& x) {
+[[gnu::always_inline]] inline T Atan2Inline(const T& y, const T& x) {
   const T ax = Ops<T>::Abs(x), ay = Ops<T>::Abs(y);
   const auto swap = ay > ax;
   const T a = AtanRatio(Ops<T>::Select(swap, ax, ay), Ops<T>::Select(swap, ay, ax));
@@ -138,6 +143,11 @@ T Atan2(const T& y, const T& x) {
   r = Ops<T>::Select(SignBit(x), (T(kPi) - r) + 2.0 * kMoreBits, r);
   r = Ops<T>::Select(y != y || x != x, x + y, r);  // NaN in, NaN out
   return CopySign(r, y);
+}
+
+template <typename T>
+T Atan2(const T& y, const T& x) {
+  return Atan2Inline(y, x);
 }
 
 template <typename T>
@@ -214,7 +224,7 @@ T Exp(const T& x_in) {
 }
 
 template <typename T>
-T Log(const T& x_in) {
+[[gnu::always_inline]] inline T LogInline(const T& x_in) {
   // fdlibm's e_log.c: x = 2^k (1 + f), sqrt(2)/2 < 1 + f < sqrt(2),
   // log(1 + f) = f - f^2/2 + s (f^2/2 + R(s^2)), s = f / (2 + f).
   constexpr double kLg1 = 6.666666666666735130e-01, kLg2 = 3.999999999940941908e-01,
@@ -245,6 +255,11 @@ T Log(const T& x_in) {
   return out;
 }
 
+template <typename T>
+T Log(const T& x) {
+  return LogInline(x);
+}
+
 }  // namespace kernels
 
 template <typename T>
@@ -261,7 +276,10 @@ inline T Tan(const T& x) {
 }
 template <typename T>
 inline T Atan2(const T& y, const T& x) {
-  return kernels::Atan2(y, x);
+  if constexpr (std::is_same_v<T, double>)
+    return kernels::Atan2(y, x);
+  else
+    return kernels::Atan2Inline(y, x);
 }
 template <typename T>
 inline T Asin(const T& x) {
@@ -277,7 +295,10 @@ inline T Exp(const T& x) {
 }
 template <typename T>
 inline T Log(const T& x) {
-  return kernels::Log(x);
+  if constexpr (std::is_same_v<T, double>)
+    return kernels::Log(x);
+  else
+    return kernels::LogInline(x);
 }
 
 }  // namespace quadtune

@@ -266,13 +266,23 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
   bool cvode_projected = false;  // the controller's Project moved the state: restart CVODE
 
   // Called after the first evaluation of each step (at the step's start).
-  auto observe = [&](long k, double t, const State& state, const typename Loop::Stage& s,
-                     const M& on) {
+  // The peak rotor speed is the largest sqrt|w2_commanded| seen, kept as
+  // the square root of the largest |w2_commanded| (peak_w2): sqrt is
+  // correctly rounded and monotone, so max_i sqrt(a_i) = sqrt(max_i a_i)
+  // exactly, and FMax drops a NaN either way. One square root where some
+  // lane's peak grows, none otherwise (the rigid body's rotors never turn),
+  // instead of four at every step.
+  auto observe = [&, peak_w2 = T(0)](long k, double t, const State& state,
+                                     const typename Loop::Stage& s, const M& on) mutable {
     for (int j = 0; j < kOut; ++j)
       responses[j].Add(t, s.outputs[j], on);  // Outputs(s.truth), computed once
-    T peak = peak_rotor_speed;
-    for (int i = 0; i < 4; ++i) peak = FMax(peak, Sqrt(Abs(s.actuation.w2_commanded[i])));
-    peak_rotor_speed = Select(on, peak, peak_rotor_speed);
+    T w2 = Abs(s.actuation.w2_commanded[0]);
+    for (int i = 1; i < 4; ++i) w2 = FMax(w2, Abs(s.actuation.w2_commanded[i]));
+    const M grows = on && (w2 > peak_w2);  // false for NaN
+    if (AnyTrue(grows)) {
+      peak_w2 = Select(grows, w2, peak_w2);
+      peak_rotor_speed = Sqrt(peak_w2);  // unchanged in the other lanes
+    }
     if constexpr (kScalar) {
       const bool recorded = record && (k % options.record_every == 0 || k == n_steps);
       if (recorded || observer != nullptr) {
@@ -282,9 +292,15 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
       }
     }
   };
-  auto after_step = [&](const State& state, const typename Loop::Stage& s0) {
-    // Held quantities for the next step: the unwrapped yaw and the rotor
-    // speeds applied over this step (ideal motor).
+  // Held quantities for the next step: the unwrapped yaw and the rotor
+  // speeds applied over this step (ideal motor). A rotor speed's square root
+  // is taken again only where w2_applied changed: an equal nonzero double
+  // has the same bits (and so the same root), and sqrt(+-0) = +-0, so zeros
+  // are their own roots (the rigid body's rotors; a held control sample's
+  // w2 repeats for its steps). NaN equals nothing, so it is recomputed.
+  auto after_step = [&, last_w2 = std::array<T, 4>{T(NAN), T(NAN), T(NAN), T(NAN)},
+                     last_root = std::array<T, 4>{}](const State& state,
+                                                     const typename Loop::Stage& s0) mutable {
     if (euler) {
       if constexpr (UnwrapsYaw<P, T>)
         disc.psi_previous = plant.UnwrappedYaw(state.data(), disc.psi_previous);
@@ -292,7 +308,15 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
         disc.psi_previous =
             plant.Measure(state.data(), disc.psi_previous, disc.held_rotor_speeds).euler.z;
     }
-    for (int i = 0; i < 4; ++i) disc.held_rotor_speeds[i] = Sqrt(s0.actuation.w2_applied[i]);
+    for (int i = 0; i < 4; ++i) {
+      const T& w2 = s0.actuation.w2_applied[i];
+      const M zero = w2 == T(0);
+      if (!AllTrue(zero || w2 == last_w2[i])) {
+        last_w2[i] = w2;
+        last_root[i] = Sqrt(w2);
+      }
+      disc.held_rotor_speeds[i] = Select(zero, w2, last_root[i]);
+    }
   };
 
   std::unique_ptr<CvodeIntegrator> cvode;
