@@ -18,10 +18,6 @@ void CheckWeights(const char* name, const std::vector<double>& w, size_t expecte
   for (size_t i = 0; i < w.size(); ++i) CheckNonNegative("CostOptions", Indexed(name, i), w[i]);
 }
 
-double Weight(const std::vector<double>& channel, double grouped, size_t i) {
-  return channel.empty() ? grouped : channel[i];
-}
-
 double Finite(double v) { return std::isfinite(v) ? v : kFinishedCostCap; }
 
 }  // namespace
@@ -58,13 +54,13 @@ CostBreakdown EvaluateCost(const SimulationResult& r, const CostOptions& o) {
   for (int i = 0; i < 4; ++i) {
     const double v = Finite(r.Integral("sivcl_w" + std::to_string(i + 1)));
     c.sivcl_per_rotor.push_back(v);
-    sivcl += Weight(o.sivcl_channel_weights, o.sivcl_weight, i) * v;
+    sivcl += internal::CostWeight(o.sivcl_channel_weights, o.sivcl_weight, i) * v;
   }
   double slrs = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double v = Finite(r.Integral("slrs_u" + std::to_string(i + 1)));
     c.slrs_per_input.push_back(v);
-    slrs += Weight(o.slrs_channel_weights, o.slrs_weight, i) * v;
+    slrs += internal::CostWeight(o.slrs_channel_weights, o.slrs_weight, i) * v;
   }
   double sst = 0.0;
   for (size_t j = 0; j < n_out; ++j) {
@@ -79,7 +75,7 @@ CostBreakdown EvaluateCost(const SimulationResult& r, const CostOptions& o) {
     c.iae.push_back(Finite(r.Integral("iae_" + name)));
     c.ise.push_back(Finite(r.Integral("ise_" + name)));
     c.itae.push_back(Finite(r.Integral("itae_" + name)));
-    const double w = Weight(o.sst_channel_weights, o.sst_weight, j);
+    const double w = internal::CostWeight(o.sst_channel_weights, o.sst_weight, j);
     sst += w * (o.kind == CostKind::kThesis ? st : c.itae.back());
   }
   c.SIVCL = sivcl / o.sivcl_reference;
@@ -96,25 +92,8 @@ CostBreakdown EvaluateCost(const SimulationResult& r, const CostOptions& o) {
 
 double CostLowerBound(const CostOptions& o, const double* integrals, const double* settling_times,
                       int num_outputs) {
-  // Indices of RunningCostLayout<num_outputs> (core/running_cost.h).
-  const int n = num_outputs;
-  const int kSivcl = 0, kSlrs = 4, kItae = 8 + 2 * n;
-  // Finite() as EvaluateCost applies it: a non-finite integral is a run that
-  // diverges at this step (costing more than the cap), and the cap is then
-  // a valid bound.
-  double sivcl = 0.0;
-  for (int i = 0; i < 4; ++i)
-    sivcl += Weight(o.sivcl_channel_weights, o.sivcl_weight, i) * Finite(integrals[kSivcl + i]);
-  double slrs = 0.0;
-  for (int i = 0; i < 4; ++i)
-    slrs += Weight(o.slrs_channel_weights, o.slrs_weight, i) * Finite(integrals[kSlrs + i]);
-  double sst = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const double w = Weight(o.sst_channel_weights, o.sst_weight, j);
-    sst += w * (o.kind == CostKind::kThesis ? settling_times[j] : Finite(integrals[kItae + j]));
-  }
-  return std::fmin(sivcl / o.sivcl_reference + sst / o.sst_reference + slrs / o.slrs_reference,
-                   kFinishedCostCap);
+  // One body for the scalar and the lane form, so they cannot drift apart.
+  return CostLowerBoundLanes<double>(o, integrals, settling_times, num_outputs);
 }
 
 }  // namespace quadtune

@@ -102,11 +102,11 @@ double CostLowerBound(const CostOptions& options, const double* integrals,
                       const double* settling_times, int num_outputs);
 
 // CostLowerBound on the lanes of T (a SIMD batch, core/simd.h, or double):
-// lane l is CostLowerBound of lane l's values, bit for bit (the same
-// operations in the same order: Finite as a Select, fmin(a, cap) as
-// Min(a, cap), which agree for every a, NaN included, because the cap is a
-// number). The simulator evaluates it on a batch's running integrals in
-// place, without taking the lanes apart.
+// lane l is CostLowerBound of lane l's values, bit for bit (CostLowerBound
+// is this template on double; Finite is a Select, and fmin(a, cap) is
+// Min(a, cap), which returns the cap for a NaN a, as fmin does). The
+// simulator evaluates it on a batch's running integrals in place, without
+// taking the lanes apart.
 template <typename T>
 T CostLowerBoundLanes(const CostOptions& options, const T* integrals, const T* settling_times,
                       int num_outputs);
