@@ -124,6 +124,9 @@ template <class Plant, class Controller>
 Counts FlopsPerStep(const Scenario& scenario, const Plant& plant, const Controller& controller) {
   SimulationOptions options = scenario.simulation;
   options.record_every = 0;
+  // As a tuning's batch runs (bench/harness.h TimeSteps): no output-error
+  // integrals, which the shipped configs' thesis cost does not read.
+  options.error_integrals = false;
   counting::g_flops = 0;
   counting::g_fmas = 0;
   const auto results = SimulateLanes(plant, controller, scenario.references, scenario.initial,

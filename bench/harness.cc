@@ -114,6 +114,9 @@ std::vector<ControllerSpec> Swarm(const config::RunConfig& rc, int n, double lo,
 StepTimes TimeSteps(const config::RunConfig& rc, int lanes, double budget_s) {
   SimulationOptions options = rc.scenario.simulation;
   options.record_every = 0;
+  // As a tuning's batch takes its steps: without the output-error integrals
+  // unless the cost reads them (CostEvaluator::Evaluate).
+  options.error_integrals = rc.cost.kind == CostKind::kItae;
   const std::vector<ControllerSpec> specs = Swarm(rc, lanes, 0.98, 1.02, 3);
   StepTimes t;
   t.scalar_ns =

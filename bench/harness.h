@@ -48,7 +48,8 @@ struct StepTimes {
 };
 
 // ns per RK4 step of one simulation on the scalar path, and per lane of a
-// full batch of `lanes`.
+// full batch of `lanes`, both as a tuning takes them (no output-error
+// integrals where the cost does not read them).
 StepTimes TimeSteps(const config::RunConfig& rc, int lanes, double budget_s);
 
 struct ReferenceTuningFigures {

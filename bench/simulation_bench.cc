@@ -43,10 +43,14 @@ std::vector<ControllerSpec> Specs(const config::RunConfig& rc, int n) {
   return specs;
 }
 
-// range(0) = lanes (1: the scalar path). Reports steps per second per lane.
+// range(0) = lanes (1: the scalar path); range(1) = 1 to integrate the
+// output errors, 0 (the default) to skip them where the cost does not read
+// them, as a tuning does. Reports steps per second per lane.
 void Steps(benchmark::State& state, const char* config) {
   const config::RunConfig& rc = Config(config);
   const int lanes = static_cast<int>(state.range(0));
+  SimulationOptions options = rc.scenario.simulation;
+  options.error_integrals = state.range(1) != 0 || rc.cost.kind == CostKind::kItae;
   if (!IsSupportedLaneWidth(lanes)) {
     state.SkipWithError("lane width not supported by this build");
     return;
@@ -57,11 +61,9 @@ void Steps(benchmark::State& state, const char* config) {
   double steps = 0.0;
   for (auto _ : state) {
     if (lanes == 1) {
-      steps += static_cast<double>(
-          SimulateScenario(rc.scenario, specs[0], rc.scenario.simulation).steps);
+      steps += static_cast<double>(SimulateScenario(rc.scenario, specs[0], options).steps);
     } else {
-      for (const SimulationResult& r :
-           SimulateScenarioLanes(rc.scenario, pack, rc.scenario.simulation, lanes))
+      for (const SimulationResult& r : SimulateScenarioLanes(rc.scenario, pack, options, lanes))
         steps += static_cast<double>(r.steps);
     }
   }
@@ -69,8 +71,14 @@ void Steps(benchmark::State& state, const char* config) {
 }
 void RoacSteps(benchmark::State& state) { Steps(state, "roac_setpoint.yaml"); }
 void GacSteps(benchmark::State& state) { Steps(state, "gac_tune.yaml"); }
-BENCHMARK(RoacSteps)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
-BENCHMARK(GacSteps)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(RoacSteps)
+    ->ArgsProduct({{1, 2, 4, 8}, {0, 1}})
+    ->ArgNames({"lanes", "error_integrals"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(GacSteps)
+    ->ArgsProduct({{1, 2, 4, 8}, {0, 1}})
+    ->ArgNames({"lanes", "error_integrals"})
+    ->Unit(benchmark::kMillisecond);
 
 // A 30-particle batch; range(0) = threads. Reports evaluations per second.
 void RoacCostEvaluations(benchmark::State& state) {

@@ -80,6 +80,10 @@ class ClosedLoop {
   // for a run where neither the controller nor a recorder reads them.
   void set_measure_euler(bool on) { measure_euler_ = on; }
   bool measure_euler() const { return measure_euler_; }
+  // With false, the stages integrate no output errors (IAE, ISE, ITAE stay
+  // 0) and the regulated outputs are evaluated only at a step's start
+  // (SimulationOptions::error_integrals).
+  void set_error_integrals(bool on) { error_integrals_ = on; }
 
   const P& plant() const { return plant_; }
   const C& controller() const { return controller_; }
@@ -110,9 +114,12 @@ class ClosedLoop {
   // X' = f(t, X). `hold` is set in sampled-data mode. The stage is written
   // in place (a batch's Stage is kilobytes: no temporaries copied into it),
   // and the reference and disturbance come from the signal table or are
-  // evaluated once per distinct t.
+  // evaluated once per distinct t. `step_start`: this is a step's first
+  // evaluation, whose stage the simulator reads (its outputs are then
+  // always set; the other stages' only with error integrals on).
   void Derivative(double t, const State& x, const DiscreteState& d, const MassProperties& mp,
-                  State* xdot, Stage* stage, const Hold* hold = nullptr) const {
+                  State* xdot, Stage* stage, const Hold* hold = nullptr,
+                  bool step_start = true) const {
     Stage& s = *stage;
     MeasureInto(x.data(), d, &s.truth);
     s.offset = d.measurement_offset.active;
@@ -142,11 +149,11 @@ class ClosedLoop {
                                                      });
     plant_.Derivative(t, x.data(), s.actuation, mp, disturbance, xdot->data());
     // The cost measures the true response, not what the sensors reported.
-    s.outputs = controller_.Outputs(s.truth);
+    if (error_integrals_ || step_start) s.outputs = controller_.Outputs(s.truth);
     const auto refs = controller_.OutputReferences(s.reference);
     RunningCostIntegrands<C::kNumOutputs>(t, s.actuation, plant_.ActuatorCost(),
                                           plant_.TrimThrust(mp), s.outputs, refs,
-                                          xdot->data() + kCostOffset);
+                                          xdot->data() + kCostOffset, error_integrals_);
   }
 
   // Evaluates the controller once for a sampled-data hold.
@@ -191,6 +198,7 @@ class ClosedLoop {
   const C& controller_;
   std::array<Signal, 4> references_;
   bool measure_euler_ = true;
+  bool error_integrals_ = true;
   const SignalTable* signals_ = nullptr;  // shared, immutable; null: evaluate directly
   // Per run (a ClosedLoop is not shared between threads): the signals at
   // the last two distinct stage times.

@@ -51,11 +51,14 @@ struct RunningCostLayout {
   }
 };
 
-// Writes the integrands at time t into out[0 .. kSize).
+// Writes the integrands at time t into out[0 .. kSize). With
+// `error_terms` false the IAE, ISE and ITAE integrands are 0 and `outputs`
+// is not read (SimulationOptions::error_integrals).
 template <int kOutputs, typename T>
 void RunningCostIntegrands(double t, const Actuation<T>& act, const ActuatorCostConstants& limits,
                            double trim_thrust, const std::array<T, kOutputs>& outputs,
-                           const std::array<double, kOutputs>& references, T* out) {
+                           const std::array<double, kOutputs>& references, T* out,
+                           bool error_terms = true) {
   using L = RunningCostLayout<kOutputs>;
   const double thrust_coeff = limits.thrust_coeff, w2_min = limits.w2_min, w2_max = limits.w2_max;
   T saturated = T(0);
@@ -67,6 +70,10 @@ void RunningCostIntegrands(double t, const Actuation<T>& act, const ActuatorCost
   out[L::kSlrs + 0] = Abs(act.commanded[0] - trim_thrust);
   for (int j = 1; j < 4; ++j) out[L::kSlrs + j] = Abs(act.commanded[j]);
   for (int k = 0; k < kOutputs; ++k) {
+    if (!error_terms) {
+      out[L::kIae + k] = out[L::kIse + k] = out[L::kItae + k] = T(0);
+      continue;
+    }
     const T e = outputs[k] - references[k];
     const T abs_e = Abs(e);
     out[L::kIae + k] = abs_e;

@@ -41,6 +41,14 @@ struct SimulationOptions {
   // Settling bands per regulated output (the controller's OutputNames order);
   // empty: SettlingBand defaults for each.
   std::vector<SettlingBand> settling_bands;
+  // Whether the run integrates the regulated outputs' errors (IAE, ISE and
+  // ITAE, RunningCostLayout). false leaves those integrals at 0 and
+  // evaluates the outputs once per step, at its start, where the response
+  // trackers read them, instead of at every stage: for runs whose cost
+  // reads none of them (a thesis-cost tuning: GAC's output is an atan2 of
+  // the attitude error, a fifth of its lanes' time at four stages a step).
+  // Everything else in the result is the same bits either way.
+  bool error_integrals = true;
 
   // Number of RK4 steps to the horizon (horizon / time_step, rounded).
   long NumSteps() const;

@@ -240,6 +240,7 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
   const bool record = options.record_every > 0;
   const bool euler = Loop::kControllerReadsEuler || record || observer != nullptr;
   loop.set_measure_euler(euler);
+  loop.set_error_integrals(options.error_integrals);
   loop.UseSignalTable(signals, options.time_step);
   State x;
   typename Loop::DiscreteState disc;
@@ -418,7 +419,8 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
       Rk4Step(
           t, dt, &x,
           [&](double ts, const State& xs, State* xd, int stage) {
-            loop.Derivative(ts, xs, disc, mass, xd, stage == 0 ? &stage0 : &scratch, hold_ptr);
+            loop.Derivative(ts, xs, disc, mass, xd, stage == 0 ? &stage0 : &scratch, hold_ptr,
+                            stage == 0);
           },
           (k + 1) * dt);  // the next step's t exactly: its signals are then memoised
       plant.Project(x.data());

@@ -156,7 +156,8 @@ class BatchStopRule : public EarlyStopRule {
 }  // namespace
 
 void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
-                             optim::ThreadPool* pool, std::span<const double> thresholds) const {
+                             optim::ThreadPool* pool, std::span<const double> thresholds,
+                             bool error_integrals) const {
   if (specs.size() != out.size())
     throw std::invalid_argument("CostEvaluator::Evaluate: size mismatch");
   if (!thresholds.empty() && thresholds.size() != specs.size())
@@ -191,6 +192,7 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     // Tuning runs record nothing: the cost needs only the running integrals.
     SimulationOptions options = scenario.simulation;
     options.record_every = 0;
+    options.error_integrals = error_integrals || cost_.kind == CostKind::kItae;
     const size_t n = pack.end - pack.begin;
     if (stop) {
       bool all_stopped = true;

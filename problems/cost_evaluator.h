@@ -85,9 +85,14 @@ class CostEvaluator {
 
   // out[i] for specs[i]; pool may be null (runs inline). `thresholds`,
   // empty or one per spec (+inf: none), turns on early stopping: out[i] is
-  // stopped when its cost is >= thresholds[i].
+  // stopped when its cost is >= thresholds[i]. `error_integrals` false lets
+  // the runs skip the output-error integrals where the cost does not read
+  // them (SimulationOptions::error_integrals; an ITAE cost keeps them): the
+  // members' iae, ise and itae are then 0, and everything else, J included,
+  // is the same bits.
   void Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
-                optim::ThreadPool* pool, std::span<const double> thresholds = {}) const;
+                optim::ThreadPool* pool, std::span<const double> thresholds = {},
+                bool error_integrals = true) const;
   AggregatedCost Evaluate(const ControllerSpec& spec) const;
 
   // Work done by Evaluate so far (all threads); ResetCounts zeroes it.

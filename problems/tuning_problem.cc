@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 namespace quadtune {
 
@@ -99,6 +100,14 @@ bool TuningProblem::NeedsRun() const {
                      [](const Requirement& r) { return r.source != Requirement::Source::kHover; });
 }
 
+bool TuningProblem::ReadsErrorIntegrals() const {
+  return std::any_of(requirements_.begin(), requirements_.end(), [](const Requirement& r) {
+    if (r.source != Requirement::Source::kCost) return false;
+    const std::string_view head = std::string_view(r.metric).substr(0, r.metric.find('.'));
+    return head == "iae" || head == "ise" || head == "itae";
+  });
+}
+
 void TuningProblem::MeasureHover(const ControllerSpec& spec,
                                  std::vector<std::optional<double>>* values) const {
   bool any = false;
@@ -185,7 +194,9 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
     if (!options.thresholds.empty()) thresholds.push_back(options.thresholds[i]);
   }
   std::vector<AggregatedCost> costs(specs.size());
-  evaluator_.Evaluate(specs, costs, options.pool, thresholds);
+  // The optimiser reads J and its terms, and the requirements their own
+  // metrics: the output-error integrals only where a requirement names them.
+  evaluator_.Evaluate(specs, costs, options.pool, thresholds, ReadsErrorIntegrals());
   if (NeedsRun()) {
     // A stopped candidate (early stopping) has no run to read: it cannot
     // beat the feasible personal best that stopped it, whatever its

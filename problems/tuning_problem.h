@@ -67,6 +67,10 @@ class TuningProblem : public optim::Problem {
   // requirement is a hover one.
   std::vector<std::optional<double>> RequirementValues(const Eigen::VectorXd& x) const;
   const std::vector<Requirement>& requirements() const { return requirements_; }
+  // A requirement of source kCost on iae, ise or itae: the only cost
+  // metrics that need the runs' output-error integrals, which a batch
+  // otherwise skips (CostEvaluator::Evaluate's error_integrals).
+  bool ReadsErrorIntegrals() const;
   const std::vector<TunedGain>& gains() const { return gains_; }
   const ControllerSpec& base() const { return base_; }
   const CostEvaluator& evaluator() const { return evaluator_; }

@@ -11,5 +11,5 @@ quadtune_add_test(config_tests
 # through it, problems and core), never the CLI.
 quadtune_add_test(config_runs_tests
   SOURCES gac_simulation_test.cc roac_scenarios_test.cc roac_altitude_modes_test.cc lanes_test.cc
-          cost_references_test.cc
+          cost_references_test.cc error_integrals_test.cc
   LIBS quadtune::config)
