@@ -24,7 +24,7 @@ constexpr bool SatisfiesContracts() {
 
   static_assert(Plant<RigidBodyPlant, T>);
   static_assert(MeasuresWithoutEuler<RigidBodyPlant, T> && UnwrapsYaw<RigidBodyPlant, T>);
-  static_assert(!ActuatesInPlace<RigidBodyPlant, T>);
+  static_assert(ActuatesInPlace<RigidBodyPlant, T>);
 
   // psi is a state of the design model: Measure never unwraps it.
   static_assert(Plant<DesignModelPlant, T>);
@@ -38,7 +38,7 @@ constexpr bool SatisfiesContracts() {
 
   // GAC works on R itself.
   static_assert(Controller<GacController<T>> && !ReadsEulerAngles<GacController<T>>);
-  static_assert(DeclaresEulerAngleUse<GacController<T>>);
+  static_assert(DeclaresEulerAngleUse<GacController<T>> && EvaluatesInPlace<GacController<T>>);
 
   // The worked example of docs/extending.md: the required members only.
   static_assert(Controller<PdSo3Controller<T>> && ReadsEulerAngles<PdSo3Controller<T>>);

@@ -73,13 +73,21 @@ class RigidBodyPlant : public PlantBase {
   template <typename T>
   Actuation<T> Actuate(const Wrench<T>& command) const {
     Actuation<T> a;
+    Actuate(command, &a);
+    return a;
+  }
+  // The same, written into *out (ActuatesInPlace): an 8-lane Actuation is a
+  // kilobyte, which the returning form zero-fills and copies at every stage.
+  template <typename T>
+  void Actuate(const Wrench<T>& command, Actuation<T>* out) const {
+    Actuation<T>& a = *out;
     a.commanded = command;
+    for (int i = 0; i < 4; ++i) a.w2_commanded[i] = a.w2_applied[i] = T(0);
     a.applied[0] = T(0);
     for (int k = 0; k < 3; ++k) {
       const double limit = options_.torque_limit[k];
       a.applied[k + 1] = Clamp(command[k + 1], T(-limit), T(limit));
     }
-    return a;
   }
 
   // x' for the given actuation, with the disturbance's value d at t given

@@ -199,13 +199,17 @@ struct RoacOptions {
 //   row phi:   [0, phi_r'', -v3 q, v2 r]
 //   row theta: [0, v3 p, theta_r'', -v1 r]
 //   row psi:   [0, -v2 p, v1 q, psi_r'']
+//
+// Written into *out, every entry (the controller's form: an 8-lane Mat4 is a
+// kilobyte, which a returned value zero-fills and copies at every stage).
 template <typename T>
-Mat4<T> RoacRegressor(const Vec4<T>& eta_dot, const Vec4<T>& eta_r_dot, const Vec4<T>& eta_r_ddot,
-                      double g) {
+void RoacRegressor(const Vec4<T>& eta_dot, const Vec4<T>& eta_r_dot, const Vec4<T>& eta_r_ddot,
+                   double g, Mat4<T>* out) {
   const T p = eta_dot[1], q = eta_dot[2], r = eta_dot[3];
   const T v1 = eta_r_dot[1], v2 = eta_r_dot[2], v3 = eta_r_dot[3];
-  Mat4<T> y{};
+  Mat4<T>& y = *out;
   y[0] = eta_r_ddot[0] + g;
+  y[1] = y[2] = y[3] = y[4] = y[8] = y[12] = T(0);
   y[5] = eta_r_ddot[1];
   y[6] = -v3 * q;
   y[7] = v2 * r;
@@ -215,6 +219,12 @@ Mat4<T> RoacRegressor(const Vec4<T>& eta_dot, const Vec4<T>& eta_r_dot, const Ve
   y[13] = -v2 * p;
   y[14] = v1 * q;
   y[15] = eta_r_ddot[3];
+}
+template <typename T>
+Mat4<T> RoacRegressor(const Vec4<T>& eta_dot, const Vec4<T>& eta_r_dot, const Vec4<T>& eta_r_ddot,
+                      double g) {
+  Mat4<T> y;
+  RoacRegressor(eta_dot, eta_r_dot, eta_r_ddot, g, &y);
   return y;
 }
 
@@ -352,7 +362,7 @@ class RoacController {
       eta_r_ddot[i] = NegMulAdd(gains_.lambda[i], e_dot, T(ref.acceleration));
       ev.s[i] = MulAdd(gains_.lambda[i], e, e_dot);
     }
-    ev.regressor = RoacRegressor(eta_dot, eta_r_dot, eta_r_ddot, model_.g);
+    RoacRegressor(eta_dot, eta_r_dot, eta_r_ddot, model_.g, &ev.regressor);
     const RoacBounds& b = options_.bounds;
     for (int i = 0; i < 4; ++i) {
       ev.a_hat[i] = Clamp(xc[kEstimates + i], T(b.a_min[i]), T(b.a_max[i]));
