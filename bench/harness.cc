@@ -139,6 +139,12 @@ StepTimes TimeSteps(const config::RunConfig& rc, int lanes, double budget_s) {
   return t;
 }
 
+double OwnPeakRssMib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
 // In a child process, so that its peak RSS is the tuning's own.
 // Forks; the child runs child(fd), fd the write end of a pipe, and exits
 // with its return value. Returns what the child wrote, and whether it exited
@@ -173,8 +179,12 @@ TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes, boo
         try {
           const ReferenceTuningFigures f = RunReferenceTuning(rc, lanes, early_stop);
           std::ostringstream os;
+          // The child's own peak: getrusage(RUSAGE_CHILDREN) in the parent
+          // would also hold whatever this process's image waited for before
+          // an exec (scripts/bench's compiler, hundreds of MiB).
           os << std::setprecision(17) << f.wall_s << " " << f.evaluation_s << " " << f.best_J << " "
-             << f.evaluations << " " << f.threads << " " << f.lane_steps << " " << f.pack_steps;
+             << f.evaluations << " " << f.threads << " " << f.lane_steps << " " << f.pack_steps
+             << " " << OwnPeakRssMib();
           const std::string s = os.str();
           return write(fd, s.data(), s.size()) == static_cast<ssize_t>(s.size()) ? 0 : 1;
         } catch (const std::exception& e) {
@@ -186,10 +196,7 @@ TuningFigures ReferenceTuningInChild(const config::RunConfig& rc, int lanes, boo
   if (!ok) throw std::runtime_error("bench: the reference tuning failed");
   TuningFigures f;
   std::istringstream(text) >> f.wall_s >> f.evaluation_s >> f.best_J >> f.evaluations >>
-      f.threads >> f.lane_steps >> f.pack_steps;
-  rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
-  f.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+      f.threads >> f.lane_steps >> f.pack_steps >> f.peak_rss_mib;
   return f;
 }
 

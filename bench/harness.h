@@ -74,6 +74,10 @@ struct TuningFigures : ReferenceTuningFigures {
   double peak_rss_mib = 0.0;
 };
 
+// This process's peak resident set (getrusage RUSAGE_SELF), MiB. In a
+// forked child it starts from the parent's resident set at the fork.
+double OwnPeakRssMib();
+
 // Forks; the child runs child(fd), fd the write end of a pipe, and exits
 // with its return value. Returns what the child wrote, and whether it exited
 // with 0.

@@ -31,12 +31,6 @@ void RequireAllPositive(const std::vector<T>& values, const std::string& field) 
   }
 }
 
-double OwnPeakRssMib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
 double OwnCpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

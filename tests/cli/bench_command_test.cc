@@ -1,25 +1,63 @@
 // quadtune bench --quick runs and writes every figure the issue asks for.
 // No speed is asserted: only that the figures exist and are sane numbers.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
 
+// Runs `argv` as scripts/bench does: in a process that first waited for a
+// child holding `mib` MiB resident, then exec'd it (stdout to /dev/null).
+// Returns the exit status.
+int RunAfterABigChild(std::vector<std::string> argv, size_t mib) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const pid_t big = fork();
+    if (big == 0) {
+      std::vector<char> block(mib << 20);
+      std::memset(block.data(), 1, block.size());  // resident, not only reserved
+      _exit(block[block.size() / 2] == 1 ? 0 : 1);
+    }
+    int s = 0;
+    waitpid(big, &s, 0);
+    if (!WIFEXITED(s) || WEXITSTATUS(s) != 0) _exit(3);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    std::vector<char*> args;
+    for (std::string& a : argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
   const fs::path json =
       fs::temp_directory_path() / ("quadtune_bench_" + std::to_string(::getpid()) + ".json");
   fs::remove(json);
-  const std::string command = std::string(QUADTUNE_BINARY_DIR) +
-                              "/quadtune bench --quick --configs " + QUADTUNE_SOURCE_DIR +
-                              "/configs --json " + json.string() + " > /dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  // After a 1 GiB child, as scripts/bench runs after its compile: the
+  // tuning's peak memory must still be its own (the figure once read
+  // getrusage(RUSAGE_CHILDREN), which keeps what the process waited for
+  // before its exec, and reported 784 MiB for a 7 MiB tuning).
+  ASSERT_EQ(RunAfterABigChild(
+                {std::string(QUADTUNE_BINARY_DIR) + "/quadtune", "bench", "--quick", "--configs",
+                 std::string(QUADTUNE_SOURCE_DIR) + "/configs", "--json", json.string()},
+                1024),
+            0);
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);
   for (const char* k : {"roac_scalar", "roac_lane", "gac_scalar", "gac_lane"}) {
@@ -34,6 +72,7 @@ TEST(BenchCommand, QuickRunWritesTheJsonKeys) {
   EXPECT_LE(overhead, 1.0);  // a fraction of the run
   EXPECT_GT(j["default_tune_wall_s"].get<double>(), 0.0);
   EXPECT_GT(j["default_tune_peak_rss_mib"].get<double>(), 0.0);
+  EXPECT_LT(j["default_tune_peak_rss_mib"].get<double>(), 512.0) << "not the tuning's own";
   EXPECT_EQ(j["default_tune"]["evaluations"].get<long>(),
             150);  // --quick: 30 particles x 5 generations
   EXPECT_GT(j["cvode_vs_rk4_time_ratio"].get<double>(), 0.0);
