@@ -13,6 +13,7 @@
 
 #include "config/run_config.h"
 #include "core/cost.h"
+#include "core/running_cost.h"
 #include "core/simd.h"
 #include "core/simulator.h"
 #include "optim/minimize.h"
@@ -89,8 +90,9 @@ double MaxOf(const std::vector<double>& v) {
 
 // Every step's bound <= the final J, on the scalar path and on lanes; and
 // at the end of a run that settled, the bound from its final values is J.
+// *settled_runs (when given) counts the runs that last check saw.
 void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cost,
-                             bool expect_divergence) {
+                             bool expect_divergence, int* settled_runs = nullptr) {
   SimulationOptions options = rc.scenario.simulation;
   options.record_every = 0;
   const std::vector<ControllerSpec> specs = Spread(rc, 4, 0.05, 20.0, 5);
@@ -123,6 +125,7 @@ void CheckBoundsNeverExceedJ(const config::RunConfig& rc, const CostOptions& cos
       if (all_settled) {
         EXPECT_EQ(CostLowerBound(cost, r.integrals.data(), st.data(), static_cast<int>(st.size())),
                   c.J);
+        if (settled_runs != nullptr) ++*settled_runs;
       }
     }
   }
@@ -197,15 +200,73 @@ TEST(EarlyStopBound, LaneFormIsTheScalarBoundLaneByLane) {
   });
 }
 
+// At the end of a run that finished and settled, the bound is the cost:
+// CostLowerBound of the final integrals and settling times equals
+// EvaluateCost's J bit for bit, for any weights and any reference values
+// (the shipped configs mostly divide by 1, which would hide a bound that
+// divided differently).
+TEST(EarlyStopBound, AtTheEndOfASettledRunIsTheCostBitForBitForAnyReferences) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::vector<std::string> outputs = {"z", "phi", "theta", "psi"};
+  using Layout = RunningCostLayout<4>;
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    CostOptions o;
+    o.kind = CostKind::kThesis;
+    o.sivcl_weight = 3.0 * u(rng);
+    o.slrs_weight = 0.1 + u(rng);
+    o.sst_weight = 7.0 * u(rng);
+    if (trial % 3 == 0) o.sst_channel_weights = {u(rng), 2.0 * u(rng), 0.0, 0.5};
+    if (trial % 5 == 0) o.slrs_channel_weights = {u(rng), u(rng), 5.0 * u(rng), 0.3};
+    // Over many magnitudes, as `cost.references: auto` finds them (nano_tune:
+    // 4.9e-5 N s, 15.8 s, 1.38 N s).
+    o.sivcl_reference = std::exp(16.0 * u(rng) - 12.0);
+    o.sst_reference = std::exp(8.0 * u(rng) - 4.0);
+    o.slrs_reference = std::exp(8.0 * u(rng) - 4.0);
+    SimulationResult r;
+    r.horizon = r.final_time = 10.0;
+    r.steps = 10000;
+    r.output_names = outputs;
+    r.integral_names = Layout::Names(outputs);
+    r.integrals.resize(Layout::kSize);
+    for (double& v : r.integrals) v = std::exp(20.0 * u(rng) - 12.0);
+    std::vector<double> settling;
+    for (size_t j = 0; j < outputs.size(); ++j) {
+      ResponseTracker t(1.0, SettlingBand{});
+      const double exit = 0.01 + 9.0 * u(rng);
+      t.Add(0.0, 0.0);
+      t.Add(exit, 0.5);  // outside the band until here
+      t.Add(exit + 0.001, 1.0);
+      t.Add(10.0, 1.0);
+      ASSERT_TRUE(t.settling().settled());
+      settling.push_back(t.settling().settling_time());
+      r.responses.push_back(t);
+    }
+    const CostBreakdown c = EvaluateCost(r, o);
+    const double bound = CostLowerBound(o, r.integrals.data(), settling.data(), 4);
+    ASSERT_TRUE(SameBits(bound, c.J)) << "trial " << trial << ": " << bound << " vs " << c.J;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 300);
+}
+
 TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
   const std::vector<const char*> names =
       kLight ? std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml"}
              : std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml",
-                                        "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml"};
+                                        "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
+                                        // Normalised terms (cost.references: auto): the
+                                        // bound's divisions are not by 1 there.
+                                        "nano_tune.yaml"};
   for (const char* name : names) {
     config::RunConfig rc = Load(name);
     rc.scenario.simulation.horizon = std::min(rc.scenario.simulation.horizon, 4.0);
-    CheckBoundsNeverExceedJ(rc, rc.cost, std::string(name) == "roac_setpoint.yaml");
+    int settled = 0;
+    CheckBoundsNeverExceedJ(rc, rc.cost, std::string(name) == "roac_setpoint.yaml", &settled);
+    // nano_tune's J is normalised: its end-of-run equality is the check
+    // that catches a bound whose divisions differ from EvaluateCost's.
+    if (std::string(name) == "nano_tune.yaml") EXPECT_GT(settled, 0) << name;
     CostOptions itae = rc.cost;
     itae.kind = CostKind::kItae;
     CheckBoundsNeverExceedJ(rc, itae, false);
@@ -401,7 +462,8 @@ TEST_P(EarlyStopIdentity, PsoAndRandomSearchEndBitIdenticalWithStoppingOnAndOff)
 
 INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
                          ::testing::Values("roac_setpoint.yaml", "gac_setpoint_tune.yaml",
-                                           "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml"));
+                                           "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
+                                           "nano_tune.yaml"));
 
 TEST(EarlyStopIdentity, HoldsOnScenarioSetsUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
