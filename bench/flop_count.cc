@@ -119,14 +119,15 @@ struct Counts {
   double fmas = 0.0;   // per step
 };
 
-// Flops and FMAs per step of `plant` + `controller` over the scenario's horizon.
+// Flops and FMAs per step of `plant` + `controller` over rc's scenario's horizon.
 template <class Plant, class Controller>
-Counts FlopsPerStep(const Scenario& scenario, const Plant& plant, const Controller& controller) {
+Counts FlopsPerStep(const config::RunConfig& rc, const Plant& plant, const Controller& controller) {
+  const Scenario& scenario = rc.scenario;
   SimulationOptions options = scenario.simulation;
   options.record_every = 0;
   // As a tuning's batch runs (bench/harness.h TimeSteps): no output-error
-  // integrals, which the shipped configs' thesis cost does not read.
-  options.error_integrals = false;
+  // integrals unless the cost reads them.
+  options.error_integrals = ReadsErrorIntegrals(rc.cost);
   counting::g_flops = 0;
   counting::g_fmas = 0;
   const auto results = SimulateLanes(plant, controller, scenario.references, scenario.initial,
@@ -156,7 +157,7 @@ Counts RoacFlops(const config::RunConfig& rc) {
     g.gamma2[i] = spec.gains.gamma2[i];
   }
   const RoacController<Counted> controller(s.model, g, o);
-  return FlopsPerStep(s, QuadrotorPlant(s.plant, s.schedule, s.disturbance), controller);
+  return FlopsPerStep(rc, QuadrotorPlant(s.plant, s.schedule, s.disturbance), controller);
 }
 
 Counts GacFlops(const config::RunConfig& rc) {
@@ -171,7 +172,7 @@ Counts GacFlops(const config::RunConfig& rc) {
   g.c = resolved.c;
   g.k_Delta = resolved.k_Delta;
   const GacController<Counted> controller(s.model, g, settings);
-  return FlopsPerStep(s, RigidBodyPlant(s.plant, s.schedule, s.disturbance, spec.rigid_body),
+  return FlopsPerStep(rc, RigidBodyPlant(s.plant, s.schedule, s.disturbance, spec.rigid_body),
                       controller);
 }
 

@@ -116,7 +116,7 @@ StepTimes TimeSteps(const config::RunConfig& rc, int lanes, double budget_s) {
   options.record_every = 0;
   // As a tuning's batch takes its steps: without the output-error integrals
   // unless the cost reads them (CostEvaluator::Evaluate).
-  options.error_integrals = rc.cost.kind == CostKind::kItae;
+  options.error_integrals = ReadsErrorIntegrals(rc.cost);
   const std::vector<ControllerSpec> specs = Swarm(rc, lanes, 0.98, 1.02, 3);
   StepTimes t;
   t.scalar_ns =

@@ -50,7 +50,7 @@ void Steps(benchmark::State& state, const char* config) {
   const config::RunConfig& rc = Config(config);
   const int lanes = static_cast<int>(state.range(0));
   SimulationOptions options = rc.scenario.simulation;
-  options.error_integrals = state.range(1) != 0 || rc.cost.kind == CostKind::kItae;
+  options.error_integrals = state.range(1) != 0 || ReadsErrorIntegrals(rc.cost);
   if (!IsSupportedLaneWidth(lanes)) {
     state.SkipWithError("lane width not supported by this build");
     return;

@@ -83,6 +83,13 @@ struct CostBreakdown {
 
 CostBreakdown EvaluateCost(const SimulationResult& result, const CostOptions& options);
 
+// Whether J itself reads the output-error integrals (the ITAE surrogate):
+// a run for this cost alone may skip them otherwise
+// (SimulationOptions::error_integrals).
+inline bool ReadsErrorIntegrals(const CostOptions& options) {
+  return options.kind == CostKind::kItae;
+}
+
 // A lower bound on EvaluateCost(...).J of a run still in progress, valid at
 // every step (exact early stopping, docs/performance.md):
 //   - `integrals` are the running integrals so far (RunningCostLayout order:

@@ -192,7 +192,7 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     // Tuning runs record nothing: the cost needs only the running integrals.
     SimulationOptions options = scenario.simulation;
     options.record_every = 0;
-    options.error_integrals = error_integrals || cost_.kind == CostKind::kItae;
+    options.error_integrals = error_integrals || ReadsErrorIntegrals(cost_);
     const size_t n = pack.end - pack.begin;
     if (stop) {
       bool all_stopped = true;
