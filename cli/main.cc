@@ -196,6 +196,10 @@ int Main(int argc, char** argv) {
                 "threads, with log-log fits and plots (minutes; --quick: seconds)");
   ben->add_option("--out", bench.out, "Folder for --scaling's scaling.json, .csv and PNGs")
       ->capture_default_str();
+  ben->add_flag("--stop-limit", bench.stop_limit,
+                "What exact early stopping could save at most: the reference tuning replayed "
+                "under oracle and clairvoyant stop rules, lock-step and with ideal refill "
+                "(a minute; --quick: seconds)");
 
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");

@@ -39,6 +39,7 @@
 
 #include "bench/harness.h"
 #include "bench/scaling.h"
+#include "bench/stop_limit.h"
 #include "cli/io/output.h"
 #include "cli/version.h"
 #include "core/simd.h"
@@ -269,6 +270,63 @@ int RunScalingBench(const BenchArgs& args, const std::string& dir, int lanes) {
   return 0;
 }
 
+int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) {
+  const bool quick = args.quick;
+  const std::string config = dir + "/roac_setpoint.yaml";
+  std::vector<std::string> overrides;
+  if (quick) overrides = {"simulation.horizon=1.0", "tuning.max_evaluations=150"};
+  const config::RunConfig rc = config::LoadRunConfig(config, overrides);
+  const std::vector<double> load_start = LoadAverage();
+  std::cout << "quadtune bench --stop-limit" << (quick ? " --quick" : "") << ": " << config << ", "
+            << lanes << " lanes; load average " << load_start[0] << "\n";
+  const auto start = Clock::now();
+  const bench::StopLimitFigures f = bench::MeasureStopLimit(rc, lanes, 0);
+  const double total_s = Seconds(start);
+  const bench::StopRuleSteps& none = f.rules.front();
+  const bench::StopRuleSteps& today = f.rules[1];
+  std::cout << "  " << f.batches << " batches on " << f.threads << " threads; " << f.candidates
+            << " candidates with a threshold, " << f.candidates_at_or_above
+            << " of them end at or above it; best J " << f.best_J << "\n"
+            << "  the tuning's own counts: " << f.measured_lane_steps << " candidate steps, "
+            << f.measured_pack_steps
+            << " pack lane-steps (the replay's bound rule: " << today.candidate_steps << ", "
+            << today.pack_steps << ")\n"
+            << "  rule                 candidate steps   wall lock-step   wall refill\n";
+  nlohmann::ordered_json rules = nlohmann::ordered_json::array();
+  for (const bench::StopRuleSteps& r : f.rules) {
+    const double lock = static_cast<double>(none.wall_lockstep) / r.wall_lockstep;
+    const double refill = static_cast<double>(none.wall_lockstep) / r.wall_refill;
+    std::cout << "  " << std::setw(20) << std::left << r.rule << std::right << std::setw(16)
+              << r.candidate_steps << std::setw(12) << r.wall_lockstep << " (" << Fixed(lock, 2)
+              << "x)" << std::setw(12) << r.wall_refill << " (" << Fixed(refill, 2) << "x)\n";
+    rules.push_back({{"rule", r.rule},
+                     {"candidate_steps", r.candidate_steps},
+                     {"pack_steps", r.pack_steps},
+                     {"wall_lockstep_steps", r.wall_lockstep},
+                     {"wall_refill_steps", r.wall_refill}});
+  }
+  std::cout << "  (x: wall against no stopping, lock-step; " << Fixed(total_s, 1) << " s)\n";
+  if (!args.json.empty()) {
+    nlohmann::ordered_json j;
+    j["quadtune_version"] = kVersion;
+    j["quick"] = quick;
+    j["config"] = config;
+    j["lanes"] = f.lanes;
+    j["threads"] = f.threads;
+    j["batches"] = f.batches;
+    j["candidates"] = f.candidates;
+    j["candidates_at_or_above"] = f.candidates_at_or_above;
+    j["best_J"] = f.best_J;
+    j["measured_lane_steps"] = f.measured_lane_steps;
+    j["measured_pack_steps"] = f.measured_pack_steps;
+    j["rules"] = rules;
+    j["load_average"] = {{"start", load_start}, {"end", LoadAverage()}, {"note", kLoadNote}};
+    WriteFileAtomic(args.json, j.dump(2) + "\n");
+    std::cout << "wrote " << args.json << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(const BenchArgs& args) {
@@ -276,7 +334,10 @@ int RunBench(const BenchArgs& args) {
   const int lanes = args.lanes ? *args.lanes : NativeLaneWidth();
   if (!IsSupportedLaneWidth(lanes))
     DispatchLaneWidth(lanes, []<int W>() {});  // throws, naming the widths
+  if (args.scaling && args.stop_limit)
+    throw std::invalid_argument("bench: --scaling and --stop-limit are separate runs; give one");
   if (args.scaling) return RunScalingBench(args, dir, lanes);
+  if (args.stop_limit) return RunStopLimitBench(args, dir, lanes);
   const bool quick = args.quick;
   const double budget = quick ? 0.05 : 0.5;
   const std::string horizon = quick ? "simulation.horizon=1.0" : "simulation.horizon=10.0";

@@ -1,6 +1,7 @@
 // quadtune bench: the performance figures (ns per step, lanes, threads,
 // the reference tuning, CVODE against RK4, flops, pagmo2), or with
-// --scaling how the cost of a tuning grows. Returns the exit status.
+// --scaling how the cost of a tuning grows, or with --stop-limit what exact
+// early stopping could save at most. Returns the exit status.
 #pragma once
 
 #include <optional>
@@ -21,6 +22,11 @@ struct BenchArgs {
   // factor to `out`.
   bool scaling = false;
   std::string out = "results/scaling";
+  // --stop-limit: replay the reference tuning under other stop rules (an
+  // oracle for each cost term, a clairvoyant one) and print the steps and
+  // wall steps each would take, lock-step and with ideal refill
+  // (bench/stop_limit.h); with `json` set, write them there too.
+  bool stop_limit = false;
 };
 int RunBench(const BenchArgs& args);
 

@@ -126,4 +126,39 @@ TEST(BenchCommand, WithoutThePagmoProgramTheRatioIsNull) {
   fs::remove(json);
 }
 
+TEST(BenchCommand, StopLimitQuickWritesEveryRuleAndReproducesTheTuningsCounts) {
+  const fs::path json = fs::temp_directory_path() /
+                        ("quadtune_bench_stop_limit_" + std::to_string(::getpid()) + ".json");
+  fs::remove(json);
+  const std::string command =
+      std::string(QUADTUNE_BINARY_DIR) + "/quadtune bench --stop-limit --quick --configs " +
+      QUADTUNE_SOURCE_DIR + "/configs --json " + json.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["batches"].get<long>(), 5);  // --quick: 30 particles x 5 generations
+  ASSERT_EQ(j["rules"].size(), 6u);
+  const std::vector<std::string> names = {
+      "none", "bound", "bound+final_sivcl", "bound+final_sst", "bound+final_slrs", "clairvoyant"};
+  for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(j["rules"][i]["rule"], names[i]);
+  EXPECT_EQ(j["rules"][1]["candidate_steps"].get<long>(), j["measured_lane_steps"].get<long>());
+  EXPECT_EQ(j["rules"][1]["pack_steps"].get<long>(), j["measured_pack_steps"].get<long>());
+  fs::remove(json);
+}
+
+TEST(BenchCommand, ScalingAndStopLimitTogetherAreRefusedWritingNothing) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("quadtune_bench_both_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path json = dir / "stop_limit.json";
+  const std::string command = std::string(QUADTUNE_BINARY_DIR) +
+                              "/quadtune bench --scaling --stop-limit --quick --configs " +
+                              QUADTUNE_SOURCE_DIR + "/configs --out " + dir.string() + " --json " +
+                              json.string() + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << command;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+  EXPECT_FALSE(fs::exists(dir)) << "a refused bench wrote " << dir;
+}
+
 }  // namespace
