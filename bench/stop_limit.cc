@@ -100,8 +100,8 @@ struct Trace {
 };
 
 constexpr int kRules = 6;
-const char* const kRuleNames[kRules] = {"none",           "bound",           "bound+final_sivcl",
-                                        "bound+final_sst", "bound+final_slrs", "clairvoyant"};
+const char* const kRuleNames[kRules] = {
+    "none", "bound", "bound+final_sivcl", "bound+final_sst", "bound+final_slrs", "clairvoyant"};
 
 // The step candidate `t` ends at under rule `r`, with threshold `c`.
 long EndStep(const Trace& t, double c, int r) {
@@ -216,7 +216,8 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int th
         const ScopedEarlyStop scope(&rule);
         std::vector<SimulationResult> runs;
         if (end - begin == 1) {
-          for (size_t i = begin; i < end; ++i) runs.push_back(SimulateScenario(scenario, specs[i], sim));
+          for (size_t i = begin; i < end; ++i)
+            runs.push_back(SimulateScenario(scenario, specs[i], sim));
         } else {
           std::vector<const ControllerSpec*> members;
           for (size_t i = begin; i < end; ++i) members.push_back(&specs[i]);

@@ -34,8 +34,8 @@ struct StopRuleSteps {
 
 struct StopLimitFigures {
   int lanes = 0, threads = 0;
-  long batches = 0;             // of the tuning; those without thresholds run in full
-  long candidates = 0;          // evaluated in batches with thresholds
+  long batches = 0;                 // of the tuning; those without thresholds run in full
+  long candidates = 0;              // evaluated in batches with thresholds
   long candidates_at_or_above = 0;  // of them, ending at or above their threshold
   // The evaluator's own counts for the tuning: the replay's "bound" rule
   // must give the same (what ties the replay to the engine).

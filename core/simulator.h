@@ -245,6 +245,16 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
   State x;
   typename Loop::DiscreteState disc;
   loop.SetInitialState(initial, &x, &disc);
+  // Without the output-error integrals their integrands are 0 at every
+  // stage: RK4 holds IAE, ISE and ITAE (at +0, where SetInitialState put
+  // them) instead of adding zeros to them, the same bits for 3 n fewer
+  // updates per stage.
+  using CostLayout = typename Loop::CostLayout;
+  const HeldStates held =
+      options.error_integrals
+          ? HeldStates{}
+          : HeldStates{static_cast<size_t>(Loop::kCostOffset + CostLayout::kIae),
+                       static_cast<size_t>(Loop::kCostOffset + CostLayout::kSaturated)};
 
   const std::array<double, kOut> final_refs =
       controller.OutputReferences(loop.SampleReference(options.horizon));
@@ -422,7 +432,8 @@ void SimulateLoop(const P& plant, const C& controller, const std::array<Signal, 
             loop.Derivative(ts, xs, disc, mass, xd, stage == 0 ? &stage0 : &scratch, hold_ptr,
                             stage == 0);
           },
-          (k + 1) * dt);  // the next step's t exactly: its signals are then memoised
+          (k + 1) * dt,  // the next step's t exactly: its signals are then memoised
+          held);
       plant.Project(x.data());
       // The controller's states with a bounded domain, the same way (ROAC's
       // estimates back on their projection bounds).

@@ -37,7 +37,8 @@ struct Case {
   std::string config;
   int lanes;  // 0: the widest
   friend void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.config << " at " << (c.lanes == 0 ? "the widest" : std::to_string(c.lanes)) << " lanes";
+    *os << c.config << " at " << (c.lanes == 0 ? "the widest" : std::to_string(c.lanes))
+        << " lanes";
   }
 };
 

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
 #include "core/baseline_controller.h"
 #include "core/quadrotor_plant.h"
 #include "tests/core/test_controllers.h"
@@ -51,6 +55,39 @@ SimulationResult RunScenario(const SmoothScenario& s, IntegratorKind kind, doubl
   o.cvode.relative_tolerance = cvode_rtol;
   o.cvode.absolute_tolerance = 1e-2 * cvode_rtol;
   return Simulate(plant, controller, s.refs, s.ic, o);
+}
+
+// HeldStates (core/rk4.h): states with a zero derivative held instead of
+// integrated give the bits integration gives, and their derivative entries
+// are never read (here NaN, which would poison any sum that read them).
+TEST(Rk4Step, HeldStatesKeepTheBitsIntegrationGivesAndAreNotRead) {
+  // x0' = -x0 + x1, x1' = cos(t) x0, x2..x4' = 0, x5' = x0 x1.
+  auto f = [](double t, const std::array<double, 6>& x, std::array<double, 6>* xd, bool poison) {
+    (*xd)[0] = -x[0] + x[1];
+    (*xd)[1] = std::cos(t) * x[0];
+    for (int i = 2; i < 5; ++i) (*xd)[i] = poison ? std::nan("") : 0.0;
+    (*xd)[5] = x[0] * x[1];
+  };
+  // +0, nonzero finite values, and a huge one; -0 is the one value
+  // integration changes (to +0), so it is not a held state's start.
+  std::array<double, 6> integrated = {0.3, -1.2, 0.0, 2.5e-7, -1.0e300, 0.0};
+  std::array<double, 6> held = integrated;
+  for (int k = 0; k < 200; ++k) {
+    const double t = k * 0.01;
+    Rk4Step(t, 0.01, &integrated,
+            [&](double ts, const std::array<double, 6>& x, std::array<double, 6>* xd, int) {
+              f(ts, x, xd, false);
+            });
+    Rk4Step(
+        t, 0.01, &held,
+        [&](double ts, const std::array<double, 6>& x, std::array<double, 6>* xd, int) {
+          f(ts, x, xd, true);
+        },
+        t + 0.01, HeldStates{2, 5});
+  }
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(std::bit_cast<uint64_t>(held[i]), std::bit_cast<uint64_t>(integrated[i])) << i;
+  EXPECT_NE(integrated[5], 0.0);  // the states after the held range moved
 }
 
 TEST(Simulator, Rk4AgreesWithCvodeOnASmoothClosedLoop) {
