@@ -182,7 +182,7 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int th
   const Scenario& scenario = evaluator.scenarios()[0];
   SimulationOptions sim = scenario.simulation;
   sim.record_every = 0;
-  sim.error_integrals = problem.ReadsErrorIntegrals();
+  sim.error_integrals = problem.ReadsErrorIntegrals() || ReadsErrorIntegrals(evaluator.cost());
   const CostOptions& cost = evaluator.cost();
   const CostOptions term_cost[3] = {OnlyTerm(cost, 0), OnlyTerm(cost, 1), OnlyTerm(cost, 2)};
   optim::ThreadPool pool(options.threads);
@@ -216,8 +216,7 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int th
         const ScopedEarlyStop scope(&rule);
         std::vector<SimulationResult> runs;
         if (end - begin == 1) {
-          for (size_t i = begin; i < end; ++i)
-            runs.push_back(SimulateScenario(scenario, specs[i], sim));
+          runs.push_back(SimulateScenario(scenario, specs[begin], sim));
         } else {
           std::vector<const ControllerSpec*> members;
           for (size_t i = begin; i < end; ++i) members.push_back(&specs[i]);

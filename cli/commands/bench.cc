@@ -306,6 +306,14 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
                      {"wall_refill_steps", r.wall_refill}});
   }
   std::cout << "  (x: wall against no stopping, lock-step; " << Fixed(total_s, 1) << " s)\n";
+  // The replay is only as good as its match with the engine: under today's
+  // bound every candidate must end where the tuning ended it.
+  const bool reproduced =
+      today.candidate_steps == f.measured_lane_steps && today.pack_steps == f.measured_pack_steps;
+  if (!reproduced)
+    std::cerr << "quadtune bench --stop-limit: the replay does not reproduce the tuning's own "
+                 "step counts, so its figures do not describe this engine (a bug: please report "
+                 "it with the config)\n";
   if (!args.json.empty()) {
     nlohmann::ordered_json j;
     j["quadtune_version"] = kVersion;
@@ -320,11 +328,12 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
     j["measured_lane_steps"] = f.measured_lane_steps;
     j["measured_pack_steps"] = f.measured_pack_steps;
     j["rules"] = rules;
+    j["reproduced"] = reproduced;
     j["load_average"] = {{"start", load_start}, {"end", LoadAverage()}, {"note", kLoadNote}};
     WriteFileAtomic(args.json, j.dump(2) + "\n");
     std::cout << "wrote " << args.json << "\n";
   }
-  return 0;
+  return reproduced ? 0 : 1;
 }
 
 }  // namespace

@@ -143,6 +143,7 @@ TEST(BenchCommand, StopLimitQuickWritesEveryRuleAndReproducesTheTuningsCounts) {
   for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(j["rules"][i]["rule"], names[i]);
   EXPECT_EQ(j["rules"][1]["candidate_steps"].get<long>(), j["measured_lane_steps"].get<long>());
   EXPECT_EQ(j["rules"][1]["pack_steps"].get<long>(), j["measured_pack_steps"].get<long>());
+  EXPECT_TRUE(j["reproduced"].get<bool>());
   fs::remove(json);
 }
 
