@@ -10,7 +10,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "config/cost_references.h"
+#include "config/tuning_config.h"
 #include "core/cost.h"
+#include "core/scenario_set.h"
 #include "core/simulator.h"
 #include "optim/minimize.h"
 #include "optim/parallel_for.h"
@@ -131,27 +134,36 @@ long Schedule(std::span<const long> durations, int workers) {
 
 }  // namespace
 
-long LockStepWall(std::span<const long> steps, int lanes, int threads) {
-  std::vector<long> packs;
-  for (size_t i = 0; i < steps.size(); i += static_cast<size_t>(lanes)) {
-    const size_t end = std::min(steps.size(), i + static_cast<size_t>(lanes));
-    packs.push_back(*std::max_element(steps.begin() + static_cast<std::ptrdiff_t>(i),
-                                      steps.begin() + static_cast<std::ptrdiff_t>(end)));
-  }
-  return Schedule(packs, threads);
+long LockStepWall(std::span<const long> pack_steps, int threads) {
+  return Schedule(pack_steps, threads);
 }
 
 long RefillWall(std::span<const long> steps, int lanes, int threads) {
   return Schedule(steps, lanes * threads);
 }
 
-StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int threads) {
+StopLimitFigures MeasureStopLimit(const config::RunConfig& rc_in, int lanes, int threads) {
+  // The tuning as `tune` runs it (cli/commands/tune.cc): its cost kind, its
+  // threads unless given, early stopping (PSO's alone).
+  config::RunConfig rc = rc_in;
+  optim::OptimizerOptions options = rc.tuning.optimizer;
+  if (options.optimizer != "pso")
+    throw std::invalid_argument("bench --stop-limit: the config must tune with pso (it has " +
+                                options.optimizer + "): only PSO stops early");
+  config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
+  if (threads > 0) options.threads = threads;
+  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
   CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+  // The replay's stop test is the bound against the threshold, which is the
+  // evaluator's exactly for one scenario with share 1 (StopState).
   if (evaluator.scenarios().size() != 1)
     throw std::invalid_argument(
         "bench --stop-limit: the config must have one scenario (no sampling:), it has " +
         std::to_string(evaluator.scenarios().size()));
+  if (AggregationShares({0.0}, rc.aggregation)[0] != 1.0)
+    throw std::invalid_argument(
+        "bench --stop-limit: the one scenario's aggregation share must be 1");
   if (evaluator.scenarios()[0].simulation.integrator != IntegratorKind::kRk4)
     throw std::invalid_argument("bench --stop-limit: the config must integrate with RK4");
   evaluator.set_lanes(lanes);
@@ -161,8 +173,6 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int th
   for (const TunedGain& g : rc.tuning.gains)
     scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
   const optim::TransformedProblem search(recording, scales);
-  optim::OptimizerOptions options = rc.tuning.optimizer;
-  options.threads = threads > 0 ? threads : optim::DefaultThreadCount();
   options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
   options.early_stop = true;
   evaluator.ResetCounts();
@@ -255,6 +265,7 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int th
       std::vector<long> end_step(n);
       for (size_t i = 0; i < n; ++i) end_step[i] = EndStep(traces[i], threshold[i], any ? r : 0);
       StopRuleSteps& s = f.rules[static_cast<size_t>(r)];
+      std::vector<long> pack_longest;
       for (const auto& [begin, end] : packs) {
         long longest = 0;
         for (size_t i = begin; i < end; ++i) {
@@ -262,8 +273,9 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int th
           longest = std::max(longest, end_step[i]);
         }
         s.pack_steps += end - begin == 1 ? longest : longest * lanes;
+        pack_longest.push_back(longest);
       }
-      s.wall_lockstep += LockStepWall(end_step, lanes, options.threads);
+      s.wall_lockstep += LockStepWall(pack_longest, options.threads);
       s.wall_refill += RefillWall(end_step, lanes, options.threads);
     }
     if (any) {

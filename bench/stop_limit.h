@@ -48,17 +48,19 @@ struct StopLimitFigures {
   std::vector<StopRuleSteps> rules;
 };
 
-// Tunes `rc` with its own optimiser settings on `threads` (0: every core)
-// and batches of `lanes`, then replays it. The scenario set must have one
-// scenario. Throws std::invalid_argument otherwise, and what Minimize throws.
+// Tunes `rc` as `tune` would (its cost kind, early stopping on) on `threads`
+// (0: the config's, whose 0 is every core) and batches of `lanes`, then
+// replays it. The config must tune with PSO, on one scenario with
+// aggregation share 1, integrated with RK4: throws std::invalid_argument
+// otherwise, and what Minimize throws.
 StopLimitFigures MeasureStopLimit(const config::RunConfig& rc, int lanes, int threads);
 
-// The wall models on one batch: `steps[i]` is candidate i's end step.
-// Lock-step: packs of `lanes` consecutive candidates, each costing its
-// largest entry, scheduled in order on `threads` (each pack to the thread
-// free first). Refill: the candidates scheduled in order on threads x lanes
-// workers. Both return the makespan.
-long LockStepWall(std::span<const long> steps, int lanes, int threads);
+// The wall models on one batch. Lock-step: `pack_steps[p]` is pack p's
+// longest lane (the packs as CostEvaluator cuts them), the packs scheduled
+// in order on `threads` (each to the thread free first). Refill:
+// `steps[i]` is candidate i's end step, the candidates scheduled in order
+// on threads x lanes workers. Both return the makespan.
+long LockStepWall(std::span<const long> pack_steps, int threads);
 long RefillWall(std::span<const long> steps, int lanes, int threads);
 
 }  // namespace quadtune::bench

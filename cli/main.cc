@@ -188,18 +188,25 @@ int Main(int argc, char** argv) {
   ben->add_option("--lanes", bench.lanes, "SIMD lanes (default: the widest)");
   ben->add_option("--configs", bench.config_dir,
                   "Folder with roac_setpoint.yaml, gac_tune.yaml, baseline_tune.yaml");
-  ben->add_option(
+  CLI::Option* pagmo_option = ben->add_option(
       "--pagmo", bench.pagmo,
       "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)");
-  ben->add_flag("--scaling", bench.scaling,
-                "How cost grows: time and peak memory against horizon, swarm size, scenarios and "
-                "threads, with log-log fits and plots (minutes; --quick: seconds)");
-  ben->add_option("--out", bench.out, "Folder for --scaling's scaling.json, .csv and PNGs")
-      ->capture_default_str();
+  CLI::Option* scaling_flag =
+      ben->add_flag("--scaling", bench.scaling,
+                    "How cost grows: time and peak memory against horizon, swarm size, scenarios "
+                    "and threads, with log-log fits and plots (minutes; --quick: seconds)");
+  CLI::Option* out_option =
+      ben->add_option("--out", bench.out, "Folder for --scaling's scaling.json, .csv and PNGs")
+          ->capture_default_str();
+  // --stop-limit is a run of its own: the options of the others would be
+  // silently ignored, so they are refused.
   ben->add_flag("--stop-limit", bench.stop_limit,
                 "What exact early stopping could save at most: the reference tuning replayed "
                 "under oracle and clairvoyant stop rules, lock-step and with ideal refill "
-                "(a minute; --quick: seconds)");
+                "(10 s; --quick: under 1 s)")
+      ->excludes(scaling_flag)
+      ->excludes(out_option)
+      ->excludes(pagmo_option);
 
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");

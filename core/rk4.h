@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "core/scalar.h"
@@ -28,9 +30,13 @@ struct HeldStates {
 
 template <typename T, size_t N, typename F>
 void Rk4Step(double t, double h, std::array<T, N>* x, F&& f, double t_end, HeldStates held = {}) {
+  if (held.begin > held.end || held.end > N)
+    throw std::invalid_argument("Rk4Step: HeldStates [" + std::to_string(held.begin) + ", " +
+                                std::to_string(held.end) + ") is not a range of the " +
+                                std::to_string(N) + " states");
   std::array<T, N> k1, k2, k3, k4, tmp;
   // The stage sums over the integrated states: [0, b) and [e, N).
-  const size_t b = held.begin, e = held.end > held.begin ? held.end : held.begin;
+  const size_t b = held.begin, e = held.end;
   auto stage = [&](const std::array<T, N>& k, double c) {
     for (size_t i = 0; i < b; ++i) tmp[i] = MulAdd(k[i], c, (*x)[i]);
     for (size_t i = e; i < N; ++i) tmp[i] = MulAdd(k[i], c, (*x)[i]);

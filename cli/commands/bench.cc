@@ -313,7 +313,8 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
   if (!reproduced)
     std::cerr << "quadtune bench --stop-limit: the replay does not reproduce the tuning's own "
                  "step counts, so its figures do not describe this engine (a bug: please report "
-                 "it with the config)\n";
+                 "it with the config); nothing written\n";
+  if (!reproduced) return 1;  // nothing written: the figures would be wrong
   if (!args.json.empty()) {
     nlohmann::ordered_json j;
     j["quadtune_version"] = kVersion;
@@ -328,12 +329,11 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
     j["measured_lane_steps"] = f.measured_lane_steps;
     j["measured_pack_steps"] = f.measured_pack_steps;
     j["rules"] = rules;
-    j["reproduced"] = reproduced;
     j["load_average"] = {{"start", load_start}, {"end", LoadAverage()}, {"note", kLoadNote}};
     WriteFileAtomic(args.json, j.dump(2) + "\n");
     std::cout << "wrote " << args.json << "\n";
   }
-  return reproduced ? 0 : 1;
+  return 0;
 }
 
 }  // namespace

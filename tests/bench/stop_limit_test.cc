@@ -10,18 +10,20 @@
 #include <string>
 #include <vector>
 
+#include "bench/harness.h"
 #include "config/run_config.h"
 #include "core/simd.h"
 
 namespace quadtune::bench {
 namespace {
 
-TEST(StopLimitWalls, LockStepPacksCostTheirLongestLaneAndGoToTheFreeThread) {
-  const std::vector<long> steps = {10, 3, 7, 2, 5};
-  // Packs of 2: {10, 3} -> 10, {7, 2} -> 7, {5} -> 5.
-  EXPECT_EQ(LockStepWall(steps, 2, 1), 22);
-  EXPECT_EQ(LockStepWall(steps, 2, 2), 12);  // 10 | 7 + 5
-  EXPECT_EQ(LockStepWall(steps, 8, 2), 10);  // one pack
+TEST(StopLimitWalls, LockStepPacksGoToTheThreadFreeFirst) {
+  // Packs whose longest lanes are 10, 7 and 5 steps.
+  const std::vector<long> packs = {10, 7, 5};
+  EXPECT_EQ(LockStepWall(packs, 1), 22);
+  EXPECT_EQ(LockStepWall(packs, 2), 12);  // 10 | 7 + 5
+  EXPECT_EQ(LockStepWall(packs, 3), 10);
+  EXPECT_EQ(LockStepWall(std::vector<long>{}, 2), 0);
 }
 
 TEST(StopLimitWalls, RefillGivesEachFreeLaneTheNextCandidate) {
@@ -75,8 +77,52 @@ TEST_P(StopLimitReplay, TodaysBoundReproducesTheTuningsOwnCountsAndOraclesOnlySa
     EXPECT_LE(f.rules[5].candidate_steps, f.rules[i].candidate_steps) << f.rules[i].rule;
   }
   // Without stopping every candidate runs its horizon (2000 steps) unless
-  // it diverges.
+  // it diverges, and the replay's "none" is what the same tuning with
+  // --no-early-stop counts (its results, and so its batches, are the same).
   EXPECT_LE(none.candidate_steps, 120L * 2000);
+  const ReferenceTuningFigures full = RunReferenceTuning(rc, lanes, /*early_stop=*/false);
+  EXPECT_EQ(none.candidate_steps, full.lane_steps);
+  EXPECT_EQ(none.pack_steps, full.pack_steps);
+  EXPECT_EQ(f.best_J, full.best_J);
+}
+
+// With SIVCL and SST weighted 0 the bound is SLRS so far: knowing the final
+// SIVCL or SST adds nothing (the same end steps as the bound, exactly), and
+// knowing the final SLRS stops more. A rule reading the wrong term fails.
+TEST(StopLimitReplay, EachOracleAddsItsOwnTerm) {
+  const config::RunConfig rc =
+      config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
+                            {"simulation.horizon=2.0", "tuning.max_evaluations=120",
+                             "cost.weights.sivcl=0", "cost.weights.sst=0"});
+  const StopLimitFigures f = MeasureStopLimit(rc, NativeLaneWidth(), 2);
+  ASSERT_EQ(f.rules.size(), 6u);
+  const StopRuleSteps& bound = f.rules[1];
+  EXPECT_EQ(bound.candidate_steps, f.measured_lane_steps);
+  EXPECT_EQ(f.rules[2].rule, "bound+final_sivcl");
+  EXPECT_EQ(f.rules[2].candidate_steps, bound.candidate_steps);
+  EXPECT_EQ(f.rules[3].rule, "bound+final_sst");
+  EXPECT_EQ(f.rules[3].candidate_steps, bound.candidate_steps);
+  EXPECT_EQ(f.rules[4].rule, "bound+final_slrs");
+  EXPECT_LT(f.rules[4].candidate_steps, bound.candidate_steps);
+}
+
+TEST(StopLimitReplay, RefusesWhatItCannotReplay) {
+  const std::string dir = std::string(QUADTUNE_SOURCE_DIR) + "/configs/";
+  const std::vector<std::string> short_run = {"simulation.horizon=0.5",
+                                              "tuning.max_evaluations=60"};
+  auto with = [&](std::string extra) {
+    std::vector<std::string> o = short_run;
+    o.push_back(std::move(extra));
+    return o;
+  };
+  EXPECT_THROW(
+      MeasureStopLimit(
+          config::LoadRunConfig(dir + "roac_setpoint.yaml", with("tuning.optimizer=random")), 1, 1),
+      std::invalid_argument);
+  EXPECT_THROW(MeasureStopLimit(config::LoadRunConfig(dir + "roac_setpoint.yaml",
+                                                      with("simulation.integrator=cvode")),
+                                1, 1),
+               std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, StopLimitReplay,

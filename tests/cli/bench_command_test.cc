@@ -143,23 +143,26 @@ TEST(BenchCommand, StopLimitQuickWritesEveryRuleAndReproducesTheTuningsCounts) {
   for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(j["rules"][i]["rule"], names[i]);
   EXPECT_EQ(j["rules"][1]["candidate_steps"].get<long>(), j["measured_lane_steps"].get<long>());
   EXPECT_EQ(j["rules"][1]["pack_steps"].get<long>(), j["measured_pack_steps"].get<long>());
-  EXPECT_TRUE(j["reproduced"].get<bool>());
   fs::remove(json);
 }
 
-TEST(BenchCommand, ScalingAndStopLimitTogetherAreRefusedWritingNothing) {
+// --stop-limit is a run of its own: what the other runs take is refused
+// (exit 2), not ignored, and nothing is written.
+TEST(BenchCommand, StopLimitRefusesTheOtherRunsOptionsWritingNothing) {
   const fs::path dir =
       fs::temp_directory_path() / ("quadtune_bench_both_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
   const fs::path json = dir / "stop_limit.json";
-  const std::string command = std::string(QUADTUNE_BINARY_DIR) +
-                              "/quadtune bench --scaling --stop-limit --quick --configs " +
-                              QUADTUNE_SOURCE_DIR + "/configs --out " + dir.string() + " --json " +
-                              json.string() + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << command;
-  EXPECT_EQ(WEXITSTATUS(status), 2) << command;
-  EXPECT_FALSE(fs::exists(dir)) << "a refused bench wrote " << dir;
+  for (const std::string& extra :
+       std::vector<std::string>{"--scaling", "--out " + dir.string(), "--pagmo /bin/true"}) {
+    fs::remove_all(dir);
+    const std::string command = std::string(QUADTUNE_BINARY_DIR) + "/quadtune bench --stop-limit " +
+                                extra + " --quick --configs " + QUADTUNE_SOURCE_DIR +
+                                "/configs --json " + json.string() + " > /dev/null 2>&1";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << command;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+    EXPECT_FALSE(fs::exists(dir)) << "a refused bench wrote " << dir;
+  }
 }
 
 }  // namespace
