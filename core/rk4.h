@@ -10,12 +10,6 @@
 
 namespace quadtune {
 
-// Advances x by h: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4) with
-// f(t, x, &xdot, stage_index). `f` is called four times in order; the first
-// call (stage 0) is at (t, x) itself, which callers use to record the state.
-// `t_end` is the time of the last stage, t + h unless the caller has it
-// exactly: a simulator on the grid k dt passes (k + 1) dt, so that the last
-// stage's time is bit for bit the next step's first (see core/time_memo.h).
 // States that stay constant over a step: the half-open index range
 // [begin, end) of x whose derivative the caller guarantees to be exactly 0.
 // Rk4Step leaves them as they are and does not read their entries of the
@@ -28,6 +22,14 @@ struct HeldStates {
   size_t begin = 0, end = 0;  // empty: every state is integrated
 };
 
+// Advances x by h: x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4) with
+// f(t, x, &xdot, stage_index). `f` is called four times in order; the first
+// call (stage 0) is at (t, x) itself, which callers use to record the state.
+// `t_end` is the time of the last stage, t + h unless the caller has it
+// exactly: a simulator on the grid k dt passes (k + 1) dt, so that the last
+// stage's time is bit for bit the next step's first (see core/time_memo.h).
+// `held` names states that stay as they are (above); a range outside the
+// N states throws std::invalid_argument.
 template <typename T, size_t N, typename F>
 void Rk4Step(double t, double h, std::array<T, N>* x, F&& f, double t_end, HeldStates held = {}) {
   if (held.begin > held.end || held.end > N)

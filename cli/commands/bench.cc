@@ -310,11 +310,12 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
   // bound every candidate must end where the tuning ended it.
   const bool reproduced =
       today.candidate_steps == f.measured_lane_steps && today.pack_steps == f.measured_pack_steps;
-  if (!reproduced)
+  if (!reproduced) {  // nothing is written: the figures would be wrong
     std::cerr << "quadtune bench --stop-limit: the replay does not reproduce the tuning's own "
                  "step counts, so its figures do not describe this engine (a bug: please report "
                  "it with the config); nothing written\n";
-  if (!reproduced) return 1;  // nothing written: the figures would be wrong
+    return 1;
+  }
   if (!args.json.empty()) {
     nlohmann::ordered_json j;
     j["quadtune_version"] = kVersion;

@@ -88,6 +88,12 @@ TEST(Rk4Step, HeldStatesKeepTheBitsIntegrationGivesAndAreNotRead) {
   for (int i = 0; i < 6; ++i)
     EXPECT_EQ(std::bit_cast<uint64_t>(held[i]), std::bit_cast<uint64_t>(integrated[i])) << i;
   EXPECT_NE(integrated[5], 0.0);  // the states after the held range moved
+  // A range outside the state, or reversed, is refused before any write.
+  auto zero = [](double, const std::array<double, 6>&, std::array<double, 6>* xd, int) {
+    xd->fill(0.0);
+  };
+  EXPECT_THROW(Rk4Step(0.0, 0.01, &held, zero, 0.01, HeldStates{5, 7}), std::invalid_argument);
+  EXPECT_THROW(Rk4Step(0.0, 0.01, &held, zero, 0.01, HeldStates{3, 2}), std::invalid_argument);
 }
 
 TEST(Simulator, Rk4AgreesWithCvodeOnASmoothClosedLoop) {
