@@ -207,14 +207,7 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc_in, int lanes, int
     for (double c : threshold) any = any || c < std::numeric_limits<double>::infinity();
     std::vector<ControllerSpec> specs;
     for (const Eigen::VectorXd& x : batch.points) specs.push_back(problem.SpecFor(x));
-    // Packs as CostEvaluator::Evaluate cuts them.
-    std::vector<std::pair<size_t, size_t>> packs;
-    for (size_t i = 0; i < n;) {
-      size_t j = i + 1;
-      while (j < n && j - i < static_cast<size_t>(lanes) && CanShareLanes(specs[i], specs[j])) ++j;
-      packs.push_back({i, j});
-      i = j;
-    }
+    const std::vector<LanePack> packs = CutIntoLanePacks(specs, lanes);  // the evaluator's
     std::vector<Trace> traces(n);
     // Variant 0: the full bound (and the run's own cost); 1-3: one term
     // each, needed only where a threshold can stop something.

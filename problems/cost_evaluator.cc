@@ -155,6 +155,19 @@ class BatchStopRule : public EarlyStopRule {
 
 }  // namespace
 
+std::vector<LanePack> CutIntoLanePacks(std::span<const ControllerSpec> specs, int lanes) {
+  std::vector<LanePack> packs;
+  for (size_t i = 0; i < specs.size();) {
+    size_t j = i + 1;
+    while (j < specs.size() && j - i < static_cast<size_t>(lanes) &&
+           CanShareLanes(specs[i], specs[j]))
+      ++j;
+    packs.push_back({i, j});
+    i = j;
+  }
+  return packs;
+}
+
 void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
                              optim::ThreadPool* pool, std::span<const double> thresholds,
                              bool error_integrals) const {
@@ -164,19 +177,7 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     throw std::invalid_argument("CostEvaluator::Evaluate: thresholds size mismatch");
   const size_t n_scen = scenarios_.size();
   std::vector<CostBreakdown> pair_costs(specs.size() * n_scen);
-  // Packs of consecutive specs that may share a batch (at most lanes_ each).
-  struct Pack {
-    size_t begin, end;
-  };
-  std::vector<Pack> packs;
-  for (size_t i = 0; i < specs.size();) {
-    size_t j = i + 1;
-    while (j < specs.size() && j - i < static_cast<size_t>(lanes_) &&
-           CanShareLanes(specs[i], specs[j]))
-      ++j;
-    packs.push_back({i, j});
-    i = j;
-  }
+  const std::vector<LanePack> packs = CutIntoLanePacks(specs, lanes_);
   bool early_stop = false;
   for (double t : thresholds) early_stop = early_stop || t < StopState::kNoThreshold;
   std::optional<StopState> stop;
@@ -186,7 +187,7 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
   AtomicCounts& counts = *counts_;
   // One work item per (pack, scenario); each writes its own slots.
   optim::ParallelFor(pool, static_cast<int64_t>(packs.size() * n_scen), [&](int64_t k) {
-    const Pack& pack = packs[static_cast<size_t>(k) / n_scen];
+    const LanePack& pack = packs[static_cast<size_t>(k) / n_scen];
     const size_t s = static_cast<size_t>(k) % n_scen;
     const Scenario& scenario = scenarios_[s];
     // Tuning runs record nothing: the cost needs only the running integrals.

@@ -118,6 +118,14 @@ class CostEvaluator {
 // True when a and b may share one batch: the same controller type with the
 // same settings, differing at most in the gains that lanes carry.
 bool CanShareLanes(const ControllerSpec& a, const ControllerSpec& b);
+// The packs CostEvaluator::Evaluate simulates specs in: runs of consecutive
+// specs that CanShareLanes with the run's first, at most `lanes` each, as
+// half-open index ranges [begin, end) in order. A pack of one runs the
+// scalar path.
+struct LanePack {
+  size_t begin = 0, end = 0;
+};
+std::vector<LanePack> CutIntoLanePacks(std::span<const ControllerSpec> specs, int lanes);
 // Simulates `scenario` once for each of specs (1 <= size <= width, all
 // CanShareLanes with specs[0]) on one batch of `width` lanes (a supported
 // width > 1), padding the rest with the last spec. Result i equals
