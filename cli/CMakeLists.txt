@@ -5,11 +5,19 @@ add_library(quadtune_cli
   commands/robustness.cc commands/simulate.cc commands/sweep.cc commands/tune.cc interrupt.cc
   io/checkpoint.cc io/compare_report.cc io/controller_metrics.cc io/digest.cc io/evaluate_report.cc
   io/metrics_json.cc
-  io/numbers.cc io/output.cc io/progress.cc io/sweep_report.cc io/table.cc io/tune_report.cc
+  io/numbers.cc io/output.cc io/process.cc io/progress.cc io/sweep_report.cc io/table.cc io/tune_report.cc
   mpi/batch_problem.cc mpi/context.cc mpi/work_queue.cc
 )
 add_library(quadtune::cli ALIAS quadtune_cli)
 target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})
+# io/process.cc starts a program in another working directory through
+# posix_spawn where the C library can (glibc >= 2.29), with fork otherwise.
+include(CheckCXXSymbolExists)
+set(CMAKE_REQUIRED_DEFINITIONS -D_GNU_SOURCE)
+check_cxx_symbol_exists(posix_spawn_file_actions_addchdir_np spawn.h QUADTUNE_HAVE_SPAWN_CHDIR)
+unset(CMAKE_REQUIRED_DEFINITIONS)
+set_source_files_properties(io/process.cc PROPERTIES
+  COMPILE_DEFINITIONS "QUADTUNE_HAVE_SPAWN_CHDIR=$<BOOL:${QUADTUNE_HAVE_SPAWN_CHDIR}>")
 set_source_files_properties(commands/bench.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_DEFAULT_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\"")
 target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json

@@ -179,6 +179,9 @@ int Main(int argc, char** argv) {
       app.add_subcommand("plot", "Render PNG figures (through gnuplot) for a results folder");
   plt->add_option("dir", plot.dir, "A folder written by simulate, tune, sweep or compare")
       ->required();
+  plt->add_option("--max-bytes", plot.max_bytes,
+                  "Largest CSV to read, in bytes (default 268435456: 256 MiB)")
+      ->check(NonNegativeInteger() & CLI::PositiveNumber);
 
   BenchArgs bench;
   CLI::App* ben = app.add_subcommand(

@@ -41,6 +41,7 @@
 #include "bench/scaling.h"
 #include "bench/stop_limit.h"
 #include "cli/io/output.h"
+#include "cli/io/process.h"
 #include "cli/version.h"
 #include "core/simd.h"
 #include "optim/minimize.h"
@@ -79,8 +80,6 @@ std::vector<double> LoadAverage() {
   return v;
 }
 
-std::string Quote(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
-
 std::string Fixed(double v, int digits) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(digits) << v;
@@ -98,12 +97,16 @@ std::string AxisLabel(const std::string& factor) {
 // One PNG per factor, wall time and peak RSS side by side on log-log axes,
 // each with its fitted line and exponent in the title. Rendered to a
 // temporary file and renamed, as `quadtune plot` does, so that a failed
-// gnuplot never leaves half a figure. Returns the PNGs made.
+// gnuplot never leaves half a figure. gnuplot runs in `out` without a shell
+// (cli/io/process.h), so the scripts name their files relative to it and
+// --out's path reaches neither a script nor a command line. Returns the
+// PNGs made.
 std::vector<std::string> PlotScaling(const std::filesystem::path& out,
                                      const bench::ScalingStudy& study) {
   namespace fs = std::filesystem;
   std::vector<std::string> made;
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  const fs::path gnuplot = FindProgram("gnuplot");
+  if (gnuplot.empty()) {
     std::cerr << "quadtune bench --scaling: gnuplot is not installed (Debian: gnuplot-nox); "
                  "no plots\n";
     return made;
@@ -115,11 +118,14 @@ std::vector<std::string> PlotScaling(const std::filesystem::path& out,
         data << std::setprecision(17) << p.value << " " << p.wall_s << " " << p.peak_rss_mib << " "
              << p.cpu_s << "\n";
     const fs::path png = out / ("scaling_" + fit.factor + ".png");
-    const fs::path tmp = out / (".scaling_" + fit.factor + ".tmp.png");
-    const fs::path gp = out / (".scaling_" + fit.factor + ".gp");
+    const std::string tmp_name = ".scaling_" + fit.factor + ".tmp.png";  // relative to `out`
+    const std::string gp_name = ".scaling_" + fit.factor + ".gp";
+    const fs::path tmp = out / tmp_name, gp = out / gp_name;
+    std::error_code ec;
+    fs::remove(tmp, ec);  // a link left in its place is not written through
     std::ostringstream os;
     os << std::setprecision(17) << "set terminal pngcairo noenhanced size 1200,500 font 'Sans,10'\n"
-       << "set output " << Quote(tmp) << "\n"
+       << "set output '" << tmp_name << "'\n"
        << "$data << EOD\n"
        << data.str() << "EOD\n"
        << "set grid\nset logscale xy\nset key top left\nset format y '%g'\n"
@@ -141,11 +147,12 @@ std::vector<std::string> PlotScaling(const std::filesystem::path& out,
        << "unset multiplot\n";
     WriteFileAtomic(gp.string(), os.str());
     const fs::path log = out / (".scaling_" + fit.factor + ".log");
-    const std::string cmd = "gnuplot " + Quote(gp) + " >" + Quote(log) + " 2>&1";
-    if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
+    const int status = RunProgram({gnuplot, {gp_name}, out, log});
+    if (status != 0 || !fs::is_regular_file(fs::symlink_status(tmp, ec)) ||
+        fs::file_size(tmp, ec) == 0 || ec) {
       std::cerr << "quadtune bench --scaling: gnuplot failed on " << gp.string() << " (see "
                 << log.string() << ")\n";
-      fs::remove(tmp);
+      fs::remove(tmp, ec);
       continue;
     }
     fs::rename(tmp, png);

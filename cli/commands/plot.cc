@@ -18,36 +18,353 @@
 // Scripts and figures go to DIR/plots/; each PNG is rendered to a temporary
 // name and renamed into place. Text is not "enhanced": names such as
 // LN_COBYLA print as written, not with subscripts.
+//
+// Results folders are shared, so nothing in one is ever run as code:
+// gnuplot is started without a shell (cli/io/process.h), in DIR, and its
+// scripts name their files by fixed relative names ('trajectory.csv',
+// 'plots/sphere.gp'), so no folder name reaches a script or a command line;
+// every text from a file (a CSV header, an optimiser's name) reaches a script
+// only as a single-quoted gnuplot string literal (Literal), where gnuplot
+// substitutes nothing.
+//
+// Every input is read and checked before anything is written, like a config
+// (docs/troubleshooting.md, "Plotting"): a regular file (a FIFO or a device
+// is refused unopened or unread), at most --max-bytes, a CSV whose rows
+// have the header's column count and whose number cells are numbers; an
+// error names the file, line and column and exits 2.
 #include "cli/commands/plot.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <tuple>
+#include <vector>
 
 #include "cli/io/output.h"
+#include "cli/io/process.h"
 #include "config/config_tree.h"
 
 namespace quadtune::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using config::ConfigError;
 
-std::vector<std::string> Header(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
-  return cols;
+// A text as a message shows it: control characters escaped, so that a
+// hostile file or folder name cannot fake a line or move the cursor.
+std::string Shown(const std::string& text, size_t max = std::string::npos) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= max) return out + "...";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c < 0x20 || c == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+// `text` as a gnuplot string literal that prints as written. Single quotes:
+// inside them gnuplot does no backslash processing, no backquote (command)
+// substitution and no @ (macro) substitution, and a quote is written twice
+// (gnuplot's documentation, "quote marks" and "substitution"; the figures
+// are noenhanced, so no markup either). A line break would end the command
+// and other control characters do not print, so those are shown escaped
+// (\n, \x01): the literal always ends on its own line.
+std::string Literal(const std::string& text) {
+  std::string out = "'";
+  for (char c : Shown(text)) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// ---- Reading the inputs ----
+
+// What a path is when it is not a regular file.
+std::string KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// Whether DIR holds something of this name (a dangling link included: it is
+// an input that cannot be read, said so, not silently skipped).
+bool Present(const fs::path& path) {
+  struct stat st {};
+  return ::lstat(path.c_str(), &st) == 0;
+}
+
+// The bytes of `path`, a regular file of at most `max_bytes`. stat refuses a
+// FIFO or a device before it is opened; O_NONBLOCK keeps the open of one
+// swapped in meanwhile from waiting for a writer, and fstat refuses it then.
+// The read stops one byte past the limit, so a file that grows is refused
+// too. `raise` says how to raise the limit.
+std::string ReadInput(const fs::path& path, const std::string& shown, uint64_t max_bytes,
+                      const std::string& raise) {
+  auto refuse_kind = [&](mode_t mode) {
+    throw ConfigError(shown + ": " + KindOf(mode) +
+                      ", not a regular file (plot reads regular files only)");
+  };
+  auto refuse_size = [&](const std::string& size) {
+    throw ConfigError(shown + ": " + size + " bytes, more than the limit of " +
+                      std::to_string(max_bytes) + " bytes (" + raise + ")");
+  };
+  auto refuse_open = [&](int err) {
+    throw ConfigError(shown + ": cannot read it (" +
+                      (err == ELOOP ? std::string("a symbolic link loop") : std::strerror(err)) +
+                      ")");
+  };
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) refuse_open(errno);
+  if (!S_ISREG(st.st_mode)) refuse_kind(st.st_mode);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) refuse_open(errno);
+  std::string text;
+  try {
+    if (::fstat(fd, &st) != 0) refuse_open(errno);
+    if (!S_ISREG(st.st_mode)) refuse_kind(st.st_mode);
+    if (static_cast<uint64_t>(st.st_size) > max_bytes) refuse_size(std::to_string(st.st_size));
+    text.reserve(static_cast<size_t>(st.st_size));
+    char buffer[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) refuse_open(errno);
+      if (n == 0) break;
+      text.append(buffer, static_cast<size_t>(n));
+      if (text.size() > max_bytes) refuse_size("more than " + std::to_string(max_bytes));
+    }
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  return text;
+}
+
+// A number cell as quadtune's writers write one (FormatDouble's %g, or an
+// empty cell for no value): an optional minus, digits with an optional
+// point, an optional exponent; or inf, -inf, nan, -nan (%g of a value that
+// is not finite). Nothing else: no spaces, no hexadecimal, no trailing text.
+// Empty and not-finite cells are numbers gnuplot leaves out of a curve.
+bool ParseNumber(const std::string& s, double* value) {
+  *value = std::numeric_limits<double>::quiet_NaN();
+  if (s.empty() || s == "nan" || s == "-nan") return true;
+  if (s == "inf" || s == "-inf") {
+    *value = s[0] == '-' ? -HUGE_VAL : HUGE_VAL;
+    return true;
+  }
+  size_t i = s[0] == '-' ? 1 : 0, digits = 0;
+  for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) ++digits;
+  if (i < s.size() && s[i] == '.')
+    for (++i; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    const size_t exponent = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    if (i == exponent) return false;
+  }
+  if (i != s.size()) return false;
+  *value = std::strtod(s.c_str(), nullptr);  // the grammar above: no locale in it
+  return true;
+}
+
+struct CsvField {
+  std::string text;
+  int line = 0, column = 0;  // where it starts, 1-based
+};
+
+// RFC 4180 records, as Table::Csv writes them: comma-separated, a field
+// with a comma, a quote or a line break in quotes (a quote in it doubled);
+// lines end with \n or \r\n. Every error names FILE:LINE:COLUMN.
+class CsvParser {
+ public:
+  CsvParser(const std::string& text, std::string file) : text_(text), file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(int line, int column, const std::string& why) const {
+    throw ConfigError(file_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                      why);
+  }
+  int line() const { return line_; }
+  int column() const { return static_cast<int>(pos_ - line_start_) + 1; }
+
+  // The next record's fields; false at the end of the text.
+  bool Next(std::vector<CsvField>* fields) {
+    fields->clear();
+    if (pos_ >= text_.size()) return false;
+    for (;;) {
+      CsvField f;
+      f.line = line_;
+      f.column = column();
+      if (pos_ < text_.size() && text_[pos_] == '"') {
+        for (++pos_;; ++pos_) {
+          if (pos_ >= text_.size()) Fail(f.line, f.column, "a quoted field with no closing quote");
+          const char c = text_[pos_];
+          if (c == '"' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '"') {
+            f.text += '"';
+            ++pos_;
+          } else if (c == '"') {
+            ++pos_;
+            break;
+          } else {
+            f.text += c;
+            if (c == '\n') {
+              ++line_;
+              line_start_ = pos_ + 1;
+            }
+          }
+        }
+        if (pos_ < text_.size() && text_[pos_] != ',' && !AtLineEnd())
+          Fail(line_, column(),
+               "text after a field's closing quote (a quote inside a quoted field is written "
+               "twice)");
+      } else {
+        size_t end = text_.find_first_of(",\n", pos_);
+        if (end == std::string::npos) end = text_.size();
+        size_t stop = end;
+        if (end < text_.size() && text_[end] == '\n' && stop > pos_ && text_[stop - 1] == '\r')
+          --stop;
+        f.text.assign(text_, pos_, stop - pos_);
+        pos_ = stop;
+      }
+      fields->push_back(std::move(f));
+      if (pos_ >= text_.size()) return true;  // the last line without its line break
+      if (text_[pos_] == ',') {
+        ++pos_;
+        continue;
+      }
+      pos_ += text_[pos_] == '\r' ? 2 : 1;  // AtLineEnd
+      ++line_;
+      line_start_ = pos_;
+      return true;
+    }
+  }
+
+ private:
+  bool AtLineEnd() const {
+    return text_[pos_] == '\n' ||
+           (text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n');
+  }
+
+  const std::string& text_;
+  std::string file_;
+  size_t pos_ = 0, line_start_ = 0;
+  int line_ = 1;
+};
+
+// What a figure needs of one CSV.
+struct CsvSpec {
+  std::string name;                   // in DIR
+  std::vector<std::string> required;  // columns it cannot do without
+  // Every column holds numbers; otherwise only the first and `required`
+  // do (table.csv's other columns hold texts: optimiser names, statuses).
+  bool all_numbers = true;
+  std::vector<std::string> keep;  // columns whose cells are kept (table.csv's J)
+};
+
+// A CSV read and checked: gnuplot reads the file itself (by `name`,
+// relative to DIR), skipping the header's lines; the checks guarantee it
+// finds what was checked.
+struct CsvInput {
+  std::string name;
+  std::string shown;  // DIR/name, as messages show it
+  std::vector<std::string> header;
+  int header_lines = 1;          // a quoted name may hold a line break
+  std::vector<double> smallest;  // per column: the smallest finite number (+inf: none)
+  std::vector<std::vector<std::string>> kept;  // per row: the cells of CsvSpec::keep
+};
+
+CsvInput ReadCsv(const fs::path& dir, const std::string& shown_dir, const CsvSpec& spec,
+                 uint64_t max_bytes) {
+  const std::string shown = Shown((fs::path(shown_dir) / spec.name).string());
+  const std::string text =
+      ReadInput(dir / spec.name, shown, max_bytes, "raise it with quadtune plot --max-bytes N");
+  CsvParser csv(text, shown);
+  CsvInput in;
+  in.name = spec.name;
+  in.shown = shown;
+  std::vector<CsvField> fields;
+  if (!csv.Next(&fields)) csv.Fail(1, 1, "an empty file (a CSV starts with its header line)");
+  for (const CsvField& f : fields) in.header.push_back(f.text);
+  in.header_lines = csv.line() - 1;
+  auto joined = [&] {
+    std::string all;
+    for (const std::string& h : in.header) all += (all.empty() ? "" : ",") + h;
+    return Shown(all, 200);
+  };
+  if (in.header.size() < 2)
+    csv.Fail(1, 1,
+             "a header of one column ('" + joined() + "'): a figure needs x and at least one y");
+  std::vector<bool> number(in.header.size(), spec.all_numbers);
+  number[0] = true;
+  for (const std::string& r : spec.required) {
+    const auto at = std::find(in.header.begin(), in.header.end(), r);
+    if (at == in.header.end())
+      csv.Fail(1, 1, "no column '" + r + "' (the header is '" + joined() + "')");
+    number[static_cast<size_t>(at - in.header.begin())] = true;
+  }
+  std::vector<size_t> keep;
+  for (const std::string& k : spec.keep)
+    keep.push_back(
+        static_cast<size_t>(std::find(in.header.begin(), in.header.end(), k) - in.header.begin()));
+  in.smallest.assign(in.header.size(), HUGE_VAL);
+  size_t rows = 0;
+  while (csv.Next(&fields)) {
+    ++rows;
+    if (fields.size() > in.header.size()) {
+      const CsvField& extra = fields[in.header.size()];
+      csv.Fail(extra.line, extra.column,
+               "a row of " + std::to_string(fields.size()) + " fields; the header has " +
+                   std::to_string(in.header.size()) + " columns");
+    }
+    if (fields.size() < in.header.size()) {
+      const CsvField& last = fields.back();
+      csv.Fail(last.line, last.column + static_cast<int>(last.text.size()),
+               "a row of " + std::to_string(fields.size()) + " field" +
+                   (fields.size() == 1 ? "" : "s") + "; the header has " +
+                   std::to_string(in.header.size()) + " columns");
+    }
+    for (size_t c = 0; c < fields.size(); ++c) {
+      if (!number[c]) continue;
+      double v = 0.0;
+      if (!ParseNumber(fields[c].text, &v))
+        csv.Fail(fields[c].line, fields[c].column,
+                 "column '" + Shown(in.header[c], 60) + "' = '" + Shown(fields[c].text, 60) +
+                     "': not a number (a number, inf, nan or an empty cell)");
+      if (std::isfinite(v)) in.smallest[c] = std::min(in.smallest[c], v);
+    }
+    if (!keep.empty()) {
+      std::vector<std::string> row;
+      for (size_t k : keep) row.push_back(fields[k].text);
+      in.kept.push_back(std::move(row));
+    }
+  }
+  if (rows == 0) csv.Fail(in.header_lines + 1, 1, "no rows after the header");
+  return in;
 }
 
 int Col(const std::vector<std::string>& cols, const std::string& name) {
@@ -56,125 +373,151 @@ int Col(const std::vector<std::string>& cols, const std::string& name) {
   return 0;
 }
 
-std::string Quote(const fs::path& p) { return "'" + p.string() + "'"; }
+// The columns (0-based) whose names end in `suffix` (overlay.csv's
+// NAME_z, one per controller).
+std::vector<size_t> Suffixed(const std::vector<std::string>& cols, const std::string& suffix) {
+  std::vector<size_t> found;
+  for (size_t c = 1; c < cols.size(); ++c)
+    if (cols[c].size() > suffix.size() &&
+        cols[c].compare(cols[c].size() - suffix.size(), suffix.size(), suffix) == 0)
+      found.push_back(c);
+  return found;
+}
 
-std::string Preamble(const fs::path& png, int width = 1000, int height = 600) {
+// The CSV as a plot names it: its fixed name in DIR, its header skipped.
+std::string Data(const CsvInput& csv) {
+  return Literal(csv.name) + " skip " + std::to_string(csv.header_lines);
+}
+
+// ---- The figures ----
+
+// Where a figure is drawn: gnuplot runs in `dir`.
+struct Canvas {
+  fs::path dir;
+  fs::path gnuplot;
+  std::vector<std::string>* made;
+};
+
+std::string Preamble(const std::string& png, int width, int height) {
   std::ostringstream os;
   os << "set terminal pngcairo noenhanced size " << width << "," << height << " font 'Sans,10'\n"
      << "set termoption noenhanced\n"
-     << "set output " << Quote(png) << "\n"
+     << "set output " << Literal(png) << "\n"
      << "set datafile separator ','\nset grid\nset key outside right\nset format y '%g'\n";
   return os.str();
 }
 
-bool Render(const fs::path& dir, const std::string& name, const std::string& script,
-            std::vector<std::string>* made, int width = 1000, int height = 600) {
-  const fs::path plots = dir / "plots";
+bool Render(const Canvas& canvas, const std::string& name, const std::string& script,
+            int width = 1000, int height = 600) {
+  const fs::path plots = canvas.dir / "plots";
   fs::create_directories(plots);
-  const fs::path tmp = plots / ("." + name + ".tmp.png");
+  const std::string tmp = "plots/." + name + ".tmp.png";  // relative to DIR
+  std::error_code ec;
+  fs::remove(canvas.dir / tmp, ec);  // a link left in its place is not written through
   const fs::path gp = plots / (name + ".gp");
   WriteFileAtomic(gp, Preamble(tmp, width, height) + script);
-  const std::string cmd = "gnuplot " + Quote(gp) + " 2>" + Quote(plots / (name + ".log"));
-  if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
-    std::cerr << "quadtune plot: gnuplot failed on " << gp.string() << " (see " << name
+  const fs::path log = plots / (name + ".log");
+  const int status = RunProgram({canvas.gnuplot, {"plots/" + name + ".gp"}, canvas.dir, log});
+  const bool drawn = status == 0 && fs::is_regular_file(fs::symlink_status(canvas.dir / tmp, ec)) &&
+                     fs::file_size(canvas.dir / tmp, ec) > 0 && !ec;
+  if (!drawn) {
+    std::cerr << "quadtune plot: gnuplot failed on " << Shown(gp.string()) << " (see " << name
               << ".log)\n";
-    fs::remove(tmp);
+    fs::remove(canvas.dir / tmp, ec);
     return false;
   }
-  fs::rename(tmp, plots / (name + ".png"));
-  fs::remove(plots / (name + ".log"));
-  made->push_back((plots / (name + ".png")).string());
+  fs::rename(canvas.dir / tmp, plots / (name + ".png"));
+  fs::remove(log, ec);
+  canvas.made->push_back((plots / (name + ".png")).string());
   return true;
-}
-
-// The smallest finite number in the CSV's columns `use` (0-based; the best
-// J found).
-double MinimumOfColumns(const fs::path& csv, const std::vector<size_t>& use) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  double best = std::numeric_limits<double>::infinity();
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    for (size_t c = 0; std::getline(ss, cell, ','); ++c) {
-      if (cell.empty() || std::find(use.begin(), use.end(), c) == use.end()) continue;
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end != cell.c_str() && std::isfinite(v)) best = std::min(best, v);
-    }
-  }
-  return best;
 }
 
 // Two panels: the curves as they are, and their gap to the best J found on a
 // log axis (every method ends within a per cent; a linear axis hides that).
 // A gap of exactly 0 (the best itself) has no logarithm and is left out.
 // `only`: the one column to draw (history.csv's best_J); empty: every
-// column after the first (one per optimiser).
-std::string ConvergenceScript(const fs::path& csv, const std::string& title,
+// column after the first (one per optimiser). Empty when the columns hold no
+// finite number (a tuning that never found a feasible point): no curve.
+std::string ConvergenceScript(const CsvInput& csv, const std::string& title,
                               const std::string& ylabel, const std::string& only = "") {
-  const auto cols = Header(csv);
+  const auto& cols = csv.header;
   std::vector<size_t> use;
   for (size_t c = 1; c < cols.size(); ++c)
     if (only.empty() || cols[c] == only) use.push_back(c);
-  const double best = MinimumOfColumns(csv, use);
+  double best = HUGE_VAL;
+  for (size_t c : use) best = std::min(best, csv.smallest[c]);
+  if (!std::isfinite(best)) return "";
   std::ostringstream s;
-  s << "set multiplot layout 2,1 title '" << title << "'\nset xlabel 'evaluations'\nset ylabel '"
-    << ylabel << "'\nplot ";
+  s << "set multiplot layout 2,1 title " << Literal(title) << "\nset xlabel 'evaluations'\n"
+    << "set ylabel " << Literal(ylabel) << "\nplot ";
   for (size_t c : use)
-    s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:" << c + 1
-      << " with steps lw 2 title '" << cols[c] << "'";
+    s << (c != use.front() ? ", " : "") << Data(csv) << " using 1:" << c + 1
+      << " with steps lw 2 title " << Literal(cols[c]);
   std::ostringstream shown;
   shown.precision(6);
   shown << best;
   s << "\nset logscale y\nset format y '%.0e'\nset ylabel 'J - best J (" << shown.str()
     << ")'\nplot ";
   for (size_t c : use)
-    s << (c != use.front() ? ", " : "") << Quote(csv) << " using 1:(($" << c + 1 << ") - "
+    s << (c != use.front() ? ", " : "") << Data(csv) << " using 1:(($" << c + 1 << ") - "
       << FormatDouble(best) << " > 0 ? ($" << c + 1 << ") - " << FormatDouble(best)
-      << " : 1/0) with steps lw 2 title '" << cols[c] << "'";
+      << " : 1/0) with steps lw 2 title " << Literal(cols[c]);
   s << "\nunset logscale y\nunset multiplot\n";
   return s.str();
 }
 
-// The forbidden cones of a GAC run (unit axis, half-angle in degrees), from
-// the folder's config.resolved.yaml; empty when there is none.
-std::vector<std::pair<std::array<double, 3>, double>> Cones(const fs::path& dir) {
-  std::vector<std::pair<std::array<double, 3>, double>> cones;
-  if (!fs::exists(dir / "config.resolved.yaml")) return cones;
-  // A missing or malformed value throws: the figure then goes without caps.
-  auto at = [](const config::ConfigValue* map, const char* key) {
-    const config::ConfigValue* v = map != nullptr ? map->Find(key) : nullptr;
-    if (v == nullptr) throw std::runtime_error(std::string("no ") + key);
-    return v;
+struct Cone {
+  std::array<double, 3> axis;  // unit
+  double theta_deg;
+};
+
+// The forbidden cones of a GAC run, from DIR's config.resolved.yaml (read
+// like any config: bounded, errors located); none when there is no file or
+// no controller.gac.constraints.
+std::vector<Cone> Cones(const fs::path& dir, const std::string& shown_dir) {
+  std::vector<Cone> cones;
+  const fs::path path = dir / "config.resolved.yaml";
+  if (!Present(path)) return cones;
+  const std::string shown = Shown((fs::path(shown_dir) / "config.resolved.yaml").string());
+  const config::ConfigValue root = config::ParseConfigText(
+      ReadInput(path, shown, config::kMaxConfigBytes,
+                "the limit of every config; docs/troubleshooting.md, Limits"),
+      shown);
+  const config::ConfigValue* controller = root.Find("controller");
+  const config::ConfigValue* gac = controller != nullptr ? controller->Find("gac") : nullptr;
+  const config::ConfigValue* list = gac != nullptr ? gac->Find("constraints") : nullptr;
+  if (list == nullptr) return cones;
+  const std::string key = "controller.gac.constraints";
+  auto fail = [](const config::ConfigValue& v, const std::string& what, const std::string& why) {
+    throw ConfigError(v.location.ToString() + ": " + what + ": " + why);
   };
-  auto number = [](const config::ConfigValue* v, size_t i) {
-    if (v->kind != config::ConfigValue::Kind::kSequence || i >= v->sequence.size() ||
-        v->sequence[i].kind != config::ConfigValue::Kind::kScalar)
-      throw std::runtime_error("not a list of numbers");
-    return std::stod(v->sequence[i].scalar);
+  auto number = [&](const config::ConfigValue& v, const std::string& what) {
+    double x = 0.0;
+    if (v.kind != config::ConfigValue::Kind::kScalar || !ParseNumber(v.scalar, &x) ||
+        !std::isfinite(x))
+      fail(v, what, "must be a finite number");
+    return x;
   };
-  try {
-    const config::ConfigValue root =
-        config::LoadConfigFile((dir / "config.resolved.yaml").string());
-    const config::ConfigValue* controller = root.Find("controller");
-    const config::ConfigValue* gac = controller != nullptr ? controller->Find("gac") : nullptr;
-    const config::ConfigValue* list = gac != nullptr ? gac->Find("constraints") : nullptr;
-    if (list == nullptr || list->kind != config::ConfigValue::Kind::kSequence) return cones;
-    for (const config::ConfigValue& c : list->sequence) {
-      const config::ConfigValue* axis = at(&c, "v");
-      std::array<double, 3> v = {number(axis, 0), number(axis, 1), number(axis, 2)};
-      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (!(n > 0)) continue;
-      for (double& x : v) x /= n;
-      const config::ConfigValue* theta = at(&c, "theta_deg");
-      if (theta->kind != config::ConfigValue::Kind::kScalar)
-        throw std::runtime_error("theta_deg: not a number");
-      cones.emplace_back(v, std::stod(theta->scalar));
-    }
-  } catch (const std::exception&) {
-    cones.clear();  // a figure without caps rather than none at all
+  if (list->kind != config::ConfigValue::Kind::kSequence) fail(*list, key, "must be a list");
+  for (size_t i = 0; i < list->sequence.size(); ++i) {
+    const config::ConfigValue& c = list->sequence[i];
+    const std::string at = key + "[" + std::to_string(i) + "]";
+    const config::ConfigValue* axis =
+        c.kind == config::ConfigValue::Kind::kMap ? c.Find("v") : nullptr;
+    const config::ConfigValue* theta =
+        c.kind == config::ConfigValue::Kind::kMap ? c.Find("theta_deg") : nullptr;
+    if (axis == nullptr || theta == nullptr) fail(c, at, "must be a map with v and theta_deg");
+    if (axis->kind != config::ConfigValue::Kind::kSequence || axis->sequence.size() != 3)
+      fail(*axis, at + ".v", "must be a list of 3 numbers");
+    std::array<double, 3> v{};
+    for (size_t d = 0; d < 3; ++d)
+      v[d] = number(axis->sequence[d], at + ".v[" + std::to_string(d) + "]");
+    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(n > 0) || !std::isfinite(n)) fail(*axis, at + ".v", "must be a direction (not zero)");
+    for (double& x : v) x /= n;
+    const double t = number(*theta, at + ".theta_deg");
+    if (!(t > 0 && t <= 90)) fail(*theta, at + ".theta_deg", "must be in (0, 90]");
+    cones.push_back({v, t});
   }
   return cones;
 }
@@ -207,45 +550,58 @@ std::string CapData(const std::array<double, 3>& a, double theta_deg) {
   return os.str();
 }
 
-void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* ok) {
-  const fs::path csv = dir / "trajectory.csv";
-  const auto cols = Header(csv);
-  const std::string data = Quote(csv);
-  std::ostringstream r;
-  r << "set multiplot layout 2,2 title 'Responses against references'\nset xlabel 't (s)'\n";
+// `cones` from config.resolved.yaml (Cones), read before anything is drawn.
+void TrajectoryPlots(const Canvas& canvas, const CsvInput& csv, const std::vector<Cone>& cones,
+                     bool* ok) {
+  const auto& cols = csv.header;
+  const std::string data = Data(csv);
+  auto has_all = [&](std::initializer_list<std::string> names) {
+    return std::all_of(names.begin(), names.end(),
+                       [&](const std::string& n) { return Col(cols, n) != 0; });
+  };
   const char* outputs[4] = {"z", "phi", "theta", "psi"};
-  for (const char* o : outputs) {
-    const int c = Col(cols, o), ref = Col(cols, std::string(o) + "_ref");
-    if (c == 0) continue;
-    const bool angle = std::string(o) != "z";
-    const std::string scale = angle ? "*180/pi" : "";
-    r << "set ylabel '" << o << (angle ? " (deg)" : " (m)") << "'\n"
-      << "plot " << data << " using 1:($" << c << scale << ") with lines lw 2 title '" << o << "'";
-    if (ref) r << ", '' using 1:($" << ref << scale << ") with lines dt 2 lw 2 title 'reference'";
-    r << "\n";
+  if (std::any_of(std::begin(outputs), std::end(outputs),
+                  [&](const char* o) { return Col(cols, o) != 0; })) {
+    std::ostringstream r;
+    r << "set multiplot layout 2,2 title 'Responses against references'\nset xlabel 't (s)'\n";
+    for (const char* o : outputs) {
+      const int c = Col(cols, o), ref = Col(cols, std::string(o) + "_ref");
+      if (c == 0) continue;
+      const bool angle = std::string(o) != "z";
+      const std::string scale = angle ? "*180/pi" : "";
+      r << "set ylabel '" << o << (angle ? " (deg)" : " (m)") << "'\n"
+        << "plot " << data << " using 1:($" << c << scale << ") with lines lw 2 title '" << o
+        << "'";
+      if (ref)
+        r << ", " << data << " using 1:($" << ref << scale
+          << ") with lines dt 2 lw 2 title 'reference'";
+      r << "\n";
+    }
+    r << "unset multiplot\n";
+    *ok &= Render(canvas, "responses", r.str());
   }
-  r << "unset multiplot\n";
-  *ok &= Render(dir, "responses", r.str(), made);
 
-  std::ostringstream w;
-  w << "set title 'Applied rotor speeds'\nset xlabel 't (s)'\nset ylabel 'w (rad/s)'\nplot ";
-  for (int i = 1; i <= 4; ++i)
-    w << (i > 1 ? ", " : "") << data << " using 1:" << Col(cols, "w" + std::to_string(i))
-      << " with lines title 'w" << i << "'";
-  w << "\n";
-  *ok &= Render(dir, "rotors", w.str(), made);
+  if (has_all({"w1", "w2", "w3", "w4"})) {
+    std::ostringstream w;
+    w << "set title 'Applied rotor speeds'\nset xlabel 't (s)'\nset ylabel 'w (rad/s)'\nplot ";
+    for (int i = 1; i <= 4; ++i)
+      w << (i > 1 ? ", " : "") << data << " using 1:" << Col(cols, "w" + std::to_string(i))
+        << " with lines title 'w" << i << "'";
+    w << "\n";
+    *ok &= Render(canvas, "rotors", w.str());
+  }
 
-  if (Col(cols, "d1") && Col(cols, "d1_hat")) {
+  if (has_all({"d1", "d2", "d3", "d4", "d1_hat", "d2_hat", "d3_hat", "d4_hat"})) {
     std::ostringstream d;
     d << "set multiplot layout 2,2 title 'Disturbances and their estimates'\nset xlabel 't (s)'\n";
     for (int i = 1; i <= 4; ++i) {
       const std::string n = "d" + std::to_string(i);
       d << "plot " << data << " using 1:" << Col(cols, n) << " with lines lw 2 title '" << n
-        << "', '' using 1:" << Col(cols, n + "_hat") << " with lines dt 2 lw 2 title '" << n
-        << " estimate'\n";
+        << "', " << data << " using 1:" << Col(cols, n + "_hat") << " with lines dt 2 lw 2 title '"
+        << n << " estimate'\n";
     }
     d << "unset multiplot\n";
-    *ok &= Render(dir, "disturbances", d.str(), made);
+    *ok &= Render(canvas, "disturbances", d.str());
   }
   if (Col(cols, "Psi")) {
     std::ostringstream g;
@@ -260,17 +616,25 @@ void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* 
         << " with lines lw 2 title 'cone " << i << "'";
       first = false;
     }
-    const auto cones = Cones(dir);
     for (size_t i = 0; i < cones.size() && !first; ++i)
-      g << ", " << FormatDouble(cones[i].second) << " with lines dt 2 lw 2 lc " << i + 1
-        << " title 'cone " << i + 1 << " half-angle " << FormatDouble(cones[i].second)
+      g << ", " << FormatDouble(cones[i].theta_deg) << " with lines dt 2 lw 2 lc " << i + 1
+        << " title 'cone " << i + 1 << " half-angle " << FormatDouble(cones[i].theta_deg)
         << " deg (limit)'";
     if (first) g << data << " using 1:(0) with lines title 'no cones'";
     g << "\nunset multiplot\n";
-    *ok &= Render(dir, "gac", g.str(), made);
+    *ok &= Render(canvas, "gac", g.str());
   }
-  if (Col(cols, "sensor_x")) {
+  if (has_all({"sensor_x", "sensor_y", "sensor_z"})) {
     std::ostringstream s;
+    if (!cones.empty()) {
+      // Look down the first cone's axis (gnuplot's view: rot_x from the +z
+      // axis, rot_z about it; rot_z = azimuth + 90 deg faces the azimuth).
+      const auto& a = cones.front().axis;
+      const double az = std::atan2(a[1], a[0]) * 180.0 / M_PI,
+                   el = std::asin(std::clamp(a[2], -1.0, 1.0)) * 180.0 / M_PI;
+      s << "set view " << FormatDouble(std::clamp(90.0 - el, 0.0, 180.0)) << ", "
+        << FormatDouble(std::fmod(az + 90.0 + 720.0, 360.0)) << "\n";
+    }
     s << "set title 'Sensor direction R r on the unit sphere'\nset view equal xyz\nset xrange "
          "[-1:1]\nset yrange [-1:1]\n"
       << "set zrange [-1:1]\nset parametric\nset isosamples 18,12\nset urange [0:2*pi]\nset vrange "
@@ -278,81 +642,122 @@ void TrajectoryPlots(const fs::path& dir, std::vector<std::string>* made, bool* 
       << "splot cos(u)*cos(v),sin(u)*cos(v),sin(v) with lines lc rgb '#dddddd' title '', " << data
       << " using " << Col(cols, "sensor_x") << ":" << Col(cols, "sensor_y") << ":"
       << Col(cols, "sensor_z") << " with lines lw 3 lc rgb 'red' title 'sensor path'";
-    const auto cones = Cones(dir);
-    if (!cones.empty()) {
-      // Look down the first cone's axis (gnuplot's view: rot_x from the +z
-      // axis, rot_z about it; rot_z = azimuth + 90 deg faces the azimuth).
-      const auto& a = cones.front().first;
-      const double az = std::atan2(a[1], a[0]) * 180.0 / M_PI,
-                   el = std::asin(std::clamp(a[2], -1.0, 1.0)) * 180.0 / M_PI;
-      const std::string view = "set view " + FormatDouble(std::clamp(90.0 - el, 0.0, 180.0)) +
-                               ", " + FormatDouble(std::fmod(az + 90.0 + 720.0, 360.0)) + "\n";
-      const std::string script = s.str();
-      s.str("");
-      s << view << script;
-    }
     for (size_t i = 0; i < cones.size(); ++i) {
-      const fs::path cap = dir / "plots" / ("cone" + std::to_string(i + 1) + ".dat");
-      fs::create_directories(cap.parent_path());
-      WriteFileAtomic(cap, CapData(cones[i].first, cones[i].second));
-      s << ", " << Quote(cap) << " using 1:2:3 with lines lw 1 lc rgb '#3060c0' title 'cone "
-        << i + 1 << " (forbidden, " << FormatDouble(cones[i].second) << " deg)'";
+      const std::string cap = "plots/cone" + std::to_string(i + 1) + ".dat";  // relative to DIR
+      fs::create_directories(canvas.dir / "plots");
+      WriteFileAtomic(canvas.dir / cap, CapData(cones[i].axis, cones[i].theta_deg));
+      s << ", " << Literal(cap) << " using 1:2:3 with lines lw 1 lc rgb '#3060c0' title 'cone "
+        << i + 1 << " (forbidden, " << FormatDouble(cones[i].theta_deg) << " deg)'";
     }
     s << "\n";
-    *ok &= Render(dir, "sphere", s.str(), made);
+    *ok &= Render(canvas, "sphere", s.str());
   }
+}
+
+// What each input file needs to be (the figures read these columns).
+const std::vector<CsvSpec>& Specs() {
+  static const std::vector<CsvSpec> specs = {
+      {"history.csv", {"best_J"}, true, {}},
+      {"convergence.csv", {}, true, {}},
+      {"data_profile.csv", {}, true, {}},
+      {"trajectory.csv", {}, true, {}},
+      {"table.csv", {"point", "J"}, false, {"point", "J"}},
+      {"overlay.csv", {}, true, {}},
+      {"overlay_published.csv", {}, true, {}},
+  };
+  return specs;
 }
 
 }  // namespace
 
 int RunPlot(const PlotArgs& args) {
   const fs::path dir = args.dir;
-  if (!fs::is_directory(dir)) throw config::ConfigError("plot: '" + args.dir + "' is not a folder");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!fs::is_directory(dir)) throw ConfigError("plot: '" + Shown(args.dir) + "' is not a folder");
+  const fs::path gnuplot = FindProgram("gnuplot");
+  if (gnuplot.empty()) {
     std::cerr << "quadtune plot: gnuplot is not installed; install the Debian package gnuplot-nox "
                  "(scripts/bootstrap does) and run again\n";
     return 1;
   }
+  // Every input is read and checked before anything is written.
+  std::vector<std::pair<std::string, CsvInput>> inputs;
+  for (const CsvSpec& spec : Specs())
+    if (Present(dir / spec.name))
+      inputs.emplace_back(spec.name, ReadCsv(dir, args.dir, spec, args.max_bytes));
+  auto input = [&](const std::string& name) -> const CsvInput* {
+    for (const auto& [n, in] : inputs)
+      if (n == name) return &in;
+    return nullptr;
+  };
+  if (inputs.empty()) {
+    std::cerr << "quadtune plot: nothing to plot in '" << Shown(args.dir)
+              << "' (expected history.csv, trajectory.csv, table.csv, convergence.csv or "
+                 "overlay.csv)\n";
+    return 2;
+  }
+  for (const char* file : {"overlay.csv", "overlay_published.csv"})
+    if (const CsvInput* o = input(file);
+        o != nullptr &&
+        (Suffixed(o->header, "_z").empty() || Suffixed(o->header, "_attitude_error_deg").empty()))
+      throw ConfigError(o->shown +
+                        ":1:1: no NAME_z and NAME_attitude_error_deg columns (a pair per "
+                        "controller, as compare writes them)");
+  std::vector<Cone> cones;
+  if (const CsvInput* t = input("trajectory.csv");
+      t != nullptr && (Col(t->header, "Psi") || Col(t->header, "sensor_x")))
+    cones = Cones(dir, args.dir);
+  std::error_code ec;
+  const fs::file_status plots = fs::symlink_status(dir / "plots", ec);
+  if (fs::exists(plots) && !fs::is_directory(plots))
+    throw ConfigError("plot: '" + Shown((dir / "plots").string()) + "' is " +
+                      (fs::is_symlink(plots) ? "a symbolic link" : "not a folder") +
+                      "; plot writes its figures into a folder of that name (remove it)");
+
   std::vector<std::string> made;
+  const Canvas canvas{dir, gnuplot, &made};
   bool ok = true;
-  if (fs::exists(dir / "history.csv")) {
-    ok &= Render(
-        dir, "convergence",
-        ConvergenceScript(dir / "history.csv", "Best cost against evaluations", "best J", "best_J"),
-        &made, 1000, 800);
-  }
-  for (const char* name : {"convergence", "data_profile"}) {
-    const fs::path csv = dir / (std::string(name) + ".csv");
-    if (!fs::exists(csv)) continue;
-    if (std::string(name) == "convergence") {
-      ok &=
-          Render(dir, name, ConvergenceScript(csv, "Median best cost over seeds", "median best J"),
-                 &made, 1000, 800);
-      continue;
+  auto convergence = [&](const CsvInput& csv, const std::string& script) {
+    if (script.empty()) {
+      std::cerr << "quadtune plot: " << csv.name
+                << " holds no finite cost to draw; convergence.png not drawn\n";
+      return;
     }
-    const auto cols = Header(csv);
+    ok &= Render(canvas, "convergence", script, 1000, 800);
+  };
+  if (const CsvInput* h = input("history.csv"))
+    convergence(*h, ConvergenceScript(*h, "Best cost against evaluations", "best J", "best_J"));
+  if (const CsvInput* c = input("convergence.csv"))
+    convergence(*c, ConvergenceScript(*c, "Median best cost over seeds", "median best J"));
+  if (const CsvInput* p = input("data_profile.csv")) {
     std::ostringstream s;
-    s << "set title '"
-      << (std::string(name) == "convergence" ? "Median best cost over seeds" : "Data profile")
-      << "'\nset xlabel 'evaluations'\nset ylabel '"
-      << (std::string(name) == "convergence" ? "median best J" : "share of runs at the target")
-      << "'\nplot ";
-    for (size_t c = 1; c < cols.size(); ++c)
-      s << (c > 1 ? ", " : "") << Quote(csv) << " using 1:" << c + 1 << " with lines lw 2 title '"
-        << cols[c] << "'";
+    s << "set title 'Data profile'\nset xlabel 'evaluations'\n"
+      << "set ylabel 'share of runs at the target'\nplot ";
+    for (size_t c = 1; c < p->header.size(); ++c)
+      s << (c > 1 ? ", " : "") << Data(*p) << " using 1:" << c + 1 << " with lines lw 2 title "
+        << Literal(p->header[c]);
     s << "\n";
-    ok &= Render(dir, name, s.str(), &made);
+    ok &= Render(canvas, "data_profile", s.str());
   }
-  if (fs::exists(dir / "trajectory.csv")) TrajectoryPlots(dir, &made, &ok);
-  if (fs::exists(dir / "table.csv")) {
-    const auto cols = Header(dir / "table.csv");
-    ok &= Render(dir, "sweep",
-                 "set title 'Tuned cost per sweep point'\nset style data histograms\nset style "
-                 "fill solid 0.7\n"
-                 "set xlabel 'point'\nset ylabel 'J'\nset boxwidth 0.8\nplot " +
-                     Quote(dir / "table.csv") + " using " + std::to_string(Col(cols, "J")) +
-                     ":xtic(1) title 'J'\n",
-                 &made);
+  if (const CsvInput* t = input("trajectory.csv")) TrajectoryPlots(canvas, *t, cones, &ok);
+  if (const CsvInput* t = input("table.csv")) {
+    // The points and their J as data in the script: table.csv's text
+    // columns (quoted names, statuses) are not gnuplot's to parse. The
+    // cells are checked numbers (ReadCsv).
+    std::string points;
+    bool any = false;
+    for (const std::vector<std::string>& row : t->kept) {
+      points += row[0] + "," + row[1] + "\n";
+      double j = 0.0;
+      any |= ParseNumber(row[1], &j) && std::isfinite(j);
+    }
+    if (!any)
+      std::cerr << "quadtune plot: table.csv holds no finite J; sweep.png not drawn\n";
+    else
+      ok &= Render(canvas, "sweep",
+                   "$points << EOD\n" + points +
+                       "EOD\nset title 'Tuned cost per sweep point'\nset style data histograms\n"
+                       "set style fill solid 0.7\nset xlabel 'point'\nset ylabel 'J'\n"
+                       "set boxwidth 0.8\nplot $points using 2:xtic(1) title 'J'\n");
   }
   // The controller comparison against time (Fig. 4.18): z above, the
   // attitude error angle below, one curve per controller.
@@ -360,40 +765,28 @@ int RunPlot(const PlotArgs& args) {
        {std::tuple<const char*, const char*, const char*>{"overlay.csv", "controllers",
                                                           "tuned gains (best seed)"},
         {"overlay_published.csv", "controllers_published", "published gains"}}) {
-    const fs::path csv = dir / file;
-    if (!fs::exists(csv)) continue;
-    const auto cols = Header(csv);
+    const CsvInput* csv = input(file);
+    if (csv == nullptr) continue;
+    const auto& cols = csv->header;
     std::ostringstream s;
     s << "set multiplot layout 2,1 title 'Controllers at their " << what
       << "'\nset xlabel 't (s)'\nset ylabel 'z (m)'\nplot ";
-    bool first = true;
-    for (size_t c = 1; c < cols.size(); ++c) {
-      const std::string& n = cols[c];
-      if (n.size() < 2 || n.compare(n.size() - 2, 2, "_z") != 0) continue;
-      s << (first ? "" : ", ") << Quote(csv) << " using 1:" << c + 1 << " with lines lw 2 title '"
-        << n.substr(0, n.size() - 2) << "'";
-      first = false;
+    const char* sep = "";
+    for (size_t c : Suffixed(cols, "_z")) {
+      s << sep << Data(*csv) << " using 1:" << c + 1 << " with lines lw 2 title "
+        << Literal(cols[c].substr(0, cols[c].size() - 2));
+      sep = ", ";
     }
     s << "\nset ylabel 'attitude error (deg)'\nplot ";
-    first = true;
+    sep = "";
     const std::string suffix = "_attitude_error_deg";
-    for (size_t c = 1; c < cols.size(); ++c) {
-      const std::string& n = cols[c];
-      if (n.size() <= suffix.size() ||
-          n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0)
-        continue;
-      s << (first ? "" : ", ") << Quote(csv) << " using 1:" << c + 1 << " with lines lw 2 title '"
-        << n.substr(0, n.size() - suffix.size()) << "'";
-      first = false;
+    for (size_t c : Suffixed(cols, suffix)) {
+      s << sep << Data(*csv) << " using 1:" << c + 1 << " with lines lw 2 title "
+        << Literal(cols[c].substr(0, cols[c].size() - suffix.size()));
+      sep = ", ";
     }
     s << "\nunset multiplot\n";
-    ok &= Render(dir, name, s.str(), &made, 1000, 800);
-  }
-  if (made.empty() && ok) {
-    std::cerr
-        << "quadtune plot: nothing to plot in '" << args.dir
-        << "' (expected history.csv, trajectory.csv, table.csv, convergence.csv or overlay.csv)\n";
-    return 2;
+    ok &= Render(canvas, name, s.str(), 1000, 800);
   }
   for (const auto& m : made) std::cout << m << "\n";
   return ok ? 0 : 1;
