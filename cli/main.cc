@@ -181,7 +181,15 @@ int Main(int argc, char** argv) {
       ->required();
   plt->add_option("--max-bytes", plot.max_bytes,
                   "Largest CSV to read, in bytes (default 268435456: 256 MiB)")
-      ->check(NonNegativeInteger() & CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const bool digits =
+                !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits || text.find_first_not_of('0') == std::string::npos)
+              return "must be a whole number >= 1, got '" + text + "'";
+            return "";
+          },
+          "INT>=1"));
 
   BenchArgs bench;
   CLI::App* ben = app.add_subcommand(

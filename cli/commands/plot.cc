@@ -293,8 +293,9 @@ struct CsvInput {
   std::string name;
   std::string shown;  // DIR/name, as messages show it
   std::vector<std::string> header;
-  int header_lines = 1;          // a quoted name may hold a line break
-  std::vector<double> smallest;  // per column: the smallest finite number (+inf: none)
+  int header_lines = 1;  // a quoted name may hold a line break
+  // Per column: the smallest and the largest finite number (+inf, -inf: none).
+  std::vector<double> smallest, largest;
   std::vector<std::vector<std::string>> kept;  // per row: the cells of CsvSpec::keep
 };
 
@@ -332,6 +333,7 @@ CsvInput ReadCsv(const fs::path& dir, const std::string& shown_dir, const CsvSpe
     keep.push_back(
         static_cast<size_t>(std::find(in.header.begin(), in.header.end(), k) - in.header.begin()));
   in.smallest.assign(in.header.size(), HUGE_VAL);
+  in.largest.assign(in.header.size(), -HUGE_VAL);
   size_t rows = 0;
   while (csv.Next(&fields)) {
     ++rows;
@@ -355,7 +357,10 @@ CsvInput ReadCsv(const fs::path& dir, const std::string& shown_dir, const CsvSpe
         csv.Fail(fields[c].line, fields[c].column,
                  "column '" + Shown(in.header[c], 60) + "' = '" + Shown(fields[c].text, 60) +
                      "': not a number (a number, inf, nan or an empty cell)");
-      if (std::isfinite(v)) in.smallest[c] = std::min(in.smallest[c], v);
+      if (std::isfinite(v)) {
+        in.smallest[c] = std::min(in.smallest[c], v);
+        in.largest[c] = std::max(in.largest[c], v);
+      }
     }
     if (!keep.empty()) {
       std::vector<std::string> row;
@@ -434,7 +439,9 @@ bool Render(const Canvas& canvas, const std::string& name, const std::string& sc
 
 // Two panels: the curves as they are, and their gap to the best J found on a
 // log axis (every method ends within a per cent; a linear axis hides that).
-// A gap of exactly 0 (the best itself) has no logarithm and is left out.
+// A gap of exactly 0 (the best itself) has no logarithm and is left out;
+// where every value is the best (a tuning of one generation) there is no
+// gap to draw, and the figure is the first panel alone.
 // `only`: the one column to draw (history.csv's best_J); empty: every
 // column after the first (one per optimiser). Empty when the columns hold no
 // finite number (a tuning that never found a feasible point): no curve.
@@ -444,15 +451,21 @@ std::string ConvergenceScript(const CsvInput& csv, const std::string& title,
   std::vector<size_t> use;
   for (size_t c = 1; c < cols.size(); ++c)
     if (only.empty() || cols[c] == only) use.push_back(c);
-  double best = HUGE_VAL;
-  for (size_t c : use) best = std::min(best, csv.smallest[c]);
+  double best = HUGE_VAL, worst = -HUGE_VAL;
+  for (size_t c : use) {
+    best = std::min(best, csv.smallest[c]);
+    worst = std::max(worst, csv.largest[c]);
+  }
   if (!std::isfinite(best)) return "";
+  const bool gaps = worst > best;
   std::ostringstream s;
-  s << "set multiplot layout 2,1 title " << Literal(title) << "\nset xlabel 'evaluations'\n"
+  s << "set multiplot layout " << (gaps ? 2 : 1) << ",1 title " << Literal(title)
+    << "\nset xlabel 'evaluations'\n"
     << "set ylabel " << Literal(ylabel) << "\nplot ";
   for (size_t c : use)
     s << (c != use.front() ? ", " : "") << Data(csv) << " using 1:" << c + 1
       << " with steps lw 2 title " << Literal(cols[c]);
+  if (!gaps) return s.str() + "\nunset multiplot\n";
   std::ostringstream shown;
   shown.precision(6);
   shown << best;

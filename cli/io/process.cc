@@ -40,8 +40,14 @@ struct Fd {
 // through a link into another file.
 int OpenLog(const fs::path& log) {
   if (log.empty()) return ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  if (::unlink(log.c_str()) != 0 && errno != ENOENT) Fail("cannot replace '" + log.string() + "'", errno);
+  if (::unlink(log.c_str()) != 0 && errno != ENOENT)
+    Fail("cannot replace '" + log.string() + "'", errno);
   return ::open(log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+}
+
+std::string StartFailure(const ProgramRun& run) {
+  return "cannot start '" + run.program.string() + "'" +
+         (run.cwd.empty() ? "" : " in '" + run.cwd.string() + "'");
 }
 
 int WaitFor(pid_t pid) {
@@ -102,7 +108,7 @@ int RunProgram(const ProgramRun& run) {
     err = posix_spawn_file_actions_addchdir_np(&actions, run.cwd.c_str());
   if (err == 0) err = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) Fail("cannot start '" + run.program.string() + "'", err);
+  if (err != 0) Fail(StartFailure(run), err);
 #else
   // No posix_spawn_file_actions_addchdir_np (glibc < 2.29): fork and exec,
   // the child calling only async-signal-safe functions, and telling its
@@ -130,7 +136,7 @@ int RunProgram(const ProgramRun& run) {
   }
   if (n == static_cast<ssize_t>(sizeof child_err)) {
     WaitFor(pid);
-    Fail("cannot start '" + run.program.string() + "'", child_err);
+    Fail(StartFailure(run), child_err);
   }
 #endif
   return WaitFor(pid);

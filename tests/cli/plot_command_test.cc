@@ -176,8 +176,8 @@ const std::vector<std::string>& HostileTexts() {
 TEST(PlotCommand, HostileFolderNamesAndHeadersRunNothingAndPrintAsWritten) {
   if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path root = FreshDir("plot_hostile");
-  // A header naming each hostile text (compare's convergence.csv: one column
-  // per optimiser), and the same file in a folder named after each.
+  // compare's convergence.csv: one column per optimiser, each named after
+  // a hostile text.
   std::string header = "evaluations";
   for (const std::string& t : HostileTexts()) header += "," + CsvText(t);
   std::string rows;
@@ -187,20 +187,29 @@ TEST(PlotCommand, HostileFolderNamesAndHeadersRunNothingAndPrintAsWritten) {
       rows += "," + std::to_string(4.0 - e + 0.1 * static_cast<double>(i));
     rows += "\n";
   }
-  for (const std::string& name : HostileTexts()) {
-    const fs::path dir = root / name;
+  // Each text alone, once as a folder's name and once as a header in a
+  // folder of a plain name, then all headers in one file.
+  int plain = 0;
+  auto plot = [&](const fs::path& dir, const std::string& csv) {
     fs::create_directories(dir);
-    std::ofstream(dir / "convergence.csv") << header << "\n" << rows;
-    std::ofstream(dir / "history.csv") << "evaluations,best_J,iteration\n10,3,1\n20,2.5,2\n";
+    std::ofstream(dir / "convergence.csv") << csv;
     // Run where a shell's working directory would be: root.
     const auto r = RunQuadtune(std::vector<std::string>{"plot", dir.string()}, root);
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(IsPng(dir / "plots" / "convergence.png")) << name;
-    EXPECT_EQ(Sentinels(root), std::vector<std::string>{}) << name;
+    EXPECT_TRUE(IsPng(dir / "plots" / "convergence.png")) << dir;
+    const std::vector<std::string> ran = Sentinels(root);
+    EXPECT_EQ(ran, std::vector<std::string>{}) << dir << "\n" << csv;
+    for (const std::string& f : ran) fs::remove(f);  // each case on its own
+  };
+  for (const std::string& text : HostileTexts()) {
+    plot(root / text, "evaluations,pso\n10,3\n20,2\n");
+    plot(root / ("plain" + std::to_string(++plain)),
+         "evaluations," + CsvText(text) + "\n10,3\n20,2\n");
   }
+  const fs::path dir = root / "all";
+  plot(dir, header + "\n" + rows);
   // Each header is one single-quoted literal in the script, which gnuplot
   // reads back as the header itself (a line break shown as \n).
-  const fs::path dir = root / HostileTexts().front();
   const std::string gp = ReadFile(dir / "plots" / "convergence.gp");
   EXPECT_EQ(gp.find(root.string()), std::string::npos) << "no folder name in the script";
   EXPECT_NE(gp.find("title 'pso'' . system(''touch PWNED3'') . '''"), std::string::npos) << gp;
@@ -263,6 +272,20 @@ TEST(ProgramRun, PassesArgumentsAsWordsInTheGivenFolder) {
   EXPECT_THROW(RunProgram({printf_path, {"x"}, dir / "missing", {}}), std::runtime_error);
   EXPECT_TRUE(Sentinels(dir).empty());
   fs::remove_all(dir);
+}
+
+// bench --scaling's plots: a hostile --out folder runs nothing either.
+TEST(BenchScalingPlots, AHostileOutFolderRunsNothing) {
+  if (FindProgram("gnuplot").empty()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path root = FreshDir("bench_hostile_out");
+  fs::create_directories(root);
+  const fs::path out = root / "s'$(touch PWNED1)'`touch PWNED2`";
+  const auto r = RunQuadtune(
+      std::vector<std::string>{"bench", "--scaling", "--quick", "--out", out.string()}, root);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(IsPng(out / "scaling_horizon.png"));
+  EXPECT_EQ(Sentinels(root), std::vector<std::string>{});
+  fs::remove_all(root);
 }
 
 // ---- Inputs read like a config: bounded, checked, errors located, exit 2 ----
