@@ -20,12 +20,12 @@
 // LN_COBYLA print as written, not with subscripts.
 //
 // Results folders are shared, so nothing in one is ever run as code:
-// gnuplot is started without a shell (cli/io/process.h), in DIR, and its
-// scripts name their files by fixed relative names ('trajectory.csv',
-// 'plots/sphere.gp'), so no folder name reaches a script or a command line;
-// every text from a file (a CSV header, an optimiser's name) reaches a script
-// only as a single-quoted gnuplot string literal (Literal), where gnuplot
-// substitutes nothing.
+// gnuplot is started without a shell (cli/io/process.h) with DIR as its
+// working directory, and its scripts name their files by fixed relative
+// names ('trajectory.csv', 'plots/cone1.dat'), so no folder name reaches a
+// script or a command line; every text from a file (a CSV header, an optimiser's name) reaches a
+// script only as a single-quoted gnuplot string literal (Literal), where gnuplot substitutes
+// nothing.
 //
 // Every input is read and checked before anything is written, like a config
 // (docs/troubleshooting.md, "Plotting"): a regular file (a FIFO or a device
@@ -40,6 +40,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -90,7 +91,7 @@ std::string Shown(const std::string& text, size_t max = std::string::npos) {
 // (gnuplot's documentation, "quote marks" and "substitution"; the figures
 // are noenhanced, so no markup either). A line break would end the command
 // and other control characters do not print, so those are shown escaped
-// (\n, \x01): the literal always ends on its own line.
+// (\n, \x01): the literal never spans two lines.
 std::string Literal(const std::string& text) {
   std::string out = "'";
   for (char c : Shown(text)) out += c == '\'' ? std::string("''") : std::string(1, c);
@@ -106,7 +107,7 @@ std::string KindOf(mode_t mode) {
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
   if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
+  return "a special file";
 }
 
 // Whether DIR holds something of this name (a dangling link included: it is
@@ -189,13 +190,13 @@ bool ParseNumber(const std::string& s, double* value) {
     if (i == exponent) return false;
   }
   if (i != s.size()) return false;
-  *value = std::strtod(s.c_str(), nullptr);  // the grammar above: no locale in it
+  *value = std::strtod(s.c_str(), nullptr);  // the C locale: quadtune sets none
   return true;
 }
 
 struct CsvField {
   std::string text;
-  int line = 0, column = 0;  // where it starts, 1-based
+  size_t line = 0, column = 0;  // where it starts, 1-based
 };
 
 // RFC 4180 records, as Table::Csv writes them: comma-separated, a field
@@ -205,12 +206,12 @@ class CsvParser {
  public:
   CsvParser(const std::string& text, std::string file) : text_(text), file_(std::move(file)) {}
 
-  [[noreturn]] void Fail(int line, int column, const std::string& why) const {
+  [[noreturn]] void Fail(size_t line, size_t column, const std::string& why) const {
     throw ConfigError(file_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
                       why);
   }
-  int line() const { return line_; }
-  int column() const { return static_cast<int>(pos_ - line_start_) + 1; }
+  size_t line() const { return line_; }
+  size_t column() const { return pos_ - line_start_ + 1; }
 
   // The next record's fields; false at the end of the text.
   bool Next(std::vector<CsvField>* fields) {
@@ -273,7 +274,7 @@ class CsvParser {
   const std::string& text_;
   std::string file_;
   size_t pos_ = 0, line_start_ = 0;
-  int line_ = 1;
+  size_t line_ = 1;
 };
 
 // What a figure needs of one CSV.
@@ -283,7 +284,7 @@ struct CsvSpec {
   // Every column holds numbers; otherwise only the first and `required`
   // do (table.csv's other columns hold texts: optimiser names, statuses).
   bool all_numbers = true;
-  std::vector<std::string> keep;  // columns whose cells are kept (table.csv's J)
+  std::vector<std::string> keep;  // columns whose cells are kept (table.csv's point and J)
 };
 
 // A CSV read and checked: gnuplot reads the file itself (by `name`,
@@ -293,7 +294,7 @@ struct CsvInput {
   std::string name;
   std::string shown;  // DIR/name, as messages show it
   std::vector<std::string> header;
-  int header_lines = 1;  // a quoted name may hold a line break
+  size_t header_lines = 1;  // a quoted name may hold a line break
   // Per column: the smallest and the largest finite number (+inf, -inf: none).
   std::vector<double> smallest, largest;
   std::vector<std::vector<std::string>> kept;  // per row: the cells of CsvSpec::keep
@@ -345,7 +346,7 @@ CsvInput ReadCsv(const fs::path& dir, const std::string& shown_dir, const CsvSpe
     }
     if (fields.size() < in.header.size()) {
       const CsvField& last = fields.back();
-      csv.Fail(last.line, last.column + static_cast<int>(last.text.size()),
+      csv.Fail(last.line, last.column + last.text.size(),
                "a row of " + std::to_string(fields.size()) + " field" +
                    (fields.size() == 1 ? "" : "s") + "; the header has " +
                    std::to_string(in.header.size()) + " columns");
