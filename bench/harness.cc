@@ -56,7 +56,7 @@ ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes
   const optim::TransformedProblem search(problem, scales);
   const TimedProblem timed(search);
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
+  options.threads = optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
   options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
   options.early_stop = early_stop;
   evaluator.ResetCounts();

@@ -152,7 +152,7 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc_in, int lanes, int
                                 options.optimizer + "): only PSO stops early");
   config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
   if (threads > 0) options.threads = threads;
-  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
+  options.threads = optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
   CostEvaluator evaluator =
       CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
   // The replay's stop test is the bound against the threshold, which is the

@@ -4,6 +4,7 @@
 // file, line and key), 1 an internal failure.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "cli/mpi/context.h"
 #include "cli/version.h"
 #include "config/config_tree.h"
+#include "optim/minimize.h"
 
 namespace {
 
@@ -30,18 +32,70 @@ std::string Who() {
   return world.root() ? "quadtune" : "quadtune (rank " + std::to_string(world.rank()) + ")";
 }
 
-// A count given on the command line: digits only, so that "-3" is reported as
-// written (a negative number read into an unsigned seed used to be reported as
-// 18446744073709551613) and a negative count is refused rather than wrapped.
-CLI::Validator NonNegativeInteger() {
+// A whole number given on the command line, read as text: digits only, so
+// that "-3" is reported as written (a negative number read into an unsigned
+// seed used to be reported as 18446744073709551613) and a negative count is
+// refused rather than wrapped; and no larger than the largest T, which the
+// message states (CLI11's own conversion clamped 99999999999999999999 to the
+// largest long without a word).
+template <class T>
+CLI::Validator WholeNumber(const std::string& noun) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [noun](std::string& text) -> std::string {
         const bool digits =
             !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
         if (!digits) return "must be a whole number >= 0, got '" + text + "'";
+        T value{};
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error == std::errc::result_out_of_range)
+          return text + " is larger than the largest " + noun + ", " +
+                 std::to_string(std::numeric_limits<T>::max());
+        if (error != std::errc() || end != text.data() + text.size())
+          return "must be a whole number >= 0, got '" + text + "'";
         return "";
       },
       "INT>=0");
+}
+
+// A value that names a file, a folder or a name (`what`: "a folder"). CLI11
+// takes whatever word follows an option as its value, so `--out --quiet`
+// made a folder named --quiet, and an empty value (`--out ''`) silently
+// meant the default. Both are refused: a value that starts with '-' is
+// taken for a flag (a path that really starts with '-' can be written
+// ./-name).
+CLI::Validator Named(const std::string& what, bool path = true) {
+  return CLI::Validator(
+      [what, path](std::string& text) -> std::string {
+        if (text.empty()) return "expected " + what + ", got an empty value";
+        if (text[0] == '-')
+          return "expected " + what + ", got '" + text + "' (a flag?" +
+                 (path ? " A path that starts with '-' can be written ./" + text : "") + ")";
+        return "";
+      },
+      "");
+}
+
+// --optimizer: a name of optim::OptimizerNames(), checked here rather than
+// through the config: the value becomes a --set text, which YAML would read
+// as a map for "nlopt:" and as something else again for other text.
+CLI::Validator OptimizerName() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (const std::string named = Named("an optimizer name", false)(text); !named.empty())
+          return named + "; the optimizers are pso, random, ipopt and nlopt:<ALG>";
+        const std::vector<std::string> names = quadtune::optim::OptimizerNames();
+        if (std::find(names.begin(), names.end(), text) != names.end()) return "";
+        std::string algorithms;
+        for (const std::string& name : quadtune::optim::NloptAlgorithmNames())
+          algorithms += (algorithms.empty() ? "" : ", ") + name;
+        if (text == "nlopt:")
+          return "'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one of " + algorithms;
+        std::string rule = "unknown optimizer '" + text + "'";
+        const std::string best = quadtune::config::ClosestMatch(text, names);
+        if (!best.empty()) rule += " (did you mean '" + best + "'?)";
+        return rule + "; expected pso, random, ipopt or nlopt:<ALG> with ALG one of " + algorithms;
+      },
+      "");
 }
 
 size_t EditDistance(const std::string& a, const std::string& b) {
@@ -80,20 +134,25 @@ bool ReportUnknownSubcommand(CLI::App& app, int argc, char** argv) {
 // The options several subcommands share, declared once so that they read
 // the same everywhere.
 void AddOutputOptions(CLI::App* command, std::string* out, bool* force) {
-  command->add_option("--out", *out, "Output folder (default: a new folder under results/runs/)");
+  command->add_option("--out", *out, "Output folder (default: a new folder under results/runs/)")
+      ->check(Named("a folder"));
   command->add_flag("--force", *force, "Write into an existing, non-empty output folder");
 }
 
 void AddOverrides(CLI::App* command, std::vector<std::string>* overrides,
                   const char* what = "a config key") {
   command->add_option("--set", *overrides,
-                      std::string("Override ") + what + ": key.path=value (repeatable)");
+                      std::string("Override ") + what + ": key.path=value (repeatable)")
+      ->check(Named("key.path=value", false));
 }
 
 void AddBatchOptions(CLI::App* command, std::optional<int>* threads, std::optional<int>* lanes) {
-  command->add_option("--threads", *threads, "Threads for each tuning's batches (0 = all)");
+  command->add_option("--threads", *threads,
+                      "Threads for each tuning's batches (0 = every hardware thread)")
+      ->check(WholeNumber<int>("thread count"));
   command->add_option("--lanes", *lanes,
-                      "SIMD lanes per batch (default: the widest; 1: the scalar path)");
+                      "SIMD lanes per batch (default: the widest; 1: the scalar path)")
+      ->check(WholeNumber<int>("lane count"));
 }
 
 int Main(int argc, char** argv) {
@@ -106,7 +165,7 @@ int Main(int argc, char** argv) {
   CLI::App* sim = app.add_subcommand(
       "simulate",
       "Simulate one config and write trajectory.csv, metrics.json and config.resolved.yaml");
-  sim->add_option("config", simulate.config, "YAML config")->required();
+  sim->add_option("config", simulate.config, "YAML config")->required()->check(Named("a YAML config"));
   AddOutputOptions(sim, &simulate.out, &simulate.force);
   AddOverrides(sim, &simulate.overrides);
 
@@ -114,22 +173,29 @@ int Main(int argc, char** argv) {
   CLI::App* tun = app.add_subcommand(
       "tune",
       "Tune a config's gains and write result.json, history.csv, gains.csv, config.resolved.yaml");
-  tun->add_option("config", tune.config, "YAML config with a tuning: section");
+  tun->add_option("config", tune.config, "YAML config with a tuning: section")
+      ->check(Named("a YAML config"));
   tun->add_option("--checkpoint-every", tune.checkpoint_every,
                   "PSO: write DIR/checkpoint.json every K generations")
-      ->check(NonNegativeInteger());
+      ->check(WholeNumber<int>("interval"));
   tun->add_option("--resume", tune.resume,
-                  "Continue the interrupted run in DIR (needs its checkpoint.json)");
+                  "Continue the interrupted run in DIR (needs its checkpoint.json)")
+      ->check(Named("a folder"));
   tun->add_option("--optimizer", tune.optimizer,
-                  "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)");
+                  "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)")
+      ->check(OptimizerName());
   tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)")
-      ->check(NonNegativeInteger());
+      ->check(WholeNumber<uint64_t>("seed"));
   tun->add_option("--threads", tune.threads,
-                  "Threads for batch evaluation; 0 = all (overrides tuning.threads)");
+                  "Threads for batch evaluation; 0 = every hardware thread (overrides "
+                  "tuning.threads)")
+      ->check(WholeNumber<int>("thread count"));
   tun->add_option("--max-evals", tune.max_evals,
-                  "Evaluation budget (overrides tuning.max_evaluations)");
+                  "Evaluation budget (overrides tuning.max_evaluations)")
+      ->check(WholeNumber<long>("budget"));
   tun->add_option("--lanes", tune.lanes,
-                  "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)");
+                  "SIMD lanes per batch of simulations; 1 = scalar path (default: widest)")
+      ->check(WholeNumber<int>("lane count"));
   tun->add_flag("--no-early-stop{false}", tune.early_stop,
                 "Simulate every candidate to the end (same results, slower)");
   AddOutputOptions(tun, &tune.out, &tune.force);
@@ -139,8 +205,10 @@ int Main(int argc, char** argv) {
   SweepArgs sweep;
   CLI::App* swp = app.add_subcommand(
       "sweep", "Run a tuning per point of a sweep's axes; write table.csv, table.md, table.json");
-  swp->add_option("config", sweep.config, "Sweep YAML config (sweep: base, set, axes)");
-  swp->add_option("--resume", sweep.resume, "Finish the sweep in DIR, skipping finished points");
+  swp->add_option("config", sweep.config, "Sweep YAML config (sweep: base, set, axes)")
+      ->check(Named("a YAML config"));
+  swp->add_option("--resume", sweep.resume, "Finish the sweep in DIR, skipping finished points")
+      ->check(Named("a folder"));
   AddOutputOptions(swp, &sweep.out, &sweep.force);
   AddOverrides(swp, &sweep.overrides, "a key of every point's config");
   AddBatchOptions(swp, &sweep.threads, &sweep.lanes);
@@ -152,7 +220,9 @@ int Main(int argc, char** argv) {
   CLI::App* cmp = app.add_subcommand(
       "compare",
       "Compare optimisers (or controllers) on one cost; write compare.csv and compare.md");
-  cmp->add_option("config", compare.config, "Compare YAML config (compare: ...)")->required();
+  cmp->add_option("config", compare.config, "Compare YAML config (compare: ...)")
+      ->required()
+      ->check(Named("a YAML config"));
   AddOutputOptions(cmp, &compare.out, &compare.force);
   AddOverrides(cmp, &compare.overrides, "a key of every run's config");
   AddBatchOptions(cmp, &compare.threads, &compare.lanes);
@@ -163,41 +233,51 @@ int Main(int argc, char** argv) {
   EvaluateArgs evaluate;
   CLI::App* evl = app.add_subcommand(
       "evaluate", "Evaluate gains on held-out sampled scenarios (continuous and sampled-data)");
-  evl->add_option("config", evaluate.config, "YAML config")->required();
-  evl->add_option("--gains", evaluate.gains, "A tune result.json whose best gains to evaluate");
-  evl->add_option("--samples", evaluate.samples, "Number of held-out scenarios (default 20)");
+  evl->add_option("config", evaluate.config, "YAML config")->required()->check(Named("a YAML config"));
+  evl->add_option("--gains", evaluate.gains, "A tune result.json whose best gains to evaluate")
+      ->check(Named("a tune result.json"));
+  evl->add_option("--samples", evaluate.samples, "Number of held-out scenarios (default 20)")
+      ->check(WholeNumber<int>("sample count"));
   evl->add_option("--seed", evaluate.seed,
                   "Seed of the held-out samples (default: the tuning's + 1000003)")
-      ->check(NonNegativeInteger());
+      ->check(WholeNumber<uint64_t>("seed"));
   evl->add_option("--cvar-level", evaluate.cvar_level, "CVaR level (default 0.8: the worst 20 %)");
   AddOutputOptions(evl, &evaluate.out, &evaluate.force);
   AddOverrides(evl, &evaluate.overrides);
-  evl->add_option("--threads", evaluate.threads, "Threads (default: all)");
+  evl->add_option("--threads", evaluate.threads, "Threads; 0 = every hardware thread (the default)")
+      ->check(WholeNumber<int>("thread count"));
 
   PlotArgs plot;
   CLI::App* plt =
       app.add_subcommand("plot", "Render PNG figures (through gnuplot) for a results folder");
   plt->add_option("dir", plot.dir, "A folder written by simulate, tune, sweep or compare")
-      ->required();
+      ->required()
+      ->check(Named("a folder"));
 
   BenchArgs bench;
   CLI::App* ben = app.add_subcommand(
       "bench", "Measure the engine's speed (ns/step, evaluations/s, the reference tuning)");
   ben->add_flag("--quick", bench.quick, "Short horizons and a short tuning (seconds)");
-  ben->add_option("--json", bench.json, "Write the figures to this JSON file");
-  ben->add_option("--lanes", bench.lanes, "SIMD lanes (default: the widest)");
+  ben->add_option("--json", bench.json, "Write the figures to this JSON file")
+      ->check(Named("a file"));
+  ben->add_option("--lanes", bench.lanes, "SIMD lanes (default: the widest)")
+      ->check(WholeNumber<int>("lane count"));
   ben->add_option("--configs", bench.config_dir,
-                  "Folder with roac_setpoint.yaml, gac_tune.yaml, baseline_tune.yaml");
-  CLI::Option* pagmo_option = ben->add_option(
-      "--pagmo", bench.pagmo,
-      "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)");
+                  "Folder with roac_setpoint.yaml, gac_tune.yaml, baseline_tune.yaml")
+      ->check(Named("a folder"));
+  CLI::Option* pagmo_option =
+      ben->add_option(
+             "--pagmo", bench.pagmo,
+             "The pagmo2 comparison program (default: bench/pagmo_bench beside this executable)")
+          ->check(Named("a program"));
   CLI::Option* scaling_flag =
       ben->add_flag("--scaling", bench.scaling,
                     "How cost grows: time and peak memory against horizon, swarm size, scenarios "
                     "and threads, with log-log fits and plots (minutes; --quick: seconds)");
   CLI::Option* out_option =
       ben->add_option("--out", bench.out, "Folder for --scaling's scaling.json, .csv and PNGs")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(Named("a folder"));
   // --stop-limit is a run of its own: the options of the others would be
   // silently ignored, so they are refused.
   ben->add_flag("--stop-limit", bench.stop_limit,
@@ -210,7 +290,7 @@ int Main(int argc, char** argv) {
 
   CheckArgs check;
   CLI::App* chk = app.add_subcommand("check", "Validate a config and print its resolved form");
-  chk->add_option("config", check.config, "YAML config")->required();
+  chk->add_option("config", check.config, "YAML config")->required()->check(Named("a YAML config"));
   AddOverrides(chk, &check.overrides);
 
   if (ReportUnknownSubcommand(app, argc, argv)) return 2;

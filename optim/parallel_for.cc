@@ -145,6 +145,17 @@ int DefaultThreadCount() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+int ResolveThreadCount(long requested, long max_threads) {
+  if (requested < 0)
+    throw std::invalid_argument("must be >= 0 (0: every hardware thread), got " +
+                                std::to_string(requested));
+  if (requested > max_threads)
+    throw std::invalid_argument("more than the limit of " + std::to_string(max_threads) +
+                                " threads");
+  if (requested == 0) return static_cast<int>(std::min<long>(DefaultThreadCount(), max_threads));
+  return static_cast<int>(requested);
+}
+
 void ParallelFor(ThreadPool* pool, int64_t n, const std::function<void(int64_t)>& fn) {
   if (pool == nullptr) {
     RunInline(n, fn);

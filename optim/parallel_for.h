@@ -74,6 +74,15 @@ class ThreadPool {
 // never depend on it (see ParallelFor above), only wall times do.
 int DefaultThreadCount();
 
+// The one meaning of a requested thread count, for tuning.threads, every
+// command's --threads and the Python module's threads=: 0 asks for every
+// hardware thread (DefaultThreadCount(), at most `max_threads`), 1 ..
+// max_threads is itself. Throws std::invalid_argument with the rule broken
+// for a negative count ("must be >= 0 (0: every hardware thread)") or one
+// above max_threads ("more than the limit of N threads"); callers prefix
+// what they read it from.
+int ResolveThreadCount(long requested, long max_threads);
+
 // Runs fn(i) for i in [0, n) on `pool`, or inline in index order when pool is
 // null.
 void ParallelFor(ThreadPool* pool, int64_t n, const std::function<void(int64_t)>& fn);

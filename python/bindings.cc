@@ -26,6 +26,7 @@
 #include "cli/commands/tune.h"
 #include "cli/io/evaluate_report.h"
 #include "cli/io/tune_report.h"
+#include "cli/threads.h"
 #include "cli/version.h"
 #include "config/run_config.h"
 #include "config/tuning_config.h"
@@ -42,28 +43,43 @@ namespace py = pybind11;
 namespace quadtune::python {
 namespace {
 
-// A loaded config and how to load it again: tune and CostFunction re-read
-// the file with their own overrides (as `quadtune tune --seed` does), and
-// gains set by with_gains are applied on top.
+// One override as the config tree holds it. Python values are converted as
+// they are, never through YAML text: a str is a string scalar verbatim ('a #
+// b' stays 'a # b', where YAML would read a comment), numbers and bools
+// become the scalars a config writes for them.
+struct Override {
+  std::string key;  // a dotted key path
+  config::ConfigValue value;
+};
+
+// A config as it was at load_config, and how to read it with more settings:
+// the file (its extends: chain included) is read once, so that simulate,
+// tune and CostFunction all see the same config even after the file is
+// edited; tune's and CostFunction's own settings are overrides applied on
+// top of the config's, and gains set by with_gains after them.
 struct Config {
   std::string path;
-  std::vector<std::string> overrides;
+  std::vector<Override> overrides;
   std::vector<std::pair<std::string, double>> gains;  // with_gains, in call order
+  config::ConfigValue file;                           // the file's tree, as read at load
   config::RunConfig rc;
 
-  static Config Load(std::string path, std::vector<std::string> overrides) {
+  static Config Load(std::string path, std::vector<Override> overrides) {
     Config c;
     c.path = std::move(path);
     c.overrides = std::move(overrides);
-    c.rc = config::LoadRunConfig(c.path, c.overrides);
+    c.file = config::LoadConfigFile(c.path);
+    c.rc = c.Read({});
     return c;
   }
 
-  // rc read again with `extra` overrides after the config's own.
-  config::RunConfig Reload(const std::vector<std::string>& extra) const {
-    std::vector<std::string> all = overrides;
-    all.insert(all.end(), extra.begin(), extra.end());
-    config::RunConfig out = config::LoadRunConfig(path, all);
+  // The snapshot read again with `extra` overrides after the config's own,
+  // and with_gains's gains applied.
+  config::RunConfig Read(const std::vector<Override>& extra) const {
+    config::ConfigValue tree = file;
+    for (const std::vector<Override>* list : {&overrides, &extra})
+      for (const Override& o : *list) config::ApplyOverrideValue(o.key, o.value, &tree);
+    config::RunConfig out = config::ReadRunConfigTree(std::move(tree), path);
     ApplyGains(&out.controller);
     return out;
   }
@@ -71,51 +87,106 @@ struct Config {
   void ApplyGains(ControllerSpec* spec) const {
     for (const auto& [name, value] : gains) SetGain(spec, name, value);
   }
+
+  // The overrides as --set texts, for display (a string value is shown as
+  // it is, unquoted).
+  std::vector<std::string> OverrideTexts() const {
+    std::vector<std::string> out;
+    for (const Override& o : overrides) out.push_back(o.key + "=" + config::RenderFlow(o.value));
+    return out;
+  }
 };
 
-std::string OverrideText(const std::string& key, py::handle value) {
-  std::string text;
-  if (py::isinstance<py::bool_>(value)) {
-    text = value.cast<bool>() ? "true" : "false";
-  } else if (py::isinstance<py::int_>(value)) {
-    text = py::str(value).cast<std::string>();
-  } else if (py::isinstance<py::float_>(value)) {
-    text = py::repr(value).cast<std::string>();  // shortest round-trip form
-  } else if (py::isinstance<py::str>(value)) {
-    text = value.cast<std::string>();
-  } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-    text = "[";
-    bool first = true;
-    for (py::handle item : value) {
-      text += (first ? "" : ", ") + OverrideText(key, item).substr(key.size() + 1);
-      first = false;
-    }
-    text += "]";
-  } else if (py::isinstance<py::dict>(value)) {
-    // A map inside a list (a top-level dict names dotted keys instead):
-    // tuning.requirements' {metric: ..., min: ...} entries.
-    text = "{";
-    bool first = true;
-    for (auto item : value.cast<py::dict>()) {
-      const std::string name = py::str(item.first).cast<std::string>();
-      text +=
-          (first ? "" : ", ") + name + ": " + OverrideText(key, item.second).substr(key.size() + 1);
-      first = false;
-    }
-    text += "}";
-  } else {
-    throw config::ConfigError(
-        "overrides['" + key + "']: expected a number, bool, string or list, got " +
-        py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>());
-  }
-  return key + "=" + text;
+std::string TypeName(py::handle value) {
+  return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
 }
 
-std::vector<std::string> OverrideList(const std::optional<py::dict>& overrides) {
-  std::vector<std::string> out;
+config::ConfigValue Scalar(std::string text) {
+  config::ConfigValue v;
+  v.kind = config::ConfigValue::Kind::kScalar;
+  v.scalar = std::move(text);
+  return v;
+}
+
+// `value` as a config value: bool, int and float (numpy's scalar types
+// included), str, a list or tuple (or a 1-d numpy array) of those, and, in a
+// list, a dict with str keys (a map: tuning.requirements' entries). `where`
+// names it in messages ("overrides['a.b'][2]"). `budget` and `depth` bound
+// what one override may expand to, as the config reader bounds a text.
+config::ConfigValue ToConfigValue(py::handle value, const std::string& where, size_t* budget,
+                                  int depth) {
+  // Kept for the process (released: no decref after the interpreter ends).
+  static const py::handle numpy = py::module_::import("numpy").release();
+  if (*budget == 0)
+    throw config::ConfigError(where + ": more than " + std::to_string(config::kMaxConfigValues) +
+                              " values in one override");
+  --*budget;
+  if (depth > config::kMaxConfigNesting)
+    throw config::ConfigError(where + ": nested more than " +
+                              std::to_string(config::kMaxConfigNesting) + " levels deep");
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, numpy.attr("bool_")))
+    return Scalar(py::cast<bool>(py::bool_(value)) ? "true" : "false");
+  if (py::isinstance<py::int_>(value) || py::isinstance(value, numpy.attr("integer")))
+    return Scalar(py::str(py::int_(value)).cast<std::string>());
+  if (py::isinstance<py::float_>(value) || py::isinstance(value, numpy.attr("floating")))
+    return Scalar(py::repr(py::float_(value)).cast<std::string>());  // shortest round trip
+  if (py::isinstance<py::str>(value)) {
+    std::string text = value.cast<std::string>();
+    if (const size_t nul = text.find('\0'); nul != std::string::npos)
+      throw config::ConfigError(where + ": a NUL character at offset " + std::to_string(nul) +
+                                " of the string (config values are text without NUL)");
+    if (text.size() > config::kMaxConfigBytes)
+      throw config::ConfigError(where + ": a string of " + std::to_string(text.size()) +
+                                " bytes, more than the limit of " +
+                                std::to_string(config::kMaxConfigBytes));
+    return Scalar(std::move(text));
+  }
+  const bool array = py::isinstance<py::array>(value);
+  if (array && py::reinterpret_borrow<py::array>(value).ndim() != 1)
+    throw config::ConfigError(where + ": expected a number, bool, string or list, got a " +
+                              std::to_string(py::reinterpret_borrow<py::array>(value).ndim()) +
+                              "-d numpy array");
+  if (array || py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    config::ConfigValue v;
+    v.kind = config::ConfigValue::Kind::kSequence;
+    for (py::handle item : value)
+      v.sequence.push_back(ToConfigValue(item, where + "[" + std::to_string(v.sequence.size()) + "]",
+                                         budget, depth + 1));
+    return v;
+  }
+  if (depth > 0 && py::isinstance<py::dict>(value)) {
+    // A map inside a list (a top-level dict names dotted keys instead).
+    config::ConfigValue v;
+    v.kind = config::ConfigValue::Kind::kMap;
+    for (auto item : value.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(item.first))
+        throw config::ConfigError(where + ": a map's keys are names (str), got " +
+                                  TypeName(item.first));
+      const std::string name = item.first.cast<std::string>();
+      v.map.emplace_back(name, ToConfigValue(item.second, where + "['" + name + "']", budget,
+                                             depth + 1));
+    }
+    return v;
+  }
+  throw config::ConfigError(where + ": expected a number, bool, string or list, got " +
+                            TypeName(value));
+}
+
+Override MakeOverride(const std::string& key, py::handle value) {
+  size_t budget = config::kMaxConfigValues;
+  return {key, ToConfigValue(value, "overrides['" + key + "']", &budget, 0)};
+}
+
+// A flat dict of dotted keys (quadtune.load_config flattens nested dicts).
+std::vector<Override> Overrides(const std::optional<py::dict>& overrides) {
+  std::vector<Override> out;
   if (!overrides) return out;
-  for (auto item : *overrides)
-    out.push_back(OverrideText(py::str(item.first).cast<std::string>(), item.second));
+  for (auto item : *overrides) {
+    if (!py::isinstance<py::str>(item.first))
+      throw config::ConfigError("overrides: keys are dotted key paths (str), got " +
+                                TypeName(item.first));
+    out.push_back(MakeOverride(item.first.cast<std::string>(), item.second));
+  }
   return out;
 }
 
@@ -129,6 +200,13 @@ py::array_t<double> Vector(const std::vector<double>& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
+}
+
+// An array's shape as numpy writes it: (3,), (40, 1).
+std::string ShapeText(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+  return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
 py::dict Simulate(const Config& c) {
@@ -181,15 +259,16 @@ class SignalPoll {
 };
 
 py::dict Tune(const Config& c, const std::string& optimizer, std::optional<uint64_t> seed,
-              std::optional<long> max_evaluations, std::optional<int> threads,
+              std::optional<long> max_evaluations, std::optional<long> threads,
               std::optional<int> lanes, bool progress) {
-  std::vector<std::string> extra;
-  if (!optimizer.empty()) extra.push_back("tuning.optimizer=" + optimizer);
-  if (seed) extra.push_back("tuning.seed=" + std::to_string(*seed));
-  if (threads) extra.push_back("tuning.threads=" + std::to_string(*threads));
+  // As tune's flags are: overrides after the config's own.
+  std::vector<Override> extra;
+  if (!optimizer.empty()) extra.push_back({"tuning.optimizer", Scalar(optimizer)});
+  if (seed) extra.push_back({"tuning.seed", Scalar(std::to_string(*seed))});
+  if (threads) extra.push_back({"tuning.threads", Scalar(std::to_string(*threads))});
   if (max_evaluations)
-    extra.push_back("tuning.max_evaluations=" + std::to_string(*max_evaluations));
-  const config::RunConfig rc = c.Reload(extra);
+    extra.push_back({"tuning.max_evaluations", Scalar(std::to_string(*max_evaluations))});
+  const config::RunConfig rc = c.Read(extra);
   cli::TuneArgs args;
   args.config = c.path;
   args.lanes = lanes;
@@ -235,18 +314,16 @@ py::object Evaluate(const Config& c, const std::optional<std::string>& gains_fil
   return JsonToPython(cli::EvaluateJson(report));
 }
 
-int DefaultThreads() { return optim::DefaultThreadCount(); }
-
 // The cost tune minimises, as a batched function of the tuned gains in their
 // natural units (the columns of gains.csv), evaluated exactly as tune
 // evaluates them: the same evaluator, cost kind, scenario set and problem.
 class CostFunction {
  public:
-  CostFunction(const Config& c, const std::string& optimizer, std::optional<int> threads,
+  CostFunction(const Config& c, const std::string& optimizer, std::optional<long> threads,
                std::optional<int> lanes)
-      : rc_(c.Reload(optimizer.empty()
-                         ? std::vector<std::string>{}
-                         : std::vector<std::string>{"tuning.optimizer=" + optimizer})) {
+      : rc_(c.Read(optimizer.empty()
+                       ? std::vector<Override>{}
+                       : std::vector<Override>{{"tuning.optimizer", Scalar(optimizer)}})) {
     if (!rc_.tuning.present || rc_.tuning.gains.empty())
       throw config::ConfigError(rc_.source + ": no tuning: section with gains to tune");
     config::SetCostKind(
@@ -261,14 +338,10 @@ class CostFunction {
     }
     problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains,
                                                rc_.tuning.requirements);
-    int n = threads.value_or(rc_.tuning.optimizer.threads);
-    if (threads && *threads < 1)
-      throw py::value_error("threads=" + std::to_string(*threads) + ": must be >= 1");
-    if (n <= 0) n = DefaultThreads();
-    if (n > rc_.limits.max_threads)
-      throw config::ConfigError("threads=" + std::to_string(n) + ": " +
-                                config::RaiseLimitHint("max_threads", rc_.limits.max_threads));
-    pool_ = std::make_unique<optim::ThreadPool>(n);
+    // None: the config's tuning.threads; 0 there and here: every hardware thread.
+    const long requested = threads.value_or(rc_.tuning.optimizer.threads);
+    pool_ = std::make_unique<optim::ThreadPool>(
+        cli::ResolveThreads("threads=" + std::to_string(requested), requested, rc_.limits));
   }
 
   // Evaluates the rows of `gains` (n x d). Fills J and, when asked, the
@@ -285,8 +358,17 @@ class CostFunction {
     const py::ssize_t n = gains.shape(0);
     auto g = gains.unchecked<2>();
     std::vector<Eigen::VectorXd> xs(static_cast<size_t>(n), Eigen::VectorXd(d));
+    const std::vector<std::string> names = problem_->ParameterNames();
     for (py::ssize_t i = 0; i < n; ++i)
-      for (int k = 0; k < d; ++k) xs[i][k] = g(i, k);
+      for (int k = 0; k < d; ++k) {
+        // One rule for inf and NaN: a gain is a finite number (a config and
+        // a result.json say the same), whatever the controller would make of it.
+        if (!std::isfinite(g(i, k)))
+          throw py::value_error("gains[" + std::to_string(i) + ", " + std::to_string(k) + "] (" +
+                                names[k] + ") = " + py::repr(py::float_(g(i, k))).cast<std::string>() +
+                                ": must be finite");
+        xs[i][k] = g(i, k);
+      }
     std::vector<optim::Evaluation> out(xs.size());
     {
       py::gil_scoped_release release;
@@ -346,11 +428,6 @@ class CostFunction {
     for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
     return s;
   }
-  static std::string ShapeText(const py::array& a) {
-    std::string s = "(";
-    for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
-    return s + (a.ndim() == 1 ? ",)" : ")");
-  }
 
   config::RunConfig rc_;
   std::unique_ptr<CostEvaluator> evaluator_;
@@ -358,6 +435,37 @@ class CostFunction {
   std::unique_ptr<optim::ThreadPool> pool_;
   double last_seconds_ = 0.0;
 };
+
+// What a Python objective returned, for a message: its type, and an
+// array's shape.
+std::string Described(py::handle value) {
+  if (value.is_none()) return "None";
+  if (py::isinstance<py::array>(value))
+    return "an array of shape " + ShapeText(py::reinterpret_borrow<py::array>(value));
+  return "a " + TypeName(value);
+}
+
+// An unbatched objective's cost: a real number (a Python or numpy number,
+// or a 0-d array); anything else, None included, is a TypeError that says
+// what came back.
+double OneCost(py::handle value) {
+  // Kept for the process (released: no decref after the interpreter ends).
+  static const py::handle numpy = py::module_::import("numpy").release();
+  const bool number = !py::isinstance<py::bool_>(value) &&
+                      (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+                       py::isinstance(value, numpy.attr("number")) ||
+                       (py::isinstance<py::array>(value) &&
+                        py::reinterpret_borrow<py::array>(value).ndim() == 0));
+  if (number) {
+    try {
+      return py::float_(value).cast<double>();
+    } catch (const py::error_already_set&) {  // a complex number, a 0-d array of text
+    }
+  }
+  throw py::type_error("minimize: fun(x) returned " + Described(value) +
+                       "; expected a number (batched=False: fun(x) with x of shape (d,) "
+                       "returns one float)");
+}
 
 // A Python objective as an optim::Problem. `batched`: fun takes the (n, d)
 // batch and returns n costs; otherwise one (d,) point and a float. Python
@@ -391,20 +499,27 @@ class PythonProblem : public optim::Problem {
       auto m = batch.mutable_unchecked<2>();
       for (py::ssize_t i = 0; i < n; ++i)
         for (int k = 0; k < d; ++k) m(i, k) = xs[i][k];
-      auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(fun_(batch));
-      if (!r || r.ndim() != 1 || r.shape(0) != n)
-        throw py::value_error(
-            "minimize: fun returned " +
-            (r ? "an array of " + std::to_string(r.size()) + " values"
-               : std::string("something that is not an array")) +
-            " for a batch of " + std::to_string(n) +
-            " points (batched=True: fun(X) with X of shape (n, d) returns n costs)");
+      const py::object returned = fun_(batch);
+      const std::string expected = " for a batch of " + std::to_string(n) +
+                                   " points; expected n costs, an array of shape (" +
+                                   std::to_string(n) +
+                                   ",) (batched=True: fun(X) with X of shape (n, d))";
+      if (returned.is_none() || py::isinstance<py::str>(returned) ||
+          py::isinstance<py::bytes>(returned))
+        throw py::type_error("minimize: fun returned " + Described(returned) + expected);
+      auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(returned);
+      if (!r)
+        throw py::type_error("minimize: fun returned " + Described(returned) +
+                             ", not an array of numbers," + expected);
+      if (r.ndim() != 1 || r.shape(0) != n)
+        throw py::value_error("minimize: fun returned an array of shape " + ShapeText(r) +
+                              expected);
       for (py::ssize_t i = 0; i < n; ++i) costs[i] = r.at(i);
     } else {
       for (py::ssize_t i = 0; i < n; ++i) {
         py::array_t<double> x(d);
         std::copy(xs[i].data(), xs[i].data() + d, x.mutable_data());
-        costs[i] = fun_(x).cast<double>();
+        costs[i] = OneCost(fun_(x));
       }
     }
     for (size_t i = 0; i < xs.size(); ++i) {
@@ -499,9 +614,14 @@ PYBIND11_MODULE(_quadtune, m) {
   });
 
   py::class_<Config>(m, "Config")
-      .def_static("load", &Config::Load, py::arg("path"), py::arg("overrides"))
+      .def_static(
+          "load",
+          [](std::string path, const std::optional<py::dict>& overrides) {
+            return Config::Load(std::move(path), Overrides(overrides));
+          },
+          py::arg("path"), py::arg("overrides"))
       .def_readonly("path", &Config::path)
-      .def_readonly("overrides", &Config::overrides)
+      .def_property_readonly("overrides", &Config::OverrideTexts)
       .def_property_readonly("source", [](const Config& c) { return c.rc.source; })
       .def_property_readonly("controller",
                              [](const Config& c) { return ControllerTypeName(c.rc.controller); })
@@ -529,6 +649,10 @@ PYBIND11_MODULE(_quadtune, m) {
            [](const Config& c, const std::vector<std::pair<std::string, double>>& gains) {
              Config out = c;
              for (const auto& [name, value] : gains) {
+               if (!std::isfinite(value))
+                 throw config::ConfigError(c.rc.source + ": with_gains: " + name + " = " +
+                                           py::repr(py::float_(value)).cast<std::string>() +
+                                           ": must be finite");
                try {
                  SetGain(&out.rc.controller, name, value);
                } catch (const std::invalid_argument& e) {
@@ -539,7 +663,6 @@ PYBIND11_MODULE(_quadtune, m) {
              return out;
            });
 
-  m.def("override_list", &OverrideList, py::arg("overrides"));
   m.def("simulate", &Simulate, py::arg("config"));
   m.def("tune", &Tune, py::arg("config"), py::arg("optimizer"), py::arg("seed"),
         py::arg("max_evaluations"), py::arg("threads"), py::arg("lanes"), py::arg("progress"));
@@ -552,7 +675,7 @@ PYBIND11_MODULE(_quadtune, m) {
   m.def("supported_lane_widths", &SupportedLaneWidths);
 
   py::class_<CostFunction>(m, "CostFunction")
-      .def(py::init<const Config&, const std::string&, std::optional<int>, std::optional<int>>(),
+      .def(py::init<const Config&, const std::string&, std::optional<long>, std::optional<int>>(),
            py::arg("config"), py::arg("optimizer"), py::arg("threads"), py::arg("lanes"))
       .def("evaluate", &CostFunction::Evaluate, py::arg("gains"), py::arg("details"))
       .def_property_readonly("names", &CostFunction::names)

@@ -11,12 +11,15 @@
 #include <iostream>
 #include <sstream>
 #include <thread>
+#include <variant>
 
 #include "cli/io/evaluate_report.h"
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
+#include "cli/threads.h"
 #include "config/cost_config.h"
 #include "config/run_config.h"
+#include "core/check.h"
 #include "optim/parallel_for.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
@@ -95,10 +98,24 @@ void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::st
     } catch (const std::invalid_argument& e) {
       throw config::ConfigError(where + ": best.gains." + name + ": " + e.what());
     }
+    // The controller's own rules on its gains (kp_z > 0, ...), here where
+    // the file and the key are known: the simulation would refuse the same
+    // gain later, naming neither. The config's gains passed them, so a
+    // failure is this key's.
+    try {
+      std::visit([](const auto& s) { s.gains.Validate(); }, *spec);
+    } catch (const CheckError& e) {
+      throw config::ConfigError(where + ": best.gains." + name + " = " + FormatDouble(v) + ": " +
+                                e.rule());
+    }
   }
 }
 
 namespace {
+
+std::string ThreadsLabel(const EvaluateArgs& args) {
+  return "--threads " + std::to_string(args.threads.value_or(0));
+}
 
 // The checks that need no config, made before it is read.
 void ValidateArguments(const EvaluateArgs& args) {
@@ -106,8 +123,10 @@ void ValidateArguments(const EvaluateArgs& args) {
     throw config::ConfigError("--samples " + std::to_string(args.samples) + ": must be >= 1");
   if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
     throw config::ConfigError("--cvar-level: must be in [0, 1)");
-  if (args.threads && *args.threads < 1)
-    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": must be >= 1");
+  // A negative count before the config is read; the cap, which a config may
+  // raise, in ValidateEvaluate.
+  if (args.threads && *args.threads < 0)
+    ResolveThreads(ThreadsLabel(args), *args.threads, config::WorkloadLimits{});
 }
 
 }  // namespace
@@ -115,9 +134,7 @@ void ValidateArguments(const EvaluateArgs& args) {
 void ValidateEvaluate(const config::RunConfig& rc, const EvaluateArgs& args) {
   ValidateArguments(args);
   // The same workload caps as a config's (docs/troubleshooting.md, Limits).
-  if (args.threads && *args.threads > rc.limits.max_threads)
-    throw config::ConfigError("--threads " + std::to_string(*args.threads) + ": " +
-                              config::RaiseLimitHint("max_threads", rc.limits.max_threads));
+  if (args.threads) ResolveThreads(ThreadsLabel(args), *args.threads, rc.limits);
   if (args.samples > config::kMaxScenarioSamples)
     throw config::ConfigError("--samples " + std::to_string(args.samples) +
                               ": must be <= " + std::to_string(config::kMaxScenarioSamples) +
@@ -147,8 +164,8 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateArgs&
                                      5.0 * M_PI / 180.0};
     out.default_distributions = true;
   }
-  const int threads = args.threads.value_or(optim::DefaultThreadCount());
-  optim::ThreadPool pool(threads);
+  // Unset: every hardware thread, as --threads 0 and tuning.threads: 0 mean.
+  optim::ThreadPool pool(ResolveThreads(ThreadsLabel(args), args.threads.value_or(0), rc.limits));
   AggregationOptions mean;  // members are read individually below
   out.config_source = rc.source;
   out.gains_from = args.gains;

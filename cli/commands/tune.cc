@@ -49,7 +49,7 @@ void ValidateTuning(const config::RunConfig& rc, const TuneArgs& args,
                               supported);
   }
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
+  options.threads = optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
   try {
     // The budget rules that depend on the dimension too (a swarm larger than
     // the budget, Ipopt's starts * (2 n + 1), NLopt's starts).
@@ -109,7 +109,7 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   config::RunConfig rc = rc_in;
   ValidateTuning(rc, args, resume_from ? &*resume_from : nullptr, checkpoint_path.string());
   optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.threads == 0) options.threads = optim::DefaultThreadCount();
+  options.threads = optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
   config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
   try {
     options.Validate();

@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
       throw qt::config::ConfigError(rc.source + ": no tuning: section with gains to tune");
     qt::optim::OptimizerOptions options = rc.tuning.optimizer;
     options.optimizer = "pso";
-    if (options.threads == 0)  // the config's "every hardware thread"
-      options.threads = qt::optim::DefaultThreadCount();
+    // The config's 0 is "every hardware thread" (up to limits.max_threads).
+    options.threads = qt::optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
     // tuning.cost_kind "auto" means the thesis cost for PSO.
     qt::config::SetCostKind(&rc,
                             qt::config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));

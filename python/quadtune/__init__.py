@@ -47,8 +47,12 @@ __all__ = [
 class Config:
     """A run config, loaded and checked (``load_config`` makes one).
 
-    Immutable: ``with_gains`` returns a new one. Attributes: ``path``,
-    ``overrides`` (the ``--set`` strings applied), ``controller`` (``"roac"``,
+    Immutable: ``with_gains`` returns a new one. The file (its ``extends:``
+    chain included) is read once, by ``load_config``: ``simulate``, ``tune``,
+    ``evaluate`` and ``CostFunction`` all use that snapshot, so editing the
+    file afterwards changes none of them (load it again to see the edit).
+    Attributes: ``path``, ``overrides`` (the overrides applied, as
+    ``key=value`` texts), ``controller`` (``"roac"``,
     ``"gac"``, ...), ``scenario``, ``gains`` (every gain of the controller by
     name), ``tuned_gains`` (the ``tuning:`` section's gains with their boxes).
     """
@@ -106,14 +110,18 @@ class Config:
 def load_config(path, overrides=None):
     """Loads a config file (following ``extends:``) and checks it strictly.
 
-    ``overrides`` maps dotted keys to values, exactly as ``--set`` does:
-    ``{"tuning.max_evaluations": 600, "simulation.horizon": 5.0}``; nested
-    dicts stand for dotted keys (``{"simulation": {"horizon": 5.0}}``). Lists
-    become YAML flow lists. A bad key or value raises ``ConfigError`` with
-    the file, line, key and rule of the CLI's message.
+    ``overrides`` maps dotted keys to values, placed and checked as ``--set``
+    places and checks them: ``{"tuning.max_evaluations": 600,
+    "simulation.horizon": 5.0}``; nested dicts stand for dotted keys
+    (``{"simulation": {"horizon": 5.0}}``). Values are Python values, not
+    YAML text: bool, int and float (numpy's scalars too), str (taken as it
+    is: ``"a # b"`` is that string, not ``a`` and a comment; a NUL character
+    is refused), and lists, tuples or 1-d arrays of those, whose items may be
+    dicts (a map, as ``tuning.requirements``' entries). A bad key or value
+    raises ``ConfigError`` with the key and rule of the CLI's message.
     """
-    overrides = _quadtune.override_list(_flatten(overrides) if overrides else None)
-    return Config(_quadtune.Config.load(_os.fspath(path), overrides))
+    flat = _flatten(overrides) if overrides else None
+    return Config(_quadtune.Config.load(_os.fspath(path), flat))
 
 
 def _flatten(overrides, prefix=""):
@@ -193,10 +201,11 @@ def tune(config, optimizer=None, seed=None, max_evaluations=None, threads=None, 
     """Minimises the config's cost over its ``tuning:`` gains, as
     ``quadtune tune`` does (same seed, same numbers), and returns a
     ``TuningResult``. ``None`` keeps the config's own setting. ``progress``
-    prints the progress line on stderr. Ctrl-C stops at the next batch and
-    raises ``KeyboardInterrupt``. The config file is read again, with these
-    settings applied as its ``--set`` overrides are (and ``with_gains`` on top),
-    so that they are checked and placed as the CLI's are."""
+    prints the progress line on stderr. ``threads``: 0 is every hardware
+    thread, as ``tuning.threads: 0`` is. Ctrl-C stops at the next batch and
+    raises ``KeyboardInterrupt``. These settings are applied to the config
+    as it was loaded, as its overrides are (and ``with_gains`` on top), so
+    that they are checked and placed as the CLI's are."""
     native = _native(config)
     raw = _quadtune.tune(native, optimizer or "", seed, max_evaluations, threads, lanes,
                          bool(progress))
@@ -228,8 +237,15 @@ class CostFunction:
     ``cost = CostFunction(config)``; ``cost(X)`` takes an ``(n, d)`` array of
     gains in natural units, columns in ``cost.names`` order (the ``tuning:``
     gains), and returns the ``(n,)`` costs J, bit for bit the values ``tune``
-    computes for the same gains. A diverged run costs ``inf``. The batch runs
-    on the SIMD lanes and the thread pool with the GIL released.
+    computes for the same gains. A diverged run costs what ``tune`` charges
+    it, a finite number: 2e6 * (1 + (T - t_div) / T) for horizon T and
+    divergence time t_div (core/cost.h's kDivergedCostBase), between 2e6 and
+    4e6 and more the earlier it diverged, above every finished run's cost
+    (capped at 1e6); over a scenario set it is aggregated as any other. A gain that is not finite (inf or NaN) is refused
+    with a ``ValueError`` naming its row and column. The batch runs on the
+    SIMD lanes and the thread pool with the GIL released. ``threads``:
+    ``None`` takes the config's ``tuning.threads``; 0 (there or here) is every
+    hardware thread.
 
     ``cost.evaluate(X)`` returns a dict: ``J``, ``SIVCL``, ``SST``, ``SLRS``,
     ``constraints`` (``(n, m)``, ``g <= 0`` holds; names in
@@ -282,8 +298,10 @@ def minimize(fun, bounds, optimizer="pso", seed=0, max_evaluations=2000, batched
     With ``batched=True`` (the default), ``fun(X)`` takes an ``(n, d)`` array
     and returns ``n`` costs, so a vectorised objective costs one Python call
     per batch (a PSO generation); with ``batched=False``, ``fun(x)`` takes
-    one ``(d,)`` point and returns a float. A non-finite cost counts as
-    diverged. ``seed`` fixes the run: the same seed, the same result.
+    one ``(d,)`` point and returns a number. Anything else (``None``, a
+    string, an array of the wrong shape) raises ``TypeError`` or
+    ``ValueError`` saying what came back and what was expected. A non-finite
+    cost counts as diverged. ``seed`` fixes the run: the same seed, the same result.
     ``optimizer``: any of ``optimizer_names()`` (``"pso"``,
     ``"random"``, ``"nlopt:LN_NELDERMEAD"``, ``"ipopt"``, ...).
     """

@@ -10,6 +10,10 @@ quadtune_add_test(cli_tests
 # The binary tests run the executable.
 add_dependencies(cli_tests quadtune)
 
+# The command line's values (paths, names, counts, --threads 0) through the executable.
+quadtune_add_test(cli_command_line_tests SOURCES command_line_test.cc LIBS quadtune::cli)
+add_dependencies(cli_command_line_tests quadtune)
+
 # quadtune sweep and tune under `mpirun -n 2` against one process, and a rank
 # that dies (mpi_test.sh); skipped, with a message, without MPI.
 if(QUADTUNE_WITH_MPI)

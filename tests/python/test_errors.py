@@ -65,18 +65,18 @@ def test_overrides_take_python_values():
     assert nested.to_yaml() == cfg.to_yaml()
 
 
-def test_a_dict_inside_a_list_is_a_yaml_map():
+def test_a_dict_inside_a_list_is_a_yaml_map(tmp_path):
     # tuning.requirements' entries, as the YAML text would write them.
     as_dicts = quadtune.load_config(
         ROOT / "configs/baseline_tune.yaml",
         {"tuning.requirements": [{"metric": "hover.min_damping", "min": 0.3},
                                  {"metric": "overshoot_pct.z", "max": 5}]})
-    as_text = quadtune.load_config(
-        ROOT / "configs/baseline_tune.yaml",
-        {"tuning.requirements": "[{metric: hover.min_damping, min: 0.3}, "
-                                "{metric: overshoot_pct.z, max: 5}]"})
+    as_yaml = tmp_path / "requirements.yaml"
+    as_yaml.write_text(f"extends: {ROOT / 'configs/baseline_tune.yaml'}\n"
+                       "tuning:\n  requirements: [{metric: hover.min_damping, min: 0.3}, "
+                       "{metric: overshoot_pct.z, max: 5}]\n")
     assert "metric: hover.min_damping" in as_dicts.to_yaml()
-    assert as_dicts.to_yaml() == as_text.to_yaml()
+    assert as_dicts.to_yaml() == quadtune.load_config(as_yaml).to_yaml()
     with pytest.raises(quadtune.ConfigError, match="did you mean 'overshoot_pct.z'"):
         quadtune.load_config(ROOT / "configs/baseline_tune.yaml",
                              {"tuning.requirements": [{"metric": "overshot_pct.z", "max": 5}]})
@@ -125,8 +125,8 @@ def test_evaluate_checks_its_arguments_as_the_cli_does():
         quadtune.evaluate(cfg, samples=0)
     with pytest.raises(quadtune.ConfigError, match="--cvar-level: must be in"):
         quadtune.evaluate(cfg, samples=2, cvar_level=1.5)
-    with pytest.raises(quadtune.ConfigError, match="--threads 0: must be >= 1"):
-        quadtune.evaluate(cfg, samples=2, threads=0)
+    with pytest.raises(quadtune.ConfigError, match=r"--threads -1: must be >= 0 \(0: every hardware thread\)"):
+        quadtune.evaluate(cfg, samples=2, threads=-1)
     with pytest.raises(quadtune.ConfigError, match="cannot read the file"):
         quadtune.evaluate(cfg, gains=ROOT / "no_such_result.json")
 
@@ -138,9 +138,14 @@ def test_hostile_cost_function_inputs_are_answered_not_crashed():
                                {"simulation.horizon": 0.5, "tuning.pso.swarm_size": 8})
     cost = quadtune.CostFunction(cfg, threads=1)
     assert cost(np.empty((0, 3))).shape == (0,)
-    # Gains the controller cannot take are refused by name, as in a config.
-    with pytest.raises(ValueError, match=r"RoacGains::lambda\[0\] = nan: must be finite"):
+    # One rule for inf and NaN, naming the entry and its gain.
+    with pytest.raises(ValueError, match=r"gains\[0, 0\] \(Lambda\) = nan: must be finite"):
         cost(np.array([[np.nan, 1.0, 1.0]]))
+    with pytest.raises(ValueError, match=r"gains\[1, 2\] \(K_D\) = inf: must be finite"):
+        cost(np.array([[1.0, 1.0, 1.0], [1.0, 1.0, np.inf]]))
+    with pytest.raises(ValueError, match=r"gains\[0, 1\] \(Gamma1\) = -inf: must be finite"):
+        cost(np.array([[1.0, -np.inf, 1.0]]))
+    # Gains the controller cannot take are refused by name, as in a config.
     with pytest.raises(ValueError, match=r"RoacGains::lambda\[0\] = -1: must be > 0"):
         cost(np.array([[-1.0, 1.0, 1.0]]))
     # Outside the box but valid: evaluated as given (a diverged run is charged its penalty).
@@ -148,8 +153,8 @@ def test_hostile_cost_function_inputs_are_answered_not_crashed():
     assert far.shape == (2,) and not np.isnan(far).any()
     with pytest.raises(ValueError, match="expected an array of shape"):
         cost(np.ones((2, 3, 1)))
-    with pytest.raises(ValueError, match="threads=0: must be >= 1"):
-        quadtune.CostFunction(cfg, threads=0)
+    with pytest.raises(quadtune.ConfigError, match=r"threads=-1: must be >= 0 \(0: every hardware thread\)"):
+        quadtune.CostFunction(cfg, threads=-1)
     with pytest.raises(quadtune.ConfigError, match="max_threads"):
         quadtune.CostFunction(cfg, threads=100000)
     with pytest.raises(ValueError, match="lanes=3"):
