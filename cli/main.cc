@@ -35,21 +35,21 @@ std::string Who() {
 // A whole number given on the command line, read as text: digits only, so
 // that "-3" is reported as written (a negative number read into an unsigned
 // seed used to be reported as 18446744073709551613) and a negative count is
-// refused rather than wrapped; and no larger than the largest T, which the
-// message states (CLI11's own conversion clamped 99999999999999999999 to the
-// largest long without a word).
+// refused rather than wrapped; and no larger than `max` (the largest T, or
+// the range of the config key the flag sets), which the message states
+// (CLI11's own conversion clamped 99999999999999999999 to the largest long
+// without a word).
 template <class T>
-CLI::Validator WholeNumber(const std::string& noun) {
+CLI::Validator WholeNumber(const std::string& noun, T max = std::numeric_limits<T>::max()) {
   return CLI::Validator(
-      [noun](std::string& text) -> std::string {
+      [noun, max](std::string& text) -> std::string {
         const bool digits =
             !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
         if (!digits) return "must be a whole number >= 0, got '" + text + "'";
         T value{};
         const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (error == std::errc::result_out_of_range)
-          return text + " is larger than the largest " + noun + ", " +
-                 std::to_string(std::numeric_limits<T>::max());
+        if (error == std::errc::result_out_of_range || (error == std::errc() && value > max))
+          return text + " is larger than the largest " + noun + ", " + std::to_string(max);
         if (error != std::errc() || end != text.data() + text.size())
           return "must be a whole number >= 0, got '" + text + "'";
         return "";
@@ -90,10 +90,12 @@ CLI::Validator OptimizerName() {
           algorithms += (algorithms.empty() ? "" : ", ") + name;
         if (text == "nlopt:")
           return "'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one of " + algorithms;
-        std::string rule = "unknown optimizer '" + text + "'";
+        // Worded as the config's own refusal of the key the flag sets.
+        std::string rule = "tuning.optimizer = " + text +
+                           ": must be one of: pso, random, ipopt, nlopt:<ALG> with ALG one of " +
+                           algorithms;
         const std::string best = quadtune::config::ClosestMatch(text, names);
-        if (!best.empty()) rule += " (did you mean '" + best + "'?)";
-        return rule + "; expected pso, random, ipopt or nlopt:<ALG> with ALG one of " + algorithms;
+        return best.empty() ? rule : rule + " (did you mean '" + best + "'?)";
       },
       "");
 }
@@ -141,17 +143,20 @@ void AddOutputOptions(CLI::App* command, std::string* out, bool* force) {
 
 void AddOverrides(CLI::App* command, std::vector<std::string>* overrides,
                   const char* what = "a config key") {
-  command->add_option("--set", *overrides,
-                      std::string("Override ") + what + ": key.path=value (repeatable)")
+  command
+      ->add_option("--set", *overrides,
+                   std::string("Override ") + what + ": key.path=value (repeatable)")
       ->check(Named("key.path=value", false));
 }
 
 void AddBatchOptions(CLI::App* command, std::optional<int>* threads, std::optional<int>* lanes) {
-  command->add_option("--threads", *threads,
-                      "Threads for each tuning's batches (0 = every hardware thread)")
+  command
+      ->add_option("--threads", *threads,
+                   "Threads for each tuning's batches (0 = every hardware thread)")
       ->check(WholeNumber<int>("thread count"));
-  command->add_option("--lanes", *lanes,
-                      "SIMD lanes per batch (default: the widest; 1: the scalar path)")
+  command
+      ->add_option("--lanes", *lanes,
+                   "SIMD lanes per batch (default: the widest; 1: the scalar path)")
       ->check(WholeNumber<int>("lane count"));
 }
 
@@ -165,7 +170,9 @@ int Main(int argc, char** argv) {
   CLI::App* sim = app.add_subcommand(
       "simulate",
       "Simulate one config and write trajectory.csv, metrics.json and config.resolved.yaml");
-  sim->add_option("config", simulate.config, "YAML config")->required()->check(Named("a YAML config"));
+  sim->add_option("config", simulate.config, "YAML config")
+      ->required()
+      ->check(Named("a YAML config"));
   AddOutputOptions(sim, &simulate.out, &simulate.force);
   AddOverrides(sim, &simulate.overrides);
 
@@ -184,8 +191,9 @@ int Main(int argc, char** argv) {
   tun->add_option("--optimizer", tune.optimizer,
                   "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)")
       ->check(OptimizerName());
+  // tuning.seed's range (a config reads it as a signed 64-bit integer).
   tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)")
-      ->check(WholeNumber<uint64_t>("seed"));
+      ->check(WholeNumber<uint64_t>("seed", std::numeric_limits<int64_t>::max()));
   tun->add_option("--threads", tune.threads,
                   "Threads for batch evaluation; 0 = every hardware thread (overrides "
                   "tuning.threads)")
@@ -233,7 +241,9 @@ int Main(int argc, char** argv) {
   EvaluateArgs evaluate;
   CLI::App* evl = app.add_subcommand(
       "evaluate", "Evaluate gains on held-out sampled scenarios (continuous and sampled-data)");
-  evl->add_option("config", evaluate.config, "YAML config")->required()->check(Named("a YAML config"));
+  evl->add_option("config", evaluate.config, "YAML config")
+      ->required()
+      ->check(Named("a YAML config"));
   evl->add_option("--gains", evaluate.gains, "A tune result.json whose best gains to evaluate")
       ->check(Named("a tune result.json"));
   evl->add_option("--samples", evaluate.samples, "Number of held-out scenarios (default 20)")

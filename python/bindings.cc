@@ -97,6 +97,8 @@ struct Config {
   }
 };
 
+py::object Object(py::handle value) { return py::reinterpret_borrow<py::object>(value); }
+
 std::string TypeName(py::handle value) {
   return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
 }
@@ -125,11 +127,11 @@ config::ConfigValue ToConfigValue(py::handle value, const std::string& where, si
     throw config::ConfigError(where + ": nested more than " +
                               std::to_string(config::kMaxConfigNesting) + " levels deep");
   if (py::isinstance<py::bool_>(value) || py::isinstance(value, numpy.attr("bool_")))
-    return Scalar(py::cast<bool>(py::bool_(value)) ? "true" : "false");
+    return Scalar(py::cast<bool>(py::bool_(Object(value))) ? "true" : "false");
   if (py::isinstance<py::int_>(value) || py::isinstance(value, numpy.attr("integer")))
-    return Scalar(py::str(py::int_(value)).cast<std::string>());
+    return Scalar(py::str(py::int_(Object(value))).cast<std::string>());
   if (py::isinstance<py::float_>(value) || py::isinstance(value, numpy.attr("floating")))
-    return Scalar(py::repr(py::float_(value)).cast<std::string>());  // shortest round trip
+    return Scalar(py::repr(py::float_(Object(value))).cast<std::string>());  // shortest round trip
   if (py::isinstance<py::str>(value)) {
     std::string text = value.cast<std::string>();
     if (const size_t nul = text.find('\0'); nul != std::string::npos)
@@ -150,8 +152,8 @@ config::ConfigValue ToConfigValue(py::handle value, const std::string& where, si
     config::ConfigValue v;
     v.kind = config::ConfigValue::Kind::kSequence;
     for (py::handle item : value)
-      v.sequence.push_back(ToConfigValue(item, where + "[" + std::to_string(v.sequence.size()) + "]",
-                                         budget, depth + 1));
+      v.sequence.push_back(ToConfigValue(
+          item, where + "[" + std::to_string(v.sequence.size()) + "]", budget, depth + 1));
     return v;
   }
   if (depth > 0 && py::isinstance<py::dict>(value)) {
@@ -163,8 +165,8 @@ config::ConfigValue ToConfigValue(py::handle value, const std::string& where, si
         throw config::ConfigError(where + ": a map's keys are names (str), got " +
                                   TypeName(item.first));
       const std::string name = item.first.cast<std::string>();
-      v.map.emplace_back(name, ToConfigValue(item.second, where + "['" + name + "']", budget,
-                                             depth + 1));
+      v.map.emplace_back(name,
+                         ToConfigValue(item.second, where + "['" + name + "']", budget, depth + 1));
     }
     return v;
   }
@@ -364,9 +366,9 @@ class CostFunction {
         // One rule for inf and NaN: a gain is a finite number (a config and
         // a result.json say the same), whatever the controller would make of it.
         if (!std::isfinite(g(i, k)))
-          throw py::value_error("gains[" + std::to_string(i) + ", " + std::to_string(k) + "] (" +
-                                names[k] + ") = " + py::repr(py::float_(g(i, k))).cast<std::string>() +
-                                ": must be finite");
+          throw py::value_error(
+              "gains[" + std::to_string(i) + ", " + std::to_string(k) + "] (" + names[k] +
+              ") = " + py::repr(py::float_(g(i, k))).cast<std::string>() + ": must be finite");
         xs[i][k] = g(i, k);
       }
     std::vector<optim::Evaluation> out(xs.size());
@@ -451,14 +453,14 @@ std::string Described(py::handle value) {
 double OneCost(py::handle value) {
   // Kept for the process (released: no decref after the interpreter ends).
   static const py::handle numpy = py::module_::import("numpy").release();
-  const bool number = !py::isinstance<py::bool_>(value) &&
-                      (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
-                       py::isinstance(value, numpy.attr("number")) ||
-                       (py::isinstance<py::array>(value) &&
-                        py::reinterpret_borrow<py::array>(value).ndim() == 0));
+  const bool number =
+      !py::isinstance<py::bool_>(value) &&
+      (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+       py::isinstance(value, numpy.attr("number")) ||
+       (py::isinstance<py::array>(value) && py::reinterpret_borrow<py::array>(value).ndim() == 0));
   if (number) {
     try {
-      return py::float_(value).cast<double>();
+      return py::float_(Object(value)).cast<double>();
     } catch (const py::error_already_set&) {  // a complex number, a 0-d array of text
     }
   }

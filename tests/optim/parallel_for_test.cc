@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -80,6 +81,18 @@ TEST(ThreadPool, NestedCallsRunInlineInsteadOfDeadlocking) {
 
 TEST(ThreadPool, RejectsFewerThanOneThread) {
   EXPECT_THROW_MESSAGE(ThreadPool(0), "Invalid ThreadPool threads = 0: must be >= 1");
+}
+
+// One meaning of a requested count everywhere: 0 is every hardware thread,
+// within the cap; a negative count or one above the cap is refused.
+TEST(ResolveThreadCount, ZeroIsEveryHardwareThreadWithinTheCap) {
+  EXPECT_EQ(ResolveThreadCount(0, 1024), std::min(DefaultThreadCount(), 1024));
+  EXPECT_EQ(ResolveThreadCount(0, 1), 1);
+  EXPECT_EQ(ResolveThreadCount(3, 1024), 3);
+  EXPECT_EQ(ResolveThreadCount(1024, 1024), 1024);
+  EXPECT_THROW_MESSAGE(ResolveThreadCount(-1, 1024),
+                       "must be >= 0 \\(0: every hardware thread\\), got -1");
+  EXPECT_THROW_MESSAGE(ResolveThreadCount(1025, 1024), "more than the limit of 1024 threads");
 }
 
 // Under an address-space limit that holds a few thread stacks (8 MiB each)

@@ -112,7 +112,7 @@ def test_with_gains_refuses_inf_as_it_refuses_nan():
 def test_a_diverged_candidate_costs_the_finite_divergence_charge():
     cfg = quadtune.load_config(ROAC, {"simulation.horizon": 0.5})
     cost = quadtune.CostFunction(cfg, threads=1)
-    J = cost(np.array([[1e6, 1e6, 1e6]]))[0]
+    J = cost(np.array([[1e300, 1.0, 1.0]]))[0]  # diverges at once
     # core/cost.h: kDivergedCostBase * (1 + (T - t_div) / T), kDivergedCostBase = 2e6.
     assert np.isfinite(J) and 2e6 <= J <= 4e6
 

@@ -59,7 +59,7 @@ def test_a_non_finite_cost_is_diverged_not_a_crash():
 
 
 def test_errors_are_python_exceptions():
-    with pytest.raises(ValueError, match="returned an array of 2 values for a batch of 10"):
+    with pytest.raises(ValueError, match=r"returned an array of shape \(2,\) for a batch of 10"):
         quadtune.minimize(lambda X: np.zeros(2), BOUNDS, swarm_size=10, max_evaluations=100)
     with pytest.raises(ZeroDivisionError):
         quadtune.minimize(lambda X: 1 / 0, BOUNDS, swarm_size=10, max_evaluations=100)
