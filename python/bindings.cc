@@ -260,12 +260,13 @@ class SignalPoll {
   PyObject *type_ = nullptr, *value_ = nullptr, *traceback_ = nullptr;
 };
 
-py::dict Tune(const Config& c, const std::string& optimizer, std::optional<uint64_t> seed,
-              std::optional<long> max_evaluations, std::optional<long> threads,
-              std::optional<int> lanes, bool progress) {
+py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
+              std::optional<uint64_t> seed, std::optional<long> max_evaluations,
+              std::optional<long> threads, std::optional<int> lanes, bool progress) {
   // As tune's flags are: overrides after the config's own.
   std::vector<Override> extra;
-  if (!optimizer.empty()) extra.push_back({"tuning.optimizer", Scalar(optimizer)});
+  // None keeps the config's; "" is a name like any other, and refused.
+  if (optimizer) extra.push_back({"tuning.optimizer", Scalar(*optimizer)});
   if (seed) extra.push_back({"tuning.seed", Scalar(std::to_string(*seed))});
   if (threads) extra.push_back({"tuning.threads", Scalar(std::to_string(*threads))});
   if (max_evaluations)
@@ -321,11 +322,10 @@ py::object Evaluate(const Config& c, const std::optional<std::string>& gains_fil
 // evaluates them: the same evaluator, cost kind, scenario set and problem.
 class CostFunction {
  public:
-  CostFunction(const Config& c, const std::string& optimizer, std::optional<long> threads,
-               std::optional<int> lanes)
-      : rc_(c.Read(optimizer.empty()
-                       ? std::vector<Override>{}
-                       : std::vector<Override>{{"tuning.optimizer", Scalar(optimizer)}})) {
+  CostFunction(const Config& c, const std::optional<std::string>& optimizer,
+               std::optional<long> threads, std::optional<int> lanes)
+      : rc_(c.Read(optimizer ? std::vector<Override>{{"tuning.optimizer", Scalar(*optimizer)}}
+                             : std::vector<Override>{})) {
     if (!rc_.tuning.present || rc_.tuning.gains.empty())
       throw config::ConfigError(rc_.source + ": no tuning: section with gains to tune");
     config::SetCostKind(
@@ -677,7 +677,8 @@ PYBIND11_MODULE(_quadtune, m) {
   m.def("supported_lane_widths", &SupportedLaneWidths);
 
   py::class_<CostFunction>(m, "CostFunction")
-      .def(py::init<const Config&, const std::string&, std::optional<long>, std::optional<int>>(),
+      .def(py::init<const Config&, const std::optional<std::string>&, std::optional<long>,
+                    std::optional<int>>(),
            py::arg("config"), py::arg("optimizer"), py::arg("threads"), py::arg("lanes"))
       .def("evaluate", &CostFunction::Evaluate, py::arg("gains"), py::arg("details"))
       .def_property_readonly("names", &CostFunction::names)

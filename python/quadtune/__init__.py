@@ -207,7 +207,7 @@ def tune(config, optimizer=None, seed=None, max_evaluations=None, threads=None, 
     as it was loaded, as its overrides are (and ``with_gains`` on top), so
     that they are checked and placed as the CLI's are."""
     native = _native(config)
-    raw = _quadtune.tune(native, optimizer or "", seed, max_evaluations, threads, lanes,
+    raw = _quadtune.tune(native, optimizer, seed, max_evaluations, threads, lanes,
                          bool(progress))
     return TuningResult(raw)
 
@@ -256,7 +256,7 @@ class CostFunction:
     """
 
     def __init__(self, config, threads=None, lanes=None, optimizer=None):
-        self._native = _quadtune.CostFunction(_native(config), optimizer or "", threads, lanes)
+        self._native = _quadtune.CostFunction(_native(config), optimizer, threads, lanes)
 
     def __call__(self, gains):
         return self._native.evaluate(gains, False)["J"]

@@ -63,6 +63,16 @@ def test_an_override_of_another_type_is_named():
         quadtune.load_config(ROAC, {"initial.euler_deg": np.zeros((1, 3))})
 
 
+def test_an_optimizer_name_is_a_name_not_yaml_and_an_empty_one_is_refused():
+    cfg = quadtune.load_config(ROAC, SHORT)
+    for name in ["", "nlopt:", "pso # random"]:
+        with pytest.raises(quadtune.ConfigError,
+                           match=r"tuning.optimizer = .*must be one of: pso, random, ipopt"):
+            quadtune.tune(cfg, optimizer=name, max_evaluations=8, progress=False)
+        with pytest.raises(quadtune.ConfigError, match=r"tuning.optimizer = .*must be one of"):
+            quadtune.CostFunction(cfg, optimizer=name)
+
+
 def test_config_overrides_are_shown_as_key_value_texts():
     cfg = quadtune.load_config(ROAC, {"name": "a # b", "initial.euler_deg": [1, 2.5, 0]})
     assert cfg.overrides == ["name=a # b", "initial.euler_deg=[1, 2.5, 0]"]
