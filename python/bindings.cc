@@ -133,7 +133,13 @@ config::ConfigValue ToConfigValue(py::handle value, const std::string& where, si
   if (py::isinstance<py::float_>(value) || py::isinstance(value, numpy.attr("floating")))
     return Scalar(py::repr(py::float_(Object(value))).cast<std::string>());  // shortest round trip
   if (py::isinstance<py::str>(value)) {
-    std::string text = value.cast<std::string>();
+    Py_ssize_t size = 0;
+    const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+    if (utf8 == nullptr) {  // a lone surrogate: no UTF-8 text (a config's values are)
+      PyErr_Clear();
+      throw config::ConfigError(where + ": the string is not UTF-8 text (a lone surrogate?)");
+    }
+    std::string text(utf8, static_cast<size_t>(size));
     if (const size_t nul = text.find('\0'); nul != std::string::npos)
       throw config::ConfigError(where + ": a NUL character at offset " + std::to_string(nul) +
                                 " of the string (config values are text without NUL)");

@@ -23,6 +23,8 @@ def test_a_string_override_is_the_string_itself():
     with pytest.raises(quadtune.ConfigError,
                        match=r"overrides\['name'\]: a NUL character at offset 1"):
         quadtune.load_config(ROAC, {"name": "a\x00b"})
+    with pytest.raises(quadtune.ConfigError, match=r"overrides\['name'\]: the string is not UTF-8"):
+        quadtune.load_config(ROAC, {"name": "\ud800"})
 
 
 def test_a_string_is_not_parsed_into_a_list_or_a_number():
