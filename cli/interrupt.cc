@@ -2,15 +2,21 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 
 namespace quadtune::cli {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
+std::atomic<const char*> g_remove_on_exit{nullptr};
+static_assert(std::atomic<const char*>::is_always_lock_free, "read in a signal handler");
 
 extern "C" void HandleSignal(int sig) {
-  if (g_signal != 0) _exit(128 + sig);  // second signal: leave now
+  if (g_signal != 0) {  // second signal: leave now (unlink is async-signal-safe)
+    if (const char* path = g_remove_on_exit.load()) ::unlink(path);
+    _exit(128 + sig);
+  }
   g_signal = sig;
   static const char kMessage[] =
       "\nquadtune: stopping at the next batch boundary (signal again to exit at once)\n";
@@ -31,5 +37,6 @@ void InstallInterruptHandlers() {
 bool InterruptRequested() { return g_signal != 0; }
 int InterruptExitCode() { return g_signal == 0 ? 0 : 128 + g_signal; }
 void ResetInterrupt() { g_signal = 0; }
+void RemoveOnImmediateExit(const char* path) { g_remove_on_exit.store(path); }
 
 }  // namespace quadtune::cli

@@ -14,5 +14,10 @@ bool InterruptRequested();
 int InterruptExitCode();
 // For tests: forget a previous signal.
 void ResetInterrupt();
+// A file that the second signal's immediate exit removes before it leaves:
+// the output folder's lock (cli/io/output.h), which that exit would
+// otherwise leave to block the folder. nullptr: none. `path` must stay valid
+// until it is replaced.
+void RemoveOnImmediateExit(const char* path);
 
 }  // namespace quadtune::cli

@@ -183,8 +183,13 @@ int RunScalingBench(const BenchArgs& args, const std::string& dir, int lanes) {
     options.generations = 2;
     options.repetitions = 1;
   }
-  const fs::path out = args.out;
-  fs::create_directories(out);
+  // Claimed before the measurement (one writer per folder), and checked for
+  // every file it gets; a folder of earlier figures is written over.
+  const OutputDir folder =
+      PrepareOutputDir(args.out, /*force=*/true, "bench",
+                       {"scaling.json", "scaling.csv", "scaling_horizon.png",
+                        "scaling_swarm_size.png", "scaling_scenarios.png", "scaling_threads.png"});
+  const fs::path& out = folder.path;
   const std::vector<double> load_start = LoadAverage();
   std::cout << "quadtune bench --scaling" << (quick ? " --quick" : "") << ": PSO on " << config
             << ", " << options.generations << " generations, base point horizon "
@@ -346,6 +351,9 @@ int RunBench(const BenchArgs& args) {
     DispatchLaneWidth(lanes, []<int W>() {});  // throws, naming the widths
   if (args.scaling && args.stop_limit)
     throw std::invalid_argument("bench: --scaling and --stop-limit are separate runs; give one");
+  // Before the work, which takes seconds to minutes: a --json that could not
+  // be written would lose it.
+  if (!args.json.empty()) CheckOutputFile(args.json, "--json");
   if (args.scaling) return RunScalingBench(args, dir, lanes);
   if (args.stop_limit) return RunStopLimitBench(args, dir, lanes);
   const bool quick = args.quick;

@@ -50,9 +50,27 @@ std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::
   return o;
 }
 
-// `prepare` makes the output folder; it is called once every run's config has
-// been loaded and checked, so that a refusal leaves nothing behind.
-using PrepareDir = std::function<fs::path()>;
+// `prepare` makes the output folder and claims it; it is called once every
+// run's config has been loaded and checked, so that a refusal leaves
+// nothing behind, with every file the comparison will write (relative to
+// the folder) for the checks before the work.
+using PrepareDir = std::function<fs::path(const std::vector<fs::path>& files)>;
+
+// A run's folder under the comparison's: runs/NAME-seedN.
+fs::path RunFolder(const std::string& name, double seed) {
+  return fs::path("runs") / (Slug(name) + "-seed" + std::to_string(static_cast<long>(seed)));
+}
+
+// The comparison's own files (either kind's) and, for each of `runs`, a
+// tuning's history.csv, gains.csv and result.json.
+std::vector<fs::path> CompareFileNames(const std::vector<fs::path>& runs) {
+  std::vector<fs::path> names = {"compare.csv",           "compare.md",      "data_profile.csv",
+                                 "convergence.csv",       "controllers.csv", "controllers.md",
+                                 "overlay_published.csv", "overlay.csv"};
+  for (const fs::path& run : runs)
+    for (const char* f : {"history.csv", "gains.csv", "result.json"}) names.push_back(run / f);
+  return names;
+}
 
 OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& spec,
                                             const config::CompareSpec& compare,
@@ -71,14 +89,16 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
   targs.lanes = args.lanes;
   targs.early_stop = args.early_stop;
   std::vector<config::RunConfig> configs;
+  std::vector<fs::path> run_folders;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
       configs.push_back(config::LoadRunConfig(
           base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
       ValidateTuning(configs.back(), targs);
+      run_folders.push_back(RunFolder(optimizer, seed));
     }
   }
-  const fs::path dir = prepare();
+  const fs::path dir = prepare(CompareFileNames(run_folders));
 
   OptimizerComparisonReport out;
   out.source = compare.source;
@@ -96,11 +116,10 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
       const TuneReport report = RunTuning(rc, targs);
       const TuneFiles files = RenderTuneReport(report);
-      const fs::path run_dir =
-          dir / "runs" / (Slug(optimizer) + "-seed" + std::to_string(static_cast<long>(seed)));
+      const fs::path run_dir = dir / RunFolder(optimizer, seed);
       fs::create_directories(run_dir);
-      WriteFileAtomic(run_dir / "result.json", files.json.dump(2) + "\n");
       WriteFileAtomic(run_dir / "history.csv", files.history_csv);
+      WriteFileAtomic(run_dir / "result.json", files.json.dump(2) + "\n");  // last: run complete
       OptimizerRun r;
       r.optimizer = optimizer;
       r.seed = static_cast<uint64_t>(seed);
@@ -324,15 +343,17 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
   targs.lanes = args.lanes;
   targs.early_stop = args.early_stop;
   std::vector<std::vector<config::RunConfig>> tune_configs(entries.size());
+  std::vector<fs::path> run_folders;
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {
       tune_configs[i].push_back(config::LoadRunConfig(
           entries[i].config,
           TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
       ValidateTuning(tune_configs[i].back(), targs);
+      run_folders.push_back(RunFolder(entries[i].name, seed));
     }
   }
-  const fs::path dir = prepare();
+  const fs::path dir = prepare(CompareFileNames(run_folders));
 
   ControllerComparisonReport out;
   out.source = compare.source;
@@ -352,12 +373,11 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
         std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
       const TuneReport report = RunTuning(rc, targs);
       const TuneFiles files = RenderTuneReport(report);
-      const fs::path run_dir =
-          dir / "runs" / (Slug(e.name) + "-seed" + std::to_string(static_cast<long>(seed)));
+      const fs::path run_dir = dir / RunFolder(e.name, seed);
       fs::create_directories(run_dir);
-      WriteFileAtomic(run_dir / "result.json", files.json.dump(2) + "\n");
       WriteFileAtomic(run_dir / "history.csv", files.history_csv);
       WriteFileAtomic(run_dir / "gains.csv", files.gains_csv);
+      WriteFileAtomic(run_dir / "result.json", files.json.dump(2) + "\n");  // last: run complete
       config::RunConfig measured = rc;
       for (int i = 0; i < report.best_natural.size(); ++i)
         SetGain(&measured.controller, rc.tuning.gains[i].name, report.best_natural[i]);
@@ -432,24 +452,25 @@ CompareReport RunComparison(config::CompareSpec spec, const CompareArgs& args,
 int RunCompare(const CompareArgs& args) {
   // --out first: a compare config loads every controller's config (and
   // reads its gains_from files), and an unusable folder is known without them.
-  CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force);
+  CheckOutputDir(ResolveOutputDir(args.out, "compare"), args.force, CompareFileNames({}));
   config::CompareSpec spec = config::LoadCompareSpec(args.config, args.overrides);
-  fs::path dir, created;
-  const PrepareDir prepare = [&] {
-    dir = PrepareOutputDir(args.out, args.force, "compare", &created);
-    return dir;
+  OutputDir out;  // the folder, what this run made of it, and its claim
+  const PrepareDir prepare = [&](const std::vector<fs::path>& files) {
+    out = PrepareOutputDir(args.out, args.force, "compare", files);
+    return out.path;
   };
   InstallInterruptHandlers();
   CompareReport report;
   try {
     report = RunComparison(std::move(spec), args, prepare);
   } catch (const config::ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
-    DiscardOutputDir(created);
+    DiscardOutputDir(out.created_root);
     throw;
   } catch (const std::invalid_argument&) {
-    DiscardOutputDir(created);
+    DiscardOutputDir(out.created_root);
     throw;
   }
+  const fs::path& dir = out.path;
   WriteCompareFiles(dir, RenderCompareReport(report));
   PrintCompareSummary(report, std::cout);
   std::cout << "\nresults in " << dir.string() << "/\n";

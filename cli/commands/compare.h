@@ -156,10 +156,13 @@ using CompareReport = std::variant<OptimizerComparisonReport, ControllerComparis
 
 // Runs the comparison of `spec`: every run's config is loaded and checked,
 // then `prepare` makes the output folder (so that a refusal leaves nothing
-// behind), then the runs run, each writing its folder under runs/ as it
-// finishes. An interrupt stops it between runs with what was done.
-CompareReport RunComparison(config::CompareSpec spec, const CompareArgs& args,
-                            const std::function<std::filesystem::path()>& prepare);
+// behind), given every file the comparison will write there (relative
+// paths, for the checks before the work), then the runs run, each writing
+// its folder under runs/ as it finishes. An interrupt stops it between runs
+// with what was done.
+CompareReport RunComparison(
+    config::CompareSpec spec, const CompareArgs& args,
+    const std::function<std::filesystem::path(const std::vector<std::filesystem::path>&)>& prepare);
 
 // Percentile bootstrap confidence interval of the median of `values`:
 // `resamples` resamples drawn from `seed`, the (1 - level)/2 and (1 + level)/2

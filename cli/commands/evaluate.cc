@@ -178,9 +178,11 @@ int RunEvaluate(const EvaluateArgs& args) {
   // file (read again by EvaluateGains, cheaply), and --out itself before
   // the work.
   ValidateEvaluate(rc, args);
-  CheckOutputDir(ResolveOutputDir(args.out, "evaluate"), args.force);
+  const std::vector<fs::path> files = {"evaluate.csv", "evaluate.json"};
+  CheckOutputDir(ResolveOutputDir(args.out, "evaluate"), args.force, files);
   const EvaluateReport report = EvaluateGains(rc, args);
-  const fs::path dir = PrepareOutputDir(args.out, args.force, "evaluate");
+  const OutputDir out = PrepareOutputDir(args.out, args.force, "evaluate", files);
+  const fs::path& dir = out.path;
   WriteEvaluateFiles(dir, report);
   PrintEvaluateSummary(report, std::cout);
   std::cout << "results in " << dir.string() << "/\n";

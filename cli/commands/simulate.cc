@@ -76,9 +76,10 @@ SimulationReport RunSimulation(const config::RunConfig& rc) {
 }
 
 void WriteSimulationFiles(const std::filesystem::path& dir, const SimulationReport& report) {
-  WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(report.result.trajectory));
-  WriteFileAtomic(dir / "metrics.json", report.metrics.dump(2) + "\n");
   WriteFileAtomic(dir / "config.resolved.yaml", report.resolved_yaml);
+  WriteFileAtomic(dir / "trajectory.csv", TrajectoryCsv(report.result.trajectory));
+  WriteFileAtomic(dir / "metrics.json",
+                  report.metrics.dump(2) + "\n");  // last: the folder is complete
 }
 
 void PrintSimulationSummary(const SimulationReport& report, std::ostream& os) {
@@ -104,9 +105,12 @@ int RunSimulate(const SimulateArgs& args) {
   // --out is checked before the work and made after it, so that neither an
   // unusable folder nor a refusal found while simulating costs a run or
   // leaves a folder behind.
-  CheckOutputDir(ResolveOutputDir(args.out, "simulate"), args.force);
+  const std::vector<std::filesystem::path> files = {"config.resolved.yaml", "trajectory.csv",
+                                                    "metrics.json"};
+  CheckOutputDir(ResolveOutputDir(args.out, "simulate"), args.force, files);
   const SimulationReport report = RunSimulation(rc);
-  const std::filesystem::path dir = PrepareOutputDir(args.out, args.force, "simulate");
+  const OutputDir out = PrepareOutputDir(args.out, args.force, "simulate", files);
+  const std::filesystem::path& dir = out.path;
   WriteSimulationFiles(dir, report);
   PrintSimulationSummary(report, std::cout);
   std::cout << "results in " << dir.string() << "/\n";

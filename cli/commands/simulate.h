@@ -36,7 +36,8 @@ struct SimulationReport {
 // Simulates rc's nominal scenario with its controller and measures it (and,
 // when the config samples scenarios, the cost over the whole set).
 SimulationReport RunSimulation(const config::RunConfig& rc);
-// trajectory.csv, metrics.json and config.resolved.yaml, each atomically.
+// config.resolved.yaml, trajectory.csv and metrics.json, each atomically;
+// metrics.json last (the summary: a folder that has it is complete).
 void WriteSimulationFiles(const std::filesystem::path& dir, const SimulationReport& report);
 // The terminal summary (numbers to 6 significant digits).
 void PrintSimulationSummary(const SimulationReport& report, std::ostream& os);

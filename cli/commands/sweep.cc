@@ -38,6 +38,24 @@ nlohmann::ordered_json ReadJson(const fs::path& p) {
   return nlohmann::ordered_json::parse(in);
 }
 
+// Point i's folder, relative to the sweep's: points/NNN.
+fs::path PointFolder(size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%03zu", i);
+  return fs::path("points") / name;
+}
+
+// Every file a sweep of `points` points writes under its folder, for the
+// checks before the work (CheckOutputDir): its own and its last point's,
+// whose folder name is the longest.
+std::vector<fs::path> SweepFileNames(size_t points) {
+  std::vector<fs::path> names = {"sweep.json", "table.csv", "table.md", "table.json"};
+  const fs::path last = PointFolder(points == 0 ? 0 : points - 1);
+  for (const char* f : {"history.csv", "gains.csv", "config.resolved.yaml", "result.json"})
+    names.push_back(last / f);
+  return names;
+}
+
 // The point's best value of `gain`; NaN when it has none.
 double GainOf(const SweepPointReport& p, const std::string& gain) {
   for (const auto& g : p.gains)
@@ -131,11 +149,7 @@ SweepReport MakeSweepReport(const config::SweepSpec& s, std::vector<SweepPointRe
 SweepReport RunSweepPoints(const config::SweepSpec& sweep, const SweepArgs& args,
                            const fs::path& dir, const MpiContext& mpi) {
   const size_t n = sweep.NumPoints();
-  auto point_dir = [&](size_t i) {
-    char name[16];
-    std::snprintf(name, sizeof name, "%03zu", i);
-    return dir / "points" / name;
-  };
+  auto point_dir = [&](size_t i) { return dir / PointFolder(i); };
   // A finished point (its result.json says so) is not run again.
   std::vector<nlohmann::ordered_json> results(n);
   std::vector<size_t> unfinished;
@@ -198,6 +212,8 @@ int RunSweep(const SweepArgs& args) {
   // out the unfinished points; the other ranks run them (cli/mpi/work_queue.h).
   const MpiContext& mpi = MpiContext::World();
   fs::path dir;
+  // Rank 0's claim on DIR (one writer per folder), held to the end.
+  OutputDir out;
   // What every rank loads: the same path string (so that results name the
   // same files) and overrides.
   nlohmann::ordered_json load;
@@ -207,6 +223,7 @@ int RunSweep(const SweepArgs& args) {
       if (!fs::exists(dir / "sweep.json"))
         throw config::ConfigError("--resume '" + args.resume +
                                   "': not a sweep folder (no sweep.json)");
+      out.lock = ClaimOutputDir(dir, "sweep", "--resume");
       try {
         load = ReadJson(dir / "sweep.json");
         if (!load.is_object() || !load.contains("config") || !load["config"].is_string() ||
@@ -238,8 +255,11 @@ int RunSweep(const SweepArgs& args) {
       }
     }
   }
+  if (mpi.root() && !args.resume.empty())
+    CheckOutputNames(dir, SweepFileNames(sweep.NumPoints()), "--resume");
   if (mpi.root() && args.resume.empty()) {
-    dir = PrepareOutputDir(args.out, args.force, "sweep");
+    out = PrepareOutputDir(args.out, args.force, "sweep", SweepFileNames(sweep.NumPoints()));
+    dir = out.path;
     // A new sweep (not --resume) into a used folder (--force) starts over:
     // points left there by another sweep were made with another config and
     // must not be taken as this one's.

@@ -142,8 +142,15 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   };
   if (args.checkpoint_every > 0 && !checkpoint_path.empty()) {
     options.pso.checkpoint_every = args.checkpoint_every;
-    options.pso.checkpoint_callback = [checkpoint_path](const optim::PsoState& state) {
-      WriteFileAtomic(checkpoint_path, PsoStateToJson(state).dump() + "\n");
+    // Each checkpoint names the config it continues (tune --resume checks).
+    CheckpointConfig written_for;
+    written_for.resolved_yaml = config::EmitYaml(rc.resolved);
+    written_for.sha256 = Sha256Hex(written_for.resolved_yaml);
+    written_for.seed = options.seed;
+    written_for.optimizer = options.optimizer;
+    written_for.max_evaluations = options.max_evaluations;
+    options.pso.checkpoint_callback = [checkpoint_path, written_for](const optim::PsoState& state) {
+      WriteFileAtomic(checkpoint_path, CheckpointToJson(state, written_for).dump() + "\n");
     };
   }
   options.pso.resume_from = resume_from;
@@ -191,6 +198,10 @@ TuneReport RunTuning(const config::RunConfig& rc_in, const TuneArgs& args,
   out.hover_modes =
       SummarizeModes(LinearizeAtHover(rc.scenario, problem.SpecFor(out.best_natural)));
   out.diverged_candidates = problem.diverged_candidates() + distributed.RemoteCount();
+  // +inf (nothing feasible yet) is the infeasible case, reported as such.
+  const std::vector<optim::HistoryEntry>& history = out.result.history;
+  out.flat_first_generation = !history.empty() && std::isfinite(history.front().best_cost) &&
+                              history.front().best_cost >= kFinishedCostCap;
   out.config_source = rc.source;
   out.resolved_yaml = config::EmitYaml(rc.resolved);
   out.config_sha256 = Sha256Hex(out.resolved_yaml);
@@ -218,19 +229,36 @@ int RunTune(const TuneArgs& args) {
   if (args.max_evals)
     overrides.push_back("tuning.max_evaluations=" + std::to_string(*args.max_evals));
   std::filesystem::path dir;
+  // The folder's claim (one writer per folder) and what this run made of it;
+  // under mpirun only rank 0 writes, so only rank 0 claims.
+  OutputDir out;
   std::optional<optim::PsoState> resume_from;
   config::RunConfig rc;
   if (!args.resume.empty()) {
     // The run's own resolved config and checkpoint, so it carries on exactly.
     dir = args.resume;
     const std::filesystem::path checkpoint = dir / "checkpoint.json";
+    const std::filesystem::path resolved = dir / "config.resolved.yaml";
     if (!std::filesystem::exists(checkpoint))
       throw config::ConfigError("--resume '" + args.resume +
                                 "': no checkpoint.json there (run tune with --checkpoint-every)");
-    rc = config::LoadRunConfig((dir / "config.resolved.yaml").string(), overrides);
+    // Claimed before anything is read: the checkpoint then cannot change
+    // under this run, and a folder it cannot write is refused before the work.
+    if (mpi.root()) {
+      out.lock = ClaimOutputDir(dir, "tune", "--resume");
+      CheckOutputNames(dir, TuneFileNames(), "--resume");
+    }
+    rc = config::LoadRunConfig(resolved.string(), overrides);
     std::ifstream in(checkpoint);
     try {
-      resume_from = PsoStateFromJson(nlohmann::json::parse(in));
+      const nlohmann::json j = nlohmann::json::parse(in);
+      resume_from = PsoStateFromJson(j);
+      // The config the checkpoint was written for, before its shape is
+      // checked: a changed config is named as such, not as a bad swarm.
+      CheckCheckpointConfig(CheckpointConfigFromJson(j), config::EmitYaml(rc.resolved),
+                            checkpoint.string(), resolved.string());
+    } catch (const config::ConfigError&) {
+      throw;
     } catch (const std::exception& e) {
       throw config::ConfigError(checkpoint.string() + ": " + e.what());
     }
@@ -239,11 +267,16 @@ int RunTune(const TuneArgs& args) {
     rc = config::LoadRunConfig(args.config, overrides);
     ValidateTuning(rc, args);  // every refusal before the folder exists
   }
-  std::filesystem::path created;  // what PrepareOutputDir made, to undo on a late refusal
   if (args.resume.empty() && mpi.root()) {
-    dir = PrepareOutputDir(args.out, args.force, "tune", &created);
-    // Written first, so that an interrupted run can be resumed from it.
-    WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
+    out = PrepareOutputDir(args.out, args.force, "tune", TuneFileNames());
+    dir = out.path;
+    try {
+      // Written first, so that an interrupted run can be resumed from it.
+      WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
+    } catch (...) {
+      DiscardOutputDir(out.created_root);  // a folder with nothing to resume from
+      throw;
+    }
   }
   InstallInterruptHandlers();
   TuneReport report;
@@ -251,10 +284,10 @@ int RunTune(const TuneArgs& args) {
     report = RunTuning(rc, args, dir / "checkpoint.json", resume_from, mpi);
   } catch (const config::ConfigError&) {
     // A refusal (exit 2) that only the run could find: leave nothing behind.
-    DiscardOutputDir(created);
+    DiscardOutputDir(out.created_root);
     throw;
   } catch (const std::invalid_argument&) {
-    DiscardOutputDir(created);
+    DiscardOutputDir(out.created_root);
     throw;
   }
   if (!mpi.root()) return 0;  // it evaluated rank 0's batches; rank 0 reports

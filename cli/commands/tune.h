@@ -99,6 +99,12 @@ struct TuneReport {
   size_t scenarios = 1;
   Aggregation aggregation = Aggregation::kMean;
   int64_t diverged_candidates = 0;  // on every rank
+  // The best of the first generation (the first history entry: PSO's first
+  // swarm, random search's first batch, NLopt's start) costs the finished-
+  // cost cap or more: every point there was capped or diverged, so the
+  // search had no slope to follow (a weight so large that J overflows, a
+  // box where nothing flies). result.json "flat_first_generation".
+  bool flat_first_generation = false;
   // Natural gain values, in the tuning's gain order.
   Eigen::VectorXd best_natural, initial_natural;
   std::vector<TunedGainReport> gains;

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cli/io/digest.h"
 #include "cli/io/output.h"
+#include "config/config_tree.h"
 #include "optim/problem.h"
 #include "optim/run_tracker.h"
 
@@ -156,6 +158,126 @@ optim::PsoState PsoStateFromJson(const nlohmann::json& j) {
   if (!rng.is_string()) Bad("rng_state", "expected the random engine's state as text");
   s.rng_state = rng.get<std::string>();
   return s;
+}
+
+nlohmann::ordered_json CheckpointToJson(const optim::PsoState& state,
+                                        const CheckpointConfig& config) {
+  const nlohmann::ordered_json body = PsoStateToJson(state);
+  nlohmann::ordered_json j;
+  j["kind"] = body["kind"];
+  j["config"] = {{"sha256", config.sha256},
+                 {"seed", config.seed ? nlohmann::ordered_json(*config.seed) : nullptr},
+                 {"optimizer", config.optimizer},
+                 {"max_evaluations", config.max_evaluations},
+                 {"resolved_yaml", config.resolved_yaml}};
+  for (const auto& [key, value] : body.items())
+    if (key != "kind") j[key] = value;
+  return j;
+}
+
+CheckpointConfig CheckpointConfigFromJson(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("config"))
+    Bad("config",
+        "missing: the checkpoint does not record the config it was written for (an older "
+        "quadtune wrote it), so a resume cannot tell whether config.resolved.yaml still holds; "
+        "start the run again");
+  const nlohmann::json& c = j["config"];
+  auto text = [&c](const char* key) {
+    const nlohmann::json& v = At(c, key, "config.");
+    if (!v.is_string())
+      Bad(std::string("config.") + key, "expected text, got " + v.dump().substr(0, 40));
+    return v.get<std::string>();
+  };
+  CheckpointConfig out;
+  out.resolved_yaml = text("resolved_yaml");
+  out.sha256 = text("sha256");
+  out.optimizer = text("optimizer");
+  const nlohmann::json& seed = At(c, "seed", "config.");
+  if (!seed.is_null()) {
+    if (!seed.is_number_unsigned()) Bad("config.seed", "expected an unsigned integer or null");
+    out.seed = seed.get<uint64_t>();
+  }
+  out.max_evaluations = Count(At(c, "max_evaluations", "config."), "config.max_evaluations");
+  // The digest guards the text: a checkpoint edited by hand is not trusted.
+  if (Sha256Hex(out.resolved_yaml) != out.sha256)
+    Bad("config.sha256", "does not match config.resolved_yaml (the checkpoint was altered)");
+  return out;
+}
+
+namespace {
+
+// A value as a message shows it: one line, shortened.
+std::string Shown(const config::ConfigValue& v) {
+  std::string text = config::RenderFlow(v);
+  if (text.size() > 80) text = text.substr(0, 77) + "...";
+  return text;
+}
+
+bool MayChange(const std::string& key) {
+  for (const char* k : kResumeMayChange)
+    if (key == k) return true;
+  return false;
+}
+
+// The first key at which the resolved trees `was` and `now` differ, in
+// `was`'s order ("" where they agree), with each side as a message shows it.
+struct Difference {
+  std::string key, was, now;
+};
+std::optional<Difference> FirstDifference(const config::ConfigValue& was,
+                                          const config::ConfigValue& now, const std::string& key) {
+  using Kind = config::ConfigValue::Kind;
+  if (MayChange(key)) return std::nullopt;
+  auto whole = [&] { return Difference{key, key + " = " + Shown(was), key + " = " + Shown(now)}; };
+  if (was.kind != now.kind) return whole();
+  if (was.kind == Kind::kScalar && was.scalar != now.scalar) return whole();
+  if (was.kind == Kind::kSequence) {
+    if (was.sequence.size() != now.sequence.size()) return whole();
+    for (size_t i = 0; i < was.sequence.size(); ++i)
+      if (auto d = FirstDifference(was.sequence[i], now.sequence[i],
+                                   key + "[" + std::to_string(i) + "]"))
+        return d;
+  }
+  if (was.kind == Kind::kMap) {
+    auto child = [&key](const std::string& k) { return key.empty() ? k : key + "." + k; };
+    for (const config::ConfigEntry& e : was.map) {
+      const std::string k = child(e.first);
+      const config::ConfigValue* other = now.Find(e.first);
+      if (!other) {
+        if (MayChange(k)) continue;
+        return Difference{k, k + " = " + Shown(e.second), "no " + k};
+      }
+      if (auto d = FirstDifference(e.second, *other, k)) return d;
+    }
+    for (const config::ConfigEntry& e : now.map) {
+      const std::string k = child(e.first);
+      if (!was.Find(e.first) && !MayChange(k))
+        return Difference{k, "no " + k, k + " = " + Shown(e.second)};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void CheckCheckpointConfig(const CheckpointConfig& recorded, const std::string& resolved_yaml_now,
+                           const std::string& checkpoint_file, const std::string& config_file) {
+  if (Sha256Hex(resolved_yaml_now) == recorded.sha256) return;
+  config::ConfigValue was, now;
+  try {
+    was =
+        config::ParseConfigText(recorded.resolved_yaml, checkpoint_file + " config.resolved_yaml");
+    now = config::ParseConfigText(resolved_yaml_now, config_file);
+  } catch (const config::ConfigError& e) {
+    throw config::ConfigError(checkpoint_file + ": its config cannot be compared: " + e.what());
+  }
+  const std::optional<Difference> d = FirstDifference(was, now, "");
+  if (!d) return;  // only what a resume may change differs
+  throw config::ConfigError(
+      checkpoint_file + ": written for " + d->was + ", but " + config_file +
+      " with this command's options now gives " + d->now +
+      ": --resume continues only the run its checkpoint came from (restore the config, or "
+      "start a new run)");
 }
 
 namespace {

@@ -39,8 +39,8 @@ std::string EvaluateCsv(const EvaluateReport& report) {
 }
 
 void WriteEvaluateFiles(const std::filesystem::path& dir, const EvaluateReport& report) {
-  WriteFileAtomic(dir / "evaluate.json", EvaluateJson(report).dump(2) + "\n");
   WriteFileAtomic(dir / "evaluate.csv", EvaluateCsv(report));
+  WriteFileAtomic(dir / "evaluate.json", EvaluateJson(report).dump(2) + "\n");  // last: complete
 }
 
 void PrintEvaluateSummary(const EvaluateReport& report, std::ostream& os) {

@@ -19,7 +19,8 @@ namespace quadtune::cli {
 nlohmann::ordered_json EvaluateJson(const EvaluateReport& report);
 // evaluate.csv: mode,sample,J,diverged, a row per sample and mode.
 std::string EvaluateCsv(const EvaluateReport& report);
-// Both files into `dir`, each atomically.
+// Both files into `dir`, each atomically, evaluate.json last (the summary:
+// a folder that has it is complete).
 void WriteEvaluateFiles(const std::filesystem::path& dir, const EvaluateReport& report);
 // What evaluate prints: the scenarios, then a line per mode.
 void PrintEvaluateSummary(const EvaluateReport& report, std::ostream& os);

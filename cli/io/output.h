@@ -1,18 +1,27 @@
 // Writing results: every file is written to a temporary file in its folder
 // and renamed into place, so a reader sees the old file or the new one,
-// never half of one.
+// never half of one. One run writes a folder at a time (OutputLock), and
+// everything a run will write is checked before its work (CheckOutputDir,
+// CheckOutputFile), so that an unusable target costs no run.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/format.h"
 #include "core/simulation_options.h"
 
 namespace quadtune::cli {
 
+// The temporary file WriteFileAtomic writes `path` through: ".NAME.tmp.PID"
+// beside it. The checks before the work test this very name, the longest a
+// write passes to the system.
+std::filesystem::path TemporaryFileFor(const std::filesystem::path& path);
+
 // Writes `content` to `path` atomically (temporary file + fsync + rename).
-// Throws std::runtime_error naming the path on failure.
+// Throws std::runtime_error naming the path and the system's reason ("No
+// space left on device").
 void WriteFileAtomic(const std::filesystem::path& path, const std::string& content);
 
 // CSV with a header row; numbers in FormatDouble form.
@@ -23,22 +32,95 @@ std::string TrajectoryCsv(const Trajectory& trajectory);
 // Creates nothing.
 std::filesystem::path ResolveOutputDir(const std::string& out, const std::string& command);
 
+// The lock file of an output folder (OutputLock).
+inline constexpr char kLockFileName[] = ".quadtune.lock";
+
+// One writer per output folder. A run claims its folder before it writes by
+// creating DIR/.quadtune.lock with O_CREAT | O_EXCL, which exactly one of
+// any number of runs can do, whatever their timing; the file holds the run's
+// pid, host, command and start time, for the message the others get. The
+// lock is removed when its holder ends: on return, on an exception (exit 2
+// or 1) by unwinding, and on the second interrupt signal, whose immediate
+// exit removes it first (cli/interrupt.h). A lock whose process was killed
+// stays: the next run reports it and never takes it over. Move-only.
+class OutputLock {
+ public:
+  OutputLock() = default;  // holds nothing
+  OutputLock(OutputLock&& other) noexcept;
+  OutputLock& operator=(OutputLock&& other) noexcept;
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+  ~OutputLock() { Release(); }
+
+  bool held() const { return !path_.empty(); }
+  // Removes the lock file if it is still this lock's (never another run's,
+  // should someone have replaced it). Never throws.
+  void Release() noexcept;
+
+ private:
+  friend class OutputLockClaim;  // output.cc: creates the file and fills these
+  std::filesystem::path path_;   // DIR/.quadtune.lock; empty: none held
+  std::string content_;          // what this lock wrote there
+};
+
+// Claims the existing folder `dir` for `command` ("tune"). Throws
+// ConfigError (exit 2), with `option` ("--out", "--resume") naming the
+// folder: "in use by quadtune tune (pid N, started ...)" while another run
+// holds it; "a lock left by ... which is no longer running: remove
+// DIR/.quadtune.lock if no run uses the folder" when its holder is gone (a
+// process of this host that no longer exists, or whose pid a later process
+// took); "cannot write there: REASON" when the lock cannot be made at all
+// (a read-only folder).
+OutputLock ClaimOutputDir(const std::filesystem::path& dir, const std::string& command,
+                          const std::string& option = "--out");
+
+// Throws ConfigError (exit 2), naming `option` and `dir`, unless each of
+// `files` (paths relative to `dir`, as the command writes them) can be
+// written there: its temporary file's path (TemporaryFileFor) within the
+// system's PATH_MAX and its names within NAME_MAX, and `dir` writable, shown
+// by creating and removing the temporary file of the longest name directly
+// in `dir`. `dir` must exist.
+void CheckOutputNames(const std::filesystem::path& dir,
+                      const std::vector<std::filesystem::path>& files, const std::string& option);
+
 // Throws ConfigError (exit 2) unless `dir` can be used as an output folder:
-// an existing non-empty folder is refused unless `force`, and a folder that
-// cannot be made or written (read-only, under a regular file, in /proc) is
-// refused with the system's reason. It proves this by making the missing
-// folders and a probe file, then removes them again, so it leaves nothing
-// behind: commands call it before their work, and create the folder after.
-void CheckOutputDir(const std::filesystem::path& dir, bool force);
+// a folder another run holds (OutputLock) is refused, also with `force`; an
+// existing non-empty folder is refused unless `force`; a folder that cannot
+// be made or written (read-only, under a regular file, in /proc), or where
+// one of `files` (CheckOutputNames; the lock file is always checked) would
+// be too long a path, is refused with the reason. It proves this by making
+// the missing folders and a probe file, then removes them again (only what
+// it made, and only while empty), so it leaves nothing behind: commands call
+// it before their work, and PrepareOutputDir after.
+void CheckOutputDir(const std::filesystem::path& dir, bool force,
+                    const std::vector<std::filesystem::path>& files = {});
 
-// ResolveOutputDir + CheckOutputDir, then creates the folder. If
-// `created_root` is given it receives the topmost folder this call created
-// (empty when the folder existed), for DiscardOutputDir.
-std::filesystem::path PrepareOutputDir(const std::string& out, bool force,
-                                       const std::string& command,
-                                       std::filesystem::path* created_root = nullptr);
+// An output folder in use: where it is, what of it this run made, and the
+// run's claim on it (released when this is destroyed).
+struct OutputDir {
+  std::filesystem::path path;
+  // The topmost folder this run created, for DiscardOutputDir; empty when
+  // the folder existed (or another run made it first).
+  std::filesystem::path created_root;
+  OutputLock lock;
+};
 
-// Removes `created_root` (from PrepareOutputDir) and everything under it;
+// ResolveOutputDir + CheckOutputDir, then creates the folder and claims it
+// (ClaimOutputDir). Only after the claim, as the folder's one writer, does
+// it decide that the folder is empty enough (the lock itself does not
+// count): a check before the claim could be overtaken by another run. With
+// `out` empty it makes a new timestamped folder of its own, never one
+// another run made in the same second.
+OutputDir PrepareOutputDir(const std::string& out, bool force, const std::string& command,
+                           const std::vector<std::filesystem::path>& files = {});
+
+// Throws ConfigError (exit 2), naming `option`, unless `file` can be written
+// as one file (bench --json FILE): not a folder or other non-regular file,
+// its folder exists, and the temporary file beside it can be made
+// (CheckOutputNames). Creates nothing.
+void CheckOutputFile(const std::filesystem::path& file, const std::string& option);
+
+// Removes `created_root` (OutputDir::created_root) and everything under it;
 // nothing when it is empty. For a refusal (exit 2) found after the folder
 // was made: exit 2 must leave nothing behind. Never throws.
 void DiscardOutputDir(const std::filesystem::path& created_root) noexcept;

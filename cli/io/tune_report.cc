@@ -32,6 +32,14 @@ double Component(const TuneReport& r, size_t i) {
   return r.result.best_components.size() == 3 ? r.result.best_components[i] : NAN;
 }
 
+// The warning for TuneReport::flat_first_generation, in the summary and gains.md.
+std::string FlatFirstGenerationWarning() {
+  return "warning: every point of the first generation cost " + Significant(kFinishedCostCap) +
+         " or more (the cap of a finished run's J, or a diverged run), so the search had no "
+         "slope to follow: check the cost weights and references (a J that overflows is "
+         "capped) and the gains' box";
+}
+
 }  // namespace
 
 nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
@@ -91,6 +99,7 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
   j["scenarios"] = r.scenarios;
   j["aggregation"] = ToString(r.aggregation);
   j["diverged_candidates"] = r.diverged_candidates;
+  j["flat_first_generation"] = r.flat_first_generation;
   j["instruction_set"] = r.instruction_set;
   j["lanes"] = r.lanes;
   j["config"] = r.config_source;
@@ -142,6 +151,7 @@ std::string GainsMarkdown(const TuneReport& r, const nlohmann::ordered_json& jso
   for (const ConstraintReport& c : r.constraints)
     md << "\nConstraint " << c.name << ": value " << FormatDouble(c.value) << ", limit "
        << FormatDouble(c.limit) << ", margin " << FormatDouble(c.margin) << ".\n";
+  if (r.flat_first_generation) md << "\n" << FlatFirstGenerationWarning() << "\n";
   md << TuneReportMarkdown(json);
   return md.str();
 }
@@ -158,11 +168,16 @@ TuneFiles RenderTuneReport(const TuneReport& r) {
   return f;
 }
 
+std::vector<std::filesystem::path> TuneFileNames() {
+  return {"config.resolved.yaml", "checkpoint.json", "history.csv", "gains.csv", "gains.md",
+          "result.json"};
+}
+
 void WriteTuneFiles(const std::filesystem::path& dir, const TuneFiles& f) {
-  WriteFileAtomic(dir / "result.json", f.json.dump(2) + "\n");
   WriteFileAtomic(dir / "history.csv", f.history_csv);
   WriteFileAtomic(dir / "gains.csv", f.gains_csv);
   WriteFileAtomic(dir / "gains.md", f.gains_md);
+  WriteFileAtomic(dir / "result.json", f.json.dump(2) + "\n");  // last: the folder is complete
 }
 
 void PrintTuneSummary(const TuneReport& r, std::ostream& os) {
@@ -192,6 +207,7 @@ void PrintTuneSummary(const TuneReport& r, std::ostream& os) {
     os << "margin " << Significant(c.margin, d)
        << (c.requirement && !(c.margin >= 0.0) ? " (NOT MET)" : "") << "\n";
   }
+  if (r.flat_first_generation) os << "  " << FlatFirstGenerationWarning() << "\n";
   PrintTuneReport(TuneResultJson(r), os);
 }
 

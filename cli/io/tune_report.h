@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "cli/commands/tune.h"
 #include "cli/io/table.h"
@@ -31,8 +32,15 @@ Table TunedGainsTable(const TuneReport& report);
 
 TuneFiles RenderTuneReport(const TuneReport& report);
 
-// Writes result.json, history.csv, gains.csv and gains.md into `dir`, each
-// atomically (config.resolved.yaml is written by tune before the run).
+// Every file of a tune folder, for the checks before the work
+// (CheckOutputDir): config.resolved.yaml, checkpoint.json and the files
+// WriteTuneFiles writes.
+std::vector<std::filesystem::path> TuneFileNames();
+
+// Writes history.csv, gains.csv, gains.md and then result.json into `dir`,
+// each atomically (config.resolved.yaml is written by tune before the run).
+// result.json comes last: a folder that has one is complete, whatever
+// stopped a write before it (a full disk).
 void WriteTuneFiles(const std::filesystem::path& dir, const TuneFiles& files);
 
 // What tune prints when it finishes: the run, J from start to best, the

@@ -33,3 +33,9 @@ endforeach()
 quadtune_add_test(cli_io_tests SOURCES digest_test.cc table_test.cc tune_summary_test.cc
   sweep_report_test.cc compare_report_test.cc
   LIBS quadtune::cli)
+
+# Output folders through the executable: one writer per folder (a real race
+# of two runs), the checks of every write target before the work, the order
+# and messages of writes on a full disk.
+quadtune_add_test(cli_output_tests SOURCES output_folder_test.cc LIBS quadtune::cli COST 5)
+add_dependencies(cli_output_tests quadtune)

@@ -227,5 +227,99 @@ TEST(Checkpoint, ResumeRefusesABadCheckpointWithExitTwoAndWritesNothing) {
   fs::remove(err);
 }
 
+// Replaces the first `from` after `after` in `text` by `to` (a key of the
+// resolved config, whose names repeat in several sections).
+std::string Edited(std::string text, const std::string& after, const std::string& from,
+                   const std::string& to) {
+  const size_t at = text.find(from, text.find(after));
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// A checkpoint names its config: a resume under a config that differs from
+// it (config.resolved.yaml edited, or an option of this command) is refused
+// with exit 2, naming the first key that differs and both values, and
+// writes nothing. It used to carry the old swarm on under the new config.
+TEST(CheckpointConfig, AResumeUnderAnotherConfigIsRefusedNamingTheKey) {
+  const fs::path dir = FreshDir("checkpoint_config");
+  const std::string bin = std::string(QUADTUNE_BINARY_DIR) + "/quadtune";
+  std::string cmd = bin + " tune " + QUADTUNE_SOURCE_DIR +
+                    "/configs/baseline_tune.yaml --quiet --checkpoint-every 1";
+  for (const std::string& o : kShort) cmd += " --set " + o;
+  ASSERT_EQ(std::system((cmd + " --out " + dir.string() + " >/dev/null 2>&1").c_str()), 0) << cmd;
+  const fs::path yaml = dir / "config.resolved.yaml", checkpoint = dir / "checkpoint.json";
+  const std::string resolved = ReadFile(yaml);
+  const nlohmann::json written = nlohmann::json::parse(ReadFile(checkpoint));
+  EXPECT_EQ(written["config"]["resolved_yaml"], resolved);
+  EXPECT_EQ(written["config"]["seed"], 1);
+  EXPECT_EQ(written["config"]["optimizer"], "pso");
+  EXPECT_EQ(written["config"]["max_evaluations"], 60);
+  for (const char* f : {"result.json", "history.csv", "gains.csv", "gains.md"}) fs::remove(dir / f);
+  struct Case {
+    std::string name, yaml, options, message;
+  };
+  const std::string head = checkpoint.string() + ": written for ";
+  const std::string now = ", but " + yaml.string() + " with this command's options now gives ";
+  const std::vector<Case> cases = {
+      {"seed edited", Edited(resolved, "\ntuning:", "seed: 1", "seed: 7"), "",
+       head + "tuning.seed = 1" + now + "tuning.seed = 7: --resume continues only the run"},
+      {"horizon edited", Edited(resolved, "\nsimulation:", "horizon: 0.5", "horizon: 2"), "",
+       head + "simulation.horizon = 0.5" + now + "simulation.horizon = 2"},
+      {"a gain's box edited", Edited(resolved, "\n  gains:", "upper: 50", "upper: 40"), "",
+       head + "tuning.gains[0].upper = 50" + now + "tuning.gains[0].upper = 40"},
+      {"--seed", resolved, " --seed 7", head + "tuning.seed = 1" + now + "tuning.seed = 7"},
+      {"--max-evals", resolved, " --max-evals 66",
+       head + "tuning.max_evaluations = 60" + now + "tuning.max_evaluations = 66"},
+  };
+  const fs::path err = FreshDir("checkpoint_config_err");
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::ofstream(yaml) << c.yaml;
+    const int status = std::system((bin + " tune --resume " + dir.string() + " --quiet" +
+                                    c.options + " >/dev/null 2>" + err.string())
+                                       .c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    EXPECT_EQ(ReadFile(err).rfind("quadtune: error: " + c.message, 0), 0u) << ReadFile(err);
+    for (const char* f : {"result.json", "history.csv", "gains.csv", "gains.md"})
+      EXPECT_FALSE(fs::exists(dir / f)) << f;
+  }
+  // What changes how a run is computed, never its result, may change.
+  std::ofstream(yaml) << resolved;
+  EXPECT_EQ(WEXITSTATUS(std::system(
+                (bin + " tune --resume " + dir.string() + " --quiet --threads 2 >/dev/null 2>&1")
+                    .c_str())),
+            0);
+  fs::remove_all(dir);
+  fs::remove(err);
+}
+
+// A checkpoint without its config (an older quadtune's), or whose config
+// does not match its digest, is refused: nothing tells which run it continues.
+TEST(CheckpointConfig, ACheckpointThatDoesNotNameItsConfigIsRefused) {
+  nlohmann::json j = RealCheckpoint();
+  ASSERT_TRUE(j.contains("config"));
+  EXPECT_NO_THROW(CheckpointConfigFromJson(j));
+  nlohmann::json altered = j;
+  altered["config"]["resolved_yaml"] = "name: other\n";
+  try {
+    CheckpointConfigFromJson(altered);
+    ADD_FAILURE() << "an altered config was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "config.sha256: does not match config.resolved_yaml (the checkpoint was altered)");
+  }
+  j.erase("config");
+  try {
+    CheckpointConfigFromJson(j);
+    ADD_FAILURE() << "a checkpoint without its config was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("config: missing: the checkpoint does not record the "
+                                          "config it was written for",
+                                          0),
+              0u)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace quadtune::cli
