@@ -37,7 +37,7 @@ std::string FlatFirstGenerationWarning() {
   return "warning: every point of the first generation cost " + Significant(kFinishedCostCap) +
          " or more (the cap of a finished run's J, or a diverged run), so the search had no "
          "slope to follow: check the cost weights and references (a J that overflows is "
-         "capped) and the gains' box";
+         "capped), the gains' box and the simulation's envelope";
 }
 
 }  // namespace

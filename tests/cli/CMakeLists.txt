@@ -36,6 +36,8 @@ quadtune_add_test(cli_io_tests SOURCES digest_test.cc table_test.cc tune_summary
 
 # Output folders through the executable: one writer per folder (a real race
 # of two runs), the checks of every write target before the work, the order
-# and messages of writes on a full disk.
-quadtune_add_test(cli_output_tests SOURCES output_folder_test.cc LIBS quadtune::cli COST 5)
+# and messages of writes on a full disk; the flag of a first generation that
+# is all capped costs.
+quadtune_add_test(cli_output_tests SOURCES output_folder_test.cc flat_search_test.cc
+  LIBS quadtune::cli COST 5)
 add_dependencies(cli_output_tests quadtune)

@@ -250,6 +250,7 @@ TEST(CheckpointConfig, AResumeUnderAnotherConfigIsRefusedNamingTheKey) {
   const fs::path yaml = dir / "config.resolved.yaml", checkpoint = dir / "checkpoint.json";
   const std::string resolved = ReadFile(yaml);
   const nlohmann::json written = nlohmann::json::parse(ReadFile(checkpoint));
+  ASSERT_TRUE(written.contains("config")) << "the checkpoint does not name its config";
   EXPECT_EQ(written["config"]["resolved_yaml"], resolved);
   EXPECT_EQ(written["config"]["seed"], 1);
   EXPECT_EQ(written["config"]["optimizer"], "pso");

@@ -40,14 +40,21 @@ const std::string kTune = kConfigs + "baseline_tune.yaml";
 // A short tuning (a fraction of a second) as separate arguments, with a
 // checkpoint after every generation unless `checkpoints` is false.
 std::vector<std::string> ShortTune(const fs::path& out, int seed, bool checkpoints = true) {
-  std::vector<std::string> args = {"tune",        kTune,
-                                   "--out",       out.string(),
-                                   "--quiet",     "--seed",
+  std::vector<std::string> args = {"tune",
+                                   kTune,
+                                   "--out",
+                                   out.string(),
+                                   "--quiet",
+                                   "--seed",
                                    std::to_string(seed),
-                                   "--max-evals", "96",
-                                   "--set",       "simulation.horizon=1",
-                                   "--set",       "tuning.pso.swarm_size=8",
-                                   "--set",       "tuning.threads=1"};
+                                   "--max-evals",
+                                   "96",
+                                   "--set",
+                                   "simulation.horizon=1",
+                                   "--set",
+                                   "tuning.pso.swarm_size=8",
+                                   "--set",
+                                   "tuning.threads=1"};
   if (checkpoints) args.insert(args.end(), {"--checkpoint-every", "1"});
   return args;
 }
@@ -93,8 +100,8 @@ void WriteLock(const fs::path& dir, long pid) {
                                                        {"host", HostName()},
                                                        {"command", "quadtune tune"},
                                                        {"started", "2026-01-01 00:00:00 UTC"}}
-                                                    .dump()
-                                             << "\n";
+                                            .dump()
+                                     << "\n";
 }
 
 // The pid of a process that has exited (and been reaped).
@@ -120,8 +127,7 @@ TEST(OneWriterPerFolder, TwoTunesStartedTogetherOnANewOutEndWithOneHolder) {
   const fs::path base = FreshDir("race");
   fs::create_directories(base);
   const fs::path alone[2] = {base / "alone1", base / "alone2"};
-  for (int k = 0; k < 2; ++k)
-    ASSERT_EQ(RunQuadtune(ShortTune(alone[k], k + 1)).status, 0) << k;
+  for (int k = 0; k < 2; ++k) ASSERT_EQ(RunQuadtune(ShortTune(alone[k], k + 1)).status, 0) << k;
   for (int round = 0; round < 4; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     const fs::path out = base / ("out" + std::to_string(round));
@@ -212,7 +218,8 @@ TEST(OneWriterPerFolder, EveryCommandRefusesAFolderAnotherRunHolds) {
     SCOPED_TRACE(c.args);
     WriteLock(c.dir, self);
     const std::vector<std::string> before = Listing(c.dir);
-    const std::string result = fs::exists(c.dir / "result.json") ? ReadFile(c.dir / "result.json") : "";
+    const std::string result =
+        fs::exists(c.dir / "result.json") ? ReadFile(c.dir / "result.json") : "";
     const Outcome r = RunQuadtune(c.args);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find(c.option + " '" + c.dir.string() + "': " + holder), std::string::npos)
@@ -245,10 +252,21 @@ TEST(OneWriterPerFolder, TheLockIsRemovedOnExitRefusalAndInterrupt) {
 
   auto long_tune = [](const fs::path& out) {
     // Generations of a second or more: the second signal comes mid-generation.
-    return std::vector<std::string>{"tune",    kTune,         "--out",     out.string(),
-                                    "--quiet", "--max-evals", "100000",    "--set",
-                                    "simulation.horizon=60",  "--set",     "tuning.threads=1",
-                                    "--lanes", "1",           "--checkpoint-every", "1"};
+    return std::vector<std::string>{"tune",
+                                    kTune,
+                                    "--out",
+                                    out.string(),
+                                    "--quiet",
+                                    "--max-evals",
+                                    "100000",
+                                    "--set",
+                                    "simulation.horizon=60",
+                                    "--set",
+                                    "tuning.threads=1",
+                                    "--lanes",
+                                    "1",
+                                    "--checkpoint-every",
+                                    "1"};
   };
   for (int signals = 1; signals <= 2; ++signals) {
     SCOPED_TRACE(std::to_string(signals) + " SIGINT");
@@ -256,7 +274,7 @@ TEST(OneWriterPerFolder, TheLockIsRemovedOnExitRefusalAndInterrupt) {
     const pid_t pid = Spawn(long_tune(out), base / "err");
     for (int i = 0; i < 600 && !fs::exists(out / "checkpoint.json"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ASSERT_TRUE(fs::exists(out / kLockFileName)) << "the run holds its folder";
+    EXPECT_TRUE(fs::exists(out / kLockFileName)) << "the run holds its folder";
     kill(pid, SIGINT);
     if (signals == 2) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -294,8 +312,8 @@ TEST(WriteTargets, AnOutTooLongForItsFilesIsRefusedBeforeAnyFolderIsMade) {
                       << "\n  set: [simulation.horizon=0.5, tuning.pso.swarm_size=4, "
                          "tuning.max_evaluations=8]\n  axes:\n    - key: tuning.seed\n"
                          "      values: [1]\n";
-  const Outcome s = RunQuadtune("sweep '" + yaml.string() + "' --quiet --out '" +
-                                sweep_out.string() + "'");
+  const Outcome s =
+      RunQuadtune("sweep '" + yaml.string() + "' --quiet --out '" + sweep_out.string() + "'");
   EXPECT_EQ(s.status, 2) << s.err.substr(0, 300);
   EXPECT_NE(s.err.find("the path is too long"), std::string::npos) << s.err.substr(0, 300);
   EXPECT_FALSE(fs::exists(base));
@@ -342,8 +360,7 @@ TEST(WriteTargets, AResumeIntoAReadOnlyFolderIsRefusedBeforeTheWork) {
     r = RunQuadtune("tune --resume '" + dir.string() + "' --quiet");
   }
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("--resume '" + dir.string() + "': cannot write there: "),
-            std::string::npos)
+  EXPECT_NE(r.err.find("--resume '" + dir.string() + "': cannot write there: "), std::string::npos)
       << r.err;
   EXPECT_EQ(Listing(dir), before);
   fs::remove_all(dir);
@@ -359,9 +376,9 @@ TEST(WriteTargets, BenchJsonTargetsAreCheckedBeforeTheWork) {
   };
   const std::vector<Case> cases = {
       {dir.string(), "--json '" + dir.string() + "': is a folder; give a file name"},
-      {(dir / "missing" / "f.json").string(),
-       "--json '" + (dir / "missing" / "f.json").string() + "': its folder '" +
-           (dir / "missing").string() + "' does not exist"},
+      {(dir / "missing" / "f.json").string(), "--json '" + (dir / "missing" / "f.json").string() +
+                                                  "': its folder '" + (dir / "missing").string() +
+                                                  "' does not exist"},
   };
   for (const std::string mode : {"--stop-limit --quick", "--quick"}) {
     for (const Case& c : cases) {
@@ -411,8 +428,8 @@ TEST(WriteTargets, AFailedWriteNamesTheSystemsReason) {
 TEST(WriteTargets, OnAFullDiskResultJsonIsMissingUnlessTheFolderIsComplete) {
   const fs::path mnt = FreshDir("full_disk");
   fs::create_directories(mnt);
-  if (std::system(("mount -t tmpfs -o size=256k tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) !=
-      0) {
+  if (std::system(
+          ("mount -t tmpfs -o size=256k tmpfs '" + mnt.string() + "' 2>/dev/null").c_str()) != 0) {
     fs::remove(mnt);
     GTEST_SKIP() << "cannot mount a tmpfs here";
   }
