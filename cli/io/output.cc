@@ -134,6 +134,17 @@ fs::path NearestExisting(const fs::path& dir) {
   return ".";
 }
 
+// Removes the folders MakeFolders made (`top` and below, up from `dir`) as
+// long as they are empty: what another run has put there meanwhile stays.
+void RemoveEmptyFolders(const fs::path& top, const fs::path& dir_in) noexcept {
+  if (top.empty()) return;
+  const fs::path dir = WithoutTrailingSeparator(dir_in);
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    if (::rmdir(p.c_str()) != 0) return;
+    if (p == top || p == p.parent_path()) return;
+  }
+}
+
 // Creates the missing folders of `dir`, one mkdir at a time, and returns
 // the topmost one this call created (empty: none). A folder another process
 // creates at the same moment is not counted as this one's: only a mkdir that
@@ -168,23 +179,11 @@ fs::path MakeFolders(const fs::path& dir_in, bool* leaf_existed) {
       if (leaf_existed) *leaf_existed = existed;
       return top;
     }
-    std::error_code ec;
-    if (!top.empty()) fs::remove_all(top, ec);  // empty folders this call just made
+    RemoveEmptyFolders(top, prefix.parent_path());  // what this call made, up to the failure
     // A folder of the path vanished between two mkdirs: another run
     // undoing its check (CheckOutputDir). Walk again.
     if (error == ENOENT && attempt < 3) continue;
     Refuse(dir_in, std::string("cannot create the folder: ") + std::strerror(error));
-  }
-}
-
-// Removes the folders MakeFolders made (`top` and below, up from `dir`) as
-// long as they are empty: what another run has put there meanwhile stays.
-void RemoveEmptyFolders(const fs::path& top, const fs::path& dir_in) noexcept {
-  if (top.empty()) return;
-  const fs::path dir = WithoutTrailingSeparator(dir_in);
-  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
-    if (::rmdir(p.c_str()) != 0) return;
-    if (p == top || p == p.parent_path()) return;
   }
 }
 
@@ -493,7 +492,8 @@ OutputDir PrepareOutputDir(const std::string& out, bool force, const std::string
       RemoveEmptyFolders(d.created_root, d.path);
       if (error != EEXIST)
         Refuse(d.path, std::string("cannot write there: ") + std::strerror(error));
-      ReportLock(d.path, "--out");
+      ReportLock(d.path, "--out");  // throws while the lock is there
+      if (attempt >= 3) Refuse(d.path, "in use by other runs, claiming and releasing it");
       continue;  // released meanwhile: try again
     }
     // The folder's one writer now: whether it is empty is decided here, not
