@@ -231,10 +231,12 @@ fs::path CheckNameLengths(const fs::path& dir, const std::vector<fs::path>& file
 // Creates and removes `name` in `dir`: the one test of writability that
 // holds for every reason a write can fail (permissions, a read-only mount,
 // a pseudo file system), also for root, whom permission bits do not stop.
-void ProbeWritable(const std::string& option, const fs::path& dir, const fs::path& name) {
+// `shown` is what the refusal names (the option's own value).
+void ProbeWritable(const std::string& option, const fs::path& dir, const fs::path& name,
+                   const fs::path& shown) {
   const fs::path probe = dir / name;
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
-  if (fd < 0) Refuse(option, dir, std::string("cannot write there: ") + std::strerror(errno));
+  if (fd < 0) Refuse(option, shown, std::string("cannot write there: ") + std::strerror(errno));
   ::close(fd);
   ::unlink(probe.c_str());
 }
@@ -420,7 +422,7 @@ OutputLock ClaimOutputDir(const fs::path& dir, const std::string& command,
 
 void CheckOutputNames(const fs::path& dir, const std::vector<fs::path>& files,
                       const std::string& option) {
-  ProbeWritable(option, dir, CheckNameLengths(dir, files, option));
+  ProbeWritable(option, dir, CheckNameLengths(dir, files, option), dir);
 }
 
 void CheckOutputDir(const fs::path& dir, bool force, const std::vector<fs::path>& files) {
@@ -436,13 +438,13 @@ void CheckOutputDir(const fs::path& dir, bool force, const std::vector<fs::path>
     if (ec) Refuse(dir, "cannot be read: " + ec.message());
     if (!empty && !force)
       Refuse(dir, "folder exists and is not empty (use --force to write into it)");
-    ProbeWritable("--out", dir, probe);
+    ProbeWritable("--out", dir, probe, dir);
     return;
   }
   // Missing: make it to see that it can be made and written, then undo.
   const fs::path top = MakeFolders(dir, nullptr);
   try {
-    ProbeWritable("--out", dir, probe);
+    ProbeWritable("--out", dir, probe, dir);
   } catch (...) {
     RemoveEmptyFolders(top, dir);
     throw;
@@ -519,7 +521,7 @@ void CheckOutputFile(const fs::path& file, const std::string& option) {
   if (!fs::is_directory(dst)) Refuse(option, file, "'" + dir.string() + "' is not a folder");
   const fs::path tmp = TemporaryFileFor(file);
   CheckPathFits(option, file, tmp, tmp.filename(), NameMax(dir));
-  ProbeWritable(option, dir, tmp.filename());
+  ProbeWritable(option, dir, tmp.filename(), file);
 }
 
 void DiscardOutputDir(const fs::path& created_root) noexcept {

@@ -93,15 +93,16 @@ std::string HostName() {
   return name;
 }
 
-// A lock as a run writes it, for process `pid` of this host.
-void WriteLock(const fs::path& dir, long pid) {
+// A lock as a run writes it, for process `pid` of this host (started at
+// `process_start` clock ticks after boot, when given).
+void WriteLock(const fs::path& dir, long pid, const std::string& process_start = "") {
   fs::create_directories(dir);
-  std::ofstream(dir / kLockFileName) << nlohmann::json{{"pid", pid},
-                                                       {"host", HostName()},
-                                                       {"command", "quadtune tune"},
-                                                       {"started", "2026-01-01 00:00:00 UTC"}}
-                                            .dump()
-                                     << "\n";
+  nlohmann::json lock = {{"pid", pid},
+                         {"host", HostName()},
+                         {"command", "quadtune tune"},
+                         {"started", "2026-01-01 00:00:00 UTC"}};
+  if (!process_start.empty()) lock["process_start"] = process_start;
+  std::ofstream(dir / kLockFileName) << lock.dump() << "\n";
 }
 
 // The pid of a process that has exited (and been reaped).
@@ -156,22 +157,26 @@ TEST(OneWriterPerFolder, TwoTunesStartedTogetherOnANewOutEndWithOneHolder) {
 }
 
 // A lock whose process is gone is reported, with what to do, and left in
-// place: never taken over, not even with --force.
+// place: never taken over, not even with --force. Gone: no process has its
+// pid, or the one that has it started at another time (the pid was reused).
 TEST(OneWriterPerFolder, ALockLeftByADeadProcessIsReportedNotTakenOver) {
   const fs::path dir = FreshDir("dead_lock");
-  const long pid = DeadPid();
-  WriteLock(dir, pid);
-  const std::string lock = ReadFile(dir / kLockFileName);
-  const Outcome r = RunQuadtune(Words(ShortTune(dir, 1)) + " --force");
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("--out '" + dir.string() + "': a lock left by quadtune tune (pid " +
-                       std::to_string(pid) + ", started 2026-01-01 00:00:00 UTC), which is no " +
-                       "longer running: remove " + (dir / kLockFileName).string() +
-                       " if no run uses the folder"),
-            std::string::npos)
-      << r.err;
-  EXPECT_EQ(ReadFile(dir / kLockFileName), lock);
-  EXPECT_EQ(Listing(dir), std::vector<std::string>{kLockFileName});
+  const long dead = DeadPid(), reused = ::getpid();
+  for (const long pid : {dead, reused}) {
+    SCOPED_TRACE("pid " + std::to_string(pid));
+    WriteLock(dir, pid, pid == reused ? "1" : "");
+    const std::string lock = ReadFile(dir / kLockFileName);
+    const Outcome r = RunQuadtune(Words(ShortTune(dir, 1)) + " --force");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--out '" + dir.string() + "': a lock left by quadtune tune (pid " +
+                         std::to_string(pid) + ", started 2026-01-01 00:00:00 UTC), which is " +
+                         "no longer running: remove " + (dir / kLockFileName).string() +
+                         " if no run uses the folder"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(ReadFile(dir / kLockFileName), lock);
+    EXPECT_EQ(Listing(dir), std::vector<std::string>{kLockFileName});
+  }
   fs::remove_all(dir);
 }
 
@@ -374,20 +379,28 @@ TEST(WriteTargets, BenchJsonTargetsAreCheckedBeforeTheWork) {
   struct Case {
     std::string target, message;
   };
-  const std::vector<Case> cases = {
-      {dir.string(), "--json '" + dir.string() + "': is a folder; give a file name"},
-      {(dir / "missing" / "f.json").string(), "--json '" + (dir / "missing" / "f.json").string() +
-                                                  "': its folder '" + (dir / "missing").string() +
-                                                  "' does not exist"},
-  };
-  for (const std::string mode : {"--stop-limit --quick", "--quick"}) {
-    for (const Case& c : cases) {
-      SCOPED_TRACE(mode + " --json " + c.target);
-      const Outcome r = RunQuadtune("bench " + mode + " --json '" + c.target + "'");
-      EXPECT_EQ(r.status, 2) << r.err;
-      EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-      EXPECT_EQ(r.out.find("quadtune bench"), std::string::npos) << "it ran:\n" << r.out;
-      EXPECT_TRUE(Listing(dir).empty());
+  const fs::path read_only = dir / "read_only";
+  fs::create_directories(read_only);
+  {
+    const ReadOnly guard(read_only);  // released before the folder is removed
+    std::vector<Case> cases = {
+        {dir.string(), "--json '" + dir.string() + "': is a folder; give a file name"},
+        {(dir / "missing" / "f.json").string(), "--json '" + (dir / "missing" / "f.json").string() +
+                                                    "': its folder '" + (dir / "missing").string() +
+                                                    "' does not exist"},
+    };
+    if (guard.ok())
+      cases.push_back({(read_only / "f.json").string(),
+                       "--json '" + (read_only / "f.json").string() + "': cannot write there: "});
+    for (const std::string mode : {"--stop-limit --quick", "--quick"}) {
+      for (const Case& c : cases) {
+        SCOPED_TRACE(mode + " --json " + c.target);
+        const Outcome r = RunQuadtune("bench " + mode + " --json '" + c.target + "'");
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_EQ(r.out.find("quadtune bench"), std::string::npos) << "it ran:\n" << r.out;
+        EXPECT_EQ(Listing(dir), std::vector<std::string>{"read_only"});
+      }
     }
   }
   fs::remove_all(dir);
