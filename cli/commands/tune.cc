@@ -271,6 +271,11 @@ int RunTune(const TuneArgs& args) {
     out = PrepareOutputDir(args.out, args.force, "tune", TuneFileNames());
     dir = out.path;
     try {
+      // A used folder (--force) keeps no result.json or checkpoint.json of
+      // an earlier run: result.json marks this run's complete folder, and a
+      // resume must find this run's checkpoint or none.
+      for (const char* stale : {"result.json", "checkpoint.json"})
+        std::filesystem::remove(dir / stale);
       // Written first, so that an interrupted run can be resumed from it.
       WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
     } catch (...) {

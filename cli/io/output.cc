@@ -228,6 +228,20 @@ fs::path CheckNameLengths(const fs::path& dir, const std::vector<fs::path>& file
   return longest;
 }
 
+// Refuses a target that exists as something other than a file (a folder
+// named result.json in a used folder): the rename onto it would fail only
+// after the work.
+void CheckTargetsAreFiles(const std::string& option, const fs::path& dir,
+                          const std::vector<fs::path>& files) {
+  std::error_code ec;
+  for (const fs::path& f : files) {
+    const fs::file_status st = fs::symlink_status(dir / f, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st))
+      Refuse(option, dir,
+             "'" + (dir / f).string() + "' exists and is not a file, which the run writes there");
+  }
+}
+
 // Creates and removes `name` in `dir`: the one test of writability that
 // holds for every reason a write can fail (permissions, a read-only mount,
 // a pseudo file system), also for root, whom permission bits do not stop.
@@ -422,6 +436,7 @@ OutputLock ClaimOutputDir(const fs::path& dir, const std::string& command,
 
 void CheckOutputNames(const fs::path& dir, const std::vector<fs::path>& files,
                       const std::string& option) {
+  CheckTargetsAreFiles(option, dir, files);
   ProbeWritable(option, dir, CheckNameLengths(dir, files, option), dir);
 }
 
@@ -438,6 +453,7 @@ void CheckOutputDir(const fs::path& dir, bool force, const std::vector<fs::path>
     if (ec) Refuse(dir, "cannot be read: " + ec.message());
     if (!empty && !force)
       Refuse(dir, "folder exists and is not empty (use --force to write into it)");
+    CheckTargetsAreFiles("--out", dir, files);
     ProbeWritable("--out", dir, probe, dir);
     return;
   }

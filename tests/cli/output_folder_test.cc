@@ -295,6 +295,49 @@ TEST(OneWriterPerFolder, TheLockIsRemovedOnExitRefusalAndInterrupt) {
   fs::remove_all(base);
 }
 
+// A new tune into a used folder (--force) starts without the earlier run's
+// result.json and checkpoint.json: result.json then marks this run's
+// complete folder, and a resume finds this run's checkpoint or none. Here
+// the new run's writes stop at a 4 KiB file-size limit (result.json is
+// larger), as on a full disk.
+TEST(WriteTargets, ANewTuneIntoAUsedFolderLeavesNoEarlierResultOrCheckpoint) {
+  const fs::path dir = FreshDir("used_folder");
+  ASSERT_EQ(RunQuadtune(ShortTune(dir, 1)).status, 0);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.json"));
+  ASSERT_GT(fs::file_size(dir / "result.json"), 4096u);
+  std::ofstream(dir / "result.json") << "{\"seed\": 99}\n";
+  const fs::path err = FreshDir("used_folder_err");
+  // SIGXFSZ ignored: a write past the limit fails with EFBIG instead.
+  const int status = std::system(
+      ("sh -c \"trap '' XFSZ; ulimit -f 8; exec " + std::string(QUADTUNE_BINARY_DIR) + "/quadtune" +
+       Words(ShortTune(dir, 2, false)) + " --force\" >/dev/null 2>'" + err.string() + "'")
+          .c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1) << ReadFile(err);
+  EXPECT_NE(
+      ReadFile(err).find("cannot write '" + (dir / "result.json").string() + "': File too large"),
+      std::string::npos)
+      << ReadFile(err);
+  fs::remove(err);
+  EXPECT_FALSE(fs::exists(dir / "result.json"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.json"));
+  EXPECT_TRUE(fs::exists(dir / "gains.md"));
+  fs::remove_all(dir);
+}
+
+// A target that exists as a folder is refused before the work.
+TEST(WriteTargets, ATargetThatIsAFolderIsRefusedBeforeTheWork) {
+  const fs::path dir = FreshDir("target_folder");
+  fs::create_directories(dir / "history.csv");
+  const Outcome r = RunQuadtune(Words(ShortTune(dir, 1)) + " --force");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--out '" + dir.string() + "': '" + (dir / "history.csv").string() +
+                       "' exists and is not a file"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(Listing(dir), std::vector<std::string>{"history.csv"});
+  fs::remove_all(dir);
+}
+
 // A --out whose files would exceed PATH_MAX with their temporary names is
 // refused before the work and before any folder is made (it used to run,
 // then fail at the first write and leave the folders behind).
