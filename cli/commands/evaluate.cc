@@ -183,6 +183,9 @@ int RunEvaluate(const EvaluateArgs& args) {
   const EvaluateReport report = EvaluateGains(rc, args);
   const OutputDir out = PrepareOutputDir(args.out, args.force, "evaluate", files);
   const fs::path& dir = out.path;
+  // A used folder (--force) keeps no earlier evaluate.json: written last, it
+  // marks this run's complete folder.
+  fs::remove(dir / "evaluate.json");
   WriteEvaluateFiles(dir, report);
   PrintEvaluateSummary(report, std::cout);
   std::cout << "results in " << dir.string() << "/\n";

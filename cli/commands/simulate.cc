@@ -111,6 +111,9 @@ int RunSimulate(const SimulateArgs& args) {
   const SimulationReport report = RunSimulation(rc);
   const OutputDir out = PrepareOutputDir(args.out, args.force, "simulate", files);
   const std::filesystem::path& dir = out.path;
+  // A used folder (--force) keeps no earlier metrics.json: written last, it
+  // marks this run's complete folder.
+  std::filesystem::remove(dir / "metrics.json");
   WriteSimulationFiles(dir, report);
   PrintSimulationSummary(report, std::cout);
   std::cout << "results in " << dir.string() << "/\n";

@@ -264,6 +264,7 @@ int RunSweep(const SweepArgs& args) {
     // points left there by another sweep were made with another config and
     // must not be taken as this one's.
     fs::remove_all(dir / "points");
+    fs::remove(dir / "table.json");  // written last: it marks this sweep's complete folder
     WriteFileAtomic(dir / "sweep.json",
                     nlohmann::ordered_json{{"config", fs::absolute(args.config).string()},
                                            {"overrides", args.overrides}}
