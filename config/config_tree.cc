@@ -99,6 +99,8 @@ void RequireUtf8Text(const std::string& text, const std::string& name) {
                     " is not UTF-8 (configs are UTF-8 text: re-save the file as UTF-8)");
 }
 
+void ReadTag(const YAML::Node& node, const std::string& path, ConfigValue* v);
+
 // `path` is the key path of `node` ("" for the root), for messages;
 // `budget` counts the values still allowed; `depth` is the nesting of `node`.
 // `aliases`: the text defines anchors, so values may be shared.
@@ -171,6 +173,7 @@ ConfigValue Convert(const YAML::Node& node, const std::string& file, const std::
       }
       break;
   }
+  ReadTag(node, path, &v);
   return v;
 }
 
@@ -182,6 +185,82 @@ std::string Quote(const ConfigValue& v) {
     case ConfigValue::Kind::kSequence: return "(a list)";
   }
   return "";
+}
+
+// The text of a tag as a config writes it: "!!str" for the core schema's
+// "tag:yaml.org,2002:str", a local "!mine" as it is.
+std::string ShortTag(const std::string& tag) {
+  const std::string core = "tag:yaml.org,2002:";
+  return tag.rfind(core, 0) == 0 ? "!!" + tag.substr(core.size()) : tag;
+}
+
+// What a core tag says a value is, for messages.
+const char* TagMeaning(const std::string& tag) {
+  if (tag == "!!str") return "a string";
+  if (tag == "!!int") return "an integer";
+  if (tag == "!!float") return "a float";
+  if (tag == "!!bool") return "a boolean";
+  if (tag == "!!null") return "null";
+  if (tag == "!!map") return "a map";
+  if (tag == "!!seq") return "a list";
+  return "";
+}
+
+// Sets v->tag from the node's explicit tag. Only the core schema's tags
+// are read, and each must describe what it tags (`!!seq` on a list, `!!int`
+// on an integer's text): the typed reads (ConfigMap::RequireTag) then
+// refuse a value tagged as another type than the key reads. Any other tag
+// (`!!binary`, `!!timestamp`, an application's `!mine`) would be silently
+// ignored by every reader, so it is refused here, where it is written.
+void ReadTag(const YAML::Node& node, const std::string& path, ConfigValue* v) {
+  const std::string raw = node.Tag();
+  // "?": a plain value, "!": a quoted one; neither is a type the file asks for.
+  if (raw.empty() || raw == "?" || raw == "!") return;
+  const std::string tag = ShortTag(raw);
+  const std::string where = v->location.ToString() + ": " + (path.empty() ? "config" : path) +
+                            (v->kind == ConfigValue::Kind::kScalar ? " = " + v->scalar : "");
+  if (*TagMeaning(tag) == '\0')
+    throw ConfigError(where + ": the YAML tag " + tag +
+                      " is not read (a config value's type is its key's); of the tags only "
+                      "!!str, !!int, !!float, !!bool, !!null, !!map and !!seq are honoured");
+  using Kind = ConfigValue::Kind;
+  bool fits = false;
+  if (tag == "!!map")
+    fits = v->kind == Kind::kMap;
+  else if (tag == "!!seq")
+    fits = v->kind == Kind::kSequence;
+  else if (tag == "!!null")
+    fits = v->kind == Kind::kNull ||
+           (v->kind == Kind::kScalar &&
+            (v->scalar.empty() || v->scalar == "null" || v->scalar == "~" || v->scalar == "Null"));
+  else if (v->kind == Kind::kScalar) {
+    const std::string& t = v->scalar;
+    char* end = nullptr;
+    if (tag == "!!str") {
+      fits = true;
+    } else if (tag == "!!int") {
+      errno = 0;
+      std::strtol(t.c_str(), &end, 10);
+      fits = !t.empty() && end == t.c_str() + t.size() && errno != ERANGE;
+    } else if (tag == "!!float") {
+      std::strtod(t.c_str(), &end);
+      fits = !t.empty() && end == t.c_str() + t.size();
+    } else {  // !!bool: the words ConfigMap::Bool reads
+      fits = t == "true" || t == "false" || t == "yes" || t == "no" || t == "on" || t == "off";
+    }
+  }
+  if (!fits)
+    throw ConfigError(where + ": tagged " + tag + " (" + TagMeaning(tag) + "), but the value is " +
+                      (v->kind == Kind::kMap        ? "a map"
+                       : v->kind == Kind::kSequence ? "a list"
+                       : v->kind == Kind::kNull     ? "empty"
+                       : tag == "!!null"            ? "not null"
+                                                    : std::string("not ") + TagMeaning(tag)));
+  if (tag == "!!null") {
+    v->kind = Kind::kNull;
+    v->scalar.clear();
+  }
+  v->tag = tag;
 }
 
 ConfigValue ParseYaml(const std::string& text, const std::string& name,
@@ -198,7 +277,18 @@ ConfigValue ParseYaml(const std::string& text, const std::string& name,
     size_t budget = kMaxValues;
     // An anchor is written '&name'; without one no value is shared.
     const bool aliases = text.find('&') != std::string::npos;
-    return Convert(YAML::Load(text), name, path, &budget, aliases);
+    // Every document is parsed (so a broken second one is a syntax error),
+    // and a second one is refused: it used to be dropped without a word.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      const Location at = mark.line >= 0 ? At(name, mark) : Location{name, 1, 1};
+      throw ConfigError(at.ToString() + ": " + (path.empty() ? "config" : path) +
+                        ": a second YAML document (after '---'); a config text holds one "
+                        "document: merge the two, or put the second in a file of its own");
+    }
+    return Convert(documents.empty() ? YAML::Node() : documents.front(), name, path, &budget,
+                   aliases);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard against a stack overflow says only "bad file".
     std::ostringstream os;
@@ -577,15 +667,41 @@ const ConfigValue* ConfigMap::Scalar(const std::string& key, const char* expecte
 }
 
 double ConfigMap::ParseNumber(const ConfigValue& v, const std::string& key_path) const {
+  RequireTag(v, key_path, {"!!float", "!!int"}, "a number");
   const std::string& s = v.scalar;
   errno = 0;
   char* end = nullptr;
   const double d = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(d)) {
-    throw ConfigError(v.location.ToString() + ": " + key_path + " = " + s +
-                      ": must be a finite number");
-  }
+  const std::string where = v.location.ToString() + ": " + key_path + " = " + s + ": ";
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(d))
+    throw ConfigError(where + "must be a finite number");
+  // The rule: a number is any finite double, subnormals (down to 4.9e-324)
+  // included; each key's range then does its own job. strtod reports
+  // ERANGE for a subnormal result too, which once refused 5e-324 as "not
+  // finite"; only a text too small for any double, which would read as 0,
+  // is refused for it (an overflow gave inf, refused above).
+  if (errno == ERANGE && d == 0.0)
+    throw ConfigError(where +
+                      "is nonzero but below the smallest double (4.9e-324), so it would read as "
+                      "0; write 0, or a number of magnitude >= 4.9e-324");
   return d;
+}
+
+void ConfigMap::RequireTag(const ConfigValue& v, const std::string& key_path,
+                           std::initializer_list<const char*> tags, const char* expected) const {
+  if (v.tag.empty()) return;
+  for (const char* t : tags)
+    if (v.tag == t) return;
+  throw ConfigError(v.location.ToString() + ": " + key_path + " = " + Quote(v) + ": tagged " +
+                    v.tag + ": " + TagMeaning(v.tag) + ", not " + expected);
+}
+
+void ConfigMap::RefuseTag(const ConfigValue& v, const std::string& key_path) const {
+  if (v.tag.empty()) return;
+  throw ConfigError(v.location.ToString() + ": " + key_path + " = " + Quote(v) + ": tagged " +
+                    v.tag +
+                    ", but this value is passed on as its text, which is typed where it "
+                    "is used: a tag would be lost on the way; remove it");
 }
 
 double ConfigMap::Number(const std::string& key, double default_value, const Range& range) {
@@ -605,6 +721,7 @@ long ConfigMap::Integer(const std::string& key, long default_value, long min, lo
   const ConfigValue* v = Scalar(key, "an integer");
   long n = default_value;
   if (v != nullptr) {
+    RequireTag(*v, KeyPath(key), {"!!int"}, "an integer");
     errno = 0;
     char* end = nullptr;
     n = std::strtol(v->scalar.c_str(), &end, 10);
@@ -628,6 +745,7 @@ bool ConfigMap::Bool(const std::string& key, bool default_value) {
   const ConfigValue* v = Scalar(key, "true or false");
   bool b = default_value;
   if (v != nullptr) {
+    RequireTag(*v, KeyPath(key), {"!!bool"}, "true or false");
     const std::string& s = v->scalar;
     if (s == "true" || s == "yes" || s == "on")
       b = true;
@@ -642,6 +760,7 @@ bool ConfigMap::Bool(const std::string& key, bool default_value) {
 
 std::string ConfigMap::String(const std::string& key, const std::string& default_value) {
   const ConfigValue* v = Scalar(key, "a string");
+  if (v != nullptr) RequireTag(*v, KeyPath(key), {"!!str"}, "a string");
   const std::string s = v != nullptr ? v->scalar : default_value;
   resolved_.node_->yaml[key] = s;
   return s;
@@ -671,6 +790,7 @@ std::vector<double> ConfigMap::Numbers(const std::string& key,
     if (v->kind != ConfigValue::Kind::kSequence)
       Fail(key, length ? "must be a list of " + std::to_string(length) + " numbers"
                        : "must be a list of numbers");
+    RequireTag(*v, KeyPath(key), {"!!seq"}, "a list of numbers");
     // An empty list stands for "not given" where the default is empty (an
     // optional list), so that a resolved config reads back.
     const bool optional_empty = v->sequence.empty() && default_value.empty();
@@ -715,6 +835,7 @@ std::vector<double> ConfigMap::NumberOrNumbers(const std::string& key,
 ConfigMap ConfigMap::Map(const std::string& key) {
   read_.insert(key);
   const ConfigValue* v = value_ != nullptr ? value_->Find(key) : nullptr;
+  if (v != nullptr) RequireTag(*v, KeyPath(key), {"!!map"}, "a map");
   const Location loc = v != nullptr ? v->location : location();
   YAML::Node child = resolved_.node_->yaml[key];
   if (!child.IsMap()) child = YAML::Node(YAML::NodeType::Map);
@@ -732,7 +853,9 @@ std::vector<ConfigMap> ConfigMap::MapList(const std::string& key) {
   if (!Has(key)) return out;
   const ConfigValue* v = value_->Find(key);
   if (v->kind != ConfigValue::Kind::kSequence) Fail(key, "must be a list of maps");
+  RequireTag(*v, KeyPath(key), {"!!seq"}, "a list of maps");
   for (size_t i = 0; i < v->sequence.size(); ++i) {
+    RequireTag(v->sequence[i], KeyPath(key) + "[" + std::to_string(i) + "]", {"!!map"}, "a map");
     YAML::Node item(YAML::NodeType::Map);
     seq.push_back(item);
     out.emplace_back(&v->sequence[i], KeyPath(key) + "[" + std::to_string(i) + "]",

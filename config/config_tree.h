@@ -28,6 +28,7 @@
 // at most kMaxConfigValues values nested at most kMaxConfigNesting levels.
 #pragma once
 
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <memory>
@@ -65,6 +66,12 @@ struct ConfigValue {
   enum class Kind { kNull, kScalar, kMap, kSequence };
   Kind kind = Kind::kNull;
   std::string scalar;  // the text of a scalar, as written
+  // The YAML core tag written on the value ("!!str", "!!int", "!!float",
+  // "!!bool", "!!null", "!!map", "!!seq"), "" for none. A tag is a type the
+  // file asks for: a typed read refuses a value whose tag is not its type
+  // (`!!str 0.5` is a string, not a number); any other tag is refused when
+  // the text is read.
+  std::string tag;
   // In file order. Not a std::pair<std::string, ConfigValue>: a pair of a type
   // still being defined is not allowed (clang with libstdc++ rejects it).
   std::vector<ConfigEntry> map;
@@ -84,6 +91,9 @@ struct ConfigEntry {
   ConfigValue second;
 };
 
+// A config text is one YAML document: a second one (after `---`) is
+// refused at its line, not dropped.
+//
 // Reads `path` and, recursively, the files its `extends:` names (relative to
 // the including file). The child's keys override the base's, maps merge key
 // by key, sequences and scalars are replaced whole. Cycles are an error.
@@ -165,8 +175,13 @@ class ConfigMap {
   ConfigMap Map(const std::string& key);
   // A list of maps (absent: empty).
   std::vector<ConfigMap> MapList(const std::string& key);
-  // The raw value of a key (null when absent), marked as read.
+  // The raw value of a key (null when absent), marked as read. Its text
+  // is passed on untyped (a --set value, an Ipopt option), so a reader
+  // refuses a tag on it with RefuseTag.
   const ConfigValue* Raw(const std::string& key);
+  // Throws for a tagged `value` (a key's value, or an item of one),
+  // located at it: `key_path` names it.
+  void RefuseTag(const ConfigValue& value, const std::string& key_path) const;
   // Marks a key as known without reading it (handled elsewhere).
   void Ignore(const std::string& key);
   // Marks a key as known and removes it from the resolved tree: it does not
@@ -185,6 +200,10 @@ class ConfigMap {
 
  private:
   const ConfigValue* Scalar(const std::string& key, const char* expected);
+  // Throws unless `v`'s tag (if any) is one of `tags`; `expected` names the
+  // type the key reads ("a number").
+  void RequireTag(const ConfigValue& v, const std::string& key_path,
+                  std::initializer_list<const char*> tags, const char* expected) const;
   double ParseNumber(const ConfigValue& v, const std::string& key_path) const;
 
   const ConfigValue* value_;

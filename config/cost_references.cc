@@ -28,6 +28,11 @@ double TermReference(const char* name, double raw, double weight, bool diverged,
     why = "not finite at the initial gains";
   else if (!(raw > 0.0))
     why = "0 at the initial gains";
+  else if (raw / weight <= kRoundOffReferenceFraction * fallback)
+    // A start at rest: SLRS is round-off there (7.6e-16 N s), which as a
+    // divisor turned every candidate's J into noise times 1e15.
+    why = "0 up to round-off at the initial gains (" + FormatDouble(raw / weight) + ", below " +
+          FormatDouble(kRoundOffReferenceFraction) + " of the fallback)";
   if (why.empty()) return raw / weight;  // so that the term is `weight` there
   notes->push_back(std::string(name) + ": " + why + "; reference " + FormatDouble(fallback) + " (" +
                    fallback_unit + ")");

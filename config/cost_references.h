@@ -41,13 +41,22 @@ struct AutoCostReferences {
   std::vector<std::string> notes;
 };
 
-// The fallback for a term that is 0 or not finite at the initial gains (or a
+// The fallback for a term that is 0 (up to round-off: below
+// kRoundOffReferenceFraction of the fallback) or not finite at the initial gains (or a
 // start that diverges): SIVCL and SLRS take m g x 1 s, the nominal hover
 // thrust held for one second (N s: a unit the vehicle sets, where the raw 1
 // N s would weigh a 27 g and a 650 g quadrotor's violations alike); SST keeps
 // its raw unit 1 (s, or s^2 for the surrogate), which no vehicle scales.
 double FallbackSivclReference(const VehicleParams& model);
 double FallbackSlrsReference(const VehicleParams& model);
+
+// A term at most this fraction of its fallback counts as 0 at the initial
+// gains, and takes the fallback: it is round-off, not a measure of the
+// start (a start at rest has SLRS ~ 1e-15 N s). Round-off in a run's
+// integrals is about the machine epsilon times the horizon in seconds
+// times the term's scale (2e-15 for 10 s); any motion gives terms many
+// decades above 1e-9 of m g x 1 s (or of 1 s for SST).
+inline constexpr double kRoundOffReferenceFraction = 1e-9;
 
 // The controller at the config's initial gains: for a config with a tuning:
 // section the tuning's start point (TuningProblem::InitialPoint, the point

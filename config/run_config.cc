@@ -196,7 +196,17 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
     rc.tuning = ReadTuning(root.Map("tuning"), rc.controller, rc.limits, [&rc, &s] {
       // What requirements may name: the keys of a two-step run of the
       // scenario (read and validated above) at the config's gains.
-      return MetricCatalog::Probe(s, rc.controller, rc.cost);
+      MetricCatalog catalog = MetricCatalog::Probe(s, rc.controller, rc.cost);
+      // The sampled variants' delay is the scenario set's (the nominal keeps
+      // its own measurement model).
+      if (catalog.hover_mismatch.empty() && rc.sampling.samples > 0 &&
+          rc.sampling.noise.delay_steps > 0)
+        catalog.hover_mismatch =
+            "the sampled scenarios read states delayed by "
+            "scenarios.noise.delay_steps = " +
+            std::to_string(rc.sampling.noise.delay_steps) +
+            " steps, a delay the linearisation at hover leaves out";
+      return catalog;
     });
   else
     root.Ignore("tuning");

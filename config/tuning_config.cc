@@ -60,6 +60,14 @@ Requirement ReadRequirement(ConfigMap& r, const MetricCatalog& catalog) {
                          hover);
   }
   q.source = *source;
+  if (const std::string why = NotARequirementBecause(q.metric); !why.empty())
+    r.Fail("metric", "cannot be a requirement: " + why);
+  if (q.source == Requirement::Source::kHover && !catalog.hover_mismatch.empty())
+    r.Fail("metric",
+           "cannot be a requirement for this config: " + catalog.hover_mismatch +
+               "; gains it calls stable may diverge in the run. Bound what the run shows instead: "
+               "settling_time_s.* (a run that diverges never settles), "
+               "overshoot_pct.* or the controller's tracking errors");
   const bool has_min = r.Has("min"), has_max = r.Has("max");
   if (has_min == has_max) r.Fail(has_min ? "max" : "metric", "give exactly one of min and max");
   q.bound = has_min ? Requirement::Bound::kMin : Requirement::Bound::kMax;
@@ -114,6 +122,19 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
       g.Fail("upper", "must be < 1 (c = c_fraction * c_max)");
     tg.log_scale = g.Choice("scale", "linear", {"linear", "log"}) == "log";
     if (tg.log_scale && !(tg.lower > 0.0)) g.Fail("lower", "must be > 0 for scale: log");
+    // The optimiser searches [lower, upper] (or its log10, always
+    // representable): refused here, at the bound of larger magnitude, what
+    // the optimisers would refuse (optim::SearchIntervalRule) after `tune`
+    // made its output folder.
+    const double search_lower = tg.log_scale ? std::log10(tg.lower) : tg.lower;
+    const double search_upper = tg.log_scale ? std::log10(tg.upper) : tg.upper;
+    if (const std::string rule = optim::SearchIntervalRule(search_lower, search_upper);
+        !rule.empty())
+      g.Fail(std::fabs(tg.lower) > std::fabs(tg.upper) ? "lower" : "upper",
+             "[lower, upper] is no search interval: " + rule +
+                 (tg.lower > 0.0 ? " (a gain spanning that many decades is searched with "
+                                   "scale: log)"
+                                 : ""));
     if (g.Has("initial")) {
       tg.initial = g.Number("initial", 0.0, Range::Closed(tg.lower, tg.upper));
     } else {
@@ -214,6 +235,9 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     // reals, anything else as a string.
     ConfigMap opts = ip.Map("options");
     for (const std::string& key : opts.Keys()) {
+      // Typed by its text, as the resolved form writes it back: a tag
+      // (`!!str 5`) could not be honoured on the way to Ipopt and back.
+      opts.RefuseTag(*opts.Raw(key), opts.KeyPath(key));
       const std::string text = opts.String(key, "");
       char* end = nullptr;
       const long as_int = std::strtol(text.c_str(), &end, 10);

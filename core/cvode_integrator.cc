@@ -17,6 +17,12 @@
 namespace quadtune {
 namespace {
 
+// CvodeOptions::Validate's ranges (docs/troubleshooting.md): the relative
+// tolerance in [1e-14, 1e-3], the absolute one in [1e-16, 1e-3].
+constexpr double kMinRelativeTolerance = 1e-14;
+constexpr double kMinAbsoluteTolerance = 1e-16;
+constexpr double kMaxTolerance = 1e-3;
+
 void Check(int flag, const char* call) {
   if (flag < 0) {
     throw std::runtime_error(std::string("CVODE: ") + call + " failed with flag " +
@@ -61,6 +67,22 @@ P* CheckNotNull(P* p, const char* call) {
 void CvodeOptions::Validate() const {
   CheckGt("CvodeOptions", "relative_tolerance", relative_tolerance, 0.0);
   CheckGt("CvodeOptions", "absolute_tolerance", absolute_tolerance, 0.0);
+  // The SUNDIALS guide's advice made a rule (docs/troubleshooting.md): a
+  // relative tolerance no looser than 1e-3 and not near the unit round-off
+  // (2.2e-16); an absolute one, the noise level of a state near 0 (m, rad,
+  // rad/s: all of order 1), not below the round-off of such a state, where
+  // CVODE asks for an error no double arithmetic attains (1e-300: every run
+  // ended in a convergence failure), and no coarser than 1e-3.
+  if (!(relative_tolerance >= kMinRelativeTolerance && relative_tolerance <= kMaxTolerance))
+    CheckFail("CvodeOptions", "relative_tolerance", CheckValueText(relative_tolerance),
+              "must be in [" + CheckValueText(kMinRelativeTolerance) + ", " +
+                  CheckValueText(kMaxTolerance) +
+                  "]: looser is no reference solution, tighter is round-off (about 2.2e-16)");
+  if (!(absolute_tolerance >= kMinAbsoluteTolerance && absolute_tolerance <= kMaxTolerance))
+    CheckFail("CvodeOptions", "absolute_tolerance", CheckValueText(absolute_tolerance),
+              "must be in [" + CheckValueText(kMinAbsoluteTolerance) + ", " +
+                  CheckValueText(kMaxTolerance) +
+                  "]: the error allowed on a state near 0, whose round-off is about 1e-16");
   CheckGe("CvodeOptions", "max_step", max_step, 0.0);
   CheckGt("CvodeOptions", "max_steps_per_call", max_steps_per_call, 0L);
 }

@@ -40,6 +40,18 @@ void SimulationOptions::Validate() const {
   if (control_mode == ControlMode::kSampled) {
     CheckGt(kStruct, "control_rate_hz", control_rate_hz, 0.0);
     const double ratio = 1.0 / (control_rate_hz * time_step);
+    // The simulator samples at the steps k < NumSteps() with
+    // k % StepsPerControlSample() == 0 and holds each sample until the next:
+    // a period of one step at least (rate <= 1 / time_step), and shorter
+    // than the run (rate > 1 / horizon), else the sample taken at t = 0 is
+    // held for the whole run, an open loop; far slower, the step count had
+    // no long and the run silently fell back to the continuous controller.
+    if (ratio > static_cast<double>(NumSteps()) - 0.5)
+      CheckFail(kStruct, "control_rate_hz", CheckValueText(control_rate_hz),
+                "must be in (1 / horizon, 1 / time_step] = (" + CheckValueText(1.0 / horizon) +
+                    ", " + CheckValueText(1.0 / time_step) +
+                    "] Hz: at a period of the horizon or longer the controller samples only at "
+                    "t = 0 and holds that output for the whole run");
     if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6)
       CheckFail(
           kStruct, "control_rate_hz", CheckValueText(control_rate_hz),

@@ -1,5 +1,6 @@
 #include "optim/problem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -27,16 +28,26 @@ void CheckBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
     throw std::invalid_argument(os.str());
   }
   for (Eigen::Index i = 0; i < lower.size(); ++i) {
-    if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i]) {
+    if (const std::string rule = SearchIntervalRule(lower[i], upper[i]); !rule.empty()) {
       std::ostringstream os;
       os << "Invalid " << owner << " bounds[" << i << "] = [" << lower[i] << ", " << upper[i]
-         << "]: must be finite with lower <= upper";
+         << "]: " << rule;
       throw std::invalid_argument(os.str());
     }
   }
 }
 
 }  // namespace
+
+std::string SearchIntervalRule(double lower, double upper) {
+  if (!std::isfinite(lower) || !std::isfinite(upper) || lower > upper)
+    return "must be finite with lower <= upper";
+  const double width = upper - lower;
+  if (!std::isfinite(std::max(std::fabs(lower), std::fabs(upper)) + width))
+    return "the interval widened by its width on either side must stay finite (max(|lower|, "
+           "|upper|) + (upper - lower) below 1.8e308): an optimiser moves by up to the width";
+  return "";
+}
 
 std::string ToString(EvaluationStatus status) {
   switch (status) {

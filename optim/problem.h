@@ -130,9 +130,18 @@ class ForwardingProblem : public Problem {
   const Problem& inner_;
 };
 
+// The rule a search interval [lower, upper] breaks, or "" when it is one:
+// both ends finite, lower <= upper, and the interval widened by its width on
+// either side still finite (max(|lower|, |upper|) + (upper - lower) below
+// DBL_MAX, about 1.8e308). The optimisers move by up to the width (a PSO
+// velocity, a reflection at a bound, a Latin hypercube stratum, a start
+// drawn in the box): past that, a candidate became inf or NaN, which the
+// objective was handed and a result could return.
+std::string SearchIntervalRule(double lower, double upper);
+
 // Throws std::invalid_argument naming the problem's first inconsistency:
-// non-positive dimension, bound vectors of the wrong size, non-finite or
-// inverted bounds (lower > upper), name lists of the wrong length.
+// non-positive dimension, bound vectors of the wrong size, bounds that are
+// no search interval (SearchIntervalRule), name lists of the wrong length.
 void ValidateProblem(const Problem& problem);
 
 // A Problem built from functions: f(x) and any number of g_j(x) <= 0.
@@ -143,7 +152,8 @@ class FunctionProblem : public Problem {
   using Function = std::function<double(const Eigen::VectorXd&)>;
 
   // Throws std::invalid_argument if the bounds differ in size, are empty,
-  // non-finite or inverted (naming the index), or cost is empty.
+  // no search interval (SearchIntervalRule, naming the index), or cost is
+  // empty.
   FunctionProblem(Eigen::VectorXd lower, Eigen::VectorXd upper, Function cost);
 
   // Adds g(x) <= 0 under `name`; returns *this for chaining.

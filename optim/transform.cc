@@ -41,6 +41,15 @@ ParameterTransform::ParameterTransform(Eigen::VectorXd natural_lower, Eigen::Vec
     }
     search_lower_[i] = scales_[i] == Scale::kLog10 ? std::log10(lo) : lo;
     search_upper_[i] = scales_[i] == Scale::kLog10 ? std::log10(hi) : hi;
+    // The optimisers move in the search box (log10 bounds are always
+    // representable; a linear box near the doubles' end is not).
+    if (const std::string rule = SearchIntervalRule(search_lower_[i], search_upper_[i]);
+        !rule.empty()) {
+      std::ostringstream os;
+      os << "Invalid ParameterTransform bounds[" << i << "] = [" << lo << ", " << hi
+         << "], searched as [" << search_lower_[i] << ", " << search_upper_[i] << "]: " << rule;
+      throw std::invalid_argument(os.str());
+    }
   }
 }
 

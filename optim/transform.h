@@ -24,8 +24,9 @@ std::string ToString(Scale scale);
 class ParameterTransform {
  public:
   // Bounds in natural units. Throws std::invalid_argument naming the index
-  // when sizes differ, a bound is not finite, lower > upper, or a log10
-  // parameter has lower <= 0.
+  // when sizes differ, a bound is not finite, lower > upper, a log10
+  // parameter has lower <= 0, or the search interval is none
+  // (SearchIntervalRule).
   ParameterTransform(Eigen::VectorXd natural_lower, Eigen::VectorXd natural_upper,
                      std::vector<Scale> scales);
 

@@ -55,6 +55,28 @@ ModalSummary HoverModes(const Scenario& scenario, const ControllerSpec& controll
   return SummarizeModes(LinearizeAtHover(scenario, controller));
 }
 
+std::string HoverModelMismatch(const Scenario& scenario) {
+  if (scenario.measurement.delay_steps > 0)
+    return "the controller reads states delayed by measurement.delay_steps = " +
+           std::to_string(scenario.measurement.delay_steps) +
+           " steps, a delay the linearisation at hover leaves out";
+  if (scenario.simulation.control_mode == ControlMode::kSampled)
+    return "the controller is sampled (simulation.control.mode: sampled, a zero-order hold), "
+           "which the continuous linearisation at hover leaves out";
+  return "";
+}
+
+std::string NotARequirementBecause(std::string_view key) {
+  // Every other key of MeasureSimulation, MeasureCost and ControllerMetrics
+  // is computed from the run's own numbers (a step count, rhs_evaluations
+  // included, is the integrator's deterministic work).
+  if (key == "wall_time_s")
+    return "the run's wall-clock time is not a result of the config and the seed: it varies "
+           "from run to run and machine to machine (the same seed would tune differently, and a "
+           "run that diverges early is the fastest); a requirement bounds what a run determines";
+  return "";
+}
+
 RunMetrics MeasureRun(const Scenario& scenario, const ControllerSpec& controller,
                       const CostOptions& cost, const SimulationOptions& options) {
   // Every step observed, so that each value is a property of the run
@@ -86,7 +108,11 @@ std::vector<std::string> MetricKeys(const RunMetrics& metrics, const std::string
 MetricCatalog MetricCatalog::Probe(const Scenario& scenario, const ControllerSpec& controller,
                                    const CostOptions& cost) {
   SimulationOptions probe = scenario.simulation;
-  probe.horizon = 2.0 * probe.time_step;
+  // Two steps, or for a sampled controller one step past its first period
+  // (SimulationOptions refuses a period as long as the run).
+  const long steps =
+      probe.control_mode == ControlMode::kSampled ? probe.StepsPerControlSample() + 1 : 2;
+  probe.horizon = static_cast<double>(steps) * probe.time_step;
   probe.record_every = 0;
   StepStatistics stats = MetricsStatistics(scenario, controller);
   const SimulationResult result = SimulateScenario(scenario, controller, probe, &stats);
@@ -110,6 +136,7 @@ MetricCatalog MetricCatalog::Probe(const Scenario& scenario, const ControllerSpe
     catalog.keys.push_back(std::move(key));
     catalog.sources.push_back(Requirement::Source::kHover);
   }
+  catalog.hover_mismatch = HoverModelMismatch(scenario);
   return catalog;
 }
 

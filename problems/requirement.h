@@ -8,6 +8,13 @@
 // ("hover.min_damping", "hover.slowest_real_part", "hover.unstable_modes").
 // Over a scenario set a requirement holds on its worst scenario.
 //
+// A requirement bounds only what a run determines: a pure function of the
+// config and the seed, so that a seed tunes to the same gains every time
+// (NotARequirementBecause: wall_time_s is refused). The hover.* keys are the
+// continuous closed loop linearised at hover, without measurement delay:
+// for a scenario whose loop is not that one (a delay line, a sampled
+// controller) they are refused (HoverModelMismatch).
+//
 // Where a metric comes from decides what it costs per candidate:
 //   kHover: one linearisation per scenario, before any simulation (cheap
 //           next to a run: a candidate that fails it is never simulated by
@@ -70,8 +77,23 @@ inline constexpr double kUnmeasurableViolation = 1e3;
 RunMetrics HoverMetrics(const ModalSummary& modes);
 
 // The closed loop linearised at hover for `scenario` (its own vehicle), as
-// HoverMetrics reads it.
+// HoverMetrics reads it: the continuous controller on undelayed states.
 ModalSummary HoverModes(const Scenario& scenario, const ControllerSpec& controller);
+
+// Why the linearisation HoverModes computes is not `scenario`'s closed loop,
+// or "" when it is. Measurement delay (measurement.delay_steps > 0) and a
+// sampled controller (simulation.control.mode: sampled) each add dynamics
+// the linearisation leaves out: gains it calls stable may diverge in the
+// run (a delay of 100 steps), so a hover.* requirement would count as met
+// for them.
+std::string HoverModelMismatch(const Scenario& scenario);
+
+// Why `key`, a metric a run reports, cannot be bounded by a requirement, or
+// "" when it can. A requirement must be a pure function of the config and
+// the seed; wall_time_s (the run's wall-clock time) is not: it differs from
+// run to run and machine to machine, so the same seed would tune to
+// different gains, and a run that diverges early is the fastest of all.
+std::string NotARequirementBecause(std::string_view key);
 
 // The numbers of one run that metrics.json holds, as one record: the
 // simulation's section, then the cost's (MeasureCost of `cost` applied to
@@ -85,11 +107,15 @@ RunMetrics MeasureRun(const Scenario& scenario, const ControllerSpec& controller
 std::vector<std::string> MetricKeys(const RunMetrics& metrics, const std::string& prefix = "");
 
 // What a config's requirements may name for this scenario and controller: the
-// keys of a short probe run (two steps: the keys do not depend on the
-// horizon), each with the source it is read from, and the hover keys.
+// keys of a short probe run (two steps, or a sampled controller's period and
+// one: the keys do not depend on the horizon), each with the source it is
+// read from, and the hover keys.
 struct MetricCatalog {
   std::vector<std::string> keys;
   std::vector<Requirement::Source> sources;  // one per key
+  // HoverModelMismatch of the probed scenario ("" when hover.* describe it);
+  // a reader may add what else it knows (a scenario set's delayed variants).
+  std::string hover_mismatch;
 
   static MetricCatalog Probe(const Scenario& scenario, const ControllerSpec& controller,
                              const CostOptions& cost);

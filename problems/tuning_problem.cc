@@ -28,10 +28,18 @@ TuningProblem::TuningProblem(const CostEvaluator& evaluator, ControllerSpec base
       throw std::invalid_argument(where + ": initial value lies outside [lower, upper]");
   }
   constraints_ = GainConstraints(base_);
-  for (const Requirement& r : requirements_)
-    if (!std::isfinite(r.limit))
-      throw std::invalid_argument("TuningProblem requirement '" + r.metric +
-                                  "': the limit must be finite");
+  for (const Requirement& r : requirements_) {
+    const std::string where = "TuningProblem requirement '" + r.metric + "'";
+    if (!std::isfinite(r.limit)) throw std::invalid_argument(where + ": the limit must be finite");
+    if (const std::string why = NotARequirementBecause(r.metric); !why.empty())
+      throw std::invalid_argument(where + ": " + why);
+    if (r.source != Requirement::Source::kHover) continue;
+    // Every scenario's loop, not only the front one the linearisation reads:
+    // a scenario set's variants may carry a measurement delay of their own.
+    for (const Scenario& s : evaluator_.scenarios())
+      if (const std::string why = HoverModelMismatch(s); !why.empty())
+        throw std::invalid_argument(where + ": scenario '" + s.name + "': " + why);
+  }
 }
 
 Eigen::VectorXd TuningProblem::LowerBounds() const {

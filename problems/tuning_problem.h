@@ -41,7 +41,9 @@ class TuningProblem : public optim::Problem {
  public:
   // Throws std::invalid_argument for unknown gain names, empty or inverted
   // bounds, a log-scale gain with lower <= 0, or a requirement on a
-  // non-finite limit.
+  // non-finite limit, on a metric that is not a requirement
+  // (NotARequirementBecause) or on hover.* where a scenario's loop is not
+  // the one linearised (HoverModelMismatch).
   TuningProblem(const CostEvaluator& evaluator, ControllerSpec base, std::vector<TunedGain> gains,
                 std::vector<Requirement> requirements = {});
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <variant>
 
 #include "config/run_config.h"
@@ -127,6 +128,107 @@ TEST(RunConfig, DegreesAndRadiansCannotBothBeGiven) {
 TEST(RunConfig, YamlSyntaxErrorsAreLocated) {
   EXPECT_THROW_MESSAGE(config::ParseRunConfig("vehicle:\n  mass: [1, 2\n", "t.yaml"),
                        "t\\.yaml:[0-9]+:[0-9]+: YAML syntax error");
+}
+
+// The number rule: every finite double reads as itself, subnormals
+// included (strtod's ERANGE once refused 5e-324 as "not finite"); only a
+// nonzero text below every double, which would read as 0, is refused.
+TEST(RunConfig, EveryFiniteDoubleReadsAsItselfSubnormalsIncluded) {
+  const double smallest = std::numeric_limits<double>::denorm_min();
+  const RunConfig rc = ParseRunConfig(
+      "initial:\n  position: [5e-324, -2.2e-308, 1.7976931348623157e308]\n", "t.yaml");
+  EXPECT_EQ(rc.scenario.initial.position.x, smallest);
+  EXPECT_EQ(rc.scenario.initial.position.y, -2.2e-308);  // below DBL_MIN: subnormal
+  EXPECT_EQ(rc.scenario.initial.position.z, std::numeric_limits<double>::max());
+  // The resolved form reads back to the same bits.
+  const RunConfig again = ParseRunConfig(EmitYaml(rc.resolved), "config.resolved.yaml");
+  EXPECT_EQ(again.scenario.initial.position.x, smallest);
+  EXPECT_EQ(again.scenario.initial.position.y, -2.2e-308);
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: 1e-400\n", "t.yaml"),
+                       "^t\\.yaml:2:9: vehicle\\.mass = 1e-400: is nonzero but below the "
+                       "smallest double \\(4\\.9e-324\\), so it would read as 0");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: 1e309\n", "t.yaml"),
+                       "^t\\.yaml:2:9: vehicle\\.mass = 1e309: must be a finite number$");
+}
+
+// A YAML tag is a type the file asks for: read where it is the key's type,
+// refused where it is not, and any tag outside the core schema is refused
+// where it is written (it used to be ignored: `!!str 0.5` was a number).
+TEST(RunConfig, YamlTagsAreHonouredOrRefused) {
+  const RunConfig rc = ParseRunConfig(
+      "name: !!str 2024\n"
+      "vehicle: !!map\n"
+      "  mass: !!float 0.5\n"
+      "  Ixx: !!int 1\n"
+      "simulation:\n"
+      "  record_every: !!int 5\n"
+      "  horizon: !!null\n"
+      "initial:\n"
+      "  position: !!seq [!!float 1, 0, 0]\n"
+      "measurement:\n"
+      "  delay_steps: !!int 0\n"
+      "tuning:\n"
+      "  gains: !!seq\n"
+      "    - !!map {name: kp_z, lower: 1, upper: 10}\n"
+      "  pso:\n"
+      "    swarm_size: 10\n"
+      "plant:\n"
+      "  model: !!str full\n",
+      "t.yaml");
+  EXPECT_EQ(rc.scenario.name, "2024");
+  EXPECT_EQ(rc.scenario.model.mass, 0.5);
+  EXPECT_EQ(rc.scenario.model.Ixx, 1.0);
+  EXPECT_EQ(rc.scenario.simulation.record_every, 5);
+  EXPECT_EQ(rc.scenario.simulation.horizon, SimulationOptions{}.horizon);  // null: the default
+  EXPECT_EQ(rc.scenario.initial.position.x, 1.0);
+  auto refused = [](const std::string& text, const std::string& pattern) {
+    EXPECT_THROW_MESSAGE(ParseRunConfig(text, "t.yaml"), pattern);
+  };
+  refused("vehicle:\n  mass: !!str 0.5\n",
+          "^t\\.yaml:2:9: vehicle\\.mass = 0\\.5: tagged !!str: a string, not a number$");
+  refused("simulation:\n  record_every: !!float 5\n",
+          "^t\\.yaml:2:17: simulation\\.record_every = 5: tagged !!float: a float, not an "
+          "integer$");
+  refused("plant:\n  model: !!int 3\n",
+          "^t\\.yaml:2:10: plant\\.model = 3: tagged !!int: an integer, not a string$");
+  refused("scenarios:\n  include_nominal: !!str true\n",
+          "tagged !!str: a string, not true or false$");
+  refused("initial:\n  position: [!!str 1, 0, 0]\n",
+          "^t\\.yaml:2:14: initial\\.position\\[0\\] = 1: tagged !!str: a string, not a "
+          "number$");
+  refused("vehicle: !!seq\n  mass: 1\n",
+          "^t\\.yaml:1:10: vehicle: tagged !!seq \\(a list\\), "
+          "but the value is a map$");
+  refused("vehicle:\n  mass: !!int 0.5\n",
+          "^t\\.yaml:2:9: vehicle\\.mass = 0\\.5: tagged !!int \\(an integer\\), but the "
+          "value is not an integer$");
+  refused("vehicle:\n  mass: !!binary 0.5\n", "the YAML tag !!binary is not read");
+  refused("vehicle:\n  mass: !kg 0.5\n",
+          "^t\\.yaml:2:9: vehicle\\.mass = 0\\.5: the YAML tag "
+          "!kg is not read");
+  refused(
+      "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 10}]\n  optimizer: ipopt\n"
+      "  ipopt:\n    options: {print_level: !!str 5}\n",
+      "tuning\\.ipopt\\.options\\.print_level = 5: tagged !!str, but this value is "
+      "passed on as its text");
+  // A --set value is YAML too.
+  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"vehicle.mass=!!str 0.5"}),
+                       "vehicle\\.mass = 0\\.5: tagged !!str: a string, not a number$");
+}
+
+// One document per config text: a second is refused at its line (it used
+// to be dropped without a word), a broken second one is a syntax error.
+TEST(RunConfig, ASecondYamlDocumentIsRefusedAtItsLine) {
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("vehicle:\n  mass: 0.5\n---\nvehicle:\n  mass: -1\n", "t.yaml"),
+      "^t\\.yaml:4:1: config: a second YAML document \\(after '---'\\); a "
+      "config text holds one document");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: 0.5\n---\nvehicle: [\n", "t.yaml"),
+                       "^t\\.yaml:[0-9]+:[0-9]+: YAML syntax error");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"vehicle.mass=1\n---\n2"}),
+                       "a second YAML document");
+  // A document marker alone is one document.
+  EXPECT_EQ(ParseRunConfig("---\nvehicle:\n  mass: 0.5\n", "t.yaml").scenario.model.mass, 0.5);
 }
 
 // The resolved form writes only the keys that apply (config_tree.h), so

@@ -132,6 +132,28 @@ TEST(AutoReferences, GiveATermThatIsZeroAtTheStartTheVehiclesUnit) {
   ExpectNear(CostAtStart(z).J, 2.0);
 }
 
+TEST(AutoReferences, TreatATermThatIsRoundOffAtARestingStartAsZero) {
+  // hover.yaml without its initial tilt starts at rest on its reference:
+  // SLRS there is round-off (about 4e-15 N s), which as a divisor made every
+  // candidate's J its own noise times 1e14.
+  const RunConfig rc =
+      LoadRunConfig(Config("hover.yaml"), {"cost.references=auto", "initial.euler_deg=[0, 0, 0]"});
+  const RunConfig raw = LoadRunConfig(Config("hover.yaml"), {"initial.euler_deg=[0, 0, 0]"});
+  const double slrs = EvaluateCost(SimulateScenario(raw.scenario, raw.controller), raw.cost).SLRS;
+  ASSERT_GT(slrs, 0.0);
+  ASSERT_LT(slrs, 1e-12);
+  const double m_g = rc.scenario.model.mass * rc.scenario.model.g;
+  EXPECT_EQ(rc.cost.slrs_reference, m_g);
+  ASSERT_EQ(rc.auto_references.notes.size(), 3u);  // SIVCL and SST are exactly 0
+  EXPECT_TRUE(std::regex_search(rc.auto_references.notes[1],
+                                std::regex(R"(^slrs: 0 up to round-off at the initial gains )"
+                                           R"(\([0-9.]+e-15, below 1e-09 of the fallback\); )"
+                                           R"(reference 6\.37\d* \(N s: m g x 1 s\)$)")))
+      << rc.auto_references.notes[1];
+  EXPECT_EQ(rc.cost.sst_reference, 1.0);
+  EXPECT_EQ(EvaluateCost(SimulateScenario(rc.scenario, rc.controller), rc.cost).J, slrs / m_g);
+}
+
 TEST(AutoReferences, SurviveTheResolvedConfig) {
   const RunConfig rc = LoadRunConfig(Config("nano_setpoint.yaml"), {});
   const std::string text = config::EmitYaml(rc.resolved);

@@ -4,7 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "optim/minimize.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::optim {
@@ -71,6 +75,66 @@ TEST(FunctionProblem, RejectsInvertedOrNonFiniteBoundsNamingTheIndex) {
                        "lower has 2 entries, upper has 3");
   FunctionProblem p(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), f);
   EXPECT_THROW_MESSAGE(p.SetParameterNames({"a"}), "1 names for dimension 2");
+}
+
+// A box near the doubles' end: the optimisers move by up to its width, so
+// from there a candidate became inf or NaN (Python's minimize with bounds
+// +-1e308 handed the objective inf and returned x = inf).
+TEST(SearchIntervalRule, RefusesABoxWhoseMovesLeaveTheDoubles) {
+  EXPECT_EQ(SearchIntervalRule(-1.0, 1.0), "");
+  EXPECT_EQ(SearchIntervalRule(2.0, 2.0), "");    // a fixed parameter
+  EXPECT_EQ(SearchIntervalRule(0.0, 8e307), "");  // 8e307 + 8e307 = 1.6e308
+  EXPECT_EQ(SearchIntervalRule(3.0, 2.0), "must be finite with lower <= upper");
+  EXPECT_EQ(SearchIntervalRule(0.0, INFINITY), "must be finite with lower <= upper");
+  EXPECT_EQ(SearchIntervalRule(NAN, 1.0), "must be finite with lower <= upper");
+  const std::string widened = "the interval widened by its width on either side must stay finite";
+  for (const auto& [lo, hi] :
+       std::vector<std::pair<double, double>>{{-1e308, 1e308}, {0.1, 1e308}, {1e308, 1.7e308}}) {
+    EXPECT_NE(SearchIntervalRule(lo, hi).find(widened), std::string::npos) << lo << " " << hi;
+  }
+}
+
+// The problem a minimiser receives, checked before the first evaluation.
+class CountingBox : public Problem {
+ public:
+  CountingBox(double lower, double upper) : lower_(lower), upper_(upper) {}
+  int Dimension() const override { return 2; }
+  Eigen::VectorXd LowerBounds() const override { return Eigen::Vector2d(lower_, lower_); }
+  Eigen::VectorXd UpperBounds() const override { return Eigen::Vector2d(upper_, upper_); }
+  void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<Evaluation> out,
+                     const EvaluateOptions&) const override {
+    for (size_t i = 0; i < xs.size(); ++i) {
+      ++calls;
+      out[i].status = EvaluationStatus::kOk;
+      out[i].cost = xs[i].cwiseAbs().sum();
+    }
+  }
+  mutable int calls = 0;
+
+ private:
+  double lower_, upper_;
+};
+
+TEST(ValidateProblem, RefusesBoundsOfPlusMinus1e308BeforeAnyEvaluation) {
+  for (const std::string optimizer : {"pso", "random"}) {
+    const CountingBox box(-1e308, 1e308);
+    OptimizerOptions options;
+    options.optimizer = optimizer;
+    options.seed = 1;
+    options.max_evaluations = 200;
+    EXPECT_THROW_MESSAGE(Minimize(box, options),
+                         "^Invalid Problem bounds\\[0\\] = \\[-1e\\+308, 1e\\+308\\]: the "
+                         "interval widened by its width on either side must stay finite");
+    EXPECT_EQ(box.calls, 0) << optimizer;
+  }
+  // A box well inside the doubles runs as before.
+  const CountingBox box(-1e300, 1e300);
+  OptimizerOptions options;
+  options.seed = 1;
+  options.max_evaluations = 200;
+  const Result r = Minimize(box, options);
+  EXPECT_TRUE(std::isfinite(r.best_cost));
+  EXPECT_TRUE(r.best_x.allFinite());
 }
 
 TEST(Problem, DefaultNamesAreNumbered) {

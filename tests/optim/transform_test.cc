@@ -52,6 +52,15 @@ TEST(ParameterTransform, RejectsBadBoundsNamingTheIndex) {
   EXPECT_THROW_MESSAGE(
       ParameterTransform(Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 2.0), {Scale::kLinear}),
       "1 scales but bounds of sizes 2 and 2");
+  // The search box is what the optimisers move in: a linear [0.1, 1e308] is
+  // none (SearchIntervalRule), its log10 [-1, 308] is.
+  EXPECT_THROW_MESSAGE(ParameterTransform(Eigen::VectorXd::Constant(1, 0.1),
+                                          Eigen::VectorXd::Constant(1, 1e308), {Scale::kLinear}),
+                       "bounds\\[0\\] = \\[0\\.1, 1e\\+308\\], searched as \\[0\\.1, "
+                       "1e\\+308\\]: the interval widened by its width");
+  const ParameterTransform log(Eigen::VectorXd::Constant(1, 0.1),
+                               Eigen::VectorXd::Constant(1, 1e308), {Scale::kLog10});
+  EXPECT_DOUBLE_EQ(log.SearchUpper()[0], 308.0);
 }
 
 TEST(TransformedProblem, EvaluatesTheInnerProblemAtNaturalCoordinates) {

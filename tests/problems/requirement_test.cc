@@ -21,6 +21,7 @@
 #include "problems/cost_evaluator.h"
 #include "problems/simulate_scenario.h"
 #include "problems/tuning_problem.h"
+#include "tests/testing/matchers.h"
 
 namespace quadtune {
 namespace {
@@ -198,6 +199,58 @@ TEST(TuningProblemRequirements, CostAndRunRequirementsReadTheScalarRunOfEverySce
     EXPECT_EQ(*v[0], overshoot);
     EXPECT_EQ(*v[1], peak);
   }
+}
+
+// --- What a requirement may bound -----------------------------------------------
+
+TEST(NotARequirementBecause, RefusesTheWallTimeAndNothingElseARunReports) {
+  const MetricCatalog catalog = MetricCatalog::Probe(ShortClimb(), BaselineSpec{}, CostOptions{});
+  for (const std::string& key : catalog.keys) {
+    if (key == "wall_time_s")
+      EXPECT_NE(NotARequirementBecause(key).find("wall-clock time is not a result of the config"),
+                std::string::npos);
+    else
+      EXPECT_EQ(NotARequirementBecause(key), "") << key;
+  }
+  // The same seed would tune differently: refused by the problem itself too.
+  const CostEvaluator evaluator({ShortClimb()}, CostOptions{}, AggregationOptions{});
+  EXPECT_THROW(
+      TuningProblem(evaluator, BaselineSpec{}, ZGains(), {Bound("wall_time_s", kMax, 0.01, kRun)}),
+      std::invalid_argument);
+}
+
+// Stiff attitude gains behind a 100-step (0.1 s) measurement delay: the run
+// diverges, while the continuous linearisation at hover, which has no delay
+// line, finds no unstable mode; so a hover requirement would count as met.
+TEST(HoverModelMismatch, ADelayOf100StepsDivergesWhereTheLinearisationSeesNoUnstableMode) {
+  Scenario delayed = ShortClimb();
+  delayed.simulation.horizon = 1.0;
+  delayed.measurement.delay_steps = 100;
+  BaselineSpec stiff;
+  stiff.gains.kp_attitude = {400.0, 400.0, 400.0};
+  stiff.gains.kd_attitude = {40.0, 40.0, 40.0};
+  EXPECT_TRUE(SimulateScenario(delayed, stiff).diverged);
+  EXPECT_EQ(HoverModes(delayed, stiff).unstable_modes, 0);
+  EXPECT_NE(HoverModelMismatch(delayed).find("measurement.delay_steps = 100"), std::string::npos);
+  const CostEvaluator evaluator({ShortClimb(), delayed}, CostOptions{}, AggregationOptions{});
+  EXPECT_THROW_MESSAGE(
+      TuningProblem(evaluator, stiff, ZGains(), {Bound("hover.unstable_modes", kMax, 0.0, kHover)}),
+      "^TuningProblem requirement 'hover\\.unstable_modes': scenario 'climb': the controller "
+      "reads states delayed by measurement\\.delay_steps = 100 steps");
+  // A requirement on the run sees the divergence: z never settles, and is
+  // charged the horizon and the penalty, so a settling time of at most
+  // 0.9 s is not met.
+  const TuningProblem run(evaluator, stiff, ZGains(),
+                          {Bound("settling_time_s.z", kMax, 0.9, kCost)});
+  const Eigen::Vector2d x(stiff.gains.kp_z, stiff.gains.kd_z);
+  EXPECT_GE(*run.RequirementValues(x)[0], delayed.simulation.horizon);
+  EXPECT_GT(run.Evaluate(x).constraints.back(), 0.0);
+  // A sampled controller is a zero-order hold the linearisation leaves out.
+  Scenario sampled = ShortClimb();
+  sampled.simulation.control_mode = ControlMode::kSampled;
+  sampled.simulation.control_rate_hz = 100.0;
+  EXPECT_NE(HoverModelMismatch(sampled).find("sampled"), std::string::npos);
+  EXPECT_EQ(HoverModelMismatch(ShortClimb()), "");
 }
 
 TEST(MetricCatalog, HoldsMetricsJsonsNumbersWithTheirSourcesAndTheHoverKeys) {
