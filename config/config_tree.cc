@@ -243,8 +243,14 @@ void ReadTag(const YAML::Node& node, const std::string& path, ConfigValue* v) {
       std::strtol(t.c_str(), &end, 10);
       fits = !t.empty() && end == t.c_str() + t.size() && errno != ERANGE;
     } else if (tag == "!!float") {
+      // YAML's own infinities and NaN are floats too (a number key then
+      // refuses them as not finite, as it does untagged).
+      const std::string unsigned_text =
+          !t.empty() && (t[0] == '-' || t[0] == '+') ? t.substr(1) : t;
       std::strtod(t.c_str(), &end);
-      fits = !t.empty() && end == t.c_str() + t.size();
+      fits = (!t.empty() && end == t.c_str() + t.size()) || unsigned_text == ".inf" ||
+             unsigned_text == ".Inf" || unsigned_text == ".INF" || t == ".nan" || t == ".NaN" ||
+             t == ".NAN";
     } else {  // !!bool: the words ConfigMap::Bool reads
       fits = t == "true" || t == "false" || t == "yes" || t == "no" || t == "on" || t == "off";
     }

@@ -1,9 +1,11 @@
 #include "config/cost_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "config/validate_at.h"
+#include "core/format.h"
 
 namespace quadtune::config {
 namespace {
@@ -103,6 +105,24 @@ CostOptions ReadCost(ConfigMap m, const std::vector<std::string>& outputs,
                      FieldKeys(&ref, {"sivcl", "sst", "slrs"}, "", "_reference"),
                      FieldKeys(&m, {"unsettled_penalty"})}),
              [&o, &outputs] { o.Validate(static_cast<int>(outputs.size())); });
+  // With auto references J at the initial gains is the sum of the grouped
+  // weights (config/cost_references.h); at or above the cap on a finished
+  // run's cost every candidate near the start costs the cap, and the search
+  // is flat. Only the weights' ratios trade the terms, so scaling them all
+  // down changes nothing else.
+  if (is_auto) {
+    const double start = o.sivcl_weight + o.sst_weight + o.slrs_weight;
+    if (!(start < kFinishedCostCap)) {
+      const char* largest = o.sivcl_weight >= std::max(o.sst_weight, o.slrs_weight) ? "sivcl"
+                            : o.sst_weight >= o.slrs_weight                         ? "sst"
+                                                                                    : "slrs";
+      w.Fail(largest, "with references: auto, J at the initial gains is sivcl + sst + slrs = " +
+                          FormatDouble(start) + ", not below the cap on a finished run's cost (" +
+                          FormatDouble(kFinishedCostCap) +
+                          "): every candidate would cost the cap; only the weights' ratios "
+                          "matter, so scale them down together");
+    }
+  }
   ConfigMap st = m.Map("settling");
   const double relative = st.Number("relative", 0.02, {0.0, 1.0, false, false});
   const double floor_position = st.Number("floor_position", 0.01, Range::NonNegative());

@@ -203,6 +203,8 @@ TEST(RunConfig, YamlTagsAreHonouredOrRefused) {
           "^t\\.yaml:2:9: vehicle\\.mass = 0\\.5: tagged !!int \\(an integer\\), but the "
           "value is not an integer$");
   refused("vehicle:\n  mass: !!binary 0.5\n", "the YAML tag !!binary is not read");
+  refused("vehicle:\n  mass: !!float .inf\n",
+          "^t\\.yaml:2:9: vehicle\\.mass = \\.inf: must be a finite number$");
   refused("vehicle:\n  mass: !kg 0.5\n",
           "^t\\.yaml:2:9: vehicle\\.mass = 0\\.5: the YAML tag "
           "!kg is not read");

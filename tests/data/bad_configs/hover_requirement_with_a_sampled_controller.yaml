@@ -1,5 +1,5 @@
 # A zero-order hold is dynamics the continuous linearisation at hover leaves out.
-# expect: ^{FILE}:13:16: tuning\.requirements\[0\]\.metric = hover\.min_damping: cannot be a requirement for this config: the controller is sampled \(simulation\.control\.mode: sampled, a zero-order hold\)
+# expect: ^{FILE}:12:16: tuning\.requirements\[0\]\.metric = hover\.min_damping: cannot be a requirement for this config: the controller is sampled \(simulation\.control\.mode: sampled, a zero-order hold\)
 simulation:
   horizon: 1.0
   control:

@@ -1,5 +1,5 @@
 # The scenario set's variants carry a delay of their own (the nominal has none).
-# expect: ^{FILE}:13:16: tuning\.requirements\[0\]\.metric = hover\.min_damping: cannot be a requirement for this config: the sampled scenarios read states delayed by scenarios\.noise\.delay_steps = 5 steps
+# expect: ^{FILE}:11:16: tuning\.requirements\[0\]\.metric = hover\.min_damping: cannot be a requirement for this config: the sampled scenarios read states delayed by scenarios\.noise\.delay_steps = 5 steps
 scenarios:
   samples: 2
   noise:
