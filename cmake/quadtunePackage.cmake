@@ -1,4 +1,4 @@
-# The installable CMake package (issue 17): `cmake --install build --prefix P`
+# The installable CMake package: `cmake --install build --prefix P`
 # puts
 #
 #   P/lib/libquadtune_{core,optim,problems,config}.a    (lib: CMAKE_INSTALL_LIBDIR)

@@ -7,7 +7,7 @@
 #
 # Vehicle: the published system identification of the Crazyflie 2.0 (J.
 # Foerster, "System Identification of the Crazyflie 2.0 Nano Quadrocopter",
-# bachelor's thesis, ETH Zurich, 2015), as issue 19 states it:
+# bachelor's thesis, ETH Zurich, 2015):
 # - mass 0.027 kg; Ixx 1.395e-5, Iyy 1.436e-5, Izz 2.173e-5 kg m^2;
 #   arm 0.046 m from centre to motor;
 # - thrust coefficient 3.16e-10 N/rpm^2 = 2.88e-8 N/(rad/s)^2 and drag
@@ -90,7 +90,7 @@ tuning:
   # 0.0029 (z, phi, theta, psi); the hover linearisation's slowest mode is
   # -2.0 1/s with min damping 0.40, no unstable modes, no gain at a bound.
   # The theta K_D falls to a third of its start: nothing in J asks for
-  # damping, which is what issue 19's requirements (hover.min_damping) are
+  # damping, which is what the requirements (hover.min_damping) are
   # for. The auto
   # references at the start are SIVCL 4.9e-5 N s, SST 15.8 s, SLRS 1.38 N s.
   #

@@ -1,5 +1,5 @@
 // What `tune` reports about its optimum beyond the number: which gains press
-// on their bounds, and how fragile the optimum is (issue 15, items 3 and 6).
+// on their bounds, and how fragile the optimum is.
 //
 // At a bound: a gain whose search coordinate (log10 of the gain for a
 // log-scaled gain, the gain itself otherwise) lies within kAtBoundFraction of

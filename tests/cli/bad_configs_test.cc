@@ -133,7 +133,7 @@ TEST(BadConfigCorpus, HoldsACaseForEveryFailureTheLoaderMustCatch) {
         "gain_lower_bound_not_below_upper", "not_a_number", "infinite_horizon", "empty_swarm",
         "negative_cost_weight", "missing_required_key", "missing_extends_file", "extends_cycle",
         "unknown_optimizer", "yaml_syntax_error", "duplicate_key",
-        // issue 14: encoding, nesting past the YAML parser's guard, workload limits
+        // encoding, nesting past the YAML parser's guard, workload limits
         "non_utf8_byte_in_the_name", "nesting_deeper_than_the_yaml_parser_allows",
         "steps_per_simulation_above_the_limit", "recorded_rows_above_the_limit",
         "swarm_above_the_limit", "threads_above_the_limit", "limit_that_is_not_a_count"}) {
@@ -162,7 +162,7 @@ void ExpectInlineRefusal(const std::string& text, const std::string& pattern) {
   EXPECT_THROW_MESSAGE(config::ParseRunConfig(text, "inline.yaml", {}, {}), pattern);
 }
 
-// Validation written once (issue 16): a range is Validate's rule, and the
+// Validation written once: a range is Validate's rule, and the
 // config places it at the key that set the field. The truth here is
 // RoacOptions::Validate itself: the config's message must carry its rule word
 // for word, at the key's line and column, with the value as written.

@@ -1,5 +1,5 @@
 // `tune --no-early-stop` against the default: the same files, timings and
-// the diverged count aside (issue 18 part 1).
+// the diverged count aside.
 #include <gtest/gtest.h>
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The command line's side of the input bounds (issue 14, item 8): --set
+// The command line's side of the input bounds: --set
 // values, seeds, intervals, subcommand names and file names, each refused
 // with a message and status 2 before any work. The bounds of the config
 // texts themselves are tests/config/input_bounds_test.cc.

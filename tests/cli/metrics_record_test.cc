@@ -1,4 +1,4 @@
-// Issue 14 item 7: every metric in metrics.json is a property of the run,
+// Every metric in metrics.json is a property of the run,
 // not of how it was recorded. `quadtune simulate` at simulation.record_every
 // 1, 10 and 0 (nothing recorded) must write the same metrics.json, apart
 // from the wall time.

@@ -1,4 +1,4 @@
-// Issue 15, items 3 and 6: gains at a bound flagged, and the robustness of
+// Gains at a bound flagged, and the robustness of
 // a tuned optimum, checked against independent evaluations through the CLI.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Every config input has a bound, and every refusal says what happened
-// (issue 14, items 3, 4 and 8): the size of a config text, the length of an
+// Every config input has a bound, and every refusal says what happened:
+// the size of a config text, the length of an
 // extends: chain, the values a text holds, the encoding of the text, of its
 // file name and of --set values, and the workload caps and how to raise
 // them. Cases that fit one file are in the bad-config corpus

@@ -186,7 +186,7 @@ TEST(Simulator, StopsEarlyWhenLeavingTheEnvelope) {
   for (double v : r.integrals) EXPECT_TRUE(std::isfinite(v));
 }
 
-// Issue 14 item 9: what the controller throws inside CVODE's right-hand side
+// What the controller throws inside CVODE's right-hand side
 // is an error with its own message, not a divergence.
 TEST(Simulator, AnExceptionInsideCvodesRightHandSidePropagatesWithItsMessage) {
   const SmoothScenario s;

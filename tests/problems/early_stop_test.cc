@@ -1,4 +1,4 @@
-// Exact early stopping (issue 18 part 1): the cost's lower bound never
+// Exact early stopping: the cost's lower bound never
 // exceeds the final J, at any step, on the shipped tuning configs, a
 // diverging candidate and scenario sets under every aggregation; PSO and
 // random search end with bit-identical results with stopping on and off;
