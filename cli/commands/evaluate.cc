@@ -20,6 +20,7 @@
 #include "config/cost_config.h"
 #include "config/run_config.h"
 #include "core/check.h"
+#include "core/simulation_options.h"
 #include "optim/parallel_for.h"
 #include "problems/cost_evaluator.h"
 #include "problems/gains.h"
@@ -142,6 +143,26 @@ void ValidateEvaluate(const config::RunConfig& rc, const EvaluateArgs& args) {
   if (!args.gains.empty()) {
     ControllerSpec spec = rc.controller;
     ApplyGainsFile(args.gains, &spec);
+  }
+  // evaluate's second mode runs the sampled-data controller at
+  // simulation.control.rate_hz whatever the config's own mode, so the
+  // sampled mode's rules (a whole number of steps per sample, RK4) hold for
+  // every config it evaluates: refused here, naming the key, rather than
+  // inside the scenario sampler after the continuous mode has run.
+  SimulationOptions sampled = rc.scenario.simulation;
+  sampled.control_mode = ControlMode::kSampled;
+  try {
+    sampled.Validate();
+  } catch (const CheckError& e) {
+    // The rule on the mode is the integrator's (CVODE has no sampled loop).
+    const std::string key = e.field() == "control_mode" ? "simulation.integrator = cvode"
+                            : e.field() == "control_rate_hz"
+                                ? "simulation.control.rate_hz = " + e.value()
+                                : "simulation." + e.field() + " = " + e.value();
+    throw config::ConfigError(rc.source + ": " + key + ": " + e.rule() +
+                              " (evaluate also runs the sampled-data controller at "
+                              "simulation.control.rate_hz = " +
+                              FormatDouble(sampled.control_rate_hz) + " Hz)");
   }
 }
 

@@ -131,6 +131,17 @@ TEST(Refusals, EvaluateRefusesAGainsFileOfTheWrongShapeNamingTheFileAndTheField)
        "--threads 5000: more than the limit limits.max_threads = 1024"},
       {"samples_over_cap", "evaluate " + kTune + " --samples 200000",
        "--samples 200000: must be <= 100000"},
+      // evaluate's second mode is the sampled-data controller at the
+      // config's rate, even for a continuous config: its rules are checked
+      // before anything runs, at the key (the default 500 Hz has no whole
+      // number of 5 ms steps per sample; CVODE runs the continuous loop only).
+      {"sampled_rate_off_the_step",
+       "evaluate " + kTune + " --samples 1 --set simulation.time_step=0.005",
+       "simulation.control.rate_hz = 500: its period must be a whole multiple of time_step"},
+      {"sampled_mode_under_cvode",
+       "evaluate " + kTune + " --samples 1 --set simulation.integrator=cvode",
+       "simulation.integrator = cvode: the CVODE reference integrator runs the continuous closed "
+       "loop only"},
   };
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.name);
