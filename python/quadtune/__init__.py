@@ -13,6 +13,7 @@ the CLI's bit for bit.
 See docs/python.md for the whole API.
 """
 
+import numbers as _numbers
 import os as _os
 import sys as _sys
 
@@ -196,6 +197,31 @@ class TuningResult:
         return f"quadtune.TuningResult(J={self.J}, status={self.status!r}, gains={self.gains})"
 
 
+# The widest whole numbers the engine's arguments hold. A seed of tune is the
+# config's tuning.seed (a signed 64-bit number); evaluate's and minimize's
+# seeds are unsigned 64-bit.
+_INT32 = (-(2**31), 2**31 - 1)
+_INT64 = (-(2**63), 2**63 - 1)
+_TUNE_SEED = (0, 2**63 - 1)
+_SEED = (0, 2**64 - 1)
+
+
+def _whole(name, value, bounds):
+    """``value`` as an int when it is a whole number (int, numpy integer) in
+    ``bounds``; ``None`` stays ``None``. A float, a bool or a string is
+    refused rather than truncated (``samples=2.5`` would silently be 2), and
+    a number outside the range with its range, not pybind11's
+    "incompatible function arguments"."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, _numbers.Integral):
+        raise TypeError(f"{name}={value!r}: expected a whole number, got {type(value).__name__}")
+    v = int(value)
+    if not bounds[0] <= v <= bounds[1]:
+        raise ValueError(f"{name}={v}: must be in [{bounds[0]}, {bounds[1]}]")
+    return v
+
+
 def tune(config, optimizer=None, seed=None, max_evaluations=None, threads=None, lanes=None,
          progress=True):
     """Minimises the config's cost over its ``tuning:`` gains, as
@@ -207,7 +233,9 @@ def tune(config, optimizer=None, seed=None, max_evaluations=None, threads=None, 
     as it was loaded, as its overrides are (and ``with_gains`` on top), so
     that they are checked and placed as the CLI's are."""
     native = _native(config)
-    raw = _quadtune.tune(native, optimizer, seed, max_evaluations, threads, lanes,
+    raw = _quadtune.tune(native, optimizer, _whole("seed", seed, _TUNE_SEED),
+                         _whole("max_evaluations", max_evaluations, _INT64),
+                         _whole("threads", threads, _INT64), _whole("lanes", lanes, _INT32),
                          bool(progress))
     return TuningResult(raw)
 
@@ -228,7 +256,9 @@ def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=
         native = native.with_gains([(k, float(v)) for k, v in gains.items()])
     elif gains is not None:
         gains_file = _os.fspath(gains)
-    return _quadtune.evaluate(native, gains_file, int(samples), seed, float(cvar_level), threads)
+    return _quadtune.evaluate(native, gains_file, _whole("samples", samples, _INT32),
+                              _whole("seed", seed, _SEED), float(cvar_level),
+                              _whole("threads", threads, _INT32))
 
 
 class CostFunction:
@@ -256,7 +286,9 @@ class CostFunction:
     """
 
     def __init__(self, config, threads=None, lanes=None, optimizer=None):
-        self._native = _quadtune.CostFunction(_native(config), optimizer, threads, lanes)
+        self._native = _quadtune.CostFunction(_native(config), optimizer,
+                                              _whole("threads", threads, _INT64),
+                                              _whole("lanes", lanes, _INT32))
 
     def __call__(self, gains):
         return self._native.evaluate(gains, False)["J"]
@@ -308,10 +340,11 @@ def minimize(fun, bounds, optimizer="pso", seed=0, max_evaluations=2000, batched
     b = _np.asarray(bounds, dtype=float)
     if b.ndim != 2 or b.shape[1] != 2:
         raise ValueError(f"bounds: expected (lower, upper) pairs, got shape {b.shape}")
-    raw = _quadtune.minimize(fun, list(b[:, 0]), list(b[:, 1]), optimizer, seed,
-                             int(max_evaluations), bool(batched),
-                             None if x0 is None else [float(v) for v in x0], swarm_size,
-                             list(names or []))
+    raw = _quadtune.minimize(fun, list(b[:, 0]), list(b[:, 1]), optimizer,
+                             _whole("seed", seed, _SEED),
+                             _whole("max_evaluations", max_evaluations, _INT64), bool(batched),
+                             None if x0 is None else [float(v) for v in x0],
+                             _whole("swarm_size", swarm_size, _INT32), list(names or []))
     return MinimizeResult(raw)
 
 

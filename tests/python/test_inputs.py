@@ -170,3 +170,30 @@ def test_a_config_is_a_snapshot_of_its_file(tmp_path):
     assert tuned.J == same.J
     # Loaded again, it reads the edit.
     assert quadtune.simulate(quadtune.load_config(path)).trajectory["t"][-1] == pytest.approx(0.25)
+
+
+# Whole-number arguments ---------------------------------------------------
+
+def test_whole_number_arguments_are_checked_not_truncated_or_left_to_pybind11():
+    # Each used to reach pybind11 ("incompatible function arguments") or
+    # int() (samples=2.5 ran 2 samples).
+    cfg = quadtune.load_config(ROAC, SHORT)
+    with pytest.raises(ValueError, match=r"seed=-1: must be in \[0, 9223372036854775807\]"):
+        quadtune.tune(cfg, seed=-1, max_evaluations=8)
+    with pytest.raises(ValueError, match=r"seed=18446744073709551616: must be in"):
+        quadtune.tune(cfg, seed=2**64, max_evaluations=8)
+    with pytest.raises(TypeError, match=r"max_evaluations=8.5: expected a whole number, got float"):
+        quadtune.tune(cfg, max_evaluations=8.5)
+    with pytest.raises(TypeError, match=r"samples=2.5: expected a whole number, got float"):
+        quadtune.evaluate(cfg, samples=2.5)
+    with pytest.raises(TypeError, match=r"threads=True: expected a whole number, got bool"):
+        quadtune.CostFunction(cfg, threads=True)
+    with pytest.raises(ValueError, match=r"seed=-3: must be in \[0, 18446744073709551615\]"):
+        quadtune.minimize(lambda x: (x**2).sum(1), [(-1, 1)] * 2, seed=-3, max_evaluations=40)
+    with pytest.raises(TypeError, match=r"swarm_size='8': expected a whole number, got str"):
+        quadtune.minimize(lambda x: (x**2).sum(1), [(-1, 1)] * 2, swarm_size="8",
+                          max_evaluations=40)
+    # numpy integers are whole numbers; the seed's whole range is usable.
+    r = quadtune.minimize(lambda x: (x**2).sum(1), [(-1, 1)] * 2, seed=np.uint64(2**64 - 1),
+                          max_evaluations=np.int64(40), swarm_size=np.int32(8))
+    assert r.evaluations == 40
