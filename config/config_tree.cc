@@ -534,8 +534,10 @@ void ApplyOverride(const std::string& assignment, ConfigValue* root) {
                      root);
 }
 
-void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigValue* root) {
-  const Location loc{"--set " + key_path, 0, 0};
+void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigValue* root,
+                        const std::string& source) {
+  const std::string where = source.empty() ? "--set " + key_path : source;
+  const Location loc{where, 0, 0};
   value.location = loc;
   value.key_location = loc;
   ConfigValue* node = root;
@@ -543,15 +545,14 @@ void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigVa
   std::string part;
   std::vector<std::string> keys;
   while (std::getline(parts, part, '.')) {
-    if (part.empty())
-      throw ConfigError("--set '" + key_path + "': empty key in '" + key_path + "'");
+    if (part.empty()) throw ConfigError(where + ": empty key in '" + key_path + "'");
     keys.push_back(part);
   }
-  if (keys.empty()) throw ConfigError("--set: empty key path");
+  if (keys.empty()) throw ConfigError(where + ": empty key path");
   for (size_t i = 0; i < keys.size(); ++i) {
     if (node->kind == ConfigValue::Kind::kNull) node->kind = ConfigValue::Kind::kMap;
     if (node->kind != ConfigValue::Kind::kMap)
-      throw ConfigError("--set '" + key_path + "': '" + keys[i - 1] + "' is not a map");
+      throw ConfigError(where + ": '" + keys[i - 1] + "' is not a map");
     ConfigValue* child = node->Find(keys[i]);
     if (child == nullptr) {
       node->map.emplace_back(keys[i], ConfigValue{});

@@ -104,8 +104,11 @@ ConfigValue ParseConfigText(const std::string& text, const std::string& name);
 // Applies "a.b.c=value" (value parsed as YAML, so lists like [1, 2] work).
 // Throws ConfigError for a malformed assignment.
 void ApplyOverride(const std::string& assignment, ConfigValue* root);
-// Sets (merging maps) the value at a dotted key path.
-void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigValue* root);
+// Sets (merging maps) the value at a dotted key path. `source` names where
+// the value came from in every message about it (default "--set KEY"; the
+// Python module's "overrides['KEY']").
+void ApplyOverrideValue(const std::string& key_path, ConfigValue value, ConfigValue* root,
+                        const std::string& source = {});
 // A value as one line of YAML flow text: 1, [1, 2], {a: 1, b: 2}.
 std::string RenderFlow(const ConfigValue& value);
 

@@ -50,6 +50,9 @@ namespace {
 struct Override {
   std::string key;  // a dotted key path
   config::ConfigValue value;
+  // Where it came from, for messages: "overrides['KEY']" for load_config's
+  // overrides, "seed=" and the like for tune's and CostFunction's arguments.
+  std::string source;
 };
 
 // A config as it was at load_config, and how to read it with more settings:
@@ -78,7 +81,7 @@ struct Config {
   config::RunConfig Read(const std::vector<Override>& extra) const {
     config::ConfigValue tree = file;
     for (const std::vector<Override>* list : {&overrides, &extra})
-      for (const Override& o : *list) config::ApplyOverrideValue(o.key, o.value, &tree);
+      for (const Override& o : *list) config::ApplyOverrideValue(o.key, o.value, &tree, o.source);
     config::RunConfig out = config::ReadRunConfigTree(std::move(tree), path);
     ApplyGains(&out.controller);
     return out;
@@ -182,7 +185,8 @@ config::ConfigValue ToConfigValue(py::handle value, const std::string& where, si
 
 Override MakeOverride(const std::string& key, py::handle value) {
   size_t budget = config::kMaxConfigValues;
-  return {key, ToConfigValue(value, "overrides['" + key + "']", &budget, 0)};
+  const std::string where = "overrides['" + key + "']";
+  return {key, ToConfigValue(value, where, &budget, 0), where};
 }
 
 // A flat dict of dotted keys (quadtune.load_config flattens nested dicts).
@@ -272,11 +276,13 @@ py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
   // As tune's flags are: overrides after the config's own.
   std::vector<Override> extra;
   // None keeps the config's; "" is a name like any other, and refused.
-  if (optimizer) extra.push_back({"tuning.optimizer", Scalar(*optimizer)});
-  if (seed) extra.push_back({"tuning.seed", Scalar(std::to_string(*seed))});
-  if (threads) extra.push_back({"tuning.threads", Scalar(std::to_string(*threads))});
+  if (optimizer) extra.push_back({"tuning.optimizer", Scalar(*optimizer), "tune(optimizer=)"});
+  if (seed) extra.push_back({"tuning.seed", Scalar(std::to_string(*seed)), "tune(seed=)"});
+  if (threads)
+    extra.push_back({"tuning.threads", Scalar(std::to_string(*threads)), "tune(threads=)"});
   if (max_evaluations)
-    extra.push_back({"tuning.max_evaluations", Scalar(std::to_string(*max_evaluations))});
+    extra.push_back({"tuning.max_evaluations", Scalar(std::to_string(*max_evaluations)),
+                     "tune(max_evaluations=)"});
   const config::RunConfig rc = c.Read(extra);
   cli::TuneArgs args;
   args.config = c.path;
@@ -330,7 +336,8 @@ class CostFunction {
  public:
   CostFunction(const Config& c, const std::optional<std::string>& optimizer,
                std::optional<long> threads, std::optional<int> lanes)
-      : rc_(c.Read(optimizer ? std::vector<Override>{{"tuning.optimizer", Scalar(*optimizer)}}
+      : rc_(c.Read(optimizer ? std::vector<Override>{{"tuning.optimizer", Scalar(*optimizer),
+                                                      "CostFunction(optimizer=)"}}
                              : std::vector<Override>{})) {
     if (!rc_.tuning.present || rc_.tuning.gains.empty())
       throw config::ConfigError(rc_.source + ": no tuning: section with gains to tune");

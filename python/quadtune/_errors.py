@@ -4,13 +4,19 @@ import re
 
 # The CLI's located messages: "FILE:LINE:COLUMN: KEY = VALUE: RULE" or
 # "FILE:LINE:COLUMN: KEY: RULE" (config/config_tree.h), and for an override
-# "--set KEY: ..." (the Python overrides are applied as --set is).
+# "SOURCE: ...", SOURCE one of "--set KEY" (the CLI), "overrides['KEY']"
+# (load_config's overrides, an element "[2]" after it) or "tune(seed=)"
+# (an argument that sets a config key, which the rest then names).
 _LOCATED = re.compile(
     r"^(?P<file>.+?):(?P<line>\d+):(?P<column>\d+): (?P<key>[^\s:=]+)"
     r"(?: = (?P<value>.*?))?: (?P<rule>.*)$",
     re.S,
 )
-_OVERRIDE = re.compile(r"^--set '?(?P<key>[^\s:=']+)'?:? (?P<rest>.*)$", re.S)
+_OVERRIDE = re.compile(
+    r"^(?:--set '?(?P<key>[^\s:=']+)'?|overrides\['(?P<pykey>[^']+)'\](?:\[[^\]]*\])*"
+    r"|\w+\(\w+=\)):? (?P<rest>.*)$",
+    re.S,
+)
 _VALUE_RULE = re.compile(r"^(?P<key>[^\s:=]+) = (?P<value>.*?): (?P<rule>.*)$", re.S)
 
 
@@ -47,9 +53,10 @@ class ConfigError(ValueError):
             return
         m = _OVERRIDE.match(message)
         if m:
-            self.key = m.group("key")
+            self.key = m.group("key") or m.group("pykey")
             self.rule = m.group("rest")
             v = _VALUE_RULE.match(self.rule)
             if v:
+                self.key = self.key or v.group("key")
                 self.value = v.group("value")
                 self.rule = v.group("rule")

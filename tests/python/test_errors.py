@@ -159,3 +159,16 @@ def test_hostile_cost_function_inputs_are_answered_not_crashed():
         quadtune.CostFunction(cfg, threads=100000)
     with pytest.raises(ValueError, match="lanes=3"):
         quadtune.CostFunction(cfg, lanes=3)
+
+
+def test_an_override_is_named_as_the_caller_wrote_it():
+    # load_config's overrides and tune's arguments, not the CLI's --set.
+    with pytest.raises(quadtune.ConfigError) as e:
+        quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"simulation.horizon": True})
+    assert str(e.value).startswith("overrides['simulation.horizon']: simulation.horizon = true:")
+    assert (e.value.key, e.value.value, e.value.file) == ("simulation.horizon", "true", None)
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"simulation.horizon": 0.5})
+    with pytest.raises(quadtune.ConfigError) as e:
+        quadtune.tune(cfg, max_evaluations=0)
+    assert str(e.value).startswith("tune(max_evaluations=): tuning.max_evaluations = 0:")
+    assert (e.value.key, e.value.value) == ("tuning.max_evaluations", "0")
