@@ -214,7 +214,11 @@ const char* TagMeaning(const std::string& tag) {
 // ignored by every reader, so it is refused here, where it is written.
 void ReadTag(const YAML::Node& node, const std::string& path, ConfigValue* v) {
   const std::string raw = node.Tag();
-  // "?": a plain value, "!": a quoted one; neither is a type the file asks for.
+  // "?": a plain value, resolved by its key's type. "!": a quoted scalar,
+  // which YAML resolves to a string as it does `!!str`: kept as "!", so that
+  // a key that reads a number or a bool refuses "0.5" as it refuses
+  // !!str 0.5, and says that the quotes make it a string.
+  if (raw == "!" && v->kind == ConfigValue::Kind::kScalar) v->tag = "!";
   if (raw.empty() || raw == "?" || raw == "!") return;
   const std::string tag = ShortTag(raw);
   const std::string where = v->location.ToString() + ": " + (path.empty() ? "config" : path) +
@@ -697,14 +701,19 @@ double ConfigMap::ParseNumber(const ConfigValue& v, const std::string& key_path)
 void ConfigMap::RequireTag(const ConfigValue& v, const std::string& key_path,
                            std::initializer_list<const char*> tags, const char* expected) const {
   if (v.tag.empty()) return;
+  const bool quoted = v.tag == "!";
   for (const char* t : tags)
-    if (v.tag == t) return;
+    if (v.tag == t || (quoted && std::string(t) == "!!str")) return;
+  if (quoted)
+    throw ConfigError(v.location.ToString() + ": " + key_path + " = " + Quote(v) +
+                      ": quoted, so a string, not " + expected + " (write it without the quotes)");
   throw ConfigError(v.location.ToString() + ": " + key_path + " = " + Quote(v) + ": tagged " +
                     v.tag + ": " + TagMeaning(v.tag) + ", not " + expected);
 }
 
 void ConfigMap::RefuseTag(const ConfigValue& v, const std::string& key_path) const {
-  if (v.tag.empty()) return;
+  // Quotes are no tag: the value is its text either way.
+  if (v.tag.empty() || v.tag == "!") return;
   throw ConfigError(v.location.ToString() + ": " + key_path + " = " + Quote(v) + ": tagged " +
                     v.tag +
                     ", but this value is passed on as its text, which is typed where it "
