@@ -265,7 +265,7 @@ int Main(int argc, char** argv) {
       ->check(Named("a folder"));
   plt->add_option("--max-bytes", plot.max_bytes,
                   "Largest CSV to read, in bytes (default 268435456: 256 MiB)")
-      ->check(WholeNumber<uint64_t>("byte count"))
+      ->check(WholeNumber<uint64_t>("byte count").description(""))
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
             return text.find_first_not_of('0') == std::string::npos
