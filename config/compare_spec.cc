@@ -1,5 +1,6 @@
 #include "config/compare_spec.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -18,6 +19,29 @@ std::vector<std::string> ReadSet(ConfigMap& m, const std::vector<std::string>& o
   return set;
 }
 
+// A comparison's seeds: each becomes a run's tuning.seed (and its folder
+// runs/NAME-seedN), so each is a whole number in tuning.seed's range, and
+// none is listed twice (the two runs would be one run, in one folder). A
+// fraction was cut to its whole part, 1e20 was out of a long's range.
+std::vector<double> ReadSeeds(ConfigMap& m) {
+  std::vector<double> seeds = m.Numbers("seeds", {1, 2, 3, 4, 5}, 0, Range::NonNegative());
+  const ConfigValue* list = m.Raw("seeds");  // null: the defaults, which pass
+  // Refused at the element, as a config's located errors are.
+  auto fail = [&](size_t i, const std::string& rule) {
+    throw ConfigError(list->sequence[i].location.ToString() + ": " + m.KeyPath("seeds") + "[" +
+                      std::to_string(i) + "] = " + list->sequence[i].scalar + ": " + rule);
+  };
+  constexpr double kLargestSeed = 9223372036854775807.0;  // tuning.seed's: a signed 64-bit number
+  for (size_t i = 0; list != nullptr && i < seeds.size(); ++i) {
+    if (seeds[i] != std::floor(seeds[i]) || seeds[i] >= kLargestSeed)
+      fail(i, "a seed is a whole number from 0 to 9223372036854775807");
+    for (size_t j = 0; j < i; ++j)
+      if (seeds[j] == seeds[i])
+        fail(i, "listed twice (also [" + std::to_string(j) + "]); each seed is one run");
+  }
+  return seeds;
+}
+
 OptimizerComparison ReadOptimizers(ConfigMap& m, const std::string& source,
                                    const std::vector<std::string>& overrides,
                                    std::vector<std::string>* set) {
@@ -29,7 +53,7 @@ OptimizerComparison ReadOptimizers(ConfigMap& m, const std::string& source,
     for (const ConfigValue& o : v->sequence) c.optimizers.push_back(o.scalar);
   }
   if (c.optimizers.empty()) m.Fail("optimizers", "must list at least one optimiser");
-  c.seeds = m.Numbers("seeds", {1, 2, 3, 4, 5}, 0, Range::NonNegative());
+  c.seeds = ReadSeeds(m);
   c.max_evaluations = m.Integer("max_evaluations", 600, 1);
   c.cost_kind = m.Choice("cost_kind", "thesis", {"thesis", "itae"});
   c.target_relative = m.Number("target_relative", 0.01, Range::NonNegative());
@@ -56,7 +80,7 @@ ControllerComparison ReadControllers(ConfigMap& m, const std::string& source,
   tune.present = m.Has("tune");
   {
     ConfigMap t = m.Map("tune");
-    tune.seeds = t.Numbers("seeds", {1, 2, 3, 4, 5}, 0, Range::NonNegative());
+    tune.seeds = ReadSeeds(t);
     if (tune.present && tune.seeds.empty()) t.Fail("seeds", "must list at least one seed");
     tune.max_evaluations = t.Integer("max_evaluations", 600, 1);
     tune.optimizer = t.String("optimizer", "pso");

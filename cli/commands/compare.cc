@@ -61,6 +61,21 @@ fs::path RunFolder(const std::string& name, double seed) {
   return fs::path("runs") / (Slug(name) + "-seed" + std::to_string(static_cast<long>(seed)));
 }
 
+// Two runs of a comparison never share a folder: a folder name keeps only a
+// name's letters and digits, so "PD-1" and "PD_1" (or a name given twice)
+// would write one runs/NAME-seedN twice, the second run's files over the
+// first's. `runs` names each folder's run for the message.
+void RequireDistinctRunFolders(const std::vector<fs::path>& folders,
+                               const std::vector<std::string>& runs, const std::string& source) {
+  for (size_t i = 0; i < folders.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (folders[j] == folders[i])
+        throw config::ConfigError(source + ": " + runs[j] + " and " + runs[i] +
+                                  " would both write " + folders[i].string() +
+                                  " (a run's folder keeps its name's letters and digits): give "
+                                  "them names that differ there");
+}
+
 // The comparison's own files (either kind's) and, for each of `runs`, a
 // tuning's history.csv, gains.csv and result.json.
 std::vector<fs::path> CompareFileNames(const std::vector<fs::path>& runs) {
@@ -90,14 +105,17 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
   targs.early_stop = args.early_stop;
   std::vector<config::RunConfig> configs;
   std::vector<fs::path> run_folders;
+  std::vector<std::string> run_names;
   for (const std::string& optimizer : optimizers) {
     for (double seed : seeds) {
       configs.push_back(config::LoadRunConfig(
           base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
       ValidateTuning(configs.back(), targs);
       run_folders.push_back(RunFolder(optimizer, seed));
+      run_names.push_back("optimizer '" + optimizer + "' (seed " + FormatDouble(seed) + ")");
     }
   }
+  RequireDistinctRunFolders(run_folders, run_names, compare.source);
   const fs::path dir = prepare(CompareFileNames(run_folders));
 
   OptimizerComparisonReport out;
@@ -344,6 +362,7 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
   targs.early_stop = args.early_stop;
   std::vector<std::vector<config::RunConfig>> tune_configs(entries.size());
   std::vector<fs::path> run_folders;
+  std::vector<std::string> run_names;
   for (size_t i = 0; tune && i < entries.size(); ++i) {
     for (double seed : seeds) {
       tune_configs[i].push_back(config::LoadRunConfig(
@@ -351,8 +370,10 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
           TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
       ValidateTuning(tune_configs[i].back(), targs);
       run_folders.push_back(RunFolder(entries[i].name, seed));
+      run_names.push_back("controller '" + entries[i].name + "' (seed " + FormatDouble(seed) + ")");
     }
   }
+  RequireDistinctRunFolders(run_folders, run_names, compare.source);
   const fs::path dir = prepare(CompareFileNames(run_folders));
 
   ControllerComparisonReport out;

@@ -169,6 +169,16 @@ TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
   const std::string controllers =
       s.Write("controllers.yaml", "compare:\n  controllers:\n    - {name: PD, config: " + kTune +
                                       ", gains_from: " + bad_gains + "}\n  repetitions: 1\n");
+  // Two names that keep the same letters and digits: one runs/PD_1-seed1.
+  const std::string same_folder = s.Write(
+      "same_folder.yaml",
+      "compare:\n  repetitions: 1\n  tune: {seeds: [1], max_evaluations: 8, swarm_size: 4}\n"
+      "  set: [\"simulation.horizon=0.5\"]\n  controllers:\n    - {name: PD-1, config: " +
+          kTune + "}\n    - {name: PD_1, config: " + kTune + "}\n");
+  const std::string twice =
+      s.Write("twice.yaml", "compare:\n  base: " + kTune +
+                                "\n  optimizers: [random, random]\n  seeds: [1]\n"
+                                "  max_evaluations: 4\n  set: [\"simulation.horizon=0.5\"]\n");
   const std::vector<Refusal> cases = {
       {"sweep_point_budget", "sweep " + sweep + " --quiet",
        "sweep point 1: --set tuning.pso.swarm_size: tuning.pso.swarm_size = 4: larger than "
@@ -180,6 +190,12 @@ TEST(Refusals, SweepAndCompareCheckEveryRunBeforeTheyWriteAnything) {
       {"compare_gains_from", "compare " + controllers + " --quiet",
        "gains_from '" + bad_gains +
            "': best.gains: expected an object of gain names and numbers, got array"},
+      {"compare_runs_sharing_a_folder", "compare " + same_folder + " --quiet",
+       "controller 'PD-1' (seed 1) and controller 'PD_1' (seed 1) would both write "
+       "runs/PD_1-seed1"},
+      {"compare_optimizer_twice", "compare " + twice + " --quiet",
+       "optimizer 'random' (seed 1) and optimizer 'random' (seed 1) would both write "
+       "runs/random-seed1"},
   };
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.name);

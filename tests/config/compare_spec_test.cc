@@ -158,5 +158,35 @@ TEST(CompareSpec, BadCompareConfigsAreLocatedErrors) {
   fs::remove_all(dir);
 }
 
+// A seed becomes a run's tuning.seed and its folder's name: a fraction was
+// cut to its whole part (1.5 ran seed 1), a number past a long's range was
+// undefined, and a seed given twice ran twice into one folder.
+TEST(CompareSpec, SeedsAreDistinctWholeNumbersInTuningSeedsRange) {
+  const fs::path dir = FreshDir("compare_spec_seeds");
+  const std::string base = "  base: " + kConfigs + "baseline_tune.yaml\n  optimizers: [pso]\n";
+  const std::string hover = kConfigs + "baseline_tune.yaml";
+  EXPECT_THROW_MESSAGE(
+      LoadCompareSpec(WriteCompare(dir, "f.yaml", base + "  seeds: [1, 1.5]\n"), {}),
+      "f\\.yaml:4:14: compare\\.seeds\\[1\\] = 1\\.5: a seed is a whole number "
+      "from 0 to 9223372036854775807");
+  EXPECT_THROW_MESSAGE(LoadCompareSpec(WriteCompare(dir, "h.yaml", base + "  seeds: [1e20]\n"), {}),
+                       "compare\\.seeds\\[0\\] = 1e20: a seed is a whole number");
+  EXPECT_THROW_MESSAGE(
+      LoadCompareSpec(WriteCompare(dir, "d.yaml", base + "  seeds: [2, 3, 2]\n"), {}),
+      "compare\\.seeds\\[2\\] = 2: listed twice \\(also \\[0\\]\\)");
+  EXPECT_THROW_MESSAGE(
+      LoadCompareSpec(WriteCompare(dir, "t.yaml",
+                                   "  tune: {seeds: [4, 4]}\n  controllers:\n    - {name: H, "
+                                   "config: " +
+                                       hover + "}\n"),
+                      {}),
+      "compare\\.tune\\.seeds\\[1\\] = 4: listed twice");
+  const CompareSpec ok =
+      LoadCompareSpec(WriteCompare(dir, "ok.yaml", base + "  seeds: [0, 9007199254740992]\n"), {});
+  EXPECT_EQ(std::get<OptimizerComparison>(ok.comparison).seeds,
+            (std::vector<double>{0, 9007199254740992.0}));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace quadtune::config
