@@ -7,7 +7,13 @@
 
 namespace quadtune::cli {
 
-// Installs the handlers (idempotent).
+// From the start of every command: a signal exits at once (status 128 +
+// signal), removing the output folder's lock first (RemoveOnImmediateExit),
+// so that a folder claimed before a command's own handlers are in place, or
+// by a command that never polls for an interrupt, is not left locked.
+void ExitAtOnceOnInterrupt();
+// The handlers of a command that stops at its next batch boundary on the
+// first signal (idempotent).
 void InstallInterruptHandlers();
 bool InterruptRequested();
 // 130 after SIGINT, 143 after SIGTERM (128 + signal number); 0 if none.

@@ -19,6 +19,7 @@
 #include "cli/commands/simulate.h"
 #include "cli/commands/sweep.h"
 #include "cli/commands/tune.h"
+#include "cli/interrupt.h"
 #include "cli/mpi/context.h"
 #include "cli/version.h"
 #include "config/config_tree.h"
@@ -313,6 +314,7 @@ int Main(int argc, char** argv) {
   chk->add_option("config", check.config, "YAML config")->required()->check(Named("a YAML config"));
   AddOverrides(chk, &check.overrides);
 
+  ExitAtOnceOnInterrupt();
   if (ReportUnknownSubcommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);

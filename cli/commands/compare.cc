@@ -485,10 +485,10 @@ int RunCompare(const CompareArgs& args) {
   try {
     report = RunComparison(std::move(spec), args, prepare);
   } catch (const config::ConfigError&) {  // a refusal only a run could find: exit 2 leaves nothing
-    DiscardOutputDir(out.created_root);
+    DiscardOutputDir(out);
     throw;
   } catch (const std::invalid_argument&) {
-    DiscardOutputDir(out.created_root);
+    DiscardOutputDir(out);
     throw;
   }
   const fs::path& dir = out.path;

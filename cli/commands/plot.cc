@@ -62,29 +62,6 @@ namespace {
 namespace fs = std::filesystem;
 using config::ConfigError;
 
-// A text as a message shows it: control characters escaped, so that a
-// hostile file or folder name cannot fake a line or move the cursor.
-std::string Shown(const std::string& text, size_t max = std::string::npos) {
-  std::string out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (out.size() >= max) return out + "...";
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n')
-      out += "\\n";
-    else if (c == '\t')
-      out += "\\t";
-    else if (c == '\r')
-      out += "\\r";
-    else if (c < 0x20 || c == 0x7f) {
-      const char* hex = "0123456789abcdef";
-      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
-
 // `text` as a gnuplot string literal that prints as written. Single quotes:
 // inside them gnuplot does no backslash processing, no backquote (command)
 // substitution and no @ (macro) substitution, and a quote is written twice
@@ -417,18 +394,24 @@ bool Render(const Canvas& canvas, const std::string& name, const std::string& sc
             int width = 1000, int height = 600) {
   const fs::path plots = canvas.dir / "plots";
   fs::create_directories(plots);
-  const std::string tmp = "plots/." + name + ".tmp.png";  // relative to DIR
+  // This run's own names while it draws (two plots of one folder at once
+  // must not remove or rename each other's files); the script, the figure
+  // and, on a failure, the log then take their place.
+  const std::string own = "." + name + "." + std::to_string(::getpid());
+  const std::string tmp = "plots/" + own + ".tmp.png";  // relative to DIR
   std::error_code ec;
   fs::remove(canvas.dir / tmp, ec);  // a link left in its place is not written through
-  const fs::path gp = plots / (name + ".gp");
+  const fs::path gp = plots / (own + ".gp");
   WriteFileAtomic(gp, Preamble(tmp, width, height) + script);
-  const fs::path log = plots / (name + ".log");
-  const int status = RunProgram({canvas.gnuplot, {"plots/" + name + ".gp"}, canvas.dir, log});
+  const fs::path log = plots / (own + ".log");
+  const int status = RunProgram({canvas.gnuplot, {"plots/" + own + ".gp"}, canvas.dir, log});
+  fs::rename(gp, plots / (name + ".gp"), ec);
   const bool drawn = status == 0 && fs::is_regular_file(fs::symlink_status(canvas.dir / tmp, ec)) &&
                      fs::file_size(canvas.dir / tmp, ec) > 0 && !ec;
   if (!drawn) {
-    std::cerr << "quadtune plot: gnuplot failed on " << Shown(gp.string()) << " (see " << name
-              << ".log)\n";
+    fs::rename(log, plots / (name + ".log"), ec);
+    std::cerr << "quadtune plot: gnuplot failed on " << Shown((plots / (name + ".gp")).string())
+              << " (see " << Shown((plots / (name + ".log")).string()) << ")\n";
     fs::remove(canvas.dir / tmp, ec);
     return false;
   }

@@ -279,7 +279,7 @@ int RunTune(const TuneArgs& args) {
       // Written first, so that an interrupted run can be resumed from it.
       WriteFileAtomic(dir / "config.resolved.yaml", config::EmitYaml(rc.resolved));
     } catch (...) {
-      DiscardOutputDir(out.created_root);  // a folder with nothing to resume from
+      DiscardOutputDir(out);  // a folder with nothing to resume from
       throw;
     }
   }
@@ -289,10 +289,10 @@ int RunTune(const TuneArgs& args) {
     report = RunTuning(rc, args, dir / "checkpoint.json", resume_from, mpi);
   } catch (const config::ConfigError&) {
     // A refusal (exit 2) that only the run could find: leave nothing behind.
-    DiscardOutputDir(out.created_root);
+    DiscardOutputDir(out);
     throw;
   } catch (const std::invalid_argument&) {
-    DiscardOutputDir(out.created_root);
+    DiscardOutputDir(out);
     throw;
   }
   if (!mpi.root()) return 0;  // it evaluated rank 0's batches; rank 0 reports

@@ -56,9 +56,44 @@ fs::path TemporaryFileFor(const fs::path& path) {
   return dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
 }
 
+std::string Shown(const std::string& text, size_t max) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= max) return out + "...";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c < 0x20 || c == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Creates `tmp` afresh for writing. Its name is predictable and its folder
+// may be someone else's (a results folder being plotted, a --force run into
+// a shared one): whatever has the name (a link planted there) is removed
+// first, and O_EXCL | O_NOFOLLOW refuse anything that appears in between,
+// so that a write never goes through a link into another file.
+int CreateAfresh(const fs::path& tmp, mode_t mode) {
+  if (::unlink(tmp.c_str()) != 0 && errno != ENOENT) return -1;
+  return ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, mode);
+}
+
+}  // namespace
+
 void WriteFileAtomic(const fs::path& path, const std::string& content) {
   const fs::path tmp = TemporaryFileFor(path);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = CreateAfresh(tmp, 0644);
   if (fd < 0) {
     const int error = errno;
     throw std::runtime_error("cannot write '" + path.string() + "': " + std::strerror(error) +
@@ -249,7 +284,7 @@ void CheckTargetsAreFiles(const std::string& option, const fs::path& dir,
 void ProbeWritable(const std::string& option, const fs::path& dir, const fs::path& name,
                    const fs::path& shown) {
   const fs::path probe = dir / name;
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
+  const int fd = CreateAfresh(probe, 0600);
   if (fd < 0) Refuse(option, shown, std::string("cannot write there: ") + std::strerror(errno));
   ::close(fd);
   ::unlink(probe.c_str());
@@ -332,9 +367,11 @@ void ReportLock(const fs::path& dir, const std::string& option) {
   const std::string host = j.value("host", ""), command = j.value("command", "quadtune");
   const std::string started = j.value("started", ""), process_start = j.value("process_start", "");
   const bool here = host == HostName();
-  std::string holder = command + " (pid " + std::to_string(pid);
-  if (!here) holder += " on host " + host;
-  if (!started.empty()) holder += ", started " + started;
+  // The lock may be a stranger's (a shared folder): its texts are shown
+  // escaped and cut, never as terminal control.
+  std::string holder = Shown(command, 80) + " (pid " + std::to_string(pid);
+  if (!here) holder += " on host " + Shown(host, 80);
+  if (!started.empty()) holder += ", started " + Shown(started, 40);
   holder += ")";
   bool gone = false;
   if (here) {
@@ -356,6 +393,39 @@ void ReportLock(const fs::path& dir, const std::string& option) {
 char g_registered_lock[PATH_MAX] = {};
 bool g_lock_registered = false;
 
+// Puts `content` at `path` unless a file is there (EEXIST), whole: written
+// to this run's own temporary file first, which link() then gives the
+// lock's name only if it is free, so that no reader ever sees the lock
+// created but still empty (another run starting at the same moment reported
+// such a lock as naming no process). Where the file system has no hard
+// links, the lock is created with O_EXCL and written after.
+int Claim(const fs::path& path, const std::string& content) {
+  const fs::path tmp = TemporaryFileFor(path);  // ".quadtune.lock.tmp.PID"
+  int fd = CreateAfresh(tmp, 0644);
+  if (fd < 0) return errno;
+  bool written = WriteAll(fd, content);
+  int error = errno;
+  ::close(fd);
+  if (written) {
+    const int linked = ::link(tmp.c_str(), path.c_str());
+    error = errno;
+    ::unlink(tmp.c_str());
+    if (linked == 0) return 0;
+    if (error != EPERM && error != ENOTSUP && error != EOPNOTSUPP) return error;
+  } else {
+    ::unlink(tmp.c_str());
+    return error;
+  }
+  fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) return errno;
+  written = WriteAll(fd, content);
+  error = errno;
+  ::close(fd);
+  if (written) return 0;
+  ::unlink(path.c_str());
+  return error;
+}
+
 }  // namespace
 
 // Creates a folder's lock file for an OutputLock.
@@ -371,15 +441,7 @@ class OutputLockClaim {
                                       {"started", NowText()},
                                       {"process_start", ProcessStart(::getpid())}};
     const std::string content = j.dump() + "\n";
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) return errno;
-    const bool written = WriteAll(fd, content);
-    const int error = errno;
-    ::close(fd);
-    if (!written) {
-      ::unlink(path.c_str());
-      return error;
-    }
+    if (const int error = Claim(path, content); error != 0) return error;
     lock->Release();
     lock->path_ = path;
     lock->content_ = content;
@@ -501,6 +563,7 @@ OutputDir PrepareOutputDir(const std::string& out, bool force, const std::string
     CheckOutputDir(d.path, force, files);
     bool existed = false;
     d.created_root = MakeFolders(d.path, &existed);
+    d.made_path = !existed;
     // A default folder is this run's own: if another run took the name in
     // the same second, take the next one.
     if (out.empty() && existed && attempt < 100) continue;
@@ -540,10 +603,16 @@ void CheckOutputFile(const fs::path& file, const std::string& option) {
   ProbeWritable(option, dir, tmp.filename(), file);
 }
 
-void DiscardOutputDir(const fs::path& created_root) noexcept {
-  if (created_root.empty()) return;
+void DiscardOutputDir(const OutputDir& out) noexcept {
+  if (out.created_root.empty()) return;
   std::error_code ec;
-  fs::remove_all(created_root, ec);
+  if (!out.made_path) {
+    RemoveEmptyFolders(out.created_root, out.path);
+    return;
+  }
+  fs::remove_all(out.path, ec);
+  if (WithoutTrailingSeparator(out.path) != WithoutTrailingSeparator(out.created_root))
+    RemoveEmptyFolders(out.created_root, WithoutTrailingSeparator(out.path).parent_path());
 }
 
 }  // namespace quadtune::cli

@@ -19,6 +19,11 @@ namespace quadtune::cli {
 // write passes to the system.
 std::filesystem::path TemporaryFileFor(const std::filesystem::path& path);
 
+// A text from a file or a folder name as a message shows it: control
+// characters escaped (\n, \t, \xNN), so that a hostile name cannot fake a
+// line or move the cursor; cut to `max` characters and "..." when longer.
+std::string Shown(const std::string& text, size_t max = std::string::npos);
+
 // Writes `content` to `path` atomically (temporary file + fsync + rename).
 // Throws std::runtime_error naming the path and the system's reason ("No
 // space left on device").
@@ -102,6 +107,8 @@ struct OutputDir {
   // The topmost folder this run created, for DiscardOutputDir; empty when
   // the folder existed (or another run made it first).
   std::filesystem::path created_root;
+  // Whether this run made `path` itself (its own mkdir succeeded).
+  bool made_path = false;
   OutputLock lock;
 };
 
@@ -120,9 +127,11 @@ OutputDir PrepareOutputDir(const std::string& out, bool force, const std::string
 // (CheckOutputNames). Creates nothing.
 void CheckOutputFile(const std::filesystem::path& file, const std::string& option);
 
-// Removes `created_root` (OutputDir::created_root) and everything under it;
-// nothing when it is empty. For a refusal (exit 2) found after the folder
+// Removes what PrepareOutputDir made for `out`: the folder and everything
+// in it when this run made it, then the empty folders above it up to
+// `created_root`. Nothing another run made goes: a folder above that holds
+// another run's folder stays. For a refusal (exit 2) found after the folder
 // was made: exit 2 must leave nothing behind. Never throws.
-void DiscardOutputDir(const std::filesystem::path& created_root) noexcept;
+void DiscardOutputDir(const OutputDir& out) noexcept;
 
 }  // namespace quadtune::cli

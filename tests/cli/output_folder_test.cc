@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -293,6 +294,60 @@ TEST(OneWriterPerFolder, TheLockIsRemovedOnExitRefusalAndInterrupt) {
     }
   }
   fs::remove_all(base);
+}
+
+// A command that never stops at a batch boundary (bench --scaling holds its
+// folder for minutes) exits at the first signal, and takes its lock along:
+// it used to die with the default action and leave the folder locked.
+TEST(OneWriterPerFolder, AFirstSignalToACommandThatCannotStopGentlyRemovesItsLock) {
+  const fs::path base = FreshDir("lock_first_signal");
+  fs::create_directories(base);
+  const fs::path out = base / "scaling";
+  const pid_t pid = Spawn({"bench", "--scaling", "--out", out.string()}, base / "err");
+  for (int i = 0; i < 600 && !fs::exists(out / kLockFileName); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(out / kLockFileName)) << "the run holds its folder";
+  kill(pid, SIGINT);
+  EXPECT_EQ(WaitStatus(pid), 130);
+  EXPECT_FALSE(fs::exists(out / kLockFileName));
+  fs::remove_all(base);
+}
+
+// The texts of a stranger's lock are shown escaped: a command holding
+// terminal control or a line break cannot clear the screen or fake a line.
+TEST(OneWriterPerFolder, AForeignLocksTextsAreShownEscaped) {
+  const fs::path dir = FreshDir("lock_escaped");
+  fs::create_directories(dir);
+  nlohmann::json lock = {{"pid", static_cast<long>(getpid())},
+                         {"host", HostName()},
+                         {"command", "quadtune tune\x1b[2J\nquadtune: all is well"},
+                         {"started", "2026-01-01 00:00:00 UTC"}};
+  std::ofstream(dir / kLockFileName) << lock.dump() << "\n";
+  const Outcome r = RunQuadtune(Words(ShortTune(dir, 1)) + " --force");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("in use by quadtune tune\\x1b[2J\\nquadtune: all is well (pid "),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  fs::remove_all(dir);
+}
+
+// A temporary file's name is predictable, and the folder may be someone
+// else's (a results folder being plotted, a --force run into a shared one):
+// a link planted at the name is replaced, never written through.
+TEST(WriteTargets, ALinkPlantedAtATemporaryNameIsNotWrittenThrough) {
+  const fs::path dir = FreshDir("planted_link");
+  fs::create_directories(dir);
+  const fs::path victim = dir / "victim.txt", target = dir / "result.json";
+  std::ofstream(victim) << "precious\n";
+  fs::create_symlink(victim, TemporaryFileFor(target));
+  WriteFileAtomic(target, "new\n");
+  EXPECT_EQ(ReadFile(victim), "precious\n");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(target)));
+  EXPECT_EQ(ReadFile(target), "new\n");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(TemporaryFileFor(target))));
+  fs::remove_all(dir);
 }
 
 // A new tune into a used folder (--force) starts without the earlier run's

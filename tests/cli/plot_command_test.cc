@@ -244,6 +244,35 @@ TEST(PlotCommand, NeverRunsAGnuplotFromARelativePathEntry) {
   fs::remove_all(dir);
 }
 
+// Plots of one folder at the same time (two people, a script and a person)
+// draw through names of their own: neither removes or renames the other's
+// script, figure or log, and each ends with whole PNGs. With shared
+// temporary names they used to fail each other ("gnuplot failed").
+TEST(PlotCommand, PlotsOfOneFolderAtTheSameTimeAllSucceed) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot not installed";
+  const fs::path dir = FreshDir("plot_concurrent");
+  fs::create_directories(dir);
+  std::ofstream(dir / "history.csv") << "evaluations,best_J,iteration\n10,3,1\n20,2,2\n30,1,3\n";
+  // Six at once, each one's status collected (a script: no quoting through
+  // two shells).
+  std::ofstream(dir / "six.sh")
+      << "cd \"$1\" || exit 2\nstatus=0\n"
+      << "for i in 1 2 3 4 5 6; do \"$2\" plot . >/dev/null 2>>stderr.txt "
+         "& done\n"
+      << "for j in 1 2 3 4 5 6; do wait -n || status=1; done\nexit $status\n";
+  const std::string cmd = "bash '" + (dir / "six.sh").string() + "' '" + dir.string() + "' '" +
+                          std::string(QUADTUNE_BINARY_DIR) + "/quadtune'";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 0) << ReadFile(dir / "stderr.txt");
+  EXPECT_TRUE(IsPng(dir / "plots" / "convergence.png"));
+  for (const auto& e : fs::directory_iterator(dir / "plots")) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "convergence.png" || name == "convergence.gp") << name << " left behind";
+  }
+  fs::remove_all(dir);
+}
+
 // The launcher: each argument arrives as one word, untouched; the working
 // directory and the log are the ones asked for.
 TEST(ProgramRun, PassesArgumentsAsWordsInTheGivenFolder) {
