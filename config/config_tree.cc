@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -273,6 +274,81 @@ void ReadTag(const YAML::Node& node, const std::string& path, ConfigValue* v) {
   v->tag = tag;
 }
 
+// Sees only where each document of the stream starts, and where its first
+// value starts: the parse that counts them builds no tree.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;  // at the document ('---' or its first token)
+  std::vector<YAML::Mark> values;  // at its first value, the place a reader looks
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    values.push_back(mark);
+    first_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Value(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Value(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Value(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Value(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Value(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Value(const YAML::Mark& mark) {
+    if (first_) values.back() = mark;
+    first_ = false;
+  }
+  bool first_ = false;
+};
+
+// A config text is one YAML document. The stream is parsed document by
+// document (so a broken second one is a syntax error) and a second one is
+// refused: it used to be dropped without a word. yaml-cpp's own LoadAll is
+// not used: a token no rule consumes (a ',' outside a flow collection) ends
+// each document where it began, so LoadAll collects empty documents until
+// memory runs out. Here a document that starts where the one before it
+// started is that stray token, and a syntax error at it. At most three
+// documents are read, whatever the text holds.
+void RequireOneDocument(const std::string& text, const std::string& name, const std::string& path) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts handler;
+  while (handler.starts.size() < 3 && parser.HandleNextDocument(handler)) {
+    const size_t n = handler.starts.size();
+    if (n >= 2 && handler.starts[n - 1].pos == handler.starts[n - 2].pos) {
+      const YAML::Mark mark = handler.starts[n - 1];
+      const char c = mark.pos >= 0 && static_cast<size_t>(mark.pos) < text.size()
+                         ? text[static_cast<size_t>(mark.pos)]
+                         : '?';
+      char shown[8];
+      std::snprintf(shown, sizeof shown, c > ' ' && c < 0x7f ? "'%c'" : "0x%02x",
+                    static_cast<unsigned char>(c));
+      std::ostringstream os;
+      os << name << ":" << mark.line + 1 << ":" << mark.column + 1
+         << ": YAML syntax error: unexpected " << shown
+         << " (no YAML value starts with it here; quote it if it belongs to a string)";
+      throw ConfigError(os.str());
+    }
+  }
+  if (handler.starts.size() > 1) {
+    const YAML::Mark mark = handler.values[1];
+    const Location at = mark.line >= 0 ? At(name, mark) : Location{name, 1, 1};
+    throw ConfigError(at.ToString() + ": " + (path.empty() ? "config" : path) +
+                      ": a second YAML document (after '---'); a config text holds one "
+                      "document: merge the two, or put the second in a file of its own");
+  }
+}
+
 ConfigValue ParseYaml(const std::string& text, const std::string& name,
                       const std::string& path = "") {
   // Every check on the raw text comes before yaml-cpp sees it: its parser
@@ -287,18 +363,8 @@ ConfigValue ParseYaml(const std::string& text, const std::string& name,
     size_t budget = kMaxValues;
     // An anchor is written '&name'; without one no value is shared.
     const bool aliases = text.find('&') != std::string::npos;
-    // Every document is parsed (so a broken second one is a syntax error),
-    // and a second one is refused: it used to be dropped without a word.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YAML::Mark mark = documents[1].Mark();
-      const Location at = mark.line >= 0 ? At(name, mark) : Location{name, 1, 1};
-      throw ConfigError(at.ToString() + ": " + (path.empty() ? "config" : path) +
-                        ": a second YAML document (after '---'); a config text holds one "
-                        "document: merge the two, or put the second in a file of its own");
-    }
-    return Convert(documents.empty() ? YAML::Node() : documents.front(), name, path, &budget,
-                   aliases);
+    RequireOneDocument(text, name, path);
+    return Convert(YAML::Load(text), name, path, &budget, aliases);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard against a stack overflow says only "bad file".
     std::ostringstream os;

@@ -233,6 +233,20 @@ TEST(RunConfig, ASecondYamlDocumentIsRefusedAtItsLine) {
   EXPECT_EQ(ParseRunConfig("---\nvehicle:\n  mass: 0.5\n", "t.yaml").scenario.model.mass, 0.5);
 }
 
+// A token that no YAML rule consumes ends each document where it began: the
+// parser's own document loop then collects empty documents until memory
+// runs out (a fuzzer timeout). Here it is a syntax error at the token,
+// after a first document or as the whole text, and the parse ends.
+TEST(RunConfig, AStrayTokenOutsideAFlowCollectionIsASyntaxErrorNotAHang) {
+  EXPECT_THROW_MESSAGE(ParseRunConfig(",", "t.yaml"),
+                       "^t\\.yaml:1:1: YAML syntax error: unexpected ','");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("\n,\n", "t.yaml"),
+                       "^t\\.yaml:2:1: YAML syntax error: unexpected ','");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: 0.5\n...\n,\n", "t.yaml"),
+                       "^t\\.yaml:4:1: YAML syntax error: unexpected ','");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"vehicle.mass=,"}), "YAML syntax error");
+}
+
 // The resolved form writes only the keys that apply (config_tree.h), so
 // that it loads back: one case per key whose use depends on another.
 struct ConditionalKey {
