@@ -505,29 +505,46 @@ void CheckOutputNames(const fs::path& dir, const std::vector<fs::path>& files,
 void CheckOutputDir(const fs::path& dir, bool force, const std::vector<fs::path>& files) {
   CheckPathFits("--out", dir, dir / kLockFileName, kLockFileName, NameMax(dir));
   const fs::path probe = CheckNameLengths(dir, files, "--out");
-  std::error_code ec;
-  const fs::file_status st = fs::status(dir, ec);
-  if (ec && st.type() != fs::file_type::not_found) Refuse(dir, "cannot be used: " + ec.message());
-  if (fs::exists(st)) {
-    if (!fs::is_directory(st)) Refuse(dir, "exists and is not a folder");
-    if (fs::exists(fs::symlink_status(dir / kLockFileName, ec))) ReportLock(dir, "--out");
-    const bool empty = fs::is_empty(dir, ec);
-    if (ec) Refuse(dir, "cannot be read: " + ec.message());
-    if (!empty && !force)
-      Refuse(dir, "folder exists and is not empty (use --force to write into it)");
-    CheckTargetsAreFiles("--out", dir, files);
-    ProbeWritable("--out", dir, probe, dir);
+  // Another run's check of a missing folder (below) makes it and removes it
+  // again, so a folder seen here can be gone a moment later: it is then
+  // checked again as missing, not refused as unreadable.
+  for (int attempt = 0;; ++attempt) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(dir, ec);
+    if (ec && st.type() != fs::file_type::not_found) Refuse(dir, "cannot be used: " + ec.message());
+    if (fs::exists(st)) {
+      if (!fs::is_directory(st)) Refuse(dir, "exists and is not a folder");
+      if (fs::exists(fs::symlink_status(dir / kLockFileName, ec))) ReportLock(dir, "--out");
+      const bool empty = fs::is_empty(dir, ec);
+      if (ec == std::errc::no_such_file_or_directory && attempt < 3) continue;
+      if (ec) Refuse(dir, "cannot be read: " + ec.message());
+      if (!empty && !force)
+        Refuse(dir, "folder exists and is not empty (use --force to write into it)");
+      try {
+        CheckTargetsAreFiles("--out", dir, files);
+        ProbeWritable("--out", dir, probe, dir);
+      } catch (const config::ConfigError&) {
+        if (!fs::exists(fs::symlink_status(dir, ec)) && attempt < 3) continue;
+        throw;
+      }
+      return;
+    }
+    // Missing: make it to see that it can be made and written, then undo.
+    const fs::path top = MakeFolders(dir, nullptr);
+    try {
+      ProbeWritable("--out", dir, probe, dir);
+    } catch (const config::ConfigError&) {
+      RemoveEmptyFolders(top, dir);
+      // Made by the other run's check too, and removed by it meanwhile.
+      if (top.empty() && !fs::exists(fs::symlink_status(dir, ec)) && attempt < 3) continue;
+      throw;
+    } catch (...) {
+      RemoveEmptyFolders(top, dir);
+      throw;
+    }
+    RemoveEmptyFolders(top, dir);
     return;
   }
-  // Missing: make it to see that it can be made and written, then undo.
-  const fs::path top = MakeFolders(dir, nullptr);
-  try {
-    ProbeWritable("--out", dir, probe, dir);
-  } catch (...) {
-    RemoveEmptyFolders(top, dir);
-    throw;
-  }
-  RemoveEmptyFolders(top, dir);
 }
 
 namespace {
