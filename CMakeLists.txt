@@ -105,6 +105,19 @@ if(QUADTUNE_BUILD_PYTHON)
   endif()
 endif()
 
+# The library modules' headers are included as "quadtune/<module>/...",
+# in the tree as they are from an installed prefix (P/include/quadtune/...),
+# so that a consumer's include path holds the project's name, not generic
+# top-level names (core/, config/). In the build tree the name is a folder
+# of links, one per module, to the source folders.
+set(QUADTUNE_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+set(QUADTUNE_LIBRARY_MODULES core optim problems config)
+file(MAKE_DIRECTORY ${QUADTUNE_INCLUDE_DIR}/quadtune)
+foreach(module ${QUADTUNE_LIBRARY_MODULES})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${QUADTUNE_INCLUDE_DIR}/quadtune/${module}
+       SYMBOLIC)
+endforeach()
+
 add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(problems)

@@ -64,7 +64,7 @@ struct Counted {
 
 }  // namespace quadtune::counting
 
-#include "core/scalar.h"
+#include "quadtune/core/scalar.h"
 
 namespace quadtune {
 
@@ -99,14 +99,14 @@ struct LaneOps<counting::Counted> {
 
 }  // namespace quadtune
 
-#include "config/run_config.h"
-#include "core/gac_controller.h"
-#include "core/quadrotor_plant.h"
-#include "core/rigid_body_plant.h"
-#include "core/roac_controller.h"
-#include "core/simulator.h"
-#include "core/so3.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/gac_controller.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/roac_controller.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/core/so3.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune {
 namespace {

@@ -16,12 +16,12 @@
 #include <sstream>
 #include <thread>
 
-#include "optim/minimize.h"
-#include "optim/parallel_for.h"
-#include "optim/transform.h"
-#include "problems/gains.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::bench {
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
-#include "problems/controller_spec.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune::bench {
 

@@ -31,10 +31,10 @@
 #include <vector>
 
 #include "bench/harness.h"
-#include "config/run_config.h"
-#include "core/simd.h"
-#include "optim/parallel_for.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace {
 

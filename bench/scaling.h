@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "bench/loglog_fit.h"
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 
 namespace quadtune::bench {
 

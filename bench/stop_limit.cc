@@ -10,17 +10,17 @@
 #include <stdexcept>
 #include <utility>
 
-#include "config/cost_references.h"
-#include "config/tuning_config.h"
-#include "core/cost.h"
-#include "core/scenario_set.h"
-#include "core/simulator.h"
-#include "optim/minimize.h"
-#include "optim/parallel_for.h"
-#include "optim/transform.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/cost_references.h"
+#include "quadtune/config/tuning_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/scenario_set.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::bench {
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 
 namespace quadtune::bench {
 

@@ -22,8 +22,8 @@
 #include "cli/interrupt.h"
 #include "cli/mpi/context.h"
 #include "cli/version.h"
-#include "config/config_tree.h"
-#include "optim/minimize.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/optim/minimize.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "config/config_tree.h"
-#include "config/tuning_config.h"
-#include "optim/parallel_for.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/config/tuning_config.h"
+#include "quadtune/optim/parallel_for.h"
 
 namespace quadtune::cli {
 

@@ -12,9 +12,10 @@
 #   find_package(quadtune 0.1 CONFIG REQUIRED)
 #   target_link_libraries(app PRIVATE quadtune::config)   # or ::core, ::optim, ::problems
 #
-# and includes the headers as the tree does, from the repository root:
-# #include "core/vehicle.h" (INSTALL_INTERFACE include/quadtune). The installed
-# headers include one another that way, so it is the one spelling that works.
+# and includes the headers under the project's name, as the tree does:
+# #include <quadtune/core/vehicle.h>, with P/include on its path
+# (INSTALL_INTERFACE include). Only that folder is added, so no generic
+# top-level name (core/, config/) reaches a consumer's include path.
 #
 # The libraries stay static, as in the build: one self-contained engine per
 # executable, no RPATH or soname to manage, and nothing on a consumer's

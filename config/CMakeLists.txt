@@ -6,10 +6,11 @@ add_library(quadtune_config
   gac_config.cc pd_config.cc roac_config.cc run_config.cc sweep_spec.cc tuning_config.cc
 )
 add_library(quadtune::config ALIAS quadtune_config)
-# Includes are written from the repository root ("config/...h"), here and once
-# installed (P/include/quadtune/config/...h; cmake/quadtunePackage.cmake).
+# Includes name the project first ("quadtune/config/...h"), here (the link
+# folder of the top-level CMakeLists.txt) and once installed
+# (P/include/quadtune/config/...h; cmake/quadtunePackage.cmake).
 target_include_directories(quadtune_config PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+  $<BUILD_INTERFACE:${QUADTUNE_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(quadtune_config PROPERTIES EXPORT_NAME config)
 # yaml-cpp is PRIVATE: only config_tree.cc includes it, and no header here
 # names a YAML type, so consumers build without its headers.

@@ -1,4 +1,4 @@
-#include "config/compare_spec.h"
+#include "quadtune/config/compare_spec.h"
 
 #include <cmath>
 #include <filesystem>

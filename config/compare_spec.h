@@ -35,7 +35,7 @@
 #include <variant>
 #include <vector>
 
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 
 namespace quadtune::config {
 

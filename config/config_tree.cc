@@ -1,4 +1,4 @@
-#include "config/config_tree.h"
+#include "quadtune/config/config_tree.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -17,7 +17,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/format.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::config {
 namespace {

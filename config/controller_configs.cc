@@ -1,12 +1,12 @@
-#include "config/controller_configs.h"
+#include "quadtune/config/controller_configs.h"
 
 #include <iterator>
 #include <utility>
 #include <variant>
 
-#include "core/check.h"
-#include "core/controller.h"
-#include "problems/controller_registry.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/controller.h"
+#include "quadtune/problems/controller_registry.h"
 
 namespace quadtune::config {
 namespace {

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "core/scenario.h"
-#include "problems/controller_spec.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune::config {
 

@@ -1,11 +1,11 @@
-#include "config/cost_config.h"
+#include "quadtune/config/cost_config.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "config/validate_at.h"
-#include "core/format.h"
+#include "quadtune/config/validate_at.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::config {
 namespace {

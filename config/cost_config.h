@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "core/cost.h"
-#include "core/measurement_model.h"
-#include "core/response.h"
-#include "core/scenario_set.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/measurement_model.h"
+#include "quadtune/core/response.h"
+#include "quadtune/core/scenario_set.h"
 
 namespace quadtune::config {
 

@@ -1,12 +1,12 @@
-#include "config/cost_references.h"
+#include "quadtune/config/cost_references.h"
 
 #include <cmath>
 
-#include "config/run_config.h"
-#include "core/format.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/format.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::config {
 namespace {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "core/cost.h"
-#include "core/scenario.h"
-#include "problems/controller_spec.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune::config {
 

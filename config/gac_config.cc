@@ -19,10 +19,10 @@
 #include <limits>
 #include <sstream>
 
-#include "config/controller_configs.h"
-#include "config/validate_at.h"
-#include "core/format.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/config/controller_configs.h"
+#include "quadtune/config/validate_at.h"
+#include "quadtune/core/format.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune::config {
 namespace {

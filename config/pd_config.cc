@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "config/controller_configs.h"
-#include "config/validate_at.h"
+#include "quadtune/config/controller_configs.h"
+#include "quadtune/config/validate_at.h"
 
 namespace quadtune::config {
 

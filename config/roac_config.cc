@@ -28,9 +28,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "config/controller_configs.h"
-#include "config/validate_at.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/config/controller_configs.h"
+#include "quadtune/config/validate_at.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune::config {
 namespace {

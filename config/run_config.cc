@@ -1,4 +1,4 @@
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 
 #include <cmath>
 #include <span>
@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <utility>
 
-#include "config/controller_configs.h"
-#include "config/cost_config.h"
-#include "config/cost_references.h"
-#include "config/validate_at.h"
-#include "core/format.h"
+#include "quadtune/config/controller_configs.h"
+#include "quadtune/config/cost_config.h"
+#include "quadtune/config/cost_references.h"
+#include "quadtune/config/validate_at.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::config {
 namespace {

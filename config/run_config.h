@@ -27,13 +27,13 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "config/cost_references.h"
-#include "config/tuning_config.h"
-#include "core/cost.h"
-#include "core/scenario.h"
-#include "core/scenario_set.h"
-#include "problems/controller_spec.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/config/cost_references.h"
+#include "quadtune/config/tuning_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/scenario_set.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune::config {
 

@@ -1,4 +1,4 @@
-#include "config/sweep_spec.h"
+#include "quadtune/config/sweep_spec.h"
 
 #include <filesystem>
 

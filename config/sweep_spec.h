@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "config/run_config.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/config/run_config.h"
 
 namespace quadtune::config {
 

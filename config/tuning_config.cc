@@ -1,4 +1,4 @@
-#include "config/tuning_config.h"
+#include "quadtune/config/tuning_config.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <limits>
 #include <thread>
 
-#include "config/validate_at.h"
-#include "core/format.h"
-#include "problems/gains.h"
+#include "quadtune/config/validate_at.h"
+#include "quadtune/core/format.h"
+#include "quadtune/problems/gains.h"
 
 namespace quadtune::config {
 namespace {

@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "optim/minimize.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::config {
 

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "core/check.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune::config {
 

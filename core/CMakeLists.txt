@@ -7,10 +7,11 @@ add_library(quadtune_core
   scenario_set.cc signal.cc signal_table.cc simulation_options.cc vehicle.cc
 )
 add_library(quadtune::core ALIAS quadtune_core)
-# Includes are written from the repository root ("core/...h"), here and once
-# installed (P/include/quadtune/core/...h; cmake/quadtunePackage.cmake).
+# Includes name the project first ("quadtune/core/...h"), here (the link
+# folder of the top-level CMakeLists.txt) and once installed
+# (P/include/quadtune/core/...h; cmake/quadtunePackage.cmake).
 target_include_directories(quadtune_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+  $<BUILD_INTERFACE:${QUADTUNE_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(quadtune_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(quadtune_core
   PUBLIC Eigen3::Eigen xsimd

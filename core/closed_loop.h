@@ -17,14 +17,14 @@
 #include <array>
 #include <optional>
 
-#include "core/concepts.h"
-#include "core/controller.h"
-#include "core/measurement_model.h"
-#include "core/parameter_schedule.h"
-#include "core/running_cost.h"
-#include "core/signal.h"
-#include "core/signal_table.h"
-#include "core/time_memo.h"
+#include "quadtune/core/concepts.h"
+#include "quadtune/core/controller.h"
+#include "quadtune/core/measurement_model.h"
+#include "quadtune/core/parameter_schedule.h"
+#include "quadtune/core/running_cost.h"
+#include "quadtune/core/signal.h"
+#include "quadtune/core/signal_table.h"
+#include "quadtune/core/time_memo.h"
 
 namespace quadtune {
 

@@ -2,16 +2,16 @@
 // core/concepts.h, for one run (double) and for a SIMD batch, with the
 // optional forms each is meant to have: losing an in-place form would not
 // break a build, only make it slower, so that is asserted too.
-#include "core/concepts.h"
+#include "quadtune/core/concepts.h"
 
-#include "core/baseline_controller.h"
-#include "core/design_model_plant.h"
-#include "core/gac_controller.h"
-#include "core/pd_so3_controller.h"
-#include "core/quadrotor_plant.h"
-#include "core/rigid_body_plant.h"
-#include "core/roac_controller.h"
-#include "core/simd.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/core/design_model_plant.h"
+#include "quadtune/core/gac_controller.h"
+#include "quadtune/core/pd_so3_controller.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/roac_controller.h"
+#include "quadtune/core/simd.h"
 
 namespace quadtune {
 namespace {

@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "core/disturbance.h"
-#include "core/measurement.h"
-#include "core/parameter_schedule.h"
-#include "core/rotors.h"
-#include "core/running_cost.h"
-#include "core/vehicle.h"
+#include "quadtune/core/disturbance.h"
+#include "quadtune/core/measurement.h"
+#include "quadtune/core/parameter_schedule.h"
+#include "quadtune/core/rotors.h"
+#include "quadtune/core/running_cost.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

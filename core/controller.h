@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/measurement.h"
+#include "quadtune/core/measurement.h"
 
 namespace quadtune {
 

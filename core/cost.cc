@@ -1,11 +1,11 @@
-#include "core/cost.h"
+#include "quadtune/core/cost.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
-#include "core/running_cost.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/running_cost.h"
 
 namespace quadtune {
 namespace {

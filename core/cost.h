@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scalar.h"
-#include "core/simulation_options.h"
+#include "quadtune/core/scalar.h"
+#include "quadtune/core/simulation_options.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "core/cvode_integrator.h"
+#include "quadtune/core/cvode_integrator.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/design_model_plant.h"
+#include "quadtune/core/design_model_plant.h"
 
 namespace quadtune {
 

@@ -28,17 +28,17 @@
 #include <array>
 #include <cmath>
 
-#include "core/disturbance.h"
-#include "core/measurement.h"
-#include "core/parameter_schedule.h"
-#include "core/plant_base.h"
-#include "core/quadrotor_plant.h"
-#include "core/rigid_body_dynamics.h"
-#include "core/rotor_drive.h"
-#include "core/rotors.h"
-#include "core/running_cost.h"
-#include "core/so3.h"
-#include "core/vehicle.h"
+#include "quadtune/core/disturbance.h"
+#include "quadtune/core/measurement.h"
+#include "quadtune/core/parameter_schedule.h"
+#include "quadtune/core/plant_base.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/rigid_body_dynamics.h"
+#include "quadtune/core/rotor_drive.h"
+#include "quadtune/core/rotors.h"
+#include "quadtune/core/running_cost.h"
+#include "quadtune/core/so3.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

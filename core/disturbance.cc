@@ -1,4 +1,4 @@
-#include "core/disturbance.h"
+#include "quadtune/core/disturbance.h"
 
 namespace quadtune {
 

@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "core/signal.h"
+#include "quadtune/core/signal.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "core/format.h"
+#include "quadtune/core/format.h"
 
 #include <cstdio>
 #include <cstdlib>

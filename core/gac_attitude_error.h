@@ -30,9 +30,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/check.h"
-#include "core/linalg.h"
-#include "core/so3.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/linalg.h"
+#include "quadtune/core/so3.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "core/gac_lyapunov_bound.h"
+#include "quadtune/core/gac_lyapunov_bound.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 namespace {

@@ -36,8 +36,8 @@
 #include <string>
 #include <vector>
 
-#include "core/gac_attitude_error.h"
-#include "core/linalg.h"
+#include "quadtune/core/gac_attitude_error.h"
+#include "quadtune/core/linalg.h"
 
 namespace quadtune {
 

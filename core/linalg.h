@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "core/scalar.h"
+#include "quadtune/core/scalar.h"
 
 namespace quadtune {
 

@@ -12,7 +12,7 @@
 #include <complex>
 #include <vector>
 
-#include "core/closed_loop.h"
+#include "quadtune/core/closed_loop.h"
 
 namespace quadtune {
 

@@ -18,7 +18,7 @@
 //   Log            -inf at 0, NaN below, subnormal inputs exact.
 #pragma once
 
-#include "core/scalar.h"  // LaneOps, SignBit, CopySign (this header is included at its end)
+#include "quadtune/core/scalar.h"  // LaneOps, SignBit, CopySign (this header is included at its end)
 
 namespace quadtune {
 

@@ -5,9 +5,9 @@
 
 #include <array>
 
-#include "core/linalg.h"
-#include "core/signal.h"
-#include "core/so3.h"
+#include "quadtune/core/linalg.h"
+#include "quadtune/core/signal.h"
+#include "quadtune/core/so3.h"
 
 namespace quadtune {
 

@@ -1,10 +1,10 @@
-#include "core/measurement_model.h"
+#include "quadtune/core/measurement_model.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 

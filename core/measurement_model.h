@@ -14,8 +14,8 @@
 
 #include <cstdint>
 
-#include "core/measurement.h"
-#include "core/so3.h"
+#include "quadtune/core/measurement.h"
+#include "quadtune/core/so3.h"
 
 namespace quadtune {
 

@@ -1,11 +1,11 @@
-#include "core/parameter_schedule.h"
+#include "quadtune/core/parameter_schedule.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 

@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "core/vehicle.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

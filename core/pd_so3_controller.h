@@ -32,13 +32,13 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/check.h"
-#include "core/controller.h"
-#include "core/linalg.h"
-#include "core/rotors.h"
-#include "core/scalar.h"
-#include "core/so3.h"
-#include "core/vehicle.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/controller.h"
+#include "quadtune/core/linalg.h"
+#include "quadtune/core/rotors.h"
+#include "quadtune/core/scalar.h"
+#include "quadtune/core/so3.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "core/plant_base.h"
+#include "quadtune/core/plant_base.h"
 
 namespace quadtune {
 

@@ -17,12 +17,12 @@
 // model they write down.
 #pragma once
 
-#include "core/disturbance.h"
-#include "core/parameter_schedule.h"
-#include "core/rotor_drive.h"
-#include "core/rotors.h"
-#include "core/running_cost.h"
-#include "core/vehicle.h"
+#include "quadtune/core/disturbance.h"
+#include "quadtune/core/parameter_schedule.h"
+#include "quadtune/core/rotor_drive.h"
+#include "quadtune/core/rotors.h"
+#include "quadtune/core/running_cost.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

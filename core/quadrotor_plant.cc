@@ -1,4 +1,4 @@
-#include "core/quadrotor_plant.h"
+#include "quadtune/core/quadrotor_plant.h"
 
 namespace quadtune {
 

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "core/settling.h"
+#include "quadtune/core/settling.h"
 
 namespace quadtune {
 

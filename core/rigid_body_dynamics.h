@@ -13,11 +13,11 @@
 
 #include <array>
 
-#include "core/disturbance.h"
-#include "core/linalg.h"
-#include "core/parameter_schedule.h"
-#include "core/scalar.h"
-#include "core/so3.h"
+#include "quadtune/core/disturbance.h"
+#include "quadtune/core/linalg.h"
+#include "quadtune/core/parameter_schedule.h"
+#include "quadtune/core/scalar.h"
+#include "quadtune/core/so3.h"
 
 namespace quadtune {
 

@@ -1,9 +1,9 @@
-#include "core/rigid_body_plant.h"
+#include "quadtune/core/rigid_body_plant.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 

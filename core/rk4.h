@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "core/scalar.h"
+#include "quadtune/core/scalar.h"
 
 namespace quadtune {
 

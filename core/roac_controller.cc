@@ -1,10 +1,10 @@
-#include "core/roac_controller.h"
+#include "quadtune/core/roac_controller.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 void RoacBounds::Validate() const {

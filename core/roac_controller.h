@@ -55,10 +55,10 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/check.h"
-#include "core/controller.h"
-#include "core/rotors.h"
-#include "core/vehicle.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/controller.h"
+#include "quadtune/core/rotors.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

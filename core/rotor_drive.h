@@ -13,10 +13,10 @@
 #include <array>
 #include <cmath>
 
-#include "core/rotors.h"
-#include "core/running_cost.h"
-#include "core/scalar.h"
-#include "core/vehicle.h"
+#include "quadtune/core/rotors.h"
+#include "quadtune/core/running_cost.h"
+#include "quadtune/core/scalar.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

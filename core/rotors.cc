@@ -1,4 +1,4 @@
-#include "core/rotors.h"
+#include "quadtune/core/rotors.h"
 
 namespace quadtune {
 

@@ -15,8 +15,8 @@
 
 #include <array>
 
-#include "core/scalar.h"
-#include "core/vehicle.h"
+#include "quadtune/core/scalar.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "core/rotors.h"
+#include "quadtune/core/rotors.h"
 
 namespace quadtune {
 

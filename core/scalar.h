@@ -189,4 +189,4 @@ inline T WrapToPi(const T& a) {
 
 }  // namespace quadtune
 
-#include "core/math_kernels.h"  // Sin, Cos, Tan, Atan2, Asin, Acos, Exp, Log
+#include "quadtune/core/math_kernels.h"  // Sin, Cos, Tan, Atan2, Asin, Acos, Exp, Log

@@ -1,11 +1,11 @@
-#include "core/scenario.h"
+#include "quadtune/core/scenario.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "core/disturbance.h"
-#include "core/measurement_model.h"
-#include "core/parameter_schedule.h"
-#include "core/quadrotor_plant.h"
-#include "core/signal.h"
-#include "core/signal_table.h"
-#include "core/simulation_options.h"
-#include "core/vehicle.h"
+#include "quadtune/core/disturbance.h"
+#include "quadtune/core/measurement_model.h"
+#include "quadtune/core/parameter_schedule.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/signal.h"
+#include "quadtune/core/signal_table.h"
+#include "quadtune/core/simulation_options.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

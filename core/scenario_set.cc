@@ -1,11 +1,11 @@
-#include "core/scenario_set.h"
+#include "quadtune/core/scenario_set.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 

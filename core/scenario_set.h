@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scenario.h"
+#include "quadtune/core/scenario.h"
 
 namespace quadtune {
 

@@ -15,7 +15,7 @@
 
 #include <cmath>
 
-#include "core/scalar.h"
+#include "quadtune/core/scalar.h"
 
 namespace quadtune {
 

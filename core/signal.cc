@@ -1,4 +1,4 @@
-#include "core/signal.h"
+#include "quadtune/core/signal.h"
 
 #include <cmath>
 

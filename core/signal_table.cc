@@ -1,4 +1,4 @@
-#include "core/signal_table.h"
+#include "quadtune/core/signal_table.h"
 
 #include <algorithm>
 #include <bit>

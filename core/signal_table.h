@@ -29,9 +29,9 @@
 #include <memory>
 #include <vector>
 
-#include "core/disturbance.h"
-#include "core/measurement.h"
-#include "core/signal.h"
+#include "quadtune/core/disturbance.h"
+#include "quadtune/core/measurement.h"
+#include "quadtune/core/signal.h"
 
 namespace quadtune {
 

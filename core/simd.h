@@ -15,7 +15,7 @@
 #include <vector>
 #include <xsimd/xsimd.hpp>
 
-#include "core/scalar.h"
+#include "quadtune/core/scalar.h"
 
 namespace quadtune {
 

@@ -1,10 +1,10 @@
-#include "core/simulation_options.h"
+#include "quadtune/core/simulation_options.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 std::string ToString(IntegratorKind kind) { return kind == IntegratorKind::kRk4 ? "rk4" : "cvode"; }

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/cvode_integrator.h"
-#include "core/response.h"
+#include "quadtune/core/cvode_integrator.h"
+#include "quadtune/core/response.h"
 
 namespace quadtune {
 

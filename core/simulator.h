@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
-#include "core/closed_loop.h"
-#include "core/cost.h"
-#include "core/cvode_integrator.h"
-#include "core/measurement_model.h"
-#include "core/rk4.h"
-#include "core/simulation_options.h"
-#include "core/so3.h"
+#include "quadtune/core/closed_loop.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/cvode_integrator.h"
+#include "quadtune/core/measurement_model.h"
+#include "quadtune/core/rk4.h"
+#include "quadtune/core/simulation_options.h"
+#include "quadtune/core/so3.h"
 
 namespace quadtune {
 

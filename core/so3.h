@@ -11,7 +11,7 @@
 // the thesis's convention (1.3).
 #pragma once
 
-#include "core/linalg.h"
+#include "quadtune/core/linalg.h"
 
 namespace quadtune {
 

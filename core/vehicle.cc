@@ -1,10 +1,10 @@
-#include "core/vehicle.h"
+#include "quadtune/core/vehicle.h"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 double VehicleParams::HoverRotorSpeed() const { return std::sqrt(mass * g / (4.0 * thrust_coeff)); }

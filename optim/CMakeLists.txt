@@ -8,10 +8,11 @@ add_library(quadtune_optim
   problem.cc pso.cc random_search.cc result.cc run_tracker.cc transform.cc
 )
 add_library(quadtune::optim ALIAS quadtune_optim)
-# Includes are written from the repository root ("optim/...h"), here and once
-# installed (P/include/quadtune/optim/...h; cmake/quadtunePackage.cmake).
+# Includes name the project first ("quadtune/optim/...h"), here (the link
+# folder of the top-level CMakeLists.txt) and once installed
+# (P/include/quadtune/optim/...h; cmake/quadtunePackage.cmake).
 target_include_directories(quadtune_optim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+  $<BUILD_INTERFACE:${QUADTUNE_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(quadtune_optim PROPERTIES EXPORT_NAME optim)
 target_link_libraries(quadtune_optim
   PUBLIC Eigen3::Eigen Threads::Threads

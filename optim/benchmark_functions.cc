@@ -1,4 +1,4 @@
-#include "optim/benchmark_functions.h"
+#include "quadtune/optim/benchmark_functions.h"
 
 #include <cmath>
 #include <numbers>

@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "optim/problem.h"
+#include "quadtune/optim/problem.h"
 
 namespace quadtune::optim {
 

@@ -1,9 +1,9 @@
-#include "optim/minimize.h"
+#include "quadtune/optim/minimize.h"
 
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune::optim {
 namespace {

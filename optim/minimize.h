@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "optim/ipopt_minimizer.h"
-#include "optim/nlopt_minimizer.h"
-#include "optim/problem.h"
-#include "optim/pso.h"
-#include "optim/random_search.h"
-#include "optim/result.h"
-#include "optim/run_options.h"
+#include "quadtune/optim/ipopt_minimizer.h"
+#include "quadtune/optim/nlopt_minimizer.h"
+#include "quadtune/optim/problem.h"
+#include "quadtune/optim/pso.h"
+#include "quadtune/optim/random_search.h"
+#include "quadtune/optim/result.h"
+#include "quadtune/optim/run_options.h"
 
 namespace quadtune::optim {
 

@@ -1,4 +1,4 @@
-#include "optim/nlopt_minimizer.h"
+#include "quadtune/optim/nlopt_minimizer.h"
 
 #include <nlopt.h>
 
@@ -12,10 +12,10 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "core/check.h"
-#include "optim/parallel_for.h"
-#include "optim/random.h"
-#include "optim/run_tracker.h"
+#include "quadtune/core/check.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/random.h"
+#include "quadtune/optim/run_tracker.h"
 
 namespace quadtune::optim {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "optim/problem.h"
-#include "optim/result.h"
-#include "optim/run_options.h"
+#include "quadtune/optim/problem.h"
+#include "quadtune/optim/result.h"
+#include "quadtune/optim/run_options.h"
 
 namespace quadtune::optim {
 

@@ -1,4 +1,4 @@
-#include "optim/parallel_for.h"
+#include "quadtune/optim/parallel_for.h"
 
 #include <algorithm>
 #include <stdexcept>

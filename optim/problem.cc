@@ -1,4 +1,4 @@
-#include "optim/problem.h"
+#include "quadtune/optim/problem.h"
 
 #include <algorithm>
 #include <cmath>

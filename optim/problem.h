@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "optim/parallel_for.h"
+#include "quadtune/optim/parallel_for.h"
 
 namespace quadtune::optim {
 

@@ -1,4 +1,4 @@
-#include "optim/pso.h"
+#include "quadtune/optim/pso.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
-#include "optim/parallel_for.h"
-#include "optim/random.h"
-#include "optim/run_tracker.h"
+#include "quadtune/core/check.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/random.h"
+#include "quadtune/optim/run_tracker.h"
 
 namespace quadtune::optim {
 namespace {

@@ -1,14 +1,14 @@
-#include "optim/random_search.h"
+#include "quadtune/optim/random_search.h"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include "core/check.h"
-#include "optim/parallel_for.h"
-#include "optim/random.h"
-#include "optim/run_tracker.h"
+#include "quadtune/core/check.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/random.h"
+#include "quadtune/optim/run_tracker.h"
 
 namespace quadtune::optim {
 

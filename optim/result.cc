@@ -1,4 +1,4 @@
-#include "optim/result.h"
+#include "quadtune/optim/result.h"
 
 namespace quadtune::optim {
 

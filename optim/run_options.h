@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "optim/result.h"
+#include "quadtune/optim/result.h"
 
 namespace quadtune::optim {
 

@@ -1,12 +1,12 @@
-#include "optim/run_tracker.h"
+#include "quadtune/optim/run_tracker.h"
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/check.h"
-#include "optim/problem.h"
+#include "quadtune/core/check.h"
+#include "quadtune/optim/problem.h"
 
 namespace quadtune::optim {
 namespace {

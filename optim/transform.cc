@@ -1,4 +1,4 @@
-#include "optim/transform.h"
+#include "quadtune/optim/transform.h"
 
 #include <algorithm>
 #include <cmath>

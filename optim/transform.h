@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "optim/problem.h"
+#include "quadtune/optim/problem.h"
 
 namespace quadtune::optim {
 

@@ -6,9 +6,10 @@ add_library(quadtune_problems
   requirement.cc tuning_problem.cc
 )
 add_library(quadtune::problems ALIAS quadtune_problems)
-# Includes are written from the repository root ("problems/...h"), here and once
-# installed (P/include/quadtune/problems/...h; cmake/quadtunePackage.cmake).
+# Includes name the project first ("quadtune/problems/...h"), here (the link
+# folder of the top-level CMakeLists.txt) and once installed
+# (P/include/quadtune/problems/...h; cmake/quadtunePackage.cmake).
 target_include_directories(quadtune_problems PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quadtune>)
+  $<BUILD_INTERFACE:${QUADTUNE_INCLUDE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(quadtune_problems PROPERTIES EXPORT_NAME problems)
 target_link_libraries(quadtune_problems PUBLIC quadtune::core quadtune::optim)

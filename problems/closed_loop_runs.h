@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "core/linearize.h"
-#include "core/scenario.h"
-#include "core/simulator.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/simulator.h"
 
 namespace quadtune::internal {
 

@@ -1,4 +1,4 @@
-#include "problems/controller_metrics.h"
+#include "quadtune/problems/controller_metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "problems/simulate_controllers.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune {
 

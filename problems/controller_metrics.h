@@ -4,11 +4,11 @@
 // sections every run has are problems/run_metrics.h.
 #pragma once
 
-#include "core/scenario.h"
-#include "core/simulation_options.h"
-#include "problems/controller_spec.h"
-#include "problems/run_metrics.h"
-#include "problems/step_statistics.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/simulation_options.h"
+#include "quadtune/problems/controller_spec.h"
+#include "quadtune/problems/run_metrics.h"
+#include "quadtune/problems/step_statistics.h"
 
 namespace quadtune {
 

@@ -28,10 +28,10 @@
 #include <variant>
 #include <vector>
 
-#include "problems/controller_spec.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/problems/controller_spec.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune::internal {
 

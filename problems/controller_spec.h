@@ -6,10 +6,10 @@
 #include <variant>
 #include <vector>
 
-#include "core/baseline_controller.h"
-#include "problems/gac_spec.h"
-#include "problems/pd_so3_spec.h"
-#include "problems/roac_spec.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/problems/gac_spec.h"
+#include "quadtune/problems/pd_so3_spec.h"
+#include "quadtune/problems/roac_spec.h"
 
 namespace quadtune {
 

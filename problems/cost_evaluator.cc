@@ -1,13 +1,13 @@
-#include "problems/cost_evaluator.h"
+#include "quadtune/problems/cost_evaluator.h"
 
 #include <algorithm>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 
-#include "core/simd.h"
-#include "core/simulator.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune {
 

@@ -29,11 +29,11 @@
 #include <string>
 #include <vector>
 
-#include "core/cost.h"
-#include "core/scenario.h"
-#include "core/scenario_set.h"
-#include "optim/parallel_for.h"
-#include "problems/controller_spec.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/scenario_set.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune {
 

@@ -8,8 +8,8 @@
 // by the same function the reports use.
 #include <stdexcept>
 
-#include "problems/gains.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune {
 namespace {

@@ -8,10 +8,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/check.h"
-#include "core/gac_controller.h"
-#include "core/gac_lyapunov_bound.h"
-#include "core/rigid_body_plant.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/gac_controller.h"
+#include "quadtune/core/gac_lyapunov_bound.h"
+#include "quadtune/core/rigid_body_plant.h"
 
 namespace quadtune {
 

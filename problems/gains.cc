@@ -1,8 +1,8 @@
-#include "problems/gains.h"
+#include "quadtune/problems/gains.h"
 
 #include <stdexcept>
 
-#include "problems/controller_registry.h"
+#include "quadtune/problems/controller_registry.h"
 
 namespace quadtune {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "problems/controller_spec.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune {
 

@@ -2,12 +2,12 @@
 // body, for one run and for a batch of lanes, and its gains by name.
 #include <stdexcept>
 
-#include "core/linearize.h"
-#include "core/quadrotor_plant.h"
-#include "core/rigid_body_plant.h"
-#include "core/simd.h"
-#include "core/simulator.h"
-#include "problems/pd_so3_spec.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/problems/pd_so3_spec.h"
 
 namespace quadtune {
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "core/pd_so3_controller.h"
-#include "core/rigid_body_plant.h"
-#include "core/scenario.h"
-#include "core/simulation_options.h"
+#include "quadtune/core/pd_so3_controller.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/simulation_options.h"
 
 namespace quadtune {
 

@@ -1,12 +1,12 @@
-#include "problems/requirement.h"
+#include "quadtune/problems/requirement.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/format.h"
-#include "problems/controller_metrics.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/core/format.h"
+#include "quadtune/problems/controller_metrics.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune {
 

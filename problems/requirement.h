@@ -29,11 +29,11 @@
 #include <string_view>
 #include <vector>
 
-#include "core/cost.h"
-#include "core/linearize.h"
-#include "core/scenario.h"
-#include "problems/controller_spec.h"
-#include "problems/run_metrics.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/problems/controller_spec.h"
+#include "quadtune/problems/run_metrics.h"
 
 namespace quadtune {
 

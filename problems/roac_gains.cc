@@ -7,7 +7,7 @@
 // therefore be positive, which TuningProblem checks through the config.
 #include <stdexcept>
 
-#include "problems/gains.h"
+#include "quadtune/problems/gains.h"
 
 namespace quadtune {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <array>
 
-#include "core/roac_controller.h"
-#include "core/scenario.h"
-#include "core/vehicle.h"
+#include "quadtune/core/roac_controller.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/vehicle.h"
 
 namespace quadtune {
 

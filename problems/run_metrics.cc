@@ -1,10 +1,10 @@
-#include "problems/run_metrics.h"
+#include "quadtune/problems/run_metrics.h"
 
 #include <charconv>
 #include <cmath>
 #include <utility>
 
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 namespace quadtune {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/cost.h"
-#include "core/simulation_options.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/simulation_options.h"
 
 namespace quadtune {
 

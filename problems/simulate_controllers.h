@@ -5,9 +5,9 @@
 
 #include <Eigen/Core>
 
-#include "core/scenario.h"
-#include "problems/gac_spec.h"
-#include "problems/roac_spec.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/problems/gac_spec.h"
+#include "quadtune/problems/roac_spec.h"
 
 namespace quadtune {
 

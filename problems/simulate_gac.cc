@@ -2,14 +2,14 @@
 // quadrotor plant (thrust from the altitude loop, rotor limits apply).
 #include <stdexcept>
 
-#include "core/gac_controller.h"
-#include "core/linearize.h"
-#include "core/rigid_body_plant.h"
-#include "core/simd.h"
-#include "core/simulator.h"
-#include "problems/closed_loop_runs.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/core/gac_controller.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/problems/closed_loop_runs.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune {
 namespace {

@@ -1,16 +1,16 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/design_model_plant.h"
-#include "core/linearize.h"
-#include "core/quadrotor_plant.h"
-#include "core/roac_controller.h"
-#include "core/simd.h"
-#include "core/simulator.h"
-#include "core/so3.h"
-#include "problems/closed_loop_runs.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_controllers.h"
+#include "quadtune/core/design_model_plant.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/roac_controller.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/core/so3.h"
+#include "quadtune/problems/closed_loop_runs.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune {
 namespace {

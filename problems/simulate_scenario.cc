@@ -1,12 +1,12 @@
-#include "problems/simulate_scenario.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 #include <stdexcept>
 #include <type_traits>
 
-#include "core/linearize.h"
-#include "core/simd.h"
-#include "core/simulator.h"
-#include "problems/controller_registry.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/problems/controller_registry.h"
 
 namespace quadtune {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <Eigen/Core>
 
-#include "core/scenario.h"
-#include "core/simulation_options.h"
-#include "problems/controller_spec.h"
+#include "quadtune/core/scenario.h"
+#include "quadtune/core/simulation_options.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune {
 

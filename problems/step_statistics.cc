@@ -1,4 +1,4 @@
-#include "problems/step_statistics.h"
+#include "quadtune/problems/step_statistics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/simulator.h"
+#include "quadtune/core/simulator.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "problems/tuning_problem.h"
+#include "quadtune/problems/tuning_problem.h"
 
 #include <algorithm>
 #include <cmath>

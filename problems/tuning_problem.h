@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
-#include "optim/problem.h"
-#include "problems/controller_spec.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
-#include "problems/requirement.h"
+#include "quadtune/optim/problem.h"
+#include "quadtune/problems/controller_spec.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/requirement.h"
 
 namespace quadtune {
 

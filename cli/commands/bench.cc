@@ -43,11 +43,11 @@
 #include "cli/io/output.h"
 #include "cli/io/process.h"
 #include "cli/version.h"
-#include "core/simd.h"
-#include "optim/minimize.h"
-#include "optim/transform.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::cli {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 
 namespace quadtune::cli {
 

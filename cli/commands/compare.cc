@@ -19,11 +19,11 @@
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/io/tune_report.h"
-#include "config/compare_spec.h"
-#include "config/run_config.h"
-#include "problems/gains.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/compare_spec.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::cli {
 namespace {

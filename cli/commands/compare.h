@@ -31,7 +31,7 @@
 #include <variant>
 #include <vector>
 
-#include "config/compare_spec.h"
+#include "quadtune/config/compare_spec.h"
 
 namespace quadtune::cli {
 

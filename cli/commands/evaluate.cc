@@ -17,13 +17,13 @@
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/threads.h"
-#include "config/cost_config.h"
-#include "config/run_config.h"
-#include "core/check.h"
-#include "core/simulation_options.h"
-#include "optim/parallel_for.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
+#include "quadtune/config/cost_config.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/simulation_options.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
 
 namespace quadtune::cli {
 namespace {

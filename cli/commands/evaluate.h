@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
-#include "core/cost.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/cost.h"
 
 namespace quadtune::cli {
 

@@ -54,7 +54,7 @@
 
 #include "cli/io/output.h"
 #include "cli/io/process.h"
-#include "config/config_tree.h"
+#include "quadtune/config/config_tree.h"
 
 namespace quadtune::cli {
 namespace {

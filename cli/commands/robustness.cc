@@ -13,7 +13,7 @@
 
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
-#include "optim/parallel_for.h"
+#include "quadtune/optim/parallel_for.h"
 
 namespace quadtune::cli {
 namespace {

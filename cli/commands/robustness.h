@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
-#include "optim/minimize.h"
-#include "optim/problem.h"
-#include "optim/pso.h"
-#include "optim/transform.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/problem.h"
+#include "quadtune/optim/pso.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::cli {
 

@@ -9,11 +9,11 @@
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/version.h"
-#include "config/controller_configs.h"
-#include "config/run_config.h"
-#include "optim/parallel_for.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/config/controller_configs.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune::cli {
 namespace {

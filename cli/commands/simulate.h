@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
-#include "core/cost.h"
-#include "core/simulation_options.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/simulation_options.h"
 
 namespace quadtune::cli {
 

@@ -18,7 +18,7 @@
 #include "cli/io/tune_report.h"
 #include "cli/mpi/context.h"
 #include "cli/mpi/work_queue.h"
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 
 namespace quadtune::cli {
 namespace {

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "cli/mpi/context.h"
-#include "config/sweep_spec.h"
+#include "quadtune/config/sweep_spec.h"
 
 namespace quadtune::cli {
 

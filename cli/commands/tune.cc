@@ -22,14 +22,14 @@
 #include "cli/mpi/batch_problem.h"
 #include "cli/mpi/context.h"
 #include "cli/version.h"
-#include "config/run_config.h"
-#include "core/linearize.h"
-#include "core/simd.h"
-#include "optim/parallel_for.h"
-#include "optim/transform.h"
-#include "problems/roac_spec.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/roac_spec.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::cli {
 

@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "cli/mpi/context.h"
-#include "config/run_config.h"
-#include "core/cost.h"
-#include "core/linearize.h"
-#include "core/scenario_set.h"
-#include "optim/pso.h"
-#include "optim/result.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/core/scenario_set.h"
+#include "quadtune/optim/pso.h"
+#include "quadtune/optim/result.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::cli {
 

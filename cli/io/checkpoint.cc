@@ -8,9 +8,9 @@
 
 #include "cli/io/digest.h"
 #include "cli/io/output.h"
-#include "config/config_tree.h"
-#include "optim/problem.h"
-#include "optim/run_tracker.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/optim/problem.h"
+#include "quadtune/optim/run_tracker.h"
 
 namespace quadtune::cli {
 namespace {

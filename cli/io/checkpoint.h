@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "optim/pso.h"
+#include "quadtune/optim/pso.h"
 
 namespace quadtune::cli {
 

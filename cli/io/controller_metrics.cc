@@ -1,6 +1,6 @@
 #include "cli/io/controller_metrics.h"
 
-#include "problems/controller_metrics.h"
+#include "quadtune/problems/controller_metrics.h"
 
 namespace quadtune::cli {
 

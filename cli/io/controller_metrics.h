@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/io/metrics_json.h"
-#include "config/run_config.h"
-#include "problems/controller_spec.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/controller_spec.h"
 
 namespace quadtune::cli {
 

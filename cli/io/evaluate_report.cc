@@ -4,7 +4,7 @@
 
 #include "cli/io/numbers.h"
 #include "cli/io/output.h"
-#include "core/format.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::cli {
 

@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config/cost_references.h"
-#include "core/cost.h"
-#include "core/simulation_options.h"
-#include "problems/run_metrics.h"
-#include "problems/step_statistics.h"
+#include "quadtune/config/cost_references.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/simulation_options.h"
+#include "quadtune/problems/run_metrics.h"
+#include "quadtune/problems/step_statistics.h"
 
 namespace quadtune::cli {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/format.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::cli {
 

@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "cli/interrupt.h"
-#include "config/config_tree.h"
+#include "quadtune/config/config_tree.h"
 
 namespace quadtune::cli {
 

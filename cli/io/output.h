@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/format.h"
-#include "core/simulation_options.h"
+#include "quadtune/core/format.h"
+#include "quadtune/core/simulation_options.h"
 
 namespace quadtune::cli {
 

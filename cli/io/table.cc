@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "cli/io/numbers.h"
-#include "core/format.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::cli {
 namespace {

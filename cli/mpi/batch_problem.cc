@@ -6,7 +6,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "optim/parallel_for.h"
+#include "quadtune/optim/parallel_for.h"
 
 namespace quadtune::cli {
 namespace {

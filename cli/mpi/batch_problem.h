@@ -14,7 +14,7 @@
 #include <functional>
 
 #include "cli/mpi/context.h"
-#include "optim/problem.h"
+#include "quadtune/optim/problem.h"
 
 namespace quadtune::cli {
 

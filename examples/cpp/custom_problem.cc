@@ -8,14 +8,14 @@
 // optim::Minimize) started from PSO's best point follows it to the bottom.
 //
 //   custom_problem            prints the best points and costs
+#include <quadtune/optim/minimize.h>
+#include <quadtune/optim/parallel_for.h>
+#include <quadtune/optim/problem.h>
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <span>
-
-#include "optim/minimize.h"
-#include "optim/parallel_for.h"
-#include "optim/problem.h"
 
 namespace {
 

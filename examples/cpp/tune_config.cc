@@ -7,20 +7,20 @@
 //
 // KEY=VALUE are the overrides of `quadtune tune --set`, e.g.
 //   tune_config configs/roac_setpoint.yaml simulation.horizon=3 tuning.max_evaluations=60
+#include <quadtune/config/run_config.h>
+#include <quadtune/config/tuning_config.h>
+#include <quadtune/optim/minimize.h>
+#include <quadtune/optim/parallel_for.h>
+#include <quadtune/optim/transform.h>
+#include <quadtune/problems/cost_evaluator.h>
+#include <quadtune/problems/tuning_problem.h>
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include "config/run_config.h"
-#include "config/tuning_config.h"
-#include "optim/minimize.h"
-#include "optim/parallel_for.h"
-#include "optim/transform.h"
-#include "problems/cost_evaluator.h"
-#include "problems/tuning_problem.h"
 
 namespace qt = quadtune;
 

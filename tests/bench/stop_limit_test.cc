@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "bench/harness.h"
-#include "config/run_config.h"
-#include "core/simd.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/simd.h"
 
 namespace quadtune::bench {
 namespace {

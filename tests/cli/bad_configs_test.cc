@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "config/run_config.h"
-#include "core/check.h"
-#include "core/roac_controller.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/check.h"
+#include "quadtune/core/roac_controller.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 #include "tests/testing/run_quadtune.h"

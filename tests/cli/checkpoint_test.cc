@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands/tune.h"
-#include "config/config_tree.h"
+#include "quadtune/config/config_tree.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 

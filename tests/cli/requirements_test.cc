@@ -14,9 +14,9 @@
 
 #include "cli/commands/tune.h"
 #include "cli/io/tune_report.h"
-#include "config/run_config.h"
-#include "core/cost.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::cli {

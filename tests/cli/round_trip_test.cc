@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "cli/commands/tune.h"
-#include "config/config_tree.h"
-#include "config/run_config.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/config/run_config.h"
 #include "tests/testing/files.h"
 #include "tests/testing/run_quadtune.h"
 

@@ -7,8 +7,8 @@
 
 #include "cli/commands/evaluate.h"
 #include "cli/commands/sweep.h"
-#include "config/run_config.h"
-#include "problems/cost_evaluator.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/cost_evaluator.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 

@@ -10,7 +10,7 @@
 #include "cli/commands/tune.h"
 #include "cli/io/numbers.h"
 #include "cli/io/tune_report.h"
-#include "core/format.h"
+#include "quadtune/core/format.h"
 
 namespace quadtune::cli {
 namespace {

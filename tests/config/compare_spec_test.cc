@@ -1,6 +1,6 @@
 // The compare reader (config/compare_spec.h): the two kinds of comparison,
 // their defaults, and located refusals.
-#include "config/compare_spec.h"
+#include "quadtune/config/compare_spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "config/config_tree.h"
+#include "quadtune/config/config_tree.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <variant>
 
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::config {

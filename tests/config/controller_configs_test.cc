@@ -2,7 +2,7 @@
 // ControllerSpec alternative, named as the problems layer's registry names
 // it, and the one source of controller.type's valid values, its default, its
 // error message and its did-you-mean.
-#include "config/controller_configs.h"
+#include "quadtune/config/controller_configs.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <variant>
 #include <vector>
 
-#include "config/run_config.h"
-#include "problems/controller_spec.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/controller_spec.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

@@ -5,7 +5,7 @@
 // value is refused at its key. The truths are independent of the resolver:
 // the raw-unit config's own terms, TuningProblem's start point as tune
 // evaluates it, and the vehicle's m g.
-#include "config/cost_references.h"
+#include "quadtune/config/cost_references.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

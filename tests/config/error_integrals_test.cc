@@ -10,15 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
-#include "core/cost.h"
-#include "core/simd.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
-#include "problems/requirement.h"
-#include "problems/run_metrics.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/requirement.h"
+#include "quadtune/problems/run_metrics.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 #include "tests/testing/simulation_result.h"
 
 namespace quadtune {

@@ -6,8 +6,8 @@
 #include <string>
 #include <variant>
 
-#include "config/run_config.h"
-#include "core/so3.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/so3.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "config/controller_configs.h"
-#include "config/run_config.h"
-#include "problems/controller_metrics.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/config/controller_configs.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/problems/controller_metrics.h"
+#include "quadtune/problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

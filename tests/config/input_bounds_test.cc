@@ -17,8 +17,8 @@
 #include <variant>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "config/run_config.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/config/run_config.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
 

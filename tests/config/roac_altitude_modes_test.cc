@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "config/run_config.h"
-#include "core/quadrotor_plant.h"
-#include "problems/simulate_controllers.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/problems/simulate_controllers.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune {
 namespace {

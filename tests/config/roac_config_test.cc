@@ -6,7 +6,7 @@
 #include <string>
 #include <variant>
 
-#include "config/run_config.h"
+#include "quadtune/config/run_config.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

@@ -1,6 +1,6 @@
 // The sweep reader (config/sweep_spec.h): the typed spec, the points it
 // expands to, and located refusals.
-#include "config/sweep_spec.h"
+#include "quadtune/config/sweep_spec.h"
 
 #include <gtest/gtest.h>
 

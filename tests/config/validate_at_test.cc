@@ -1,14 +1,14 @@
 // config/validate_at.h: the tables that place an Options::Validate rule at
 // the YAML key that set the field (FieldKeys, Concat, ValidateAt).
-#include "config/validate_at.h"
+#include "quadtune/config/validate_at.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "config/config_tree.h"
-#include "core/check.h"
+#include "quadtune/config/config_tree.h"
+#include "quadtune/core/check.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::config {

@@ -1,7 +1,7 @@
 // core/check.h: each check accepts what its rule allows and refuses the rest
 // (NaN included) with one CheckError whose fields and message are pinned
 // here; QUADTUNE_DEMAND throws std::logic_error naming the file and line.
-#include "core/check.h"
+#include "quadtune/core/check.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/roac_controller.h"
+#include "quadtune/core/roac_controller.h"
 
 namespace quadtune {
 namespace {

@@ -1,11 +1,11 @@
-#include "core/cost.h"
+#include "quadtune/core/cost.h"
 
 #include <gtest/gtest.h>
 
-#include "core/baseline_controller.h"
-#include "core/quadrotor_plant.h"
-#include "core/scenario_set.h"
-#include "core/simulator.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/scenario_set.h"
+#include "quadtune/core/simulator.h"
 #include "tests/core/test_controllers.h"
 
 namespace quadtune {

@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <iostream>
 
-#include "core/gac_lyapunov_bound.h"
+#include "quadtune/core/gac_lyapunov_bound.h"
 #include "tests/core/gac_testing.h"
 #include "tests/testing/matchers.h"
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/gac_controller.h"
-#include "core/rigid_body_plant.h"
-#include "core/simulator.h"
+#include "quadtune/core/gac_controller.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/simulator.h"
 #include "tests/core/gac_testing.h"
 
 namespace quadtune {

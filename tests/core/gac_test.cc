@@ -5,9 +5,9 @@
 
 #include <limits>
 
-#include "core/concepts.h"
-#include "core/gac_attitude_error.h"
-#include "core/rigid_body_plant.h"
+#include "quadtune/core/concepts.h"
+#include "quadtune/core/gac_attitude_error.h"
+#include "quadtune/core/rigid_body_plant.h"
 #include "tests/core/gac_testing.h"
 #include "tests/testing/matchers.h"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "core/gac_attitude_error.h"
-#include "core/gac_lyapunov_bound.h"
+#include "quadtune/core/gac_attitude_error.h"
+#include "quadtune/core/gac_lyapunov_bound.h"
 
 namespace quadtune::testing {
 

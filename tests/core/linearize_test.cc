@@ -1,9 +1,9 @@
-#include "core/linearize.h"
+#include "quadtune/core/linearize.h"
 
 #include <gtest/gtest.h>
 
-#include "core/baseline_controller.h"
-#include "core/quadrotor_plant.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/core/quadrotor_plant.h"
 
 namespace quadtune {
 namespace {

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "core/simd.h"
+#include "quadtune/core/simd.h"
 
 namespace quadtune {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/pd_so3_controller.h"
-#include "core/quadrotor_plant.h"
-#include "core/rigid_body_plant.h"
-#include "core/simulator.h"
+#include "quadtune/core/pd_so3_controller.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/simulator.h"
 
 namespace quadtune {
 namespace {

@@ -4,12 +4,12 @@
 #include <random>
 #include <string>
 
-#include "core/baseline_controller.h"
-#include "core/concepts.h"
-#include "core/design_model_plant.h"
-#include "core/quadrotor_plant.h"
-#include "core/rigid_body_plant.h"
-#include "core/simulator.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/core/concepts.h"
+#include "quadtune/core/design_model_plant.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/rigid_body_plant.h"
+#include "quadtune/core/simulator.h"
 #include "tests/core/test_controllers.h"
 #include "tests/testing/matchers.h"
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "core/design_model_plant.h"
-#include "core/roac_controller.h"
-#include "core/simulator.h"
+#include "quadtune/core/design_model_plant.h"
+#include "quadtune/core/roac_controller.h"
+#include "quadtune/core/simulator.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

@@ -8,11 +8,11 @@
 #include <cmath>
 #include <random>
 
-#include "core/concepts.h"
-#include "core/design_model_plant.h"
-#include "core/quadrotor_plant.h"
-#include "core/roac_controller.h"
-#include "core/simulator.h"
+#include "quadtune/core/concepts.h"
+#include "quadtune/core/design_model_plant.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/roac_controller.h"
+#include "quadtune/core/simulator.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/response.h"
+#include "quadtune/core/response.h"
 
 namespace quadtune {
 namespace {

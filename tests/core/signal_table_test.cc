@@ -5,7 +5,7 @@
 // outside the disturbance's window are not found; a table stands in only
 // for the very same signals; its memory is bounded; and scenarios with the
 // same signals share one table.
-#include "core/signal_table.h"
+#include "quadtune/core/signal_table.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <cstring>
 #include <vector>
 
-#include "core/rk4.h"
-#include "core/scenario.h"
+#include "quadtune/core/rk4.h"
+#include "quadtune/core/scenario.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/simulator.h"
+#include "quadtune/core/simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/baseline_controller.h"
-#include "core/quadrotor_plant.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/core/quadrotor_plant.h"
 #include "tests/core/test_controllers.h"
 #include "tests/testing/matchers.h"
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <utility>
 
-#include "core/baseline_controller.h"
-#include "core/concepts.h"
-#include "core/controller.h"
-#include "core/rotors.h"
+#include "quadtune/core/baseline_controller.h"
+#include "quadtune/core/concepts.h"
+#include "quadtune/core/controller.h"
+#include "quadtune/core/rotors.h"
 
 namespace quadtune::testing {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "optim/benchmark_functions.h"
-#include "optim/minimize.h"
-#include "optim/problem.h"
+#include "quadtune/optim/benchmark_functions.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/problem.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::optim {

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "optim/problem.h"
+#include "quadtune/optim/problem.h"
 
 namespace quadtune::optim {
 

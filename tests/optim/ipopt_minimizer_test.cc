@@ -1,4 +1,4 @@
-#include "optim/ipopt_minimizer.h"
+#include "quadtune/optim/ipopt_minimizer.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "optim/benchmark_functions.h"
+#include "quadtune/optim/benchmark_functions.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 

@@ -1,12 +1,12 @@
 // One body over every optimiser behind Minimize: the common options (seed,
 // target cost, progress callback, budgets) must mean the same everywhere.
-#include "optim/minimize.h"
+#include "quadtune/optim/minimize.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "optim/benchmark_functions.h"
+#include "quadtune/optim/benchmark_functions.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 

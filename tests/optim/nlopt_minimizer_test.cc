@@ -1,10 +1,10 @@
-#include "optim/nlopt_minimizer.h"
+#include "quadtune/optim/nlopt_minimizer.h"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "optim/benchmark_functions.h"
+#include "quadtune/optim/benchmark_functions.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 

@@ -1,4 +1,4 @@
-#include "optim/problem.h"
+#include "quadtune/optim/problem.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "optim/minimize.h"
+#include "quadtune/optim/minimize.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::optim {

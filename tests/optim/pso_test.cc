@@ -1,4 +1,4 @@
-#include "optim/pso.h"
+#include "quadtune/optim/pso.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "optim/benchmark_functions.h"
-#include "optim/random_search.h"
+#include "quadtune/optim/benchmark_functions.h"
+#include "quadtune/optim/random_search.h"
 #include "tests/optim/half_space_problem.h"
 #include "tests/testing/matchers.h"
 

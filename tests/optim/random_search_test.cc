@@ -1,11 +1,11 @@
-#include "optim/random_search.h"
+#include "quadtune/optim/random_search.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "optim/benchmark_functions.h"
-#include "optim/problem.h"
+#include "quadtune/optim/benchmark_functions.h"
+#include "quadtune/optim/problem.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::optim {

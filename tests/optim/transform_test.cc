@@ -1,11 +1,11 @@
-#include "optim/transform.h"
+#include "quadtune/optim/transform.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "optim/minimize.h"
+#include "quadtune/optim/minimize.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::optim {

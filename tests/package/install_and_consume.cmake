@@ -7,9 +7,9 @@
 #  2. The exported targets name no MPI and no OpenSSL (they live in the CLI).
 #  3. Configure examples/cpp against the prefix alone (CMAKE_PREFIX_PATH),
 #     with the build's compiler, generator and build type, and build it.
-#  4. The consumer's compile lines: the prefix's headers and Eigen's, and no
-#     other include directory: not the source tree's, not a private
-#     dependency's (Ipopt's /usr/include/coin, MPI's, or NLopt's, SUNDIALS's
+#  4. The consumer's compile lines: the prefix's headers (P/include alone:
+#     the example writes <quadtune/...>) and Eigen's, and no other include
+#     directory: not the source tree's, not a private dependency's (Ipopt's /usr/include/coin, MPI's, or NLopt's, SUNDIALS's
 #     and yaml-cpp's wherever they live); and the libraries' -ffp-contract=off
 #     and (NATIVE) -march=native.
 #  5. custom_problem (a Problem of the example's own, quadtune::optim only)
@@ -96,12 +96,12 @@ foreach(i RANGE ${last})
   string(REGEX MATCHALL "(-I|-isystem )[^ ]+" includes "${line}")
   foreach(include ${includes})
     string(REGEX REPLACE "^(-I|-isystem )" "" dir "${include}")
-    if(NOT dir STREQUAL "${prefix}/include/quadtune" AND NOT dir MATCHES "/eigen3$")
+    if(NOT dir STREQUAL "${prefix}/include" AND NOT dir MATCHES "/eigen3$")
       message(FATAL_ERROR "the consumer's compile line has ${include}, neither the prefix's "
                           "headers nor Eigen's:\n${line}")
     endif()
   endforeach()
-  string(FIND "${line}" "${prefix}/include/quadtune" at)
+  string(FIND "${line}" "${prefix}/include" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the consumer compiles without the prefix's headers:\n${line}")
   endif()

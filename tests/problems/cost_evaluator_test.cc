@@ -1,8 +1,8 @@
-#include "problems/cost_evaluator.h"
+#include "quadtune/problems/cost_evaluator.h"
 
 #include <gtest/gtest.h>
 
-#include "problems/simulate_scenario.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune {
 namespace {

@@ -11,17 +11,17 @@
 #include <limits>
 #include <random>
 
-#include "config/run_config.h"
-#include "core/cost.h"
-#include "core/running_cost.h"
-#include "core/simd.h"
-#include "core/simulator.h"
-#include "optim/minimize.h"
-#include "optim/transform.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/running_cost.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/core/simulator.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 #include "tests/testing/sanitizers.h"
 
 namespace quadtune {

@@ -2,7 +2,7 @@
 // reads and writes exactly the spec fields it names, scalar names set every
 // axis, unknown names are refused with the known ones listed, and GAC's
 // Lyapunov constraint is the bound function's own value.
-#include "problems/gains.h"
+#include "quadtune/problems/gains.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/gac_lyapunov_bound.h"
+#include "quadtune/core/gac_lyapunov_bound.h"
 
 namespace quadtune {
 namespace {

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/quadrotor_plant.h"
-#include "core/simd.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/core/quadrotor_plant.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_scenario.h"
 #include "tests/testing/simulation_result.h"
 
 namespace quadtune {

@@ -5,7 +5,7 @@
 // requirement reads the scalar run's own cost breakdown (the batch runs on
 // SIMD lanes), a run requirement the observed scalar run, and over a
 // scenario set the worst member counts.
-#include "problems/requirement.h"
+#include "quadtune/problems/requirement.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "core/cost.h"
-#include "core/linearize.h"
-#include "problems/cost_evaluator.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/linearize.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune {

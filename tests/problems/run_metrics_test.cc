@@ -2,7 +2,7 @@
 // keys, what counts as a number, and the sections every run has
 // (MeasureSimulation, MeasureCost) read back by the keys a tuning problem
 // would use.
-#include "problems/run_metrics.h"
+#include "quadtune/problems/run_metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "problems/controller_metrics.h"
-#include "problems/simulate_scenario.h"
+#include "quadtune/problems/controller_metrics.h"
+#include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune {
 namespace {

@@ -7,14 +7,14 @@
 
 #include <cstring>
 
-#include "config/run_config.h"
-#include "core/simd.h"
-#include "optim/minimize.h"
-#include "optim/transform.h"
-#include "problems/cost_evaluator.h"
-#include "problems/gains.h"
-#include "problems/simulate_scenario.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/config/run_config.h"
+#include "quadtune/core/simd.h"
+#include "quadtune/optim/minimize.h"
+#include "quadtune/optim/transform.h"
+#include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gains.h"
+#include "quadtune/problems/simulate_scenario.h"
+#include "quadtune/problems/tuning_problem.h"
 #include "tests/testing/simulation_result.h"
 
 namespace quadtune {

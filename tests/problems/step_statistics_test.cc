@@ -1,7 +1,7 @@
 // StepStatistics on rows fed by hand: the whole-run summaries, the
 // half-open window [start, end) over step starts, and what a missing column
 // gives.
-#include "problems/step_statistics.h"
+#include "quadtune/problems/step_statistics.h"
 
 #include <gtest/gtest.h>
 

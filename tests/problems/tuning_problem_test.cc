@@ -4,7 +4,7 @@
 // a batch costs what CostEvaluator gives for the hand-built specs (bit for
 // bit), the GAC constraint is the Lyapunov-bound function's value, and
 // diverged candidates are counted. Specs are built in C++ (no config).
-#include "problems/tuning_problem.h"
+#include "quadtune/problems/tuning_problem.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "core/cost.h"
-#include "core/gac_lyapunov_bound.h"
-#include "optim/parallel_for.h"
-#include "optim/transform.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/gac_lyapunov_bound.h"
+#include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/transform.h"
 
 namespace quadtune {
 namespace {

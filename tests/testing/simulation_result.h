@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "core/simulation_options.h"
+#include "quadtune/core/simulation_options.h"
 
 namespace quadtune::testing {
 
