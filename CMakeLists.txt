@@ -49,8 +49,6 @@ find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-# SHA-256 fingerprints of the resolved config (cli/io/digest.h).
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
 # The prefix is quadtune's own, so that the package config (which recreates
 # this target for consumers' link lines) sets no IPOPT_* variables of theirs.
@@ -111,7 +109,7 @@ endif()
 # top-level names (core/, config/). In the build tree the name is a folder
 # of links, one per module, to the source folders.
 set(QUADTUNE_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
-set(QUADTUNE_LIBRARY_MODULES core optim problems config)
+set(QUADTUNE_LIBRARY_MODULES core optim problems config jobs)
 file(MAKE_DIRECTORY ${QUADTUNE_INCLUDE_DIR}/quadtune)
 foreach(module ${QUADTUNE_LIBRARY_MODULES})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${QUADTUNE_INCLUDE_DIR}/quadtune/${module}
@@ -122,6 +120,7 @@ add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(problems)
 add_subdirectory(config)
+add_subdirectory(jobs)
 # The installable CMake package: the four libraries, their headers and
 # quadtuneConfig.cmake (docs/architecture.md, examples/cpp/).
 include(${PROJECT_SOURCE_DIR}/cmake/quadtunePackage.cmake)

@@ -3,7 +3,7 @@
 add_library(quadtune_bench_harness harness.cc scaling.cc stop_limit.cc)
 add_library(quadtune::bench_harness ALIAS quadtune_bench_harness)
 target_include_directories(quadtune_bench_harness PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(quadtune_bench_harness PUBLIC quadtune::config nlohmann_json::nlohmann_json)
+target_link_libraries(quadtune_bench_harness PUBLIC quadtune::jobs)
 
 if(NOT QUADTUNE_BUILD_BENCH)
   return()

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "quadtune/jobs/tuning_setup.h"
 #include "quadtune/optim/minimize.h"
 #include "quadtune/optim/parallel_for.h"
 #include "quadtune/optim/transform.h"
@@ -46,18 +47,11 @@ class TimedProblem : public optim::ForwardingProblem {
 }  // namespace
 
 ReferenceTuningFigures RunReferenceTuning(const config::RunConfig& rc, int lanes, bool early_stop) {
-  CostEvaluator evaluator =
-      CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
-  evaluator.set_lanes(lanes);
-  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains, rc.tuning.requirements);
-  std::vector<optim::Scale> scales;
-  for (const TunedGain& g : rc.tuning.gains)
-    scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
-  const optim::TransformedProblem search(problem, scales);
-  const TimedProblem timed(search);
-  optim::OptimizerOptions options = rc.tuning.optimizer;
-  options.threads = optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
-  options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
+  // The tuning as `tune` sets it up (jobs/tuning_setup.h), timed.
+  const jobs::TuningSetup setup(rc, {lanes});
+  const CostEvaluator& evaluator = setup.evaluator();
+  const TimedProblem timed(setup.search());
+  optim::OptimizerOptions options = setup.options();
   options.early_stop = early_stop;
   evaluator.ResetCounts();
   const optim::Result result = optim::Minimize(timed, options);

@@ -15,6 +15,7 @@
 #include "quadtune/core/cost.h"
 #include "quadtune/core/scenario_set.h"
 #include "quadtune/core/simulator.h"
+#include "quadtune/jobs/tuning_setup.h"
 #include "quadtune/optim/minimize.h"
 #include "quadtune/optim/parallel_for.h"
 #include "quadtune/optim/transform.h"
@@ -146,15 +147,21 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc_in, int lanes, int
   // The tuning as `tune` runs it (cli/commands/tune.cc): its cost kind, its
   // threads unless given, early stopping (PSO's alone).
   config::RunConfig rc = rc_in;
-  optim::OptimizerOptions options = rc.tuning.optimizer;
-  if (options.optimizer != "pso")
+  if (rc.tuning.optimizer.optimizer != "pso")
     throw std::invalid_argument("bench --stop-limit: the config must tune with pso (it has " +
-                                options.optimizer + "): only PSO stops early");
-  config::SetCostKind(&rc, config::ResolveCostKind(rc.tuning.cost_kind, options.optimizer));
-  if (threads > 0) options.threads = threads;
-  options.threads = optim::ResolveThreadCount(options.threads, rc.limits.max_threads);
-  CostEvaluator evaluator =
-      CostEvaluator::FromSampling(rc.scenario, rc.sampling, rc.cost, rc.aggregation);
+                                rc.tuning.optimizer.optimizer + "): only PSO stops early");
+  if (threads > 0) rc.tuning.optimizer.threads = threads;
+  // The recorder sees the problem in natural gains, under the transform.
+  std::unique_ptr<RecordingProblem> recording;
+  jobs::TuningSetupOptions wrapped{lanes};
+  wrapped.wrap = [&recording](const TuningProblem& p) -> const optim::Problem& {
+    recording = std::make_unique<RecordingProblem>(p);
+    return *recording;
+  };
+  const jobs::TuningSetup setup(rc, wrapped);
+  const CostEvaluator& evaluator = setup.evaluator();
+  const TuningProblem& problem = setup.problem();
+  optim::OptimizerOptions options = setup.options();
   // The replay's stop test is the bound against the threshold, which is the
   // evaluator's exactly for one scenario with share 1 (StopState).
   if (evaluator.scenarios().size() != 1)
@@ -166,17 +173,9 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc_in, int lanes, int
         "bench --stop-limit: the one scenario's aggregation share must be 1");
   if (evaluator.scenarios()[0].simulation.integrator != IntegratorKind::kRk4)
     throw std::invalid_argument("bench --stop-limit: the config must integrate with RK4");
-  evaluator.set_lanes(lanes);
-  const TuningProblem problem(evaluator, rc.controller, rc.tuning.gains, rc.tuning.requirements);
-  RecordingProblem recording(problem);
-  std::vector<optim::Scale> scales;
-  for (const TunedGain& g : rc.tuning.gains)
-    scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
-  const optim::TransformedProblem search(recording, scales);
-  options.initial_points = {search.transform().ToSearch(problem.InitialPoint())};
   options.early_stop = true;
   evaluator.ResetCounts();
-  const optim::Result result = optim::Minimize(search, options);
+  const optim::Result result = optim::Minimize(setup.search(), options);
 
   StopLimitFigures f;
   f.lanes = lanes;
@@ -197,7 +196,7 @@ StopLimitFigures MeasureStopLimit(const config::RunConfig& rc_in, int lanes, int
   const CostOptions term_cost[3] = {OnlyTerm(cost, 0), OnlyTerm(cost, 1), OnlyTerm(cost, 2)};
   optim::ThreadPool pool(options.threads);
 
-  const std::vector<RecordedBatch> batches = recording.TakeBatches();
+  const std::vector<RecordedBatch> batches = recording->TakeBatches();
   f.batches = static_cast<long>(batches.size());
   for (const RecordedBatch& batch : batches) {
     const size_t n = batch.points.size();

@@ -2,11 +2,10 @@
 # MPI), which the CLI tests link.
 add_library(quadtune_cli
   commands/bench.cc commands/check.cc commands/compare.cc commands/evaluate.cc commands/plot.cc
-  commands/robustness.cc commands/simulate.cc commands/sweep.cc commands/tune.cc interrupt.cc
-  io/checkpoint.cc io/compare_report.cc io/controller_metrics.cc io/digest.cc io/evaluate_report.cc
-  io/metrics_json.cc
-  io/numbers.cc io/output.cc io/process.cc io/progress.cc io/sweep_report.cc io/table.cc io/tune_report.cc
-  mpi/batch_problem.cc mpi/context.cc mpi/work_queue.cc
+  commands/simulate.cc commands/sweep.cc commands/tune.cc interrupt.cc
+  io/compare_report.cc io/evaluate_report.cc
+  io/output.cc io/process.cc io/progress.cc io/sweep_report.cc io/table.cc io/tune_report.cc
+  mpi/context.cc
 )
 add_library(quadtune::cli ALIAS quadtune_cli)
 target_include_directories(quadtune_cli PUBLIC ${PROJECT_SOURCE_DIR})
@@ -20,10 +19,7 @@ set_source_files_properties(io/process.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_HAVE_SPAWN_CHDIR=$<BOOL:${QUADTUNE_HAVE_SPAWN_CHDIR}>")
 set_source_files_properties(commands/bench.cc PROPERTIES
   COMPILE_DEFINITIONS "QUADTUNE_DEFAULT_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\"")
-target_link_libraries(quadtune_cli PUBLIC quadtune::config nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto quadtune::bench_harness)
-# cli/version.h: the version is written once, in project(VERSION).
-target_compile_definitions(quadtune_cli PUBLIC QUADTUNE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(quadtune_cli PUBLIC quadtune::jobs PRIVATE quadtune::bench_harness)
 # MPI stays inside mpi/context.cc: only that file sees mpi.h.
 if(QUADTUNE_WITH_MPI)
   target_link_libraries(quadtune_cli PRIVATE MPI::MPI_CXX)

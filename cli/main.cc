@@ -21,8 +21,8 @@
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
 #include "cli/mpi/context.h"
-#include "cli/version.h"
 #include "quadtune/config/config_tree.h"
+#include "quadtune/jobs/version.h"
 #include "quadtune/optim/minimize.h"
 
 namespace {
@@ -164,7 +164,7 @@ void AddBatchOptions(CLI::App* command, std::optional<int>* threads, std::option
 int Main(int argc, char** argv) {
   using namespace quadtune::cli;
   CLI::App app{"quadtune: offline gain tuning for nonlinear quadrotor attitude controllers"};
-  app.set_version_flag("--version", std::string("quadtune ") + kVersion);
+  app.set_version_flag("--version", std::string("quadtune ") + quadtune::jobs::Version());
   app.require_subcommand(1);
 
   SimulateArgs simulate;

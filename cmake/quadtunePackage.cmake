@@ -1,8 +1,8 @@
 # The installable CMake package: `cmake --install build --prefix P`
 # puts
 #
-#   P/lib/libquadtune_{core,optim,problems,config}.a    (lib: CMAKE_INSTALL_LIBDIR)
-#   P/include/quadtune/{core,optim,problems,config}/*.h
+#   P/lib/libquadtune_{core,optim,problems,config,jobs}.a    (lib: CMAKE_INSTALL_LIBDIR)
+#   P/include/quadtune/{core,optim,problems,config,jobs}/*.h (the public ones)
 #   P/lib/cmake/quadtune/quadtuneConfig.cmake, quadtuneConfigVersion.cmake,
 #                        quadtuneTargets.cmake, quadtuneTargets-<config>.cmake,
 #                        quadtuneXtlShim.cmake
@@ -23,7 +23,8 @@
 # for how their private dependencies reach the link line).
 include(CMakePackageConfigHelpers)
 
-set(QUADTUNE_PACKAGE_LIBRARIES quadtune_core quadtune_optim quadtune_problems quadtune_config)
+set(QUADTUNE_PACKAGE_LIBRARIES quadtune_core quadtune_optim quadtune_problems quadtune_config
+                                quadtune_jobs)
 set(QUADTUNE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadtune)
 
 # What an installed consumer must compile with, because it is part of the
@@ -54,12 +55,23 @@ endforeach()
 install(TARGETS ${QUADTUNE_PACKAGE_LIBRARIES}
         EXPORT quadtuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Every header of the four modules is public: they include one another
-# freely, and none names a private dependency's type (docs/architecture.md).
-foreach(module core optim problems config)
+# The modules' headers are public, but for those a module keeps to itself:
+# a header that only the module's own .cc files include, named here or
+# kept in an internal/ folder. No public header includes one, and none
+# names a private dependency's type (docs/architecture.md).
+set(QUADTUNE_INTERNAL_HEADERS
+  config/validate_at.h  # the located-error helpers of the config readers
+)
+foreach(module ${QUADTUNE_LIBRARY_MODULES})
+  set(excluded PATTERN internal EXCLUDE)
+  foreach(header ${QUADTUNE_INTERNAL_HEADERS})
+    if(header MATCHES "^${module}/(.*)$")
+      list(APPEND excluded PATTERN ${CMAKE_MATCH_1} EXCLUDE)
+    endif()
+  endforeach()
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune/${module}
-          FILES_MATCHING PATTERN "*.h")
+          FILES_MATCHING PATTERN "*.h" ${excluded})
 endforeach()
 install(EXPORT quadtuneTargets
         NAMESPACE quadtune::

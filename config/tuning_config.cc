@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "quadtune/config/validate_at.h"
 #include "quadtune/core/format.h"
+#include "quadtune/optim/parallel_for.h"
 #include "quadtune/problems/gains.h"
 
 namespace quadtune::config {
@@ -38,6 +40,17 @@ std::string RaiseLimitHint(const std::string& limit_key, long limit) {
   return "more than the limit limits." + limit_key + " = " + std::to_string(limit) +
          " (raise it in the config's limits: section, or with --set limits." + limit_key +
          "=N; see docs/troubleshooting.md)";
+}
+
+int ResolveThreads(const std::string& label, long requested, const WorkloadLimits& limits) {
+  // Above the cap: the config's own wording, which says how to raise it.
+  if (requested > limits.max_threads)
+    throw ConfigError(label + ": " + RaiseLimitHint("max_threads", limits.max_threads));
+  try {
+    return optim::ResolveThreadCount(requested, limits.max_threads);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(label + ": " + e.what());
+  }
 }
 
 namespace {

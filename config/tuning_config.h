@@ -53,6 +53,14 @@ WorkloadLimits ReadLimits(ConfigMap map);
 // The end of a message for a value above a limit: how to raise it.
 std::string RaiseLimitHint(const std::string& limit_key, long limit);
 
+// The thread rule, the one place it lives: 0 means every hardware thread
+// (optim::ResolveThreadCount), a negative count is refused, and a count
+// above limits.max_threads is refused with the hint to raise it.
+// tuning.threads reads it; so do counts asked for outside a config
+// (evaluate's --threads, the Python module's threads=), named by `label`
+// in the message ("--threads -1: must be >= 0 ..."). Throws ConfigError.
+int ResolveThreads(const std::string& label, long requested, const WorkloadLimits& limits);
+
 struct TuningConfig {
   optim::OptimizerOptions optimizer;  // seed, budgets, threads, per-method options
   std::string cost_kind = "auto";     // as written

@@ -78,6 +78,19 @@ inline bool IsSupportedLaneWidth(int w) {
     if (s == w) return true;
   return false;
 }
+// "Invalid lanes = W: this build supports 1, 2, 4": the one statement of
+// the rule's refusal.
+inline std::string LaneWidthRefusal(int w) {
+  std::string supported;
+  for (int s : SupportedLaneWidths())
+    supported += (supported.empty() ? "" : ", ") + std::to_string(s);
+  return "Invalid lanes = " + std::to_string(w) + ": this build supports " + supported;
+}
+// Throws std::invalid_argument (LaneWidthRefusal) unless w is supported:
+// CostEvaluator::set_lanes, and commands that refuse before their work.
+inline void RequireSupportedLaneWidth(int w) {
+  if (!IsSupportedLaneWidth(w)) throw std::invalid_argument(LaneWidthRefusal(w));
+}
 // The instruction set the build targets: "avx512", "avx2", "avx", "sse2" or "generic".
 inline std::string InstructionSetName() {
 #if defined(__AVX512F__)
@@ -104,11 +117,7 @@ decltype(auto) DispatchLaneWidth(int width, F&& f) {
     if (width == 4) return f.template operator()<4>();
   if constexpr (HasLaneWidth<8>::value)
     if (width == 8) return f.template operator()<8>();
-  std::string supported;
-  for (int w : SupportedLaneWidths())
-    supported += (supported.empty() ? "" : ", ") + std::to_string(w);
-  throw std::invalid_argument("Invalid lanes = " + std::to_string(width) +
-                              ": this build supports " + supported);
+  throw std::invalid_argument(LaneWidthRefusal(width));
 }
 
 // Lane l of a batch made from per-lane values get(l) (l < n; the lanes

@@ -55,6 +55,16 @@ void OptimizerOptions::Validate(int dimension) const {
   }
 }
 
+void OptimizerOptions::Validate(const Problem& problem) const {
+  Validate(problem.Dimension());
+  RunOptions::Validate(problem);
+  if (IsNlopt(optimizer)) {
+    NloptOptions copy = nlopt;
+    copy.algorithm = optimizer.substr(sizeof(kNloptPrefix) - 1);
+    copy.Validate(max_evaluations, problem);
+  }
+}
+
 Result Minimize(const Problem& problem, const OptimizerOptions& options) {
   options.Validate(problem.Dimension());
   const RunOptions& run = options;

@@ -39,6 +39,11 @@ struct OptimizerOptions : RunOptions {
   // smallest problem (n = 1); Validate(n) checks for the problem's dimension.
   void Validate() const;
   void Validate(int dimension) const;
+  // Every check Minimize makes before it evaluates anything: Validate(n)
+  // for the problem's dimension, the run options against the problem (the
+  // start points inside its bounds) and what the chosen optimiser needs of
+  // the problem (NLopt's MLSL takes no constraints).
+  void Validate(const Problem& problem) const;
 };
 
 // The optimiser names Minimize accepts ("nlopt:<ALG>" expanded).

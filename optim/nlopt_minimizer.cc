@@ -200,10 +200,26 @@ void NloptOptions::Validate(int64_t max_evaluations) const {
   }
 }
 
+void NloptOptions::Validate(int64_t max_evaluations, const Problem& problem) const {
+  Validate(max_evaluations);
+  // Constraints: natively, else through AUGLAG with the algorithm as its
+  // subsidiary. MLSL would need AUGLAG inside each of its local searches,
+  // which NLopt cannot express, so it is refused.
+  const nlopt_algorithm a = *Lookup(algorithm);
+  const int m = problem.NumConstraints();
+  if (m > 0 && !TakesInequalities(a) && IsMlsl(a)) {
+    throw std::invalid_argument(
+        "Invalid NloptOptions::algorithm = '" + algorithm + "': it cannot handle the problem's " +
+        std::to_string(m) +
+        " inequality constraint(s), neither itself nor as AUGLAG's subsidiary; use LN_COBYLA, "
+        "GN_ISRES or a local algorithm (via AUGLAG)");
+  }
+}
+
 Result MinimizeNlopt(const Problem& problem, const RunOptions& run, const NloptOptions& options,
                      const std::string& optimizer_name) {
   run.Validate(problem);
-  options.Validate(run.max_evaluations);
+  options.Validate(run.max_evaluations, problem);
   const std::string name = optimizer_name.empty() ? "nlopt:" + options.algorithm : optimizer_name;
   const nlopt_algorithm algorithm = *Lookup(options.algorithm);
   const nlopt_algorithm local_algorithm = *Lookup(options.local_algorithm);
@@ -214,15 +230,6 @@ Result MinimizeNlopt(const Problem& problem, const RunOptions& run, const NloptO
   // subsidiary. MLSL would need AUGLAG inside each of its local searches,
   // which NLopt cannot express, so it is refused.
   const bool via_auglag = m > 0 && !TakesInequalities(algorithm);
-  if (via_auglag && IsMlsl(algorithm)) {
-    throw std::invalid_argument(
-        "Invalid NloptOptions::algorithm = '" + options.algorithm +
-        "': it cannot handle the "
-        "problem's " +
-        std::to_string(m) +
-        " inequality constraint(s), neither itself nor as "
-        "AUGLAG's subsidiary; use LN_COBYLA, GN_ISRES or a local algorithm (via AUGLAG)");
-  }
 
   const Eigen::VectorXd lower = problem.LowerBounds();
   const Eigen::VectorXd upper = problem.UpperBounds();

@@ -48,6 +48,12 @@ struct NloptOptions {
   // As Validate, and refuses more starts than max_evaluations (a start with
   // no evaluation would run nothing).
   void Validate(int64_t max_evaluations) const;
+  // As Validate(max_evaluations), and refuses an algorithm that cannot take
+  // the problem's constraints (MLSL: neither itself nor as AUGLAG's
+  // subsidiary). The one place that rule lives: MinimizeNlopt calls it, and
+  // a caller that must refuse before it starts (a command, before it makes
+  // its output folder) calls it through OptimizerOptions::Validate(problem).
+  void Validate(int64_t max_evaluations, const Problem& problem) const;
 };
 
 // Every NLopt algorithm name this adapter accepts (derivative-free ones).

@@ -32,8 +32,7 @@ void CostEvaluator::set_signal_tables(bool on) {
 }
 
 void CostEvaluator::set_lanes(int lanes) {
-  if (!IsSupportedLaneWidth(lanes))
-    DispatchLaneWidth(lanes, [&]<int W>() {});  // throws, naming the widths
+  RequireSupportedLaneWidth(lanes);
   lanes_ = lanes;
 }
 

@@ -155,6 +155,13 @@ void TuningProblem::MeasureAfterRun(const ControllerSpec& spec, const Aggregated
   }
 }
 
+std::vector<optim::Scale> TuningProblem::SearchScales() const {
+  std::vector<optim::Scale> scales;
+  for (const TunedGain& g : gains_)
+    scales.push_back(g.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear);
+  return scales;
+}
+
 Eigen::VectorXd TuningProblem::InitialPoint() const {
   Eigen::VectorXd x(Dimension());
   for (int i = 0; i < Dimension(); ++i) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "quadtune/optim/problem.h"
+#include "quadtune/optim/transform.h"
 #include "quadtune/problems/controller_spec.h"
 #include "quadtune/problems/cost_evaluator.h"
 #include "quadtune/problems/gains.h"
@@ -79,6 +80,10 @@ class TuningProblem : public optim::Problem {
   // The starting point: each gain's `initial`, else its value in the base spec
   // clamped into the bounds.
   Eigen::VectorXd InitialPoint() const;
+  // How each gain is searched (log10 for a log_scale gain), in gain order:
+  // what optim::TransformedProblem takes. The one place the flag becomes a
+  // scale.
+  std::vector<optim::Scale> SearchScales() const;
   // Simulated candidates whose run diverged in some scenario (all threads).
   int64_t diverged_candidates() const { return diverged_.load(); }
 

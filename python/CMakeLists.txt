@@ -21,7 +21,7 @@ pybind11_add_module(quadtune_python MODULE bindings.cc)
 set_target_properties(quadtune_python PROPERTIES
   OUTPUT_NAME _quadtune
   LIBRARY_OUTPUT_DIRECTORY ${QUADTUNE_PYTHON_PACKAGE_DIR})
-target_link_libraries(quadtune_python PRIVATE quadtune_cli)
+target_link_libraries(quadtune_python PRIVATE quadtune::jobs)
 # The package's .py files beside the extension, copied whenever they change.
 add_custom_target(quadtune_python_files ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${QUADTUNE_PYTHON_PACKAGE_DIR}

@@ -21,16 +21,15 @@
 #include <thread>
 #include <vector>
 
-#include "cli/commands/evaluate.h"
-#include "cli/commands/simulate.h"
-#include "cli/commands/tune.h"
-#include "cli/io/evaluate_report.h"
-#include "cli/io/tune_report.h"
-#include "cli/threads.h"
-#include "cli/version.h"
 #include "quadtune/config/run_config.h"
 #include "quadtune/config/tuning_config.h"
 #include "quadtune/core/simd.h"
+#include "quadtune/jobs/evaluate.h"
+#include "quadtune/jobs/simulate.h"
+#include "quadtune/jobs/tune.h"
+#include "quadtune/jobs/tune_result.h"
+#include "quadtune/jobs/tuning_setup.h"
+#include "quadtune/jobs/version.h"
 #include "quadtune/optim/minimize.h"
 #include "quadtune/optim/parallel_for.h"
 #include "quadtune/optim/problem.h"
@@ -222,10 +221,10 @@ std::string ShapeText(const py::array& a) {
 }
 
 py::dict Simulate(const Config& c) {
-  cli::SimulationReport report;
+  jobs::SimulationReport report;
   {
     py::gil_scoped_release release;
-    report = cli::RunSimulation(c.rc);
+    report = jobs::RunSimulation(c.rc);
   }
   const Trajectory& t = report.result.trajectory;
   const auto rows = static_cast<py::ssize_t>(t.rows.size());
@@ -272,7 +271,7 @@ class SignalPoll {
 
 py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
               std::optional<uint64_t> seed, std::optional<long> max_evaluations,
-              std::optional<long> threads, std::optional<int> lanes, bool progress) {
+              std::optional<long> threads, std::optional<int> lanes, py::object progress) {
   // As tune's flags are: overrides after the config's own.
   std::vector<Override> extra;
   // None keeps the config's; "" is a name like any other, and refused.
@@ -284,20 +283,30 @@ py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
     extra.push_back({"tuning.max_evaluations", Scalar(std::to_string(*max_evaluations)),
                      "tune(max_evaluations=)"});
   const config::RunConfig rc = c.Read(extra);
-  cli::TuneArgs args;
-  args.config = c.path;
-  args.lanes = lanes;
-  args.quiet = !progress;
+  jobs::TuneOptions options;
+  options.setup.lanes = lanes;
+  options.setup.lanes_label = "tune(lanes=)";
   auto poll = std::make_shared<SignalPoll>();
-  args.interrupt = [poll] { return (*poll)(); };
-  cli::TuneReport report;
+  options.interrupt = [poll] { return (*poll)(); };
+  jobs::TuneReport report;
   {
     py::gil_scoped_release release;
-    report = cli::RunTuning(rc, args);
+    const jobs::TuningSetup setup(rc, options.setup);
+    // The progress line is Python's (quadtune._ProgressLine, on sys.stderr),
+    // called with the GIL, as the signal poll is.
+    if (!progress.is_none()) {
+      const int64_t total = setup.options().max_evaluations;
+      options.on_progress = [&progress, total](int64_t evaluations, double best) {
+        py::gil_scoped_acquire acquire;
+        progress(evaluations, best, total);
+      };
+    }
+    report = jobs::RunTuning(setup, options);
   }
+  if (!progress.is_none()) progress.attr("finish")();
   poll->RaiseIfPending();
   py::dict out;
-  out["result"] = JsonToPython(cli::TuneResultJson(report));
+  out["result"] = JsonToPython(jobs::TuneResultJson(report));
   std::vector<double> evaluations, best, iteration;
   for (const optim::HistoryEntry& h : report.result.history) {
     evaluations.push_back(static_cast<double>(h.evaluations));
@@ -314,19 +323,20 @@ py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
 
 py::object Evaluate(const Config& c, const std::optional<std::string>& gains_file, int samples,
                     std::optional<uint64_t> seed, double cvar_level, std::optional<int> threads) {
-  cli::EvaluateArgs args;
-  args.config = c.path;
-  args.gains = gains_file.value_or("");
-  args.samples = samples;
-  args.seed = seed;
-  args.cvar_level = cvar_level;
-  args.threads = threads;
-  cli::EvaluateReport report;
+  jobs::EvaluateOptions options;
+  options.gains = gains_file.value_or("");
+  options.samples = samples;
+  options.seed = seed;
+  options.cvar_level = cvar_level;
+  options.threads = threads;
+  options.names = {"evaluate(samples=)", "evaluate(cvar_level=)", "evaluate(threads=)",
+                   "evaluate(gains=)"};
+  jobs::EvaluateReport report;
   {
     py::gil_scoped_release release;
-    report = cli::EvaluateGains(c.rc, args);  // validates args as the command does
+    report = jobs::EvaluateGains(c.rc, options);  // validates the options first
   }
-  return JsonToPython(cli::EvaluateJson(report));
+  return JsonToPython(jobs::EvaluateJson(report));
 }
 
 // The cost tune minimises, as a batched function of the tuned gains in their
@@ -336,27 +346,17 @@ class CostFunction {
  public:
   CostFunction(const Config& c, const std::optional<std::string>& optimizer,
                std::optional<long> threads, std::optional<int> lanes)
-      : rc_(c.Read(optimizer ? std::vector<Override>{{"tuning.optimizer", Scalar(*optimizer),
+      : setup_(std::make_unique<jobs::TuningSetup>(
+            c.Read(optimizer ? std::vector<Override>{{"tuning.optimizer", Scalar(*optimizer),
                                                       "CostFunction(optimizer=)"}}
-                             : std::vector<Override>{})) {
-    if (!rc_.tuning.present || rc_.tuning.gains.empty())
-      throw config::ConfigError(rc_.source + ": no tuning: section with gains to tune");
-    config::SetCostKind(
-        &rc_, config::ResolveCostKind(rc_.tuning.cost_kind, rc_.tuning.optimizer.optimizer));
-    evaluator_ = std::make_unique<CostEvaluator>(
-        CostEvaluator::FromSampling(rc_.scenario, rc_.sampling, rc_.cost, rc_.aggregation));
-    if (lanes) {
-      if (!IsSupportedLaneWidth(*lanes))
-        throw py::value_error("lanes=" + std::to_string(*lanes) +
-                              ": not a width this build supports");
-      evaluator_->set_lanes(*lanes);
-    }
-    problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains,
-                                               rc_.tuning.requirements);
+                             : std::vector<Override>{}),
+            jobs::TuningSetupOptions{lanes, "CostFunction(lanes=)"})),
+        problem_(&setup_->problem()) {
     // None: the config's tuning.threads; 0 there and here: every hardware thread.
-    const long requested = threads.value_or(rc_.tuning.optimizer.threads);
+    const config::RunConfig& rc = setup_->config();
+    const long requested = threads.value_or(rc.tuning.optimizer.threads);
     pool_ = std::make_unique<optim::ThreadPool>(
-        cli::ResolveThreads("threads=" + std::to_string(requested), requested, rc_.limits));
+        config::ResolveThreads("threads=" + std::to_string(requested), requested, rc.limits));
   }
 
   // Evaluates the rows of `gains` (n x d). Fills J and, when asked, the
@@ -430,7 +430,7 @@ class CostFunction {
     for (const TunedGain& g : problem_->gains()) out.push_back(g.log_scale);
     return out;
   }
-  int lanes() const { return evaluator_->lanes(); }
+  int lanes() const { return setup_->evaluator().lanes(); }
   int threads() const { return pool_->NumThreads(); }
   double last_call_seconds() const { return last_seconds_; }
 
@@ -444,9 +444,9 @@ class CostFunction {
     return s;
   }
 
-  config::RunConfig rc_;
-  std::unique_ptr<CostEvaluator> evaluator_;
-  std::unique_ptr<TuningProblem> problem_;
+  // Built once, as tune builds it (jobs/tuning_setup.h).
+  std::unique_ptr<jobs::TuningSetup> setup_;
+  const TuningProblem* problem_;
   std::unique_ptr<optim::ThreadPool> pool_;
   double last_seconds_ = 0.0;
 };
@@ -614,7 +614,7 @@ PYBIND11_MODULE(_quadtune, m) {
   using namespace quadtune;
   using namespace quadtune::python;
   m.doc() = "The compiled engine behind the quadtune package (use `import quadtune`).";
-  m.attr("__version__") = cli::kVersion;
+  m.attr("__version__") = jobs::Version();
   m.attr("instruction_set") = InstructionSetName();
 
   // ConfigError is a Python class (quadtune/_errors.py) that parses the

@@ -42,8 +42,8 @@
 #include "bench/stop_limit.h"
 #include "cli/io/output.h"
 #include "cli/io/process.h"
-#include "cli/version.h"
 #include "quadtune/core/simd.h"
+#include "quadtune/jobs/version.h"
 #include "quadtune/optim/minimize.h"
 #include "quadtune/optim/transform.h"
 #include "quadtune/problems/simulate_scenario.h"
@@ -217,7 +217,7 @@ int RunScalingBench(const BenchArgs& args, const std::string& dir, int lanes) {
   const std::vector<double> load_end = LoadAverage();
 
   nlohmann::ordered_json j;
-  j["quadtune_version"] = kVersion;
+  j["quadtune_version"] = jobs::Version();
   j["quick"] = quick;
   j["config"] = config;
   j["machine"] = {{"cpu", CpuModel()},
@@ -330,7 +330,7 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
   }
   if (!args.json.empty()) {
     nlohmann::ordered_json j;
-    j["quadtune_version"] = kVersion;
+    j["quadtune_version"] = jobs::Version();
     j["quick"] = quick;
     j["config"] = config;
     j["lanes"] = f.lanes;
@@ -354,8 +354,7 @@ int RunStopLimitBench(const BenchArgs& args, const std::string& dir, int lanes) 
 int RunBench(const BenchArgs& args) {
   const std::string dir = FindConfigDir(args.config_dir);
   const int lanes = args.lanes ? *args.lanes : NativeLaneWidth();
-  if (!IsSupportedLaneWidth(lanes))
-    DispatchLaneWidth(lanes, []<int W>() {});  // throws, naming the widths
+  RequireSupportedLaneWidth(lanes);
   if (args.scaling && args.stop_limit)
     throw std::invalid_argument("bench: --scaling and --stop-limit are separate runs; give one");
   // Before the work, which takes seconds to minutes: a --json that could not
@@ -367,7 +366,7 @@ int RunBench(const BenchArgs& args) {
   const double budget = quick ? 0.05 : 0.5;
   const std::string horizon = quick ? "simulation.horizon=1.0" : "simulation.horizon=10.0";
   nlohmann::ordered_json j;
-  j["quadtune_version"] = kVersion;
+  j["quadtune_version"] = jobs::Version();
   j["quick"] = quick;
   j["machine"] = {{"cpu", CpuModel()},
                   {"cores", std::thread::hardware_concurrency()},

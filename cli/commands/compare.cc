@@ -16,11 +16,11 @@
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
 #include "cli/io/compare_report.h"
-#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/io/tune_report.h"
 #include "quadtune/config/compare_spec.h"
 #include "quadtune/config/run_config.h"
+#include "quadtune/jobs/numbers.h"
 #include "quadtune/problems/gains.h"
 #include "quadtune/problems/simulate_scenario.h"
 #include "quadtune/problems/tuning_problem.h"
@@ -110,7 +110,7 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
     for (double seed : seeds) {
       configs.push_back(config::LoadRunConfig(
           base, TuningOverrides(set, optimizer, seed, budget, cost_kind, 0, args.threads)));
-      ValidateTuning(configs.back(), targs);
+      CheckTuning(configs.back(), targs);
       run_folders.push_back(RunFolder(optimizer, seed));
       run_names.push_back("optimizer '" + optimizer + "' (seed " + FormatDouble(seed) + ")");
     }
@@ -132,7 +132,7 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
       if (InterruptRequested()) break;
       const config::RunConfig& rc = configs[next_config++];
       if (!args.quiet) std::cerr << "compare: " << optimizer << " seed " << seed << "\n";
-      const TuneReport report = RunTuning(rc, targs);
+      const jobs::TuneReport report = RunTuningCommand(rc, targs);
       const TuneFiles files = RenderTuneReport(report);
       const fs::path run_dir = dir / RunFolder(optimizer, seed);
       fs::create_directories(run_dir);
@@ -146,12 +146,12 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
       r.wall_time_s = report.result.wall_time_seconds;
       // The gain constraints' margin (GAC's Lyapunov bound); requirements,
       // in their own units, are in each run's result.json.
-      for (const ConstraintReport& c : report.constraints)
+      for (const jobs::ConstraintReport& c : report.constraints)
         if (!c.requirement)
           r.margin = std::isnan(r.margin) ? c.margin : std::min(r.margin, c.margin);
       for (const auto& h : report.result.history)
         r.history.emplace_back(h.evaluations, h.best_cost);
-      for (const TunedGainReport& g : report.gains)
+      for (const jobs::TunedGainReport& g : report.gains)
         if (!g.at_bound.empty()) r.at_bound.push_back(g.gain.name + "=" + g.at_bound);
       runs.push_back(r);
     }
@@ -187,13 +187,13 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
       if (!std::isnan(e)) ++m.reached_target, evals.push_back(e);
     }
     std::tie(m.ci_low, m.ci_high) = BootstrapMedianInterval(bests, 2000, 0.95, 12345);
-    m.median_J = Median(bests);
+    m.median_J = jobs::Median(bests);
     m.min_J = bests.empty() ? NAN : *std::min_element(bests.begin(), bests.end());
     m.max_J = bests.empty() ? NAN : *std::max_element(bests.begin(), bests.end());
     m.min_constraint_margin =
         margins.empty() ? NAN : *std::min_element(margins.begin(), margins.end());
-    m.median_evals_to_target = Median(evals);
-    m.median_wall_time_s = Median(walls);
+    m.median_evals_to_target = jobs::Median(evals);
+    m.median_wall_time_s = jobs::Median(walls);
     out.summaries.push_back(m);
   }
   // Data profile: the share of each optimiser's runs that reached the target
@@ -218,7 +218,7 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
         if (!std::isnan(b)) at.push_back(b);
       }
       shares.push_back(n ? static_cast<double>(ok) / n : 0.0);
-      medians.push_back(Median(at));
+      medians.push_back(jobs::Median(at));
     }
     out.reached_share.push_back(shares);
     out.median_best_J.push_back(medians);
@@ -307,7 +307,7 @@ ControllerMeasurement MeasureController(const config::RunConfig& rc, long repeti
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() *
                     1e3);
   }
-  m.run_ms = Median(times);
+  m.run_ms = jobs::Median(times);
   if (trajectory != nullptr) {  // the overlay keeps the config's recording interval
     const long every = std::max(1, rc.scenario.simulation.record_every);
     *trajectory = tr;
@@ -351,8 +351,8 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
   std::vector<Entry>& entries = spec.controllers;
   for (Entry& e : entries)
     if (!e.gains_from.empty())
-      ApplyGainsFile(e.gains_from, &e.rc.controller,
-                     "gains_from");  // names the file and the field it refuses
+      jobs::ApplyGainsFile(e.gains_from, &e.rc.controller,
+                           "gains_from");  // names the file and the field it refuses
 
   // Every tuning's config, loaded and checked before anything runs or is
   // written, so that a refusal leaves nothing behind.
@@ -368,7 +368,7 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
       tune_configs[i].push_back(config::LoadRunConfig(
           entries[i].config,
           TuningOverrides(set, optimizer, seed, budget, cost_kind, swarm, args.threads)));
-      ValidateTuning(tune_configs[i].back(), targs);
+      CheckTuning(tune_configs[i].back(), targs);
       run_folders.push_back(RunFolder(entries[i].name, seed));
       run_names.push_back("controller '" + entries[i].name + "' (seed " + FormatDouble(seed) + ")");
     }
@@ -392,7 +392,7 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
       const config::RunConfig& rc = tune_configs[i][k];
       if (!args.quiet)
         std::cerr << "compare: tuning " << e.name << " seed " << static_cast<long>(seed) << "\n";
-      const TuneReport report = RunTuning(rc, targs);
+      const jobs::TuneReport report = RunTuningCommand(rc, targs);
       const TuneFiles files = RenderTuneReport(report);
       const fs::path run_dir = dir / RunFolder(e.name, seed);
       fs::create_directories(run_dir);
@@ -406,7 +406,7 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
       run.seed = static_cast<long>(seed);
       run.measured = MeasureController(measured, repetitions, band, nullptr);
       run.best_J = report.result.best_cost;
-      for (const TunedGainReport& g : report.gains) {
+      for (const jobs::TunedGainReport& g : report.gains) {
         run.gains.emplace_back(g.gain.name, g.best);
         run.at_bound.emplace_back(g.gain.name, g.at_bound);
       }
@@ -451,7 +451,7 @@ std::pair<double, double> BootstrapMedianInterval(const std::vector<double>& val
   std::vector<double> medians, sample(values.size());
   for (int b = 0; b < resamples; ++b) {
     for (double& x : sample) x = values[pick(rng)];
-    medians.push_back(Median(sample));
+    medians.push_back(jobs::Median(sample));
   }
   std::sort(medians.begin(), medians.end());
   auto quantile = [&](double q) {

@@ -12,13 +12,13 @@
 
 #include "cli/commands/tune.h"
 #include "cli/interrupt.h"
-#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/io/sweep_report.h"
 #include "cli/io/tune_report.h"
 #include "cli/mpi/context.h"
-#include "cli/mpi/work_queue.h"
 #include "quadtune/config/run_config.h"
+#include "quadtune/jobs/numbers.h"
+#include "quadtune/jobs/work_queue.h"
 
 namespace quadtune::cli {
 namespace {
@@ -136,7 +136,7 @@ SweepReport MakeSweepReport(const config::SweepSpec& s, std::vector<SweepPointRe
         continue;
       }
       SweepStatistics st;
-      st.median = Median(v), st.min = *std::min_element(v.begin(), v.end()),
+      st.median = jobs::Median(v), st.min = *std::min_element(v.begin(), v.end()),
       st.max = *std::max_element(v.begin(), v.end()), st.std = StdDev(v);
       g.quantities.emplace_back(q, st);
     }
@@ -161,13 +161,14 @@ SweepReport RunSweepPoints(const config::SweepSpec& sweep, const SweepArgs& args
     if (results[i].is_null()) unfinished.push_back(i);
   }
   bool interrupted = false;
-  WorkQueueCallbacks queue;
+  jobs::WorkQueueCallbacks queue;
   TuneArgs targs;
   targs.quiet = args.quiet || mpi.size() > 1;  // one progress line per rank would interleave
   targs.lanes = args.lanes;
   targs.early_stop = args.early_stop;
   queue.work = [&](size_t i) {
-    const TuneReport report = RunTuning(config::LoadSweepPoint(sweep, i, args.threads), targs);
+    const jobs::TuneReport report =
+        RunTuningCommand(config::LoadSweepPoint(sweep, i, args.threads), targs);
     const TuneFiles out = RenderTuneReport(report);
     return nlohmann::ordered_json{{"result", out.json},
                                   {"history_csv", out.history_csv},
@@ -194,7 +195,7 @@ SweepReport RunSweepPoints(const config::SweepSpec& sweep, const SweepArgs& args
     interrupted = interrupted || out["interrupted"].get<bool>() || InterruptRequested();
     return !interrupted;
   };
-  RunWorkQueue(mpi, unfinished, queue);
+  jobs::RunWorkQueue(mpi, unfinished, queue);
   if (!mpi.root()) return {};
 
   std::vector<SweepPointReport> points;
@@ -249,7 +250,7 @@ int RunSweep(const SweepArgs& args) {
     checks.lanes = args.lanes;
     for (size_t i = 0; i < sweep.NumPoints(); ++i) {
       try {
-        ValidateTuning(config::LoadSweepPoint(sweep, i, args.threads), checks);
+        CheckTuning(config::LoadSweepPoint(sweep, i, args.threads), checks);
       } catch (const config::ConfigError& e) {
         throw config::ConfigError("sweep point " + std::to_string(i) + ": " + e.what());
       }

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli/io/numbers.h"
 #include "cli/io/output.h"
+#include "quadtune/jobs/numbers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -15,8 +15,8 @@ std::string OptimizerMarkdown(const OptimizerComparisonReport& r) {
   std::ostringstream md;
   md << "# Optimiser comparison: " << r.source << "\n\n"
      << "Budget " << r.budget << " evaluations per run, " << r.seeds << " seeds, " << r.cost_kind
-     << " cost. Target J = " << Significant(r.target_J) << " (best J of any run "
-     << Significant(r.best_J) << " + " << r.target_relative * 100
+     << " cost. Target J = " << jobs::Significant(r.target_J) << " (best J of any run "
+     << jobs::Significant(r.best_J) << " + " << r.target_relative * 100
      << " %). NLopt evaluates one point at a time (serially), so its wall times are not"
      << " comparable with the batch-parallel PSO and Ipopt gradients.\n\n";
   Table t(std::vector<Table::Column>{{"optimizer"},
@@ -36,8 +36,8 @@ std::string OptimizerMarkdown(const OptimizerComparisonReport& r) {
       bounds += (b ? ", " : " (") + s.bound_gains[b];
     if (!s.bound_gains.empty()) bounds += ")\\*", any_at_bound = true;
     t.AddRow({s.optimizer, Table::Count(s.runs),
-              Significant(s.median_J) + " [" + Significant(s.ci_low) + ", " +
-                  Significant(s.ci_high) + "]",
+              jobs::Significant(s.median_J) + " [" + jobs::Significant(s.ci_low) + ", " +
+                  jobs::Significant(s.ci_high) + "]",
               Table::Number(s.min_J), Table::Number(s.max_J),
               std::to_string(s.reached_target) + "/" + std::to_string(s.runs),
               Table::Number(s.median_evals_to_target), Table::Number(s.median_wall_time_s),
@@ -57,7 +57,10 @@ std::string GainsText(const std::vector<std::pair<std::string, double>>& gains,
                       bool markdown) {
   std::string s;
   for (const auto& [name, v] : gains) {
-    s += (s.empty() ? "" : markdown ? ", " : ";") + name + (markdown ? " " : "=") + Significant(v);
+    s += (s.empty()  ? ""
+          : markdown ? ", "
+                     : ";") +
+         name + (markdown ? " " : "=") + jobs::Significant(v);
     if (markdown)
       for (const auto& [bound_name, side] : at_bound)
         if (bound_name == name && !side.empty()) {
@@ -83,9 +86,10 @@ std::string Spread(const std::vector<double>& v, int precision) {
   for (double x : v)
     if (std::isfinite(x)) finite.push_back(x);
   if (finite.empty()) return "never";
-  std::string s = Significant(Median(finite), precision) + " [" +
-                  Significant(*std::min_element(finite.begin(), finite.end()), precision) + ", " +
-                  Significant(*std::max_element(finite.begin(), finite.end()), precision) + "]";
+  std::string s =
+      jobs::Significant(jobs::Median(finite), precision) + " [" +
+      jobs::Significant(*std::min_element(finite.begin(), finite.end()), precision) + ", " +
+      jobs::Significant(*std::max_element(finite.begin(), finite.end()), precision) + "]";
   if (finite.size() < v.size()) s += " (" + std::to_string(v.size() - finite.size()) + " never)";
   return s;
 }

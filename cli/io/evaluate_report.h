@@ -1,6 +1,6 @@
 // How evaluate's report is written: evaluate.json, evaluate.csv and the
-// terminal summary, all functions of the typed EvaluateReport
-// (commands/evaluate.h). Files keep full precision; the summary writes
+// terminal summary, all functions of the typed jobs::EvaluateReport
+// (jobs/evaluate.h). Files keep full precision; the summary writes
 // kSummaryDigits significant digits.
 #pragma once
 
@@ -13,16 +13,12 @@
 
 namespace quadtune::cli {
 
-// evaluate.json: config, gains_from, samples, seed, cost_kind,
-// default_distributions, cvar_level, then per mode {mean_J, worst_J, cvar_J,
-// diverged} (the sampled mode adds control_rate_hz).
-nlohmann::ordered_json EvaluateJson(const EvaluateReport& report);
 // evaluate.csv: mode,sample,J,diverged, a row per sample and mode.
-std::string EvaluateCsv(const EvaluateReport& report);
+std::string EvaluateCsv(const jobs::EvaluateReport& report);
 // Both files into `dir`, each atomically, evaluate.json last (the summary:
 // a folder that has it is complete).
-void WriteEvaluateFiles(const std::filesystem::path& dir, const EvaluateReport& report);
+void WriteEvaluateFiles(const std::filesystem::path& dir, const jobs::EvaluateReport& report);
 // What evaluate prints: the scenarios, then a line per mode.
-void PrintEvaluateSummary(const EvaluateReport& report, std::ostream& os);
+void PrintEvaluateSummary(const jobs::EvaluateReport& report, std::ostream& os);
 
 }  // namespace quadtune::cli

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "cli/io/numbers.h"
 #include "cli/io/output.h"
+#include "quadtune/jobs/numbers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -73,7 +73,7 @@ Table::Cell PointCell(const SweepReport& r, const SweepPointReport& p, const std
   else if (col == "wall_time_s")
     x = p.wall_time_s;
   if (!std::isfinite(x)) return Table::Missing{};
-  if (markdown && gain != nullptr && !AtBound(p, col).empty()) return Significant(x) + "\\*";
+  if (markdown && gain != nullptr && !AtBound(p, col).empty()) return jobs::Significant(x) + "\\*";
   return x;
 }
 
@@ -91,7 +91,7 @@ nlohmann::ordered_json PointJson(const SweepPointReport& p) {
   row["optimizer"] = p.optimizer;
   row["seed"] = p.seed;
   nlohmann::ordered_json gains = nlohmann::ordered_json::object();
-  for (const auto& [name, value] : p.gains) gains[name] = JsonNumber(value);
+  for (const auto& [name, value] : p.gains) gains[name] = jobs::JsonNumber(value);
   row["gains"] = gains;
   if (p.at_bound) {
     nlohmann::ordered_json at_bound = nlohmann::ordered_json::object();
@@ -99,10 +99,10 @@ nlohmann::ordered_json PointJson(const SweepPointReport& p) {
       at_bound[name] = side.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(side);
     row["at_bound"] = at_bound;
   }
-  row["J"] = JsonNumber(p.J);
-  row["SIVCL"] = JsonNumber(p.SIVCL);
-  row["SST"] = JsonNumber(p.SST);
-  row["SLRS"] = JsonNumber(p.SLRS);
+  row["J"] = jobs::JsonNumber(p.J);
+  row["SIVCL"] = jobs::JsonNumber(p.SIVCL);
+  row["SST"] = jobs::JsonNumber(p.SST);
+  row["SLRS"] = jobs::JsonNumber(p.SLRS);
   row["evaluations"] = p.evaluations;
   row["wall_time_s"] = p.wall_time_s;
   row["status"] = p.status;
@@ -133,8 +133,8 @@ Table SweepAggregatesTable(const SweepReport& r) {
         row.push_back(Table::Missing{});
         continue;
       }
-      row.push_back(Significant(st->median) + " [" + Significant(st->min) + ", " +
-                    Significant(st->max) + "] +- " + Significant(st->std));
+      row.push_back(jobs::Significant(st->median) + " [" + jobs::Significant(st->min) + ", " +
+                    jobs::Significant(st->max) + "] +- " + jobs::Significant(st->std));
     }
     t.AddRow(std::move(row));
   }

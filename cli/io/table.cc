@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "cli/io/numbers.h"
 #include "quadtune/core/format.h"
+#include "quadtune/jobs/numbers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -68,7 +68,8 @@ std::string Table::Markdown() const {
       const Cell& cell = row[c];
       std::string text = columns_[c].missing;
       if (const double* d = std::get_if<double>(&cell))
-        text = columns_[c].digits > 0 ? Significant(*d, columns_[c].digits) : FormatDouble(*d);
+        text =
+            columns_[c].digits > 0 ? jobs::Significant(*d, columns_[c].digits) : FormatDouble(*d);
       else if (const int64_t* n = std::get_if<int64_t>(&cell))
         text = std::to_string(*n);
       else if (const std::string* s = std::get_if<std::string>(&cell))

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands/tune.h"
 #include "cli/io/table.h"
+#include "quadtune/jobs/tune.h"
 
 namespace quadtune::cli {
 
@@ -24,13 +24,11 @@ struct TuneFiles {
   std::string resolved_yaml;    // config.resolved.yaml
 };
 
-// result.json as a JSON document (numbers that do not exist are null).
-nlohmann::ordered_json TuneResultJson(const TuneReport& report);
 // history.csv and gains.csv as Tables.
-Table TuneHistoryTable(const TuneReport& report);
-Table TunedGainsTable(const TuneReport& report);
+Table TuneHistoryTable(const jobs::TuneReport& report);
+Table TunedGainsTable(const jobs::TuneReport& report);
 
-TuneFiles RenderTuneReport(const TuneReport& report);
+TuneFiles RenderTuneReport(const jobs::TuneReport& report);
 
 // Every file of a tune folder, for the checks before the work
 // (CheckOutputDir): config.resolved.yaml, checkpoint.json and the files
@@ -45,6 +43,6 @@ void WriteTuneFiles(const std::filesystem::path& dir, const TuneFiles& files);
 
 // What tune prints when it finishes: the run, J from start to best, the
 // gains, the hover modes, the constraints, warnings and robustness.
-void PrintTuneSummary(const TuneReport& report, std::ostream& os);
+void PrintTuneSummary(const jobs::TuneReport& report, std::ostream& os);
 
 }  // namespace quadtune::cli

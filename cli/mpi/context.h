@@ -18,37 +18,30 @@
 #include <string>
 #include <string_view>
 
+#include "quadtune/jobs/ranks.h"
+
 namespace quadtune::cli {
 
-// Message tags, one per kind of message, so that protocols never mix.
-enum class MpiTag : int {
-  kBroadcast = 1,    // rank 0 -> every other rank: shared setup
-  kQueueReport = 2,  // worker -> rank 0: ready, or a point's result
-  kQueueWork = 3,    // rank 0 -> worker: a point index, or empty to stop
-  kBatch = 4,        // rank 0 -> worker: a slice of a batch, or empty to stop
-  kSlice = 5,        // worker -> rank 0: the slice's evaluations
-};
+// The jobs' message tags (jobs/ranks.h).
+using MpiTag = jobs::RankTag;
 
-class MpiContext {
+class MpiContext final : public jobs::Ranks {
  public:
-  static constexpr int kAnySource = -1;
-
   // This process's world: MPI_COMM_WORLD once an MpiSession has started it,
   // else rank 0 of 1.
   static const MpiContext& World();
   // Rank 0 of 1, whatever the world: for work that stays in this process.
   static const MpiContext& Single();
 
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-  bool root() const { return rank_ == 0; }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
 
   // Sends `bytes` to rank `destination` (waits, polling, until sent). Only
   // with size() > 1; throws std::runtime_error on an MPI error.
-  void Send(int destination, MpiTag tag, std::string_view bytes) const;
+  void Send(int destination, MpiTag tag, std::string_view bytes) const override;
   // Waits, polling, for a message of `tag` from `source` (or kAnySource) and
   // returns its bytes; *from (optional) receives the sender's rank.
-  std::string Receive(int source, MpiTag tag, int* from = nullptr) const;
+  std::string Receive(int source, MpiTag tag, int* from = nullptr) const override;
   // Rank 0's `bytes` on every rank (rank 0 sends, the others receive; the
   // others' argument is ignored). With one rank, returns `bytes`.
   std::string Broadcast(const std::string& bytes) const;

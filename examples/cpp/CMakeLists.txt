@@ -15,9 +15,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(quadtune 0.1 CONFIG REQUIRED)
 
-# Loads a run config and tunes its gains with PSO (config -> problems -> optim).
+# Loads a run config and tunes its gains through the tuning job (jobs -> config
+# -> problems -> optim).
 add_executable(tune_config tune_config.cc)
-target_link_libraries(tune_config PRIVATE quadtune::config)
+target_link_libraries(tune_config PRIVATE quadtune::jobs)
 
 # An optim::Problem of its own, minimised with PSO and then Nelder-Mead.
 add_executable(custom_problem custom_problem.cc)

@@ -236,8 +236,43 @@ def tune(config, optimizer=None, seed=None, max_evaluations=None, threads=None, 
     raw = _quadtune.tune(native, optimizer, _whole("seed", seed, _TUNE_SEED),
                          _whole("max_evaluations", max_evaluations, _INT64),
                          _whole("threads", threads, _INT64), _whole("lanes", lanes, _INT32),
-                         bool(progress))
+                         _ProgressLine() if progress else None)
     return TuningResult(raw)
+
+
+class _ProgressLine:
+    """tune's progress on ``sys.stderr`` (where a notebook shows it too): at
+    most 10 lines a second on a terminal, redrawn in place, else one every
+    5 s. Called with (evaluations, best J, budget) after each generation."""
+
+    def __init__(self):
+        import time
+        self._clock = time.monotonic
+        self._start = self._last = self._clock()
+        self._tty = hasattr(_sys.stderr, "isatty") and _sys.stderr.isatty()
+        self._printed = False
+
+    def __call__(self, done, best, total):
+        now = self._clock()
+        if now - self._last < (0.1 if self._tty else 5.0) and done < total:
+            return
+        self._last = now
+        elapsed = now - self._start
+        fraction = min(1.0, done / max(total, 1))
+        eta = elapsed * (1.0 - fraction) / fraction if fraction > 0 else 0.0
+        if self._tty:
+            bar = "#" * int(fraction * 30)
+            _sys.stderr.write(f"\rtune [{bar:<30}] {100 * fraction:3.0f}%  {done} evals  "
+                              f"best J {best:.6g}  ETA {eta:.0f} s ")
+        else:
+            _sys.stderr.write(f"tune: {done}/{total} evaluations, best J {best:.6g}, "
+                              f"elapsed {elapsed:.1f} s, ETA {eta:.0f} s\n")
+        _sys.stderr.flush()
+        self._printed = True
+
+    def finish(self):
+        if self._tty and self._printed:
+            _sys.stderr.write("\n")
 
 
 def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=None):

@@ -34,7 +34,7 @@ endforeach()
 
 # cli/io: the config fingerprint against published test vectors, the Table
 # behind every report table, the number formats.
-quadtune_add_test(cli_io_tests SOURCES digest_test.cc table_test.cc tune_summary_test.cc
+quadtune_add_test(cli_io_tests SOURCES table_test.cc tune_summary_test.cc
   sweep_report_test.cc compare_report_test.cc
   LIBS quadtune::cli)
 

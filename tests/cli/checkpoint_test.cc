@@ -1,7 +1,7 @@
 // Checkpoints are data from a file: one that parses but holds counts,
 // shapes, values or a best that no run could have written is refused,
 // naming the file and the field, and `tune --resume` then writes nothing.
-#include "cli/io/checkpoint.h"
+#include "quadtune/jobs/checkpoint.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands/tune.h"
+#include "cli/io/output.h"
 #include "quadtune/config/config_tree.h"
 #include "tests/testing/files.h"
 #include "tests/testing/matchers.h"
@@ -39,13 +40,15 @@ const nlohmann::json& RealCheckpoint() {
   static const nlohmann::json checkpoint = [] {
     const fs::path dir = FreshDir("checkpoint_src");
     fs::create_directories(dir);
-    TuneArgs args;
-    args.quiet = true;
-    args.checkpoint_every = 1;
-    args.stop = [](const optim::Progress& p) {
+    jobs::TuneOptions options;
+    options.checkpoint_every = 1;
+    options.write_checkpoint = [path = dir / "checkpoint.json"](const std::string& text) {
+      WriteFileAtomic(path, text);
+    };
+    options.stop = [](const optim::Progress& p) {
       return p.iteration >= 4;
     };  // the last checkpoint: before generation 4
-    RunTuning(ShortTuning(), args, dir / "checkpoint.json");
+    jobs::RunTuning(ShortTuning(), options);
     const nlohmann::json j = nlohmann::json::parse(ReadFile(dir / "checkpoint.json"));
     fs::remove_all(dir);
     return j;
@@ -59,11 +62,14 @@ std::string Refusal(const nlohmann::json& j, std::vector<std::string> extra = {}
   try {
     optim::PsoState state;
     try {
-      state = PsoStateFromJson(j);
+      state = jobs::PsoStateFromJson(j);
     } catch (const std::exception& e) {
       throw config::ConfigError(std::string("ck.json: ") + e.what());
     }
-    ValidateTuning(ShortTuning(extra), TuneArgs{}, &state, "ck.json");
+    jobs::TuneOptions options;
+    options.resume_from = state;
+    options.checkpoint_source = "ck.json";
+    jobs::ValidateTuning(jobs::TuningSetup(ShortTuning(extra)), options);
   } catch (const config::ConfigError& e) {
     return e.what();
   }
@@ -110,13 +116,13 @@ TEST(Checkpoint, CountsThatNoRunWritesAreRefusedNamingTheField) {
       "ck.json: evaluations = 18: exceeds tuning.max_evaluations = 12 (raise it with --max-evals)");
   // Near the top of the int64 range one more generation would overflow (a
   // shape with that budget: the count checks come before the others).
-  optim::PsoState state = PsoStateFromJson(RealCheckpoint());
+  optim::PsoState state = jobs::PsoStateFromJson(RealCheckpoint());
   state.iteration = max / 6;
   state.evaluations = state.iteration * 6;
-  CheckpointShape shape;
+  jobs::CheckpointShape shape;
   shape.swarm_size = 6;
   shape.max_evaluations = max;
-  EXPECT_THROW_MESSAGE(ValidatePsoState(state, shape),
+  EXPECT_THROW_MESSAGE(jobs::ValidatePsoState(state, shape),
                        "^evaluations = " + std::to_string(state.evaluations) +
                            ": plus one generation overflows the evaluation count$");
 }
@@ -299,11 +305,11 @@ TEST(CheckpointConfig, AResumeUnderAnotherConfigIsRefusedNamingTheKey) {
 TEST(CheckpointConfig, ACheckpointThatDoesNotNameItsConfigIsRefused) {
   nlohmann::json j = RealCheckpoint();
   ASSERT_TRUE(j.contains("config"));
-  EXPECT_NO_THROW(CheckpointConfigFromJson(j));
+  EXPECT_NO_THROW(jobs::CheckpointConfigFromJson(j));
   nlohmann::json altered = j;
   altered["config"]["resolved_yaml"] = "name: other\n";
   try {
-    CheckpointConfigFromJson(altered);
+    jobs::CheckpointConfigFromJson(altered);
     ADD_FAILURE() << "an altered config was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -311,7 +317,7 @@ TEST(CheckpointConfig, ACheckpointThatDoesNotNameItsConfigIsRefused) {
   }
   j.erase("config");
   try {
-    CheckpointConfigFromJson(j);
+    jobs::CheckpointConfigFromJson(j);
     ADD_FAILURE() << "a checkpoint without its config was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("config: missing: the checkpoint does not record the "

@@ -27,8 +27,8 @@ TEST(TuneEarlyStop, NoEarlyStopWritesTheSameResults) {
     TuneArgs on, off;
     on.quiet = off.quiet = true;
     off.early_stop = false;
-    const TuneFiles a = RenderTuneReport(RunTuning(Short(name), on));
-    const TuneFiles b = RenderTuneReport(RunTuning(Short(name), off));
+    const TuneFiles a = RenderTuneReport(RunTuningCommand(Short(name), on));
+    const TuneFiles b = RenderTuneReport(RunTuningCommand(Short(name), off));
     EXPECT_EQ(a.history_csv, b.history_csv);
     EXPECT_EQ(a.gains_csv, b.gains_csv);
     EXPECT_EQ(a.json["best"], b.json["best"]);

@@ -16,13 +16,13 @@
 namespace quadtune::cli {
 namespace {
 
-TuneReport ShortTuning(const std::vector<std::string>& extra) {
+jobs::TuneReport ShortTuning(const std::vector<std::string>& extra) {
   std::vector<std::string> o = {"simulation.horizon=0.5", "tuning.max_evaluations=16",
                                 "tuning.pso.swarm_size=8", "tuning.threads=1"};
   o.insert(o.end(), extra.begin(), extra.end());
   TuneArgs args;
   args.quiet = true;
-  return RunTuning(
+  return RunTuningCommand(
       config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/baseline_tune.yaml", o),
       args);
 }
@@ -30,7 +30,7 @@ TuneReport ShortTuning(const std::vector<std::string>& extra) {
 const char kWarning[] = "warning: every point of the first generation cost 1e+06 or more";
 
 TEST(FlatFirstGeneration, IsFlaggedAndWarnedWhenEveryPointCostsTheCap) {
-  const TuneReport flat = ShortTuning({"simulation.envelope.max_tilt_deg=5"});
+  const jobs::TuneReport flat = ShortTuning({"simulation.envelope.max_tilt_deg=5"});
   ASSERT_GE(flat.result.history.front().best_cost, kDivergedCostBase);
   EXPECT_TRUE(flat.flat_first_generation);
   const TuneFiles files = RenderTuneReport(flat);
@@ -42,7 +42,7 @@ TEST(FlatFirstGeneration, IsFlaggedAndWarnedWhenEveryPointCostsTheCap) {
 }
 
 TEST(FlatFirstGeneration, IsNotFlaggedForAnOrdinaryTuning) {
-  const TuneReport ordinary = ShortTuning({});
+  const jobs::TuneReport ordinary = ShortTuning({});
   EXPECT_FALSE(ordinary.flat_first_generation);
   const TuneFiles files = RenderTuneReport(ordinary);
   EXPECT_EQ(files.json["flat_first_generation"], false);

@@ -10,13 +10,13 @@
 #include <set>
 #include <sstream>
 
-#include "cli/commands/robustness.h"
 #include "cli/commands/simulate.h"
 #include "cli/commands/sweep.h"
 #include "cli/commands/tune.h"
-#include "cli/io/numbers.h"
 #include "cli/io/output.h"
 #include "cli/io/sweep_report.h"
+#include "quadtune/jobs/numbers.h"
+#include "quadtune/jobs/robustness.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
@@ -36,34 +36,34 @@ TEST(AtBound, MeasuresOnTheSearchScaleWithinOnePerCentOfTheBox) {
   log_gain.lower = 0.05, log_gain.upper = 20.0, log_gain.log_scale = true;
   // The box is log10(400) = 2.602 decades wide; 1 % of it is 0.02602 decade,
   // a factor 10^0.02602 = 1.0618 from a bound.
-  EXPECT_EQ(AtBound(log_gain, 0.0500079), "lower");  // the main job's Gamma1
-  EXPECT_EQ(AtBound(log_gain, 0.05 * 1.061), "lower");
-  EXPECT_EQ(AtBound(log_gain, 0.05 * 1.063), "");
-  EXPECT_EQ(AtBound(log_gain, 20.0 / 1.061), "upper");
-  EXPECT_EQ(AtBound(log_gain, 20.0 / 1.063), "");
-  EXPECT_EQ(AtBound(log_gain, 1.0), "");
+  EXPECT_EQ(jobs::AtBound(log_gain, 0.0500079), "lower");  // the main job's Gamma1
+  EXPECT_EQ(jobs::AtBound(log_gain, 0.05 * 1.061), "lower");
+  EXPECT_EQ(jobs::AtBound(log_gain, 0.05 * 1.063), "");
+  EXPECT_EQ(jobs::AtBound(log_gain, 20.0 / 1.061), "upper");
+  EXPECT_EQ(jobs::AtBound(log_gain, 20.0 / 1.063), "");
+  EXPECT_EQ(jobs::AtBound(log_gain, 1.0), "");
   TunedGain linear;
   linear.name = "kp_z";
   linear.lower = 0.0, linear.upper = 10.0;  // 1 % = 0.1
-  EXPECT_EQ(AtBound(linear, 0.099), "lower");
-  EXPECT_EQ(AtBound(linear, 0.101), "");
-  EXPECT_EQ(AtBound(linear, 9.901), "upper");
-  const auto j = AtBoundJson({log_gain, linear}, Eigen::Vector2d(0.0500079, 5.0));
+  EXPECT_EQ(jobs::AtBound(linear, 0.099), "lower");
+  EXPECT_EQ(jobs::AtBound(linear, 0.101), "");
+  EXPECT_EQ(jobs::AtBound(linear, 9.901), "upper");
+  const auto j = jobs::AtBoundJson({log_gain, linear}, Eigen::Vector2d(0.0500079, 5.0));
   EXPECT_EQ(j.dump(), R"({"Gamma1":"lower","kp_z":null})");
 }
 
 TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
-  EXPECT_EQ(RoundSignificant(3.1076912345, 6), 3.10769);
-  EXPECT_EQ(RoundSignificant(0.0500079123, 6), 0.0500079);
-  EXPECT_EQ(RoundSignificant(1.77544499, 6), 1.77544);
-  const auto corners = PerturbationSigns(3);
+  EXPECT_EQ(jobs::RoundSignificant(3.1076912345, 6), 3.10769);
+  EXPECT_EQ(jobs::RoundSignificant(0.0500079123, 6), 0.0500079);
+  EXPECT_EQ(jobs::RoundSignificant(1.77544499, 6), 1.77544);
+  const auto corners = jobs::PerturbationSigns(3);
   ASSERT_EQ(corners.size(), 8u);
   std::set<std::vector<double>> distinct;
   for (const auto& s : corners) distinct.insert(std::vector<double>(s.data(), s.data() + s.size()));
   EXPECT_EQ(distinct.size(), 8u);  // every corner of the cube once
-  const auto many = PerturbationSigns(6);
-  ASSERT_EQ(many.size(), static_cast<size_t>(kMaxDirections));
-  const auto again = PerturbationSigns(6);
+  const auto many = jobs::PerturbationSigns(6);
+  ASSERT_EQ(many.size(), static_cast<size_t>(jobs::kMaxDirections));
+  const auto again = jobs::PerturbationSigns(6);
   for (size_t k = 0; k < many.size(); ++k) {
     EXPECT_EQ(many[k], again[k]);
     for (int i = 0; i < 6; ++i) EXPECT_EQ(std::fabs(many[k][i]), 1.0);
@@ -112,7 +112,7 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
 
   // J at the printed gains: the gains rounded to 6 digits, simulated anew.
   for (const auto& [name, v] : r["best"]["gains"].items())
-    EXPECT_EQ(rb["printed_gains"][name].get<double>(), RoundSignificant(v.get<double>(), 6))
+    EXPECT_EQ(rb["printed_gains"][name].get<double>(), jobs::RoundSignificant(v.get<double>(), 6))
         << name;
   EXPECT_EQ(SimulatedJ(rb["printed_gains"], dir / "sim_printed"), rb["J_printed"].get<double>());
   // The best itself reproduces the reported J.
@@ -142,7 +142,7 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
   // significant digits; result.json has it in full), and flags fragility
   // exactly when a figure exceeds the best by more than 1 %.
   EXPECT_NE(summary.find("J at the gains as printed (6 digits): " +
-                         Significant(rb["J_printed"].get<double>())),
+                         jobs::Significant(rb["J_printed"].get<double>())),
             std::string::npos)
       << summary;
   bool fragile = rb["J_printed"].get<double>() > best + 0.01 * std::fabs(best);
@@ -188,7 +188,7 @@ TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
   o.pso.checkpoint_callback = [&](const optim::PsoState& s) {
     if (s.iteration == 8) at4 = s;
   };
-  const RecordingProblem whole(f);
+  const jobs::RecordingProblem whole(f);
   const optim::Result r = optim::Minimize(whole, o);
   ASSERT_EQ(whole.batches().size(), 10u);
   // Each particle's best, found by brute force over its own points.
@@ -202,7 +202,7 @@ TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
   }
   std::sort(expected.begin(), expected.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  const auto candidates = CandidateOptima(whole, 6, 10);
+  const auto candidates = jobs::CandidateOptima(whole, 6, 10);
   ASSERT_EQ(candidates.size(), 6u);
   for (size_t k = 0; k < 6; ++k) EXPECT_EQ(candidates[k], expected[k].second) << k;
   EXPECT_EQ(candidates[0], r.best_x);
@@ -213,14 +213,14 @@ TEST(CandidateOptima, AreEachParticlesBestAndSurviveAResume) {
   o.pso.checkpoint_every = 0;
   o.pso.checkpoint_callback = nullptr;
   o.pso.resume_from = at4;
-  RecordingProblem resumed(f), unseeded(f);
+  jobs::RecordingProblem resumed(f), unseeded(f);
   resumed.RecordPersonalBests(*at4);
   optim::Minimize(resumed, o);
   optim::Minimize(unseeded, o);
-  EXPECT_EQ(CandidateOptima(resumed, 6, 10), candidates);
-  EXPECT_NE(CandidateOptima(unseeded, 6, 10), candidates);
+  EXPECT_EQ(jobs::CandidateOptima(resumed, 6, 10), candidates);
+  EXPECT_NE(jobs::CandidateOptima(unseeded, 6, 10), candidates);
   // Other optimisers: the best distinct points evaluated, best first.
-  const auto points = CandidateOptima(whole, 0, 3);
+  const auto points = jobs::CandidateOptima(whole, 0, 3);
   ASSERT_EQ(points.size(), 3u);
   EXPECT_EQ(points[0], r.best_x);
   EXPECT_LE(f.Evaluate(points[1]).cost, f.Evaluate(points[2]).cost);

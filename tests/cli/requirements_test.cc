@@ -94,9 +94,9 @@ double MinDampingAtHover(const config::RunConfig& rc, const ControllerSpec& spec
   return least;
 }
 
-ControllerSpec TunedSpec(const config::RunConfig& rc, const TuneReport& report) {
+ControllerSpec TunedSpec(const config::RunConfig& rc, const jobs::TuneReport& report) {
   ControllerSpec spec = rc.controller;
-  for (const TunedGainReport& g : report.gains) SetGain(&spec, g.gain.name, g.best);
+  for (const jobs::TunedGainReport& g : report.gains) SetGain(&spec, g.gain.name, g.best);
   return spec;
 }
 
@@ -108,7 +108,7 @@ TEST(Requirements, TheUnconstrainedOptimumBreaksTheDampingRequirement) {
   TuneArgs args;
   args.quiet = true;
   const config::RunConfig rc = config::LoadRunConfig(Config("baseline_tune.yaml"), SmallTuning());
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   EXPECT_LT(MinDampingAtHover(rc, TunedSpec(rc, report)), kLimit);
 }
 
@@ -121,12 +121,12 @@ TEST_P(EveryConstrainedOptimizer, MeetsAHoverDampingRequirement) {
       Config("baseline_tune.yaml"),
       SmallTuning({"tuning.optimizer=" + GetParam(),
                    "tuning.requirements=[{metric: hover.min_damping, min: 0.85}]"}));
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   EXPECT_TRUE(report.result.feasible) << report.result.message;
   const double truth = MinDampingAtHover(rc, TunedSpec(rc, report));
   EXPECT_GE(truth, kLimit * (1.0 - 1e-6));
   ASSERT_EQ(report.constraints.size(), 1u);
-  const ConstraintReport& c = report.constraints[0];
+  const jobs::ConstraintReport& c = report.constraints[0];
   EXPECT_EQ(c.name, "hover.min_damping >= 0.85");
   EXPECT_NEAR(c.value, truth, 1e-12);
   EXPECT_EQ(c.limit, kLimit);
@@ -158,7 +158,7 @@ TEST(Requirements, CostRequirementsHoldOnTheReturnedGainsRunAgain) {
       SmallTuning({"simulation.horizon=2", "tuning.max_evaluations=120", "tuning.pso.swarm_size=12",
                    "tuning.requirements=[{metric: overshoot_pct.phi, max: 0.2}, "
                    "{metric: peak_rotor_speed, max: 380}]"}));
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   ASSERT_TRUE(report.result.feasible) << report.result.message;
   const CostBreakdown truth =
       EvaluateCost(SimulateScenario(rc.scenario, TunedSpec(rc, report)), rc.cost);
@@ -177,7 +177,7 @@ TEST(Requirements, ANanoTuningMeetsItsDampingRequirementOrSaysItDidNot) {
       Config("nano_tune.yaml"),
       {"simulation.horizon=2", "tuning.max_evaluations=24", "tuning.pso.swarm_size=6"});
   ASSERT_EQ(rc.tuning.requirements.size(), 1u);
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   const nlohmann::ordered_json j = RenderTuneReport(report).json;
   ASSERT_EQ(j["constraints"].size(), 1u);
   const nlohmann::ordered_json& c = j["constraints"][0];
@@ -200,7 +200,7 @@ TEST(Requirements, ARequirementNoGainsCanMeetIsReportedAsNotMet) {
       SmallTuning({"tuning.max_evaluations=36",
                    "tuning.requirements=[{metric: hover.min_damping, max: 0.05}, "
                    "{metric: hover.min_damping, min: 0.9}]"}));
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   EXPECT_FALSE(report.result.feasible);
   ASSERT_EQ(report.constraints.size(), 2u);
   const bool first = report.constraints[0].margin >= 0.0,

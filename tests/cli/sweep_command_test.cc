@@ -75,7 +75,7 @@ TEST(SweepCommand, SmallSweepWritesTablesWithARowPerPointAndSeedAggregates) {
     config::RunConfig doubled =
         config::LoadRunConfig((dir / "points" / "002" / "config.resolved.yaml").string(), {});
     ASSERT_EQ(doubled.cost.sivcl_weight, 2.0);
-    ApplyGainsFile((dir / "points" / "000" / "result.json").string(), &doubled.controller);
+    jobs::ApplyGainsFile((dir / "points" / "000" / "result.json").string(), &doubled.controller);
     const AggregatedCost c = CostEvaluator::FromSampling(doubled.scenario, doubled.sampling,
                                                          doubled.cost, doubled.aggregation)
                                  .Evaluate(doubled.controller);

@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "cli/io/numbers.h"
+#include "quadtune/jobs/numbers.h"
 
 namespace quadtune::cli {
 namespace {
@@ -69,24 +69,24 @@ TEST(Table, ARowOfTheWrongWidthIsAProgrammerError) {
 }
 
 TEST(Numbers, SignificantDigitsNotApplicableAndNull) {
-  EXPECT_EQ(Significant(49.62773149108772), "49.6277");
-  EXPECT_EQ(Significant(0.5019173081427617), "0.501917");
-  EXPECT_EQ(Significant(1234567.0), "1.23457e+06");
-  EXPECT_EQ(Significant(2.0), "2");
-  EXPECT_EQ(Significant(0.000123456789, 3), "0.000123");
-  EXPECT_EQ(Significant(NAN), "n/a");
-  EXPECT_EQ(Significant(std::numeric_limits<double>::infinity()), "n/a");
-  EXPECT_EQ(CsvNumber(NAN), "");
-  EXPECT_EQ(CsvNumber(0.1), "0.1");
-  EXPECT_TRUE(JsonNumber(NAN).is_null());
-  EXPECT_TRUE(JsonNumber(-std::numeric_limits<double>::infinity()).is_null());
-  EXPECT_EQ(JsonNumber(2.5).get<double>(), 2.5);
+  EXPECT_EQ(jobs::Significant(49.62773149108772), "49.6277");
+  EXPECT_EQ(jobs::Significant(0.5019173081427617), "0.501917");
+  EXPECT_EQ(jobs::Significant(1234567.0), "1.23457e+06");
+  EXPECT_EQ(jobs::Significant(2.0), "2");
+  EXPECT_EQ(jobs::Significant(0.000123456789, 3), "0.000123");
+  EXPECT_EQ(jobs::Significant(NAN), "n/a");
+  EXPECT_EQ(jobs::Significant(std::numeric_limits<double>::infinity()), "n/a");
+  EXPECT_EQ(jobs::CsvNumber(NAN), "");
+  EXPECT_EQ(jobs::CsvNumber(0.1), "0.1");
+  EXPECT_TRUE(jobs::JsonNumber(NAN).is_null());
+  EXPECT_TRUE(jobs::JsonNumber(-std::numeric_limits<double>::infinity()).is_null());
+  EXPECT_EQ(jobs::JsonNumber(2.5).get<double>(), 2.5);
 }
 
 TEST(Numbers, MedianOfOddEvenAndNone) {
-  EXPECT_EQ(Median({3.0, 1.0, 2.0}), 2.0);
-  EXPECT_EQ(Median({4.0, 1.0, 3.0, 2.0}), 2.5);
-  EXPECT_TRUE(std::isnan(Median({})));
+  EXPECT_EQ(jobs::Median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_EQ(jobs::Median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_TRUE(std::isnan(jobs::Median({})));
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ config::RunConfig ShortTuning(const std::vector<std::string>& extra = {}) {
 TEST(TuneCommand, ShortTuningEndsBelowTheStartingCost) {
   TuneArgs args;
   args.quiet = true;
-  const TuneReport report = RunTuning(ShortTuning(), args);
+  const jobs::TuneReport report = RunTuningCommand(ShortTuning(), args);
   const TuneFiles out = RenderTuneReport(report);
   EXPECT_LT(report.result.best_cost, report.initial_cost);
   EXPECT_LE(report.result.evaluations, 36);
@@ -65,11 +65,11 @@ TEST(TuneCommand, TheSameSeedGivesTheSameHistoryAtOneAndTwoThreads) {
   auto tuning = [](const std::string& extra) {
     return ShortTuning({"tuning.max_evaluations=12", "tuning.pso.swarm_size=4", extra});
   };
-  const TuneFiles one = RenderTuneReport(RunTuning(tuning("tuning.threads=1"), args));
-  const TuneFiles two = RenderTuneReport(RunTuning(tuning("tuning.threads=2"), args));
+  const TuneFiles one = RenderTuneReport(RunTuningCommand(tuning("tuning.threads=1"), args));
+  const TuneFiles two = RenderTuneReport(RunTuningCommand(tuning("tuning.threads=2"), args));
   EXPECT_EQ(one.history_csv, two.history_csv);
   EXPECT_EQ(one.gains_csv, two.gains_csv);
-  const TuneFiles other = RenderTuneReport(RunTuning(tuning("tuning.seed=2"), args));
+  const TuneFiles other = RenderTuneReport(RunTuningCommand(tuning("tuning.seed=2"), args));
   EXPECT_NE(other.history_csv, one.history_csv);
 }
 
@@ -108,7 +108,7 @@ TEST(TuneCommand, ShortRoacTuningBeatsTheThesisStartingGains) {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
       {"simulation.horizon=2", "tuning.max_evaluations=24", "tuning.pso.swarm_size=12"});
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   const TuneFiles out = RenderTuneReport(report);
   // Table 4.2's first-row gains start the swarm; PSO must find lower (two
   // generations find J 9.13 against the start's 16.5).
@@ -121,7 +121,7 @@ TEST(TuneCommand, ShortGacTuningKeepsANonNegativeLyapunovMargin) {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/gac_tune.yaml",
       {"simulation.horizon=2", "tuning.max_evaluations=32", "tuning.pso.swarm_size=16"});
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   const TuneFiles out = RenderTuneReport(report);
   ASSERT_TRUE(report.result.feasible);
   ASSERT_EQ(out.json["constraints"].size(), 1u);
@@ -150,7 +150,7 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
       config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/" + config,
                             {"simulation.horizon=0.5", "tuning.max_evaluations=20",
                              "tuning.pso.swarm_size=5", "tuning.optimizer=" + optimizer});
-  const TuneReport report = RunTuning(rc, args);
+  const jobs::TuneReport report = RunTuningCommand(rc, args);
   const TuneFiles out = RenderTuneReport(report);
   EXPECT_LE(report.result.evaluations, 20);
   EXPECT_TRUE(std::isfinite(report.result.best_cost));

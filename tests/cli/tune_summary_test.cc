@@ -8,20 +8,20 @@
 #include <string>
 
 #include "cli/commands/tune.h"
-#include "cli/io/numbers.h"
 #include "cli/io/tune_report.h"
 #include "quadtune/core/format.h"
+#include "quadtune/jobs/numbers.h"
 
 namespace quadtune::cli {
 namespace {
 
-TuneReport ShortRoacTuning() {
+jobs::TuneReport ShortRoacTuning() {
   const config::RunConfig rc = config::LoadRunConfig(
       std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml",
       {"simulation.horizon=1", "tuning.max_evaluations=16", "tuning.pso.swarm_size=4"});
   TuneArgs args;
   args.quiet = true;
-  return RunTuning(rc, args);
+  return RunTuningCommand(rc, args);
 }
 
 // The number of significant digits of a decimal number's text.
@@ -35,7 +35,7 @@ int SignificantDigitsOf(std::string s) {
 }
 
 TEST(TuneSummary, PrintsSixSignificantDigitsWhereTheFilesKeepEveryDigit) {
-  const TuneReport report = ShortRoacTuning();
+  const jobs::TuneReport report = ShortRoacTuning();
   std::ostringstream os;
   PrintTuneSummary(report, os);
   const std::string text = os.str();
@@ -45,22 +45,23 @@ TEST(TuneSummary, PrintsSixSignificantDigitsWhereTheFilesKeepEveryDigit) {
   int numbers = 0;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
        it != std::sregex_iterator(); ++it, ++numbers)
-    EXPECT_LE(SignificantDigitsOf(it->str()), kSummaryDigits) << it->str() << " in\n" << text;
+    EXPECT_LE(SignificantDigitsOf(it->str()), jobs::kSummaryDigits) << it->str() << " in\n" << text;
   EXPECT_GT(numbers, 10);
   // The best J is printed rounded, and result.json keeps it exactly.
-  EXPECT_NE(text.find("-> " + Significant(report.result.best_cost) + " (SIVCL"), std::string::npos)
+  EXPECT_NE(text.find("-> " + jobs::Significant(report.result.best_cost) + " (SIVCL"),
+            std::string::npos)
       << text;
   const TuneFiles files = RenderTuneReport(report);
   EXPECT_EQ(files.json["best"]["J"].get<double>(), report.result.best_cost);
-  EXPECT_GT(SignificantDigitsOf(FormatDouble(report.result.best_cost)), kSummaryDigits);
+  EXPECT_GT(SignificantDigitsOf(FormatDouble(report.result.best_cost)), jobs::kSummaryDigits);
   // gains.csv holds the tuned gains in full (they read back exactly).
-  for (const TunedGainReport& g : report.gains)
+  for (const jobs::TunedGainReport& g : report.gains)
     EXPECT_NE(files.gains_csv.find(g.gain.name + "," + FormatDouble(g.best) + ","),
               std::string::npos);
 }
 
 TEST(TuneSummary, TheFilesAreFunctionsOfTheReportAlone) {
-  const TuneReport report = ShortRoacTuning();
+  const jobs::TuneReport report = ShortRoacTuning();
   const TuneFiles a = RenderTuneReport(report);
   const TuneFiles b = RenderTuneReport(report);
   EXPECT_EQ(a.json.dump(), b.json.dump());

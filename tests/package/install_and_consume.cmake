@@ -14,7 +14,7 @@
 #     and (NATIVE) -march=native.
 #  5. custom_problem (a Problem of the example's own, quadtune::optim only)
 #     reaches the known minimum x* = (1.5, -0.5), f = 0.
-#  6. tune_config (quadtune::config, PSO through optim::Minimize) on
+#  6. tune_config (quadtune::jobs, jobs::RunTuning) on
 #     configs/roac_setpoint.yaml with a short horizon and budget prints a
 #     finite J no worse than the config's own gains, equal bit for bit to
 #     the installed `quadtune tune` on the same config and overrides.
@@ -52,9 +52,16 @@ foreach(file bin/quadtune lib/cmake/quadtune/quadtuneConfig.cmake
              lib/cmake/quadtune/quadtuneConfigVersion.cmake
              lib/cmake/quadtune/quadtuneTargets.cmake include/quadtune/core/vehicle.h
              include/quadtune/optim/minimize.h include/quadtune/problems/tuning_problem.h
-             include/quadtune/config/run_config.h)
+             include/quadtune/config/run_config.h include/quadtune/jobs/tune.h
+             include/quadtune/jobs/tuning_setup.h)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "the install has no ${file} (under ${prefix})")
+  endif()
+endforeach()
+# Internal headers stay out (cmake/quadtunePackage.cmake).
+foreach(file include/quadtune/config/validate_at.h)
+  if(EXISTS ${prefix}/${file})
+    message(FATAL_ERROR "the install has the internal header ${file}")
   endif()
 endforeach()
 

@@ -120,12 +120,14 @@ def test_ctrl_c_during_minimize_raises_keyboard_interrupt():
 
 
 def test_evaluate_checks_its_arguments_as_the_cli_does():
+    # The CLI's rules, in the words of Python's arguments.
     cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml", {"simulation.horizon": 1.0})
-    with pytest.raises(quadtune.ConfigError, match="--samples 0: must be >= 1"):
+    with pytest.raises(quadtune.ConfigError, match=r"evaluate\(samples=\) 0: must be >= 1"):
         quadtune.evaluate(cfg, samples=0)
-    with pytest.raises(quadtune.ConfigError, match="--cvar-level: must be in"):
+    with pytest.raises(quadtune.ConfigError, match=r"evaluate\(cvar_level=\): must be in"):
         quadtune.evaluate(cfg, samples=2, cvar_level=1.5)
-    with pytest.raises(quadtune.ConfigError, match=r"--threads -1: must be >= 0 \(0: every hardware thread\)"):
+    with pytest.raises(quadtune.ConfigError,
+                       match=r"evaluate\(threads=\) -1: must be >= 0 \(0: every hardware thread\)"):
         quadtune.evaluate(cfg, samples=2, threads=-1)
     with pytest.raises(quadtune.ConfigError, match="cannot read the file"):
         quadtune.evaluate(cfg, gains=ROOT / "no_such_result.json")
@@ -157,7 +159,7 @@ def test_hostile_cost_function_inputs_are_answered_not_crashed():
         quadtune.CostFunction(cfg, threads=-1)
     with pytest.raises(quadtune.ConfigError, match="max_threads"):
         quadtune.CostFunction(cfg, threads=100000)
-    with pytest.raises(ValueError, match="lanes=3"):
+    with pytest.raises(ValueError, match=r"CostFunction\(lanes=\) 3: this build supports"):
         quadtune.CostFunction(cfg, lanes=3)
 
 

@@ -9,7 +9,7 @@
 
 #include "quadtune/core/format.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 // Significant digits of the terminal summaries and the Markdown tables.
 inline constexpr int kSummaryDigits = 6;
@@ -29,4 +29,4 @@ nlohmann::ordered_json JsonNumber(double v);
 // NaN for none.
 double Median(std::vector<double> values);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

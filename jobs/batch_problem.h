@@ -1,4 +1,4 @@
-// A Problem whose every batch is spread over the ranks of an MpiContext: on
+// A Problem whose every batch is spread over the ranks of an Ranks: on
 // rank 0 the optimiser sees `inner` unchanged, except that EvaluateBatch
 // hands point i to rank i mod K (K ranks; rank 0 keeps its share) and
 // gathers the evaluations back by index. The other ranks sit in Serve(),
@@ -13,15 +13,15 @@
 #include <cstdint>
 #include <functional>
 
-#include "cli/mpi/context.h"
+#include "quadtune/jobs/ranks.h"
 #include "quadtune/optim/problem.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 class DistributedBatchProblem : public optim::ForwardingProblem {
  public:
   // `inner` and `mpi` must outlive this object.
-  DistributedBatchProblem(const optim::Problem& inner, const MpiContext& mpi);
+  DistributedBatchProblem(const optim::Problem& inner, const Ranks& mpi);
   // Rank 0: tells the serving ranks to leave Serve().
   ~DistributedBatchProblem() override;
   DistributedBatchProblem(const DistributedBatchProblem&) = delete;
@@ -41,8 +41,8 @@ class DistributedBatchProblem : public optim::ForwardingProblem {
   int64_t RemoteCount() const { return remote_count_.load(); }
 
  private:
-  const MpiContext& mpi_;
+  const Ranks& mpi_;
   mutable std::atomic<int64_t> remote_count_{0};
 };
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

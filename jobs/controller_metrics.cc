@@ -1,8 +1,8 @@
-#include "cli/io/controller_metrics.h"
+#include "quadtune/jobs/controller_metrics.h"
 
 #include "quadtune/problems/controller_metrics.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 StepStatistics MetricsStatistics(const config::RunConfig& rc) {
   return quadtune::MetricsStatistics(rc.scenario, rc.controller);
@@ -18,4 +18,4 @@ nlohmann::ordered_json GacMetrics(const config::RunConfig& rc, const GacSpec& sp
   return MetricsJson(MeasureGac(rc.scenario, spec, r, stats));
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -11,7 +11,7 @@
 
 #include "quadtune/optim/pso.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 nlohmann::ordered_json PsoStateToJson(const optim::PsoState& state);
 // Throws std::runtime_error if the JSON is not a checkpoint, naming the
@@ -77,4 +77,4 @@ struct CheckpointShape {
 // std::invalid_argument "FIELD = VALUE: RULE" for the first violation.
 void ValidatePsoState(const optim::PsoState& state, const CheckpointShape& shape);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -34,7 +34,7 @@
 #include "quadtune/optim/transform.h"
 #include "quadtune/problems/tuning_problem.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 inline constexpr double kAtBoundFraction = 0.01;
 inline constexpr int kPrintedDigits = 6;
@@ -116,4 +116,4 @@ std::string TuneReportMarkdown(const nlohmann::ordered_json& result);
 // Warnings for the summary: a gain at a bound, a fragile optimum.
 std::vector<std::string> AtBoundWarnings(const nlohmann::ordered_json& at_bound);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

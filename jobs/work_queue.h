@@ -1,4 +1,4 @@
-// A work queue over the ranks of an MpiContext, for jobs that are whole
+// A work queue over the ranks of an Ranks, for jobs that are whole
 // units (sweep points): rank 0 hands out indices one at a time to whichever
 // worker asks next, so uneven jobs balance themselves, and receives each
 // job's result as bytes.
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/mpi/context.h"
+#include "quadtune/jobs/ranks.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 struct WorkQueueCallbacks {
   // Runs job `index` (on a worker; on rank 0 with one rank) and returns its
@@ -31,7 +31,7 @@ struct WorkQueueCallbacks {
 // is ignored elsewhere. Returns when every handed-out job has arrived on rank
 // 0 and every worker has been told to stop. Throws std::runtime_error on rank
 // 0 when a job failed on a worker.
-void RunWorkQueue(const MpiContext& mpi, const std::vector<size_t>& indices,
+void RunWorkQueue(const Ranks& mpi, const std::vector<size_t>& indices,
                   const WorkQueueCallbacks& callbacks);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -1,4 +1,4 @@
-#include "cli/mpi/batch_problem.h"
+#include "quadtune/jobs/batch_problem.h"
 
 #include <cstring>
 #include <stdexcept>
@@ -8,7 +8,7 @@
 
 #include "quadtune/optim/parallel_for.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 namespace {
 
 // Raw bytes of plain values, so that doubles arrive bit for bit.
@@ -79,13 +79,13 @@ optim::Evaluation GetEvaluation(Reader& r) {
 
 }  // namespace
 
-DistributedBatchProblem::DistributedBatchProblem(const optim::Problem& inner, const MpiContext& mpi)
+DistributedBatchProblem::DistributedBatchProblem(const optim::Problem& inner, const Ranks& mpi)
     : ForwardingProblem(inner), mpi_(mpi) {}
 
 DistributedBatchProblem::~DistributedBatchProblem() {
   if (!mpi_.root() || mpi_.size() == 1) return;
   try {
-    for (int r = 1; r < mpi_.size(); ++r) mpi_.Send(r, MpiTag::kBatch, "");
+    for (int r = 1; r < mpi_.size(); ++r) mpi_.Send(r, RankTag::kBatch, "");
   } catch (...) {
     // A destructor must not throw; a rank that cannot be told is lost anyway
     // and the launcher ends the run.
@@ -116,7 +116,7 @@ void DistributedBatchProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
     if (!options.thresholds.empty())
       for (size_t i = r; i < n; i += ranks) slice.push_back(options.thresholds[i]);
     w.PutDoubles(slice.data(), slice.size());
-    mpi_.Send(r, MpiTag::kBatch, w.bytes());
+    mpi_.Send(r, RankTag::kBatch, w.bytes());
   }
   std::vector<Eigen::VectorXd> mine;
   std::vector<double> mine_thresholds;
@@ -130,7 +130,7 @@ void DistributedBatchProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
   inner_.EvaluateBatch(mine, mine_out, mine_options);
   for (size_t k = 0; k < mine.size(); ++k) out[k * ranks] = std::move(mine_out[k]);
   for (int r = 1; r < ranks; ++r) {
-    const std::string reply = mpi_.Receive(r, MpiTag::kSlice);
+    const std::string reply = mpi_.Receive(r, RankTag::kSlice);
     Reader rd(reply);
     if (rd.Get<char>() == kSliceFailed)
       throw std::runtime_error("batch evaluation failed on rank " + std::to_string(r) + ": " +
@@ -144,7 +144,7 @@ void DistributedBatchProblem::Serve(int threads, const std::function<int64_t()>&
   if (mpi_.root()) throw std::logic_error("DistributedBatchProblem::Serve on rank 0");
   optim::ThreadPool pool(threads);
   for (;;) {
-    const std::string message = mpi_.Receive(0, MpiTag::kBatch);
+    const std::string message = mpi_.Receive(0, RankTag::kBatch);
     if (message.empty()) return;
     Writer w;
     try {
@@ -173,8 +173,8 @@ void DistributedBatchProblem::Serve(int threads, const std::function<int64_t()>&
       w.Put<char>(kSliceFailed);
       w.bytes() += e.what();
     }
-    mpi_.Send(0, MpiTag::kSlice, w.bytes());
+    mpi_.Send(0, RankTag::kSlice, w.bytes());
   }
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -11,7 +11,7 @@
 #include "quadtune/problems/run_metrics.h"
 #include "quadtune/problems/step_statistics.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 // problems/step_statistics.h: what the controller sections read of a run.
 using quadtune::StepStatistics;
@@ -39,4 +39,4 @@ nlohmann::ordered_json CostMetrics(const CostBreakdown& cost);
 // cost_references, only when auto is in force.
 nlohmann::ordered_json CostReferencesJson(const config::AutoCostReferences& references);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

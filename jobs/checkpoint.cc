@@ -1,4 +1,4 @@
-#include "cli/io/checkpoint.h"
+#include "quadtune/jobs/checkpoint.h"
 
 #include <cmath>
 #include <limits>
@@ -6,13 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli/io/digest.h"
-#include "cli/io/output.h"
 #include "quadtune/config/config_tree.h"
+#include "quadtune/core/format.h"
+#include "quadtune/jobs/digest.h"
 #include "quadtune/optim/problem.h"
 #include "quadtune/optim/run_tracker.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 namespace {
 
 // Doubles as text: shortest round trip, and inf / nan spelled out (JSON has
@@ -434,4 +434,4 @@ void ValidatePsoState(const optim::PsoState& s, const CheckpointShape& shape) {
             "is not a std::mt19937_64 state");
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

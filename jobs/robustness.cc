@@ -1,4 +1,4 @@
-#include "cli/commands/robustness.h"
+#include "quadtune/jobs/robustness.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,11 +11,10 @@
 #include <random>
 #include <sstream>
 
-#include "cli/io/numbers.h"
-#include "cli/io/output.h"
+#include "quadtune/jobs/numbers.h"
 #include "quadtune/optim/parallel_for.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 namespace {
 
 nlohmann::ordered_json GainsJson(const std::vector<TunedGain>& gains, const Eigen::VectorXd& x) {
@@ -286,9 +285,9 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
   return r;
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 nlohmann::ordered_json TuneRobustness(const TuningProblem& problem,
                                       const optim::ParameterTransform& transform,
@@ -384,4 +383,4 @@ std::string TuneReportMarkdown(const nlohmann::ordered_json& result) {
   return md;
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -1,8 +1,8 @@
-#include "cli/io/metrics_json.h"
+#include "quadtune/jobs/metrics_json.h"
 
-#include "cli/io/numbers.h"
+#include "quadtune/jobs/numbers.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 nlohmann::ordered_json MetricsJson(const RunMetrics& m) {
   switch (m.kind()) {
@@ -40,4 +40,4 @@ nlohmann::ordered_json CostReferencesJson(const config::AutoCostReferences& refe
           {"notes", references.notes}};
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

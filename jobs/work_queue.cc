@@ -1,11 +1,11 @@
-#include "cli/mpi/work_queue.h"
+#include "quadtune/jobs/work_queue.h"
 
 #include <cstdint>
 #include <cstring>
 #include <deque>
 #include <stdexcept>
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 namespace {
 
 // Worker -> rank 0 reports: a kind byte, then (except kReady) the index as 8
@@ -24,14 +24,14 @@ size_t DecodeIndex(const std::string& bytes, size_t offset) {
   return static_cast<size_t>(v);
 }
 
-void ServeQueue(const MpiContext& mpi, const std::vector<size_t>& indices,
+void ServeQueue(const Ranks& mpi, const std::vector<size_t>& indices,
                 const WorkQueueCallbacks& cb) {
   std::deque<size_t> pending(indices.begin(), indices.end());
   bool handing_out = true;
   int retired = 0;
   while (retired < mpi.size() - 1) {
     int from = 0;
-    const std::string report = mpi.Receive(MpiContext::kAnySource, MpiTag::kQueueReport, &from);
+    const std::string report = mpi.Receive(Ranks::kAnySource, RankTag::kQueueReport, &from);
     if (report.empty())
       throw std::runtime_error("work queue: empty report from rank " + std::to_string(from));
     if (report[0] == kFailed) {
@@ -45,18 +45,18 @@ void ServeQueue(const MpiContext& mpi, const std::vector<size_t>& indices,
       const size_t index = pending.front();
       pending.pop_front();
       if (cb.dispatched) cb.dispatched(index, from);
-      mpi.Send(from, MpiTag::kQueueWork, EncodeIndex(index));
+      mpi.Send(from, RankTag::kQueueWork, EncodeIndex(index));
     } else {
-      mpi.Send(from, MpiTag::kQueueWork, "");  // stop
+      mpi.Send(from, RankTag::kQueueWork, "");  // stop
       ++retired;
     }
   }
 }
 
-void WorkFromQueue(const MpiContext& mpi, const WorkQueueCallbacks& cb) {
-  mpi.Send(0, MpiTag::kQueueReport, std::string(1, kReady));
+void WorkFromQueue(const Ranks& mpi, const WorkQueueCallbacks& cb) {
+  mpi.Send(0, RankTag::kQueueReport, std::string(1, kReady));
   for (;;) {
-    const std::string message = mpi.Receive(0, MpiTag::kQueueWork);
+    const std::string message = mpi.Receive(0, RankTag::kQueueWork);
     if (message.empty()) return;
     const size_t index = DecodeIndex(message, 0);
     std::string report;
@@ -65,13 +65,13 @@ void WorkFromQueue(const MpiContext& mpi, const WorkQueueCallbacks& cb) {
     } catch (const std::exception& e) {
       report = kFailed + EncodeIndex(index) + e.what();
     }
-    mpi.Send(0, MpiTag::kQueueReport, report);
+    mpi.Send(0, RankTag::kQueueReport, report);
   }
 }
 
 }  // namespace
 
-void RunWorkQueue(const MpiContext& mpi, const std::vector<size_t>& indices,
+void RunWorkQueue(const Ranks& mpi, const std::vector<size_t>& indices,
                   const WorkQueueCallbacks& cb) {
   if (mpi.size() == 1) {
     for (size_t index : indices) {
@@ -87,4 +87,4 @@ void RunWorkQueue(const MpiContext& mpi, const std::vector<size_t>& indices,
   }
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -1,10 +1,10 @@
-#include "cli/io/numbers.h"
+#include "quadtune/jobs/numbers.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 std::string Significant(double v, int digits) {
   if (!std::isfinite(v)) return "n/a";
@@ -27,4 +27,4 @@ double Median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

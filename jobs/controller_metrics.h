@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/io/metrics_json.h"
 #include "quadtune/config/run_config.h"
+#include "quadtune/jobs/metrics_json.h"
 #include "quadtune/problems/controller_spec.h"
 
-namespace quadtune::cli {
+namespace quadtune::jobs {
 
 // What RoacMetrics and GacMetrics read of a run, sampled at every step:
 // pass it to SimulateScenario as its observer. It keeps references to rc,
@@ -26,4 +26,4 @@ nlohmann::ordered_json RoacMetrics(const config::RunConfig& rc, const RoacSpec& 
 nlohmann::ordered_json GacMetrics(const config::RunConfig& rc, const GacSpec& spec,
                                   const SimulationResult& r, const StepStatistics& stats);
 
-}  // namespace quadtune::cli
+}  // namespace quadtune::jobs

@@ -1,0 +1,96 @@
+#include "quadtune/jobs/tune_result.h"
+
+#include <cmath>
+
+#include "quadtune/jobs/metrics_json.h"
+#include "quadtune/jobs/numbers.h"
+#include "quadtune/jobs/version.h"
+#include "quadtune/problems/requirement.h"
+
+namespace quadtune::jobs {
+namespace {
+
+nlohmann::ordered_json GainsJson(const TuneReport& r, bool best) {
+  nlohmann::ordered_json g = nlohmann::ordered_json::object();
+  for (const TunedGainReport& t : r.gains) g[t.gain.name] = best ? t.best : t.initial;
+  return g;
+}
+
+}  // namespace
+
+std::string TuneStatus(const TuneReport& r) {
+  return r.interrupted ? std::string("interrupted") : optim::ToString(r.result.status);
+}
+
+double TuneComponent(const TuneReport& r, size_t i) {
+  return r.result.best_components.size() == 3 ? r.result.best_components[i] : NAN;
+}
+
+nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
+  nlohmann::ordered_json j;
+  j["optimizer"] = r.result.optimizer;
+  j["seed"] = r.result.seed;
+  j["threads"] = r.threads;
+  j["evaluations"] = r.result.evaluations;
+  j["iterations"] = r.result.iterations;
+  j["wall_time_s"] = r.result.wall_time_seconds;
+  j["status"] = TuneStatus(r);
+  j["message"] = r.result.message;
+  j["cost_kind"] = ToString(r.cost_kind);
+  // Only for cost.references: auto (config.resolved.yaml says `auto`; the
+  // numbers it resolved to are here), so other results keep their keys.
+  if (r.cost_references.enabled) j["cost_references"] = CostReferencesJson(r.cost_references);
+  j["feasible"] = r.result.feasible;
+  nlohmann::ordered_json best;
+  best["gains"] = GainsJson(r, true);
+  best["J"] = JsonNumber(r.result.best_cost);
+  for (size_t i = 0; i < 3; ++i)
+    best[i == 0 ? "SIVCL" : i == 1 ? "SST" : "SLRS"] = JsonNumber(TuneComponent(r, i));
+  nlohmann::ordered_json at_bound = nlohmann::ordered_json::object();
+  for (const TunedGainReport& t : r.gains)
+    at_bound[t.gain.name] =
+        t.at_bound.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(t.at_bound);
+  best["at_bound"] = at_bound;
+  j["best"] = best;
+  j["initial"] = {{"gains", GainsJson(r, false)},
+                  {"J", JsonNumber(r.initial_cost)},
+                  {"feasible", r.initial_feasible}};
+  nlohmann::ordered_json constraints = nlohmann::ordered_json::array();
+  for (const ConstraintReport& c : r.constraints) {
+    nlohmann::ordered_json entry = {
+        {"name", c.name}, {"value", c.value}, {"limit", c.limit}, {"margin", c.margin}};
+    if (c.requirement) {
+      entry["metric"] = c.requirement->metric;
+      entry["bound"] = c.requirement->bound == Requirement::Bound::kMin ? "min" : "max";
+      entry["met"] = c.margin >= 0.0;
+    }
+    constraints.push_back(entry);
+  }
+  j["constraints"] = constraints;
+  const ModalSummary& modes = r.hover_modes;
+  nlohmann::ordered_json eig = nlohmann::ordered_json::array();
+  for (const auto& l : modes.eigenvalues) eig.push_back({l.real(), l.imag()});
+  j["linearization"] = {
+      {"at", "hover at the z reference, level (GAC: R_d), no disturbance, nominal parameters"},
+      {"slowest_mode", {{"re", modes.slowest.real()}, {"im", modes.slowest.imag()}}},
+      {"slowest_damping", modes.slowest_damping},
+      {"slowest_time_constant_s", modes.slowest_time_constant_s},
+      // What the hover.* requirements read (problems/requirement.h).
+      {"min_damping", JsonNumber(HoverMetrics(modes).Number("hover.min_damping").value_or(NAN))},
+      {"unstable_modes", modes.unstable_modes},
+      {"marginal_modes", modes.marginal_modes},
+      {"eigenvalues", eig}};
+  j["scenarios"] = r.scenarios;
+  j["aggregation"] = ToString(r.aggregation);
+  j["diverged_candidates"] = r.diverged_candidates;
+  j["flat_first_generation"] = r.flat_first_generation;
+  j["instruction_set"] = r.instruction_set;
+  j["lanes"] = r.lanes;
+  j["config"] = r.config_source;
+  j["config_sha256"] = r.config_sha256;
+  j["quadtune_version"] = Version();
+  if (!r.robustness.is_null()) j["robustness"] = r.robustness;
+  return j;
+}
+
+}  // namespace quadtune::jobs
