@@ -56,10 +56,12 @@ install(TARGETS ${QUADTUNE_PACKAGE_LIBRARIES}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Every header of the four modules is public: they include one another
 # freely, and none names a private dependency's type (docs/architecture.md).
+# An internal/ folder (config/internal/) holds a module's own helpers, which
+# only its sources include (one names yaml-cpp's node): not installed.
 foreach(module core optim problems config)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune/${module}
-          FILES_MATCHING PATTERN "*.h")
+          FILES_MATCHING PATTERN "*.h" PATTERN "internal" EXCLUDE)
 endforeach()
 install(EXPORT quadtuneTargets
         NAMESPACE quadtune::

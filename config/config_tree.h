@@ -129,7 +129,8 @@ struct Range {
 // The resolved tree a ConfigMap writes into (see the top of this file): every
 // key read, with the value in force. A handle, as a yaml-cpp node is: copies
 // share one tree, so a sub-map's view writes into its parent's. The node
-// itself stays in config_tree.cc, so that yaml-cpp is private to
+// itself is defined in config/internal/resolved_tree.h, which only the
+// config readers' own sources include, so that yaml-cpp is private to
 // quadtune::config and no consumer needs its headers.
 class ResolvedTree {
  public:

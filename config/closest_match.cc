@@ -1,0 +1,37 @@
+// The "did you mean" suggestion of the config messages.
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "quadtune/config/config_tree.h"
+
+namespace quadtune::config {
+namespace {
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+std::string ClosestMatch(const std::string& text, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  for (const std::string& c : candidates) {
+    const size_t d = EditDistance(text, c);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return !best.empty() && best_distance <= std::max<size_t>(2, text.size() / 3) ? best : "";
+}
+
+}  // namespace quadtune::config
