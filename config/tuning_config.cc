@@ -8,6 +8,7 @@
 
 #include "quadtune/config/validate_at.h"
 #include "quadtune/core/format.h"
+#include "quadtune/optim/transform.h"
 #include "quadtune/problems/gains.h"
 
 namespace quadtune::config {
@@ -121,7 +122,11 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     if (tg.name == "c_fraction" && !(tg.upper < 1.0))
       g.Fail("upper", "must be < 1 (c = c_fraction * c_max)");
     tg.log_scale = g.Choice("scale", "linear", {"linear", "log"}) == "log";
-    if (tg.log_scale && !(tg.lower > 0.0)) g.Fail("lower", "must be > 0 for scale: log");
+    // The rule is optim's (ParameterTransform enforces it); here it is only
+    // located at the key and said in the config's words.
+    const optim::Scale scale = tg.log_scale ? optim::Scale::kLog10 : optim::Scale::kLinear;
+    if (!optim::ScaleBoundRule(scale, tg.lower).empty())
+      g.Fail("lower", "must be > 0 for scale: log");
     // The optimiser searches [lower, upper] (or its log10, always
     // representable): refused here, at the bound of larger magnitude, what
     // the optimisers would refuse (optim::SearchIntervalRule) after `tune`

@@ -9,6 +9,10 @@ namespace quadtune::optim {
 
 std::string ToString(Scale scale) { return scale == Scale::kLog10 ? "log10" : "linear"; }
 
+std::string ScaleBoundRule(Scale scale, double lower) {
+  return scale == Scale::kLog10 && !(lower > 0.0) ? "a log10 parameter needs lower > 0" : "";
+}
+
 ParameterTransform::ParameterTransform(Eigen::VectorXd natural_lower, Eigen::VectorXd natural_upper,
                                        std::vector<Scale> scales)
     : natural_lower_(std::move(natural_lower)),
@@ -33,10 +37,9 @@ ParameterTransform::ParameterTransform(Eigen::VectorXd natural_lower, Eigen::Vec
          << "]: must be finite with lower <= upper";
       throw std::invalid_argument(os.str());
     }
-    if (scales_[i] == Scale::kLog10 && !(lo > 0.0)) {
+    if (const std::string rule = ScaleBoundRule(scales_[i], lo); !rule.empty()) {
       std::ostringstream os;
-      os << "Invalid ParameterTransform bounds[" << i << "] lower = " << lo
-         << ": a log10 parameter needs lower > 0";
+      os << "Invalid ParameterTransform bounds[" << i << "] lower = " << lo << ": " << rule;
       throw std::invalid_argument(os.str());
     }
     search_lower_[i] = scales_[i] == Scale::kLog10 ? std::log10(lo) : lo;

@@ -21,11 +21,19 @@ namespace quadtune::optim {
 enum class Scale { kLinear, kLog10 };
 std::string ToString(Scale scale);
 
+// The rule a scale sets on a parameter's natural lower bound: log10 needs
+// lower > 0 (the search box is the bounds' log10). Returns "" when `lower`
+// meets it, else why not ("a log10 parameter needs lower > 0"). This is the
+// rule's one statement: ParameterTransform refuses bounds that break it, and
+// the config reader asks it so that a gain's bounds are refused at their key
+// before any run.
+std::string ScaleBoundRule(Scale scale, double lower);
+
 class ParameterTransform {
  public:
   // Bounds in natural units. Throws std::invalid_argument naming the index
-  // when sizes differ, a bound is not finite, lower > upper, a log10
-  // parameter has lower <= 0, or the search interval is none
+  // when sizes differ, a bound is not finite, lower > upper, a lower bound
+  // breaks its scale's rule (ScaleBoundRule), or the search interval is none
   // (SearchIntervalRule).
   ParameterTransform(Eigen::VectorXd natural_lower, Eigen::VectorXd natural_upper,
                      std::vector<Scale> scales);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "quadtune/optim/minimize.h"
@@ -40,6 +41,18 @@ TEST(ParameterTransform, RoundTripsNaturalAndSearchCoordinates) {
   // The corners map to exactly the natural bounds (clamped, never past them).
   EXPECT_TRUE(testing::CompareMatrices(t.ToNatural(t.SearchUpper()), t.NaturalUpper(), 0.0));
   EXPECT_TRUE(testing::CompareMatrices(t.ToNatural(t.SearchLower()), t.NaturalLower(), 0.0));
+}
+
+TEST(ScaleBoundRule, ALog10LowerBoundIsOneWhoseLogarithmIsANumber) {
+  // The truth: log10 maps (0, inf) onto the numbers and nothing else to one,
+  // down to the smallest subnormal (log10(5e-324) = -323.3).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double lower : {-1.0, -5e-324, -0.0, 0.0, nan, 5e-324, 1e-300, 0.5, 1e308}) {
+    EXPECT_EQ(ScaleBoundRule(Scale::kLog10, lower).empty(), std::isfinite(std::log10(lower)))
+        << lower;
+    EXPECT_EQ(ScaleBoundRule(Scale::kLinear, lower), "") << lower;  // finiteness is checked apart
+  }
+  EXPECT_EQ(ScaleBoundRule(Scale::kLog10, 0.0), "a log10 parameter needs lower > 0");
 }
 
 TEST(ParameterTransform, RejectsBadBoundsNamingTheIndex) {
