@@ -55,23 +55,14 @@ endforeach()
 install(TARGETS ${QUADTUNE_PACKAGE_LIBRARIES}
         EXPORT quadtuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The modules' headers are public, but for those a module keeps to itself:
-# a header that only the module's own .cc files include, named here or
-# kept in an internal/ folder. No public header includes one, and none
-# names a private dependency's type (docs/architecture.md).
-set(QUADTUNE_INTERNAL_HEADERS
-  config/validate_at.h  # the located-error helpers of the config readers
-)
+# The modules' headers are public but for a module's internal/ folder
+# (config/internal/): helpers only its own sources include, one of which
+# names yaml-cpp's node. No public header includes one, and none names a
+# private dependency's type (docs/architecture.md).
 foreach(module ${QUADTUNE_LIBRARY_MODULES})
-  set(excluded PATTERN internal EXCLUDE)
-  foreach(header ${QUADTUNE_INTERNAL_HEADERS})
-    if(header MATCHES "^${module}/(.*)$")
-      list(APPEND excluded PATTERN ${CMAKE_MATCH_1} EXCLUDE)
-    endif()
-  endforeach()
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune/${module}
-          FILES_MATCHING PATTERN "*.h" ${excluded})
+          FILES_MATCHING PATTERN "*.h" PATTERN "internal" EXCLUDE)
 endforeach()
 install(EXPORT quadtuneTargets
         NAMESPACE quadtune::

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "quadtune/config/controller_configs.h"
-#include "quadtune/config/validate_at.h"
+#include "quadtune/config/internal/validate_at.h"
 
 namespace quadtune::config {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "quadtune/config/validate_at.h"
+#include "quadtune/config/internal/validate_at.h"
 #include "quadtune/core/format.h"
 
 namespace quadtune::config {

@@ -20,7 +20,7 @@
 #include <sstream>
 
 #include "quadtune/config/controller_configs.h"
-#include "quadtune/config/validate_at.h"
+#include "quadtune/config/internal/validate_at.h"
 #include "quadtune/core/format.h"
 #include "quadtune/problems/simulate_controllers.h"
 

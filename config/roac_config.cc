@@ -29,7 +29,7 @@
 #include <cmath>
 
 #include "quadtune/config/controller_configs.h"
-#include "quadtune/config/validate_at.h"
+#include "quadtune/config/internal/validate_at.h"
 #include "quadtune/problems/simulate_controllers.h"
 
 namespace quadtune::config {

@@ -9,7 +9,7 @@
 #include "quadtune/config/controller_configs.h"
 #include "quadtune/config/cost_config.h"
 #include "quadtune/config/cost_references.h"
-#include "quadtune/config/validate_at.h"
+#include "quadtune/config/internal/validate_at.h"
 #include "quadtune/core/format.h"
 
 namespace quadtune::config {

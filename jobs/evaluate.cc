@@ -182,7 +182,8 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateOptio
     out.default_distributions = true;
   }
   // Unset: every hardware thread, as --threads 0 and tuning.threads: 0 mean.
-  optim::ThreadPool pool(config::ResolveThreads(ThreadsLabel(args), args.threads.value_or(0), rc.limits));
+  optim::ThreadPool pool(
+      config::ResolveThreads(ThreadsLabel(args), args.threads.value_or(0), rc.limits));
   AggregationOptions mean;  // members are read individually below
   out.config_source = rc.source;
   out.gains_from = args.gains;

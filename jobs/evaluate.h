@@ -16,8 +16,8 @@
 namespace quadtune::jobs {
 
 struct EvaluateOptions {
-  std::string gains;  // a tune result.json (empty: the config's own gains)
-  int samples = 20;   // held-out scenarios
+  std::string gains;             // a tune result.json (empty: the config's own gains)
+  int samples = 20;              // held-out scenarios
   std::optional<uint64_t> seed;  // default: the config's scenarios.seed + 1000003 (held out)
   double cvar_level = 0.8;
   std::optional<int> threads;  // unset or 0: every hardware thread (capped by limits.max_threads)

@@ -1,6 +1,6 @@
 // config/validate_at.h: the tables that place an Options::Validate rule at
 // the YAML key that set the field (FieldKeys, Concat, ValidateAt).
-#include "quadtune/config/validate_at.h"
+#include "quadtune/config/internal/validate_at.h"
 
 #include <gtest/gtest.h>
 

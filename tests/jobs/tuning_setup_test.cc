@@ -68,12 +68,12 @@ TEST(TuningSetup, RefusesWhatCannotBeTunedBeforeAnySimulation) {
   // MLSL takes no constraints: GAC's Lyapunov bound c is one (the NLopt
   // adapter's rule, met here before the run).
   const config::RunConfig gac = config::LoadRunConfig(
-      kConfigs + "gac_tune.yaml", {"simulation.horizon=1.0", "tuning.optimizer=nlopt:G_MLSL_LDS",
-                                   "tuning.max_evaluations=60"});
+      kConfigs + "gac_tune.yaml",
+      {"simulation.horizon=1.0", "tuning.optimizer=nlopt:G_MLSL_LDS", "tuning.max_evaluations=60"});
   EXPECT_THROW_MESSAGE(TuningSetup{gac}, "cannot handle the problem's 1 inequality constraint");
-  EXPECT_THROW_MESSAGE(TuningSetup(config::LoadRunConfig(kConfigs + "roac_setpoint.yaml",
-                                                         {"tuning.gains=[]"})),
-                       "no tuning: section with gains to tune|gains");
+  EXPECT_THROW_MESSAGE(
+      TuningSetup(config::LoadRunConfig(kConfigs + "roac_setpoint.yaml", {"tuning.gains=[]"})),
+      "no tuning: section with gains to tune|gains");
 }
 
 // The same config tunes to the same numbers whichever entry point is used:

@@ -59,7 +59,8 @@ foreach(file bin/quadtune lib/cmake/quadtune/quadtuneConfig.cmake
   endif()
 endforeach()
 # Internal headers stay out (cmake/quadtunePackage.cmake).
-foreach(file include/quadtune/config/validate_at.h)
+foreach(file include/quadtune/config/internal include/quadtune/config/internal/validate_at.h
+             include/quadtune/config/validate_at.h)
   if(EXISTS ${prefix}/${file})
     message(FATAL_ERROR "the install has the internal header ${file}")
   endif()
