@@ -252,7 +252,7 @@ template <typename T>
 T GacAttitudeAngle(const GacGeometry& g, const Mat3<T>& R) {
   const Mat3<T> q = Mat3<T>::Generate(
       [&](int i, int j) { return internal::DesiredTransposeTimes(g.R_d, R, i, j); });
-  return Atan2(Norm(Vee(q)), T(0.5) * (q.Trace() - 1.0));
+  return RotationAngle(q);
 }
 
 }  // namespace quadtune

@@ -4,6 +4,7 @@
 //   Vee(S)     inverse of Hat on skew matrices, (S - S^T)/2 read off
 //   Exp(w)     Rodrigues: I + sin|w|/|w| Hat(w) + (1 - cos|w|)/|w|^2 Hat(w)^2
 //   Log(R)     the rotation vector w with Exp(w) = R and |w| <= pi
+//   RotationAngle(R)  |Log(R)|, the angle alone
 //
 // Exp and Log evaluate their small-angle Taylor branch and (for Log) the
 // near-pi branch, then select lane-wise, so they are valid for SIMD batches.
@@ -45,6 +46,15 @@ Mat3<T> Exp(const Vec3<T>& w) {
   const T b = Select(small, b_series, (1.0 - Cos(theta)) / (theta * theta));
   const Mat3<T> k = Hat(w);
   return Mat3<T>::Identity() + a * k + b * (k * k);
+}
+
+// The angle of the rotation R in [0, pi], rad: |Log(R)|, without the axis.
+// atan2 of the skew part's norm (sin) and the trace's (cos) is well
+// conditioned at every angle, where acos((tr R - 1) / 2) loses half the
+// digits near 0 and pi (an angle below about 2e-8 rad reads as 0).
+template <typename T>
+T RotationAngle(const Mat3<T>& r) {
+  return Atan2(Norm(Vee(r)), T(0.5) * (r.Trace() - 1.0));
 }
 
 template <typename T>

@@ -180,6 +180,17 @@ RunMetrics MeasureSimulation(const SimulationResult& r) {
   return m;
 }
 
+ResponseTracker MeasureTrajectoryResponse(const Trajectory& tr, int column, int reference_column,
+                                          const SettlingBand& band) {
+  const int t = tr.Column("t");
+  const auto fits = [&](int c) { return c >= 0 && static_cast<size_t>(c) < tr.columns.size(); };
+  if (tr.rows.empty() || !fits(t) || !fits(column) || !fits(reference_column))
+    return ResponseTracker();
+  ResponseTracker r(tr.rows.back()[reference_column], band);
+  for (const std::vector<double>& row : tr.rows) r.Add(row[t], row[column]);
+  return r;
+}
+
 RunMetrics MeasureCost(const CostBreakdown& c) {
   using M = RunMetrics;
   M m = M::Record();

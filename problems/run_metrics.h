@@ -99,6 +99,23 @@ class RunMetrics {
 // rise_time_s.
 RunMetrics MeasureSimulation(const SimulationResult& result);
 
+// The response of one column of a recorded trajectory by metrics.json's
+// definitions: the simulator's own tracker (core/response.h), fed the
+// column's rows in order against the last row's value of
+// `reference_column` (the reference at the horizon, unless the run stopped
+// before it), so the band is max(band.relative * |step|,
+// band.absolute_floor), the band entry is interpolated between samples and
+// the overshoot is the largest sample past the reference. A trajectory
+// recorded at every step (record_every 1) holds exactly the samples the
+// simulator's trackers take, so for one of the controller's outputs, with
+// its band, this is MeasureSimulation's settling_time_s and overshoot_pct
+// bit for bit; it also measures a column that is not an output (compare
+// measures z, phi, theta and psi of every controller). No rows, no "t"
+// column, or an index outside the columns: a tracker that saw nothing (not
+// settled, overshoot 0).
+ResponseTracker MeasureTrajectoryResponse(const Trajectory& trajectory, int column,
+                                          int reference_column, const SettlingBand& band);
+
 // cost_kind, J, SIVCL, SST, SLRS, and by output name: settled,
 // settling_time_s (as charged: T + penalty when unsettled), overshoot_pct,
 // rise_time_s, iae, ise, itae; then sivcl_per_rotor, slrs_per_input (lists),

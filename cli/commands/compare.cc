@@ -1,6 +1,5 @@
 #include "cli/commands/compare.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,7 +20,9 @@
 #include "cli/io/tune_report.h"
 #include "quadtune/config/compare_spec.h"
 #include "quadtune/config/run_config.h"
+#include "quadtune/core/so3.h"
 #include "quadtune/problems/gains.h"
+#include "quadtune/problems/run_metrics.h"
 #include "quadtune/problems/simulate_scenario.h"
 #include "quadtune/problems/tuning_problem.h"
 
@@ -232,47 +233,29 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
 // the band of the thesis cost: relative * |step|, at least the floor.
 using Band = config::SettlingBand;
 
-// Last time the column leaves ref +- band (NaN: never inside at the end),
-// and the overshoot past ref in % of the step.
+// The settling time (NaN: outside the band at the end) and the overshoot
+// past the final reference in % of the step, as metrics.json defines them
+// (MeasureTrajectoryResponse: the band entry interpolated between samples).
 std::pair<double, double> SettleAndOvershoot(const Trajectory& tr, int col, int ref_col,
                                              double floor, double relative) {
   if (col < 0 || ref_col < 0 || tr.rows.empty()) return {NAN, NAN};
-  const double y0 = tr.rows.front()[col], ref = tr.rows.back()[ref_col];
-  const double step = ref - y0;
-  const double band = std::max(relative * std::fabs(step), floor);
-  double settle = tr.rows.front()[0];
-  bool inside = true;
-  double over = 0.0;
-  for (const auto& row : tr.rows) {
-    const double e = row[col] - row[ref_col];
-    if (std::fabs(e) > band)
-      settle = row[0], inside = false;
-    else if (!inside)
-      inside = true;
-    if (step != 0.0) over = std::max(over, (step > 0 ? e : -e) / std::fabs(step) * 100.0);
-  }
-  const double last = tr.rows.back()[col] - tr.rows.back()[ref_col];
-  if (std::fabs(last) > band) return {NAN, over};
-  return {settle, over};
+  const ResponseTracker r = MeasureTrajectoryResponse(tr, col, ref_col, {relative, floor});
+  return {r.settling().settled() ? r.settling().settling_time() : NAN, r.overshoot_percent()};
 }
 
 // The attitude error angle (deg) between R(phi, theta, psi) and the
-// reference attitude, per trajectory row (ZYX Euler angles, core/so3.h).
+// reference attitude, per trajectory row (ZYX Euler angles), by the angle
+// function GAC's attitude_error output uses (core/so3.h, RotationAngle).
 std::vector<double> AttitudeErrorDeg(const Trajectory& tr) {
   std::vector<double> out;
   const int c[3] = {tr.Column("phi"), tr.Column("theta"), tr.Column("psi")};
   const int r[3] = {tr.Column("phi_ref"), tr.Column("theta_ref"), tr.Column("psi_ref")};
   for (int k = 0; k < 3; ++k)
     if (c[k] < 0 || r[k] < 0) return out;
-  auto rot = [](double phi, double theta, double psi) {
-    return Eigen::Matrix3d(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
-                           Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
-                           Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()));
-  };
   for (const auto& row : tr.rows) {
-    const Eigen::Matrix3d e =
-        rot(row[r[0]], row[r[1]], row[r[2]]).transpose() * rot(row[c[0]], row[c[1]], row[c[2]]);
-    out.push_back(std::acos(std::clamp((e.trace() - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI);
+    const Mat3<double> e = RotationFromEuler(row[r[0]], row[r[1]], row[r[2]]).Transpose() *
+                           RotationFromEuler(row[c[0]], row[c[1]], row[c[2]]);
+    out.push_back(RotationAngle(e) * 180.0 / M_PI);
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -92,14 +93,45 @@ TEST(CompareCommand, ControllerComparisonAtPublishedGainsMatchesSimulate) {
   sim.out = (dir / "sim").string();
   sim.overrides = {"simulation.horizon=2"};
   const int sim_status = Captured([&] { return RunSimulate(sim); });
+  SimulateArgs sim_roac = sim;
+  sim_roac.config = std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml";
+  sim_roac.out = (dir / "sim_roac").string();
+  const int sim_roac_status = Captured([&] { return RunSimulate(sim_roac); });
   ASSERT_EQ(status, 0);
   ASSERT_EQ(sim_status, 0);
+  ASSERT_EQ(sim_roac_status, 0);
   const auto csv = Lines(dir / "out" / "controllers.csv");
   ASSERT_EQ(csv.size(), 3u);
   EXPECT_EQ(csv[1].rfind("published,ROAC,,", 0), 0u);
   EXPECT_EQ(csv[2].rfind("published,GAC,,", 0), 0u);
   // J is the one `simulate` gives for the config (column 8).
   EXPECT_EQ(std::stod(Split(csv[2])[7]), Json(dir / "sim" / "metrics.json")["J"].get<double>());
+  // Settling and overshoot are defined as metrics.json defines them. ROAC
+  // regulates z, phi, theta and psi, and the compare config's band (the
+  // default) is roac_setpoint.yaml's cost band, so its row is simulate's
+  // settling_time_s and overshoot_pct to the last bit (the band entry
+  // interpolated between steps), "attitude" the slowest of the three angles
+  // and empty unless all three settled.
+  {
+    const auto roac = Split(csv[1]);
+    const auto m = Json(dir / "sim_roac" / "metrics.json");
+    double settle = 0.0, over = 0.0;
+    bool settled = true;
+    for (const char* a : {"phi", "theta", "psi"}) {
+      settled = settled && m["settled"][a].get<bool>();
+      settle = std::max(settle, m["settling_time_s"][a].get<double>());
+      over = std::max(over, m["overshoot_pct"][a].get<double>());
+    }
+    ASSERT_TRUE(settled) << "the published attitude settles within the 2 s horizon";
+    EXPECT_EQ(std::stod(roac[3]), settle);
+    EXPECT_EQ(std::stod(roac[5]), over);
+    if (m["settled"]["z"].get<bool>()) {
+      EXPECT_EQ(std::stod(roac[4]), m["settling_time_s"]["z"].get<double>());
+    } else {
+      EXPECT_EQ(roac[4], "");
+    }
+    EXPECT_EQ(std::stod(roac[6]), m["overshoot_pct"]["z"].get<double>());
+  }
   // The overlay starts at the initial attitude error: R(10, 10, 10 deg) ZYX
   // against level, composed here as quaternions q = qz qy qx.
   const auto overlay = Lines(dir / "out" / "overlay_published.csv");

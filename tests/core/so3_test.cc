@@ -64,6 +64,41 @@ TEST(So3, LogInvertsExpIncludingSmallAndNearPiAngles) {
   }
 }
 
+// The rotation by pi - d (near_pi) or d about the unit axis a, entry by
+// entry from cos(d) and sin(d): R = c I + s Hat(a) + (1 - c) a a^T with
+// c = cos(pi - d) = -cos(d), s = sin(pi - d) = sin(d), so that no entry
+// carries the rounding of pi - d. Its angle is d or pi - d to rounding.
+Mat3<double> RotationBy(double d, bool near_pi, const Vec3<double>& a) {
+  const double c = near_pi ? -std::cos(d) : std::cos(d), s = std::sin(d);
+  const double one_minus_c = near_pi ? 1.0 + std::cos(d) : 2.0 * std::sin(d / 2) * std::sin(d / 2);
+  const Mat3<double> k = Hat(a);
+  Mat3<double> r = s * k;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) += (i == j ? c : 0.0) + one_minus_c * a[i] * a[j];
+  return r;
+}
+
+TEST(So3, RotationAngleIsAccurateNearZeroAndNearPi) {
+  std::mt19937_64 rng(5);
+  for (double d : {1e-12, 1e-9, 1e-6, 1e-3}) {
+    for (int i = 0; i < 20; ++i) {
+      const Vec3<double> a = RandomUnit(rng);
+      // Near 0, to a relative 1e-14: acos((tr R - 1) / 2) reads 0 for d
+      // below about 2e-8 and is off by about eps / d above.
+      const double small = RotationAngle(RotationBy(d, false, a));
+      EXPECT_NEAR(small, d, 1e-14 * d) << "d " << d;
+      // Near pi, to 1e-14 absolute (acos reads pi for d below about 2e-8).
+      const double large = RotationAngle(RotationBy(d, true, a));
+      EXPECT_NEAR(large, M_PI - d, 1e-14) << "d " << d;
+    }
+  }
+  // Elsewhere it is |Log(R)|.
+  for (double angle : TestAngles()) {
+    const Mat3<double> r = Exp(angle * RandomUnit(rng));
+    EXPECT_NEAR(RotationAngle(r), Norm(Log(r)), 1e-12) << "angle " << angle;
+  }
+}
+
 TEST(So3, ExpInvertsLogOnRandomRotations) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(0.0, M_PI);

@@ -178,6 +178,57 @@ TEST(MeasureSimulation, ReportsTheResultByItsMetricsJsonKeys) {
     EXPECT_EQ(m.Number("integrals." + r.integral_names[i]), r.integrals[i]);
 }
 
+TEST(MeasureTrajectoryResponse, FirstOrderStepSettlesAtMinusTauLnBand) {
+  // y = 1 - exp(-t / tau) from 0 to 1: |y - 1| = exp(-t / tau) enters the
+  // band b |step| = b for good at -tau ln b. Sampled every 1 ms, the last
+  // sample outside the band is up to 1 ms early; the interpolated entry is
+  // off by about dt^2 / (8 tau).
+  const double tau = 0.35, dt = 1e-3;
+  Trajectory tr;
+  tr.columns = {"t", "y", "y_ref"};
+  for (int k = 0; k <= 4000; ++k) tr.rows.push_back({k * dt, 1.0 - std::exp(-k * dt / tau), 1.0});
+  for (double b : {0.02, 0.05, 0.1}) {
+    const ResponseTracker r = MeasureTrajectoryResponse(tr, 1, 2, {b, 0.0});
+    ASSERT_TRUE(r.settling().settled()) << b;
+    EXPECT_NEAR(r.settling().settling_time(), -tau * std::log(b), 1e-6) << b;
+    EXPECT_EQ(r.overshoot_percent(), 0.0) << b;
+  }
+  // A floor wider than b |step| is the band: -tau ln 0.2.
+  EXPECT_NEAR(MeasureTrajectoryResponse(tr, 1, 2, {0.02, 0.2}).settling().settling_time(),
+              -tau * std::log(0.2), 1e-6);
+  // Nothing to measure: not settled.
+  EXPECT_FALSE(MeasureTrajectoryResponse(tr, 5, 2, {}).settling().settled());
+  EXPECT_FALSE(MeasureTrajectoryResponse(Trajectory{}, 1, 2, {}).settling().settled());
+}
+
+TEST(MeasureTrajectoryResponse, RecordedAtEveryStepItIsTheSimulatorsOwnResponse) {
+  // The same settling times and overshoots, bit for bit, as the trackers the
+  // simulator feeds (metrics.json's), for every regulated output.
+  Scenario s = ShortStep();
+  s.initial.euler = {0.1, -0.05, 0.2};
+  s.simulation.horizon = 3.0;
+  s.simulation.record_every = 1;
+  s.simulation.settling_bands = {{0.02, 0.01}, {0.05, 0.0087}, {0.02, 0.0087}, {0.02, 0.02}};
+  const SimulationResult r = SimulateScenario(s, BaselineSpec{});
+  ASSERT_FALSE(r.diverged);
+  const Trajectory& tr = r.trajectory;
+  ASSERT_EQ(r.output_names.size(), 4u);
+  int settled = 0;
+  for (size_t k = 0; k < r.output_names.size(); ++k) {
+    const std::string& n = r.output_names[k];
+    const ResponseTracker m = MeasureTrajectoryResponse(tr, tr.Column(n), tr.Column(n + "_ref"),
+                                                        s.simulation.settling_bands[k]);
+    const ResponseTracker& own = r.responses[k];
+    ASSERT_EQ(m.settling().settled(), own.settling().settled()) << n;
+    settled += own.settling().settled();
+    if (own.settling().settled()) {
+      EXPECT_EQ(m.settling().settling_time(), own.settling().settling_time()) << n;
+    }
+    EXPECT_EQ(m.overshoot_percent(), own.overshoot_percent()) << n;
+  }
+  EXPECT_GT(settled, 0);
+}
+
 TEST(ControllerMetrics, TheBaselineHasNoSectionOfItsOwn) {
   const Scenario s = ShortStep();
   StepStatistics stats = MetricsStatistics(s, BaselineSpec{});
