@@ -17,11 +17,9 @@
 namespace quadtune::jobs {
 namespace {
 
-nlohmann::ordered_json GainsJson(const std::vector<TunedGain>& gains, const Eigen::VectorXd& x) {
-  nlohmann::ordered_json g = nlohmann::ordered_json::object();
-  for (size_t i = 0; i < gains.size(); ++i) g[gains[i].name] = x[static_cast<Eigen::Index>(i)];
-  return g;
-}
+double Relative(double j, double best) { return (j - best) / std::max(std::fabs(best), 1e-300); }
+
+}  // namespace
 
 std::string Percent(double relative) {
   std::ostringstream os;
@@ -30,7 +28,7 @@ std::string Percent(double relative) {
   return os.str();
 }
 
-double Relative(double j, double best) { return (j - best) / std::max(std::fabs(best), 1e-300); }
+double Robustness::RelativeToBest(double j) const { return Relative(j, best_J); }
 
 // The fragility warnings: the J of the printed gains, and the worst J of each
 // perturbation level, where one exceeds the best by more than
@@ -57,8 +55,6 @@ std::vector<std::string> FragilityFlags(double best_J, double j_printed,
   return flags;
 }
 
-}  // namespace
-
 std::string AtBound(const TunedGain& gain, double x) {
   auto scale = [&](double v) { return gain.log_scale ? std::log10(v) : v; };
   const double lo = scale(gain.lower), hi = scale(gain.upper), s = scale(x);
@@ -69,26 +65,11 @@ std::string AtBound(const TunedGain& gain, double x) {
   return "";
 }
 
-nlohmann::ordered_json AtBoundJson(const std::vector<TunedGain>& gains, const Eigen::VectorXd& x) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (size_t i = 0; i < gains.size(); ++i) {
-    const std::string side = AtBound(gains[i], x[static_cast<Eigen::Index>(i)]);
-    j[gains[i].name] = side.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(side);
-  }
-  return j;
-}
-
-std::vector<std::string> AtBoundWarnings(const nlohmann::ordered_json& at_bound) {
-  std::vector<std::string> w;
-  for (const auto& [name, side] : at_bound.items()) {
-    if (side.is_null()) continue;
-    const std::string s = side.get<std::string>();
-    w.push_back("gain " + name + " is at its " + s +
-                " bound (within 1 % of the box on its search scale): the box, " +
-                "not the cost, chose it; widen tuning.gains' " + s + " for " + name +
-                " and tune again");
-  }
-  return w;
+std::string AtBoundWarning(const std::string& gain, const std::string& side) {
+  return "gain " + gain + " is at its " + side +
+         " bound (within 1 % of the box on its search scale): the box, not the cost, chose it; "
+         "widen tuning.gains' " +
+         side + " for " + gain + " and tune again";
 }
 
 double RoundSignificant(double v, int digits) {
@@ -241,60 +222,36 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
     if (scored[c].worst < scored[robust].worst) robust = c;
 
   Robustness r;
-  nlohmann::ordered_json& j = r.json;
-  const double j_printed = cost(0);
-  j["printed_digits"] = kPrintedDigits;
-  j["printed_gains"] = GainsJson(gains, printed);
-  j["J_printed"] =
-      std::isfinite(j_printed) ? nlohmann::ordered_json(j_printed) : nlohmann::ordered_json();
-  j["J_printed_relative"] = Relative(j_printed, best_J);
+  r.printed_digits = kPrintedDigits;
+  r.printed_gains = printed;
+  r.J_printed = cost(0);
+  r.best_J = best_J;
   std::ostringstream dirs;
   if (d < 31 && (1 << d) <= kMaxDirections)
     dirs << "all " << signs.size() << " corners (1 + s_i level), s_i = +-1";
   else
     dirs << signs.size() << " sign vectors s in {-1, +1}^" << d << " drawn from seed "
          << kDirectionSeed;
-  j["directions"] = dirs.str();
-  nlohmann::ordered_json per = nlohmann::ordered_json::array();
-  for (size_t l = 0; l < levels.size(); ++l) {
-    const double w = scored[0].worst_at[l];
-    per.push_back(
-        {{"relative", levels[l]},
-         {"worst_J", std::isfinite(w) ? nlohmann::ordered_json(w) : nlohmann::ordered_json()},
-         {"worst_relative", Relative(w, best_J)},
-         {"worst_gains", GainsJson(gains, xs[scored[0].worst_index[l]])}});
-  }
-  j["perturbations"] = per;
-  r.flags = FragilityFlags(best_J, j_printed, levels, scored[0].worst_at,
+  r.directions = dirs.str();
+  for (size_t l = 0; l < levels.size(); ++l)
+    r.perturbations.push_back({levels[l], scored[0].worst_at[l], xs[scored[0].worst_index[l]]});
+  r.flags = FragilityFlags(best_J, r.J_printed, levels, scored[0].worst_at,
                            [](double v) { return FormatDouble(v); });
-  const bool fragile = !r.flags.empty();
-  j["fragile"] = fragile;
-  j["fragile_above_relative"] = kFragileRelative;
-  j["candidates"] = candidates.size();
-  j["candidate_source"] = candidate_source;
-  j["nominal_best"] = {{"J", best_J}, {"worst_J", scored[0].worst}};
-  r.robust_best = candidates[robust];
-  j["robust_best"] = {{"gains", GainsJson(gains, candidates[robust])},
-                      {"J", scored[robust].nominal},
-                      {"worst_J", scored[robust].worst},
-                      {"rank", robust},
-                      {"same_as_best", robust == 0},
-                      {"at_bound", AtBoundJson(gains, candidates[robust])}};
-  j["evaluations"] = xs.size();
-  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.best_worst_J = scored[0].worst;
+  r.candidates = candidates.size();
+  r.candidate_source = candidate_source;
+  r.robust_gains = candidates[robust];
+  r.robust_J = scored[robust].nominal;
+  r.robust_worst_J = scored[robust].worst;
+  r.robust_rank = robust;
+  r.evaluations = xs.size();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
-}  // namespace quadtune::jobs
-
-namespace quadtune::jobs {
-
-nlohmann::ordered_json TuneRobustness(const TuningProblem& problem,
-                                      const optim::ParameterTransform& transform,
-                                      const RecordingProblem& recorder,
-                                      const optim::OptimizerOptions& options,
-                                      const Eigen::VectorXd& best, double best_J,
-                                      Eigen::VectorXd* robust_natural) {
+Robustness TuneRobustness(const TuningProblem& problem, const optim::ParameterTransform& transform,
+                          const RecordingProblem& recorder, const optim::OptimizerOptions& options,
+                          const Eigen::VectorXd& best, double best_J) {
   const bool pso = options.optimizer == "pso";
   std::vector<Eigen::VectorXd> candidates;
   for (const Eigen::VectorXd& x :
@@ -302,85 +259,7 @@ nlohmann::ordered_json TuneRobustness(const TuningProblem& problem,
     candidates.push_back(transform.ToNatural(x));
   const std::string source =
       pso ? "the swarm's personal bests, best first" : "the best distinct points evaluated";
-  Robustness r = MeasureRobustness(problem, best, best_J, candidates, source, options.threads);
-  r.json["flags"] = r.flags;
-  *robust_natural = r.robust_best;
-  return r.json;
-}
-
-namespace {
-
-std::vector<std::string> ReportLines(const nlohmann::ordered_json& j, bool markdown) {
-  std::vector<std::string> lines;
-  if (j.contains("best") && j["best"].contains("at_bound"))
-    for (const std::string& w : AtBoundWarnings(j["best"]["at_bound"]))
-      lines.push_back("warning: " + w);
-  if (!j.contains("robustness") || j["robustness"].is_null()) return lines;
-  const auto& r = j["robustness"];
-  // gains.md (a file) keeps full precision; the terminal, kSummaryDigits.
-  auto text = [markdown](double v) { return markdown ? FormatDouble(v) : Significant(v); };
-  auto num = [&text](const nlohmann::ordered_json& v) {
-    return v.is_number() ? text(v.get<double>()) : "-";
-  };
-  std::ostringstream printed;
-  printed << "J at the gains as printed (" << r["printed_digits"].get<int>()
-          << " digits): " << num(r["J_printed"]);
-  std::ostringstream worst;
-  worst << "worst J with the gains moved by";
-  bool first = true;
-  for (const auto& p : r["perturbations"]) {
-    worst << (first ? " +-" : "; +-") << Percent(p["relative"].get<double>())
-          << " %: " << num(p["worst_J"]);
-    first = false;
-  }
-  worst << " (" << r["directions"].get<std::string>() << ")";
-  std::ostringstream robust;
-  const auto& rb = r["robust_best"];
-  if (rb["same_as_best"].get<bool>()) {
-    robust << "robust best: the best itself (lowest worst J, " << num(rb["worst_J"]) << ", of "
-           << r["candidates"].get<int>()
-           << " candidates: " << r["candidate_source"].get<std::string>() << ")";
-  } else {
-    robust << "robust best (lowest worst J of " << r["candidates"].get<int>() << " candidates, "
-           << r["candidate_source"].get<std::string>() << "): J " << num(rb["J"]) << ", worst J "
-           << num(rb["worst_J"]) << " (the best's worst J: " << num(r["nominal_best"]["worst_J"])
-           << "); gains";
-    for (const auto& [name, v] : rb["gains"].items())
-      robust << " " << name << " " << text(v.get<double>());
-  }
-  lines.push_back(printed.str());
-  lines.push_back(worst.str());
-  lines.push_back(robust.str());
-  // gains.md repeats result.json's flags; the terminal writes them anew from
-  // the same figures, to its 6 digits.
-  if (markdown) {
-    for (const auto& f : r["flags"]) lines.push_back("warning: " + f.get<std::string>());
-  } else if (j.contains("best") && j["best"]["J"].is_number()) {
-    auto value = [](const nlohmann::ordered_json& v) {
-      return v.is_number() ? v.get<double>() : std::nan("");
-    };
-    std::vector<double> levels, worst;
-    for (const auto& p : r["perturbations"]) {
-      levels.push_back(p["relative"].get<double>());
-      worst.push_back(value(p["worst_J"]));
-    }
-    for (const std::string& f :
-         FragilityFlags(j["best"]["J"].get<double>(), value(r["J_printed"]), levels, worst, text))
-      lines.push_back("warning: " + f);
-  }
-  return lines;
-}
-
-}  // namespace
-
-void PrintTuneReport(const nlohmann::ordered_json& result, std::ostream& os) {
-  for (const std::string& l : ReportLines(result, false)) os << "  " << l << "\n";
-}
-
-std::string TuneReportMarkdown(const nlohmann::ordered_json& result) {
-  std::string md;
-  for (const std::string& l : ReportLines(result, true)) md += "\n" + l + "\n";
-  return md;
+  return MeasureRobustness(problem, best, best_J, candidates, source, options.threads);
 }
 
 }  // namespace quadtune::jobs

@@ -21,8 +21,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <functional>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -45,8 +46,6 @@ inline constexpr uint64_t kDirectionSeed = 20260415;
 
 // "lower", "upper" or "" for gain i at natural value x.
 std::string AtBound(const TunedGain& gain, double x);
-// {gain: "lower" | "upper" | null} in the problem's gain order.
-nlohmann::ordered_json AtBoundJson(const std::vector<TunedGain>& gains, const Eigen::VectorXd& x);
 
 // v rounded to `digits` significant digits, exactly as "%.{digits}g" prints it.
 double RoundSignificant(double v, int digits);
@@ -86,34 +85,66 @@ class RecordingProblem : public optim::ForwardingProblem {
 std::vector<Eigen::VectorXd> CandidateOptima(const RecordingProblem& recorder, int swarm,
                                              int count);
 
-// The robustness block of result.json (see the file comment). `best` and
-// `candidates` are natural gains; candidates[0] should be the best itself.
-// `threads` simulations run at once.
-struct Robustness {
-  nlohmann::ordered_json json;
-  Eigen::VectorXd robust_best;     // natural gains of the robust best
-  std::vector<std::string> flags;  // human sentences for the summary
+// One perturbation level's worst case at the best.
+struct PerturbationLevel {
+  double relative = 0.0;        // the level: gains times (1 + s_i relative)
+  double worst_J = INFINITY;    // +inf: some perturbed run failed
+  Eigen::VectorXd worst_gains;  // natural gains of the worst perturbation
 };
+
+// What the robustness check measured (see the file comment), typed.
+// result.json writes it under "robustness" (jobs/tune_result.h); the CLI
+// renders its lines (cli/io/tune_report.h).
+struct Robustness {
+  int printed_digits = kPrintedDigits;
+  Eigen::VectorXd printed_gains;                 // the best, rounded as the summary prints it
+  double J_printed = INFINITY;                   // J at printed_gains; +inf: the run failed
+  double best_J = NAN;                           // the best's own J
+  std::string directions;                        // which sign vectors were used, in words
+  std::vector<PerturbationLevel> perturbations;  // at the best, level by level
+  double best_worst_J = NAN;                     // the best's worst J over every level
+  size_t candidates = 0;                         // candidate optima ranked (the best included)
+  std::string candidate_source;                  // where they came from, in words
+  // The robust best: the candidate with the lowest worst J over both levels.
+  Eigen::VectorXd robust_gains;
+  double robust_J = NAN, robust_worst_J = NAN;
+  size_t robust_rank = 0;  // its rank among the candidates (0: the best)
+  size_t evaluations = 0;  // simulated points, in one batch
+  double wall_time_s = 0.0;
+  // Human sentences: J_printed or a level's worst J above best_J * (1 +
+  // kFragileRelative), values in full precision.
+  std::vector<std::string> flags;
+
+  bool fragile() const { return !flags.empty(); }
+  // (j - best_J) / |best_J|: how far above the best, relatively.
+  double RelativeToBest(double j) const;
+};
+
+// The robustness of `best` (natural gains, cost best_J) and of up to
+// kMaxCandidates `candidates` (natural gains; candidates[0] should be the
+// best itself). `threads` simulations run at once.
 Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd& best,
                              double best_J, const std::vector<Eigen::VectorXd>& candidates,
                              const std::string& candidate_source, int threads);
 
-// What RunTuning stores under result.json's "robustness": MeasureRobustness
-// on the run's candidates (read from `recorder`), with the summary's flags
-// under "flags". *robust_natural receives the robust best's gains.
-nlohmann::ordered_json TuneRobustness(const TuningProblem& problem,
-                                      const optim::ParameterTransform& transform,
-                                      const RecordingProblem& recorder,
-                                      const optim::OptimizerOptions& options,
-                                      const Eigen::VectorXd& best, double best_J,
-                                      Eigen::VectorXd* robust_natural);
+// MeasureRobustness on a run's candidates, read from `recorder` (PSO: the
+// swarm's personal bests; others: the best distinct points evaluated).
+Robustness TuneRobustness(const TuningProblem& problem, const optim::ParameterTransform& transform,
+                          const RecordingProblem& recorder, const optim::OptimizerOptions& options,
+                          const Eigen::VectorXd& best, double best_J);
 
-// The summary's lines about bounds and robustness (tune's stdout, gains.md),
-// from result.json.
-void PrintTuneReport(const nlohmann::ordered_json& result, std::ostream& os);
-std::string TuneReportMarkdown(const nlohmann::ordered_json& result);
+// The fragility sentences for a best J, the J at the printed gains and the
+// worst J per level: those above best_J * (1 + kFragileRelative). `number`
+// writes the values (in full in result.json, to a few digits on a terminal).
+std::vector<std::string> FragilityFlags(double best_J, double j_printed,
+                                        const std::vector<double>& levels,
+                                        const std::vector<double>& worst,
+                                        const std::function<std::string(double)>& number);
 
-// Warnings for the summary: a gain at a bound, a fragile optimum.
-std::vector<std::string> AtBoundWarnings(const nlohmann::ordered_json& at_bound);
+// A relative level as a percentage, to 3 significant digits ("1", "0.1").
+std::string Percent(double relative);
+
+// The warning for a gain at a bound ("lower" or "upper"): what to widen.
+std::string AtBoundWarning(const std::string& gain, const std::string& side);
 
 }  // namespace quadtune::jobs

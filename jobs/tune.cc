@@ -129,7 +129,8 @@ TuneReport RunTuning(const TuningSetup& setup, const TuneOptions& args, const Ra
   Eigen::VectorXd robust_natural = out.best_natural;
   if (out.result.feasible && std::isfinite(out.result.best_cost) && !out.interrupted) {
     out.robustness = TuneRobustness(problem, search.transform(), recorder, options,
-                                    out.best_natural, out.result.best_cost, &robust_natural);
+                                    out.best_natural, out.result.best_cost);
+    robust_natural = out.robustness->robust_gains;
   }
   for (int i = 0; i < problem.Dimension(); ++i) {
     const TunedGain& g = problem.gains()[i];

@@ -11,7 +11,6 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +20,7 @@
 #include "quadtune/core/linearize.h"
 #include "quadtune/core/scenario_set.h"
 #include "quadtune/jobs/ranks.h"
+#include "quadtune/jobs/robustness.h"
 #include "quadtune/jobs/tuning_setup.h"
 #include "quadtune/optim/pso.h"
 #include "quadtune/optim/result.h"
@@ -102,9 +102,9 @@ struct TuneReport {
   std::vector<ConstraintReport> constraints;
   // The tuned loop linearised at hover (GAC: at R_d).
   ModalSummary hover_modes;
-  // result.json's "robustness" block (robustness.h); null when it was not
-  // measured (an interrupted run, no feasible best).
-  nlohmann::ordered_json robustness;
+  // The optimum's robustness (robustness.h); none when it was not measured
+  // (an interrupted run, no feasible best).
+  std::optional<Robustness> robustness;
   std::string config_source;  // the file the config was read from
   std::string resolved_yaml;  // config.resolved.yaml
   std::string config_sha256;  // of resolved_yaml

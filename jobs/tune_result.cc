@@ -16,6 +16,57 @@ nlohmann::ordered_json GainsJson(const TuneReport& r, bool best) {
   return g;
 }
 
+nlohmann::ordered_json NamedGains(const std::vector<TunedGain>& gains, const Eigen::VectorXd& x) {
+  nlohmann::ordered_json g = nlohmann::ordered_json::object();
+  for (size_t i = 0; i < gains.size(); ++i) g[gains[i].name] = x[static_cast<Eigen::Index>(i)];
+  return g;
+}
+
+// A J that may not exist (a failed run: +inf) as a number or null.
+nlohmann::ordered_json MaybeJ(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
+
+// result.json's "robustness": the figures, then the flags.
+nlohmann::ordered_json RobustnessJson(const Robustness& r, const TuneReport& report) {
+  std::vector<TunedGain> gains;
+  for (const TunedGainReport& g : report.gains) gains.push_back(g.gain);
+  nlohmann::ordered_json j;
+  j["printed_digits"] = r.printed_digits;
+  j["printed_gains"] = NamedGains(gains, r.printed_gains);
+  j["J_printed"] = MaybeJ(r.J_printed);
+  j["J_printed_relative"] = r.RelativeToBest(r.J_printed);
+  j["directions"] = r.directions;
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
+  for (const PerturbationLevel& p : r.perturbations)
+    per.push_back({{"relative", p.relative},
+                   {"worst_J", MaybeJ(p.worst_J)},
+                   {"worst_relative", r.RelativeToBest(p.worst_J)},
+                   {"worst_gains", NamedGains(gains, p.worst_gains)}});
+  j["perturbations"] = per;
+  j["fragile"] = r.fragile();
+  j["fragile_above_relative"] = kFragileRelative;
+  j["candidates"] = r.candidates;
+  j["candidate_source"] = r.candidate_source;
+  j["nominal_best"] = {{"J", r.best_J}, {"worst_J", r.best_worst_J}};
+  nlohmann::ordered_json at_bound = nlohmann::ordered_json::object();
+  for (size_t i = 0; i < gains.size(); ++i) {
+    const std::string side = AtBound(gains[i], r.robust_gains[static_cast<Eigen::Index>(i)]);
+    at_bound[gains[i].name] =
+        side.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(side);
+  }
+  j["robust_best"] = {{"gains", NamedGains(gains, r.robust_gains)},
+                      {"J", r.robust_J},
+                      {"worst_J", r.robust_worst_J},
+                      {"rank", r.robust_rank},
+                      {"same_as_best", r.robust_rank == 0},
+                      {"at_bound", at_bound}};
+  j["evaluations"] = r.evaluations;
+  j["wall_time_s"] = r.wall_time_s;
+  j["flags"] = r.flags;
+  return j;
+}
+
 }  // namespace
 
 std::string TuneStatus(const TuneReport& r) {
@@ -89,7 +140,7 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
   j["config"] = r.config_source;
   j["config_sha256"] = r.config_sha256;
   j["quadtune_version"] = Version();
-  if (!r.robustness.is_null()) j["robustness"] = r.robustness;
+  if (r.robustness) j["robustness"] = RobustnessJson(*r.robustness, r);
   return j;
 }
 

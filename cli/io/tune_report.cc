@@ -28,6 +28,63 @@ std::string FlatFirstGenerationWarning() {
          "capped), the gains' box and the simulation's envelope";
 }
 
+// The summary's lines about bounds and robustness, for the terminal
+// (kSummaryDigits) or gains.md (full precision, and result.json's flags).
+std::vector<std::string> ReportLines(const jobs::TuneReport& report, bool markdown) {
+  std::vector<std::string> lines;
+  for (const jobs::TunedGainReport& g : report.gains)
+    if (!g.at_bound.empty())
+      lines.push_back("warning: " + jobs::AtBoundWarning(g.gain.name, g.at_bound));
+  if (!report.robustness) return lines;
+  const jobs::Robustness& r = *report.robustness;
+  auto text = [markdown](double v) { return markdown ? FormatDouble(v) : jobs::Significant(v); };
+  // A J that a failed run leaves without a value: "-".
+  auto maybe = [&text](double v) { return std::isfinite(v) ? text(v) : std::string("-"); };
+  std::ostringstream printed;
+  printed << "J at the gains as printed (" << r.printed_digits
+          << " digits): " << maybe(r.J_printed);
+  std::ostringstream worst;
+  worst << "worst J with the gains moved by";
+  bool first = true;
+  for (const jobs::PerturbationLevel& p : r.perturbations) {
+    worst << (first ? " +-" : "; +-") << jobs::Percent(p.relative) << " %: " << maybe(p.worst_J);
+    first = false;
+  }
+  worst << " (" << r.directions << ")";
+  std::ostringstream robust;
+  if (r.robust_rank == 0) {
+    robust << "robust best: the best itself (lowest worst J, " << text(r.robust_worst_J) << ", of "
+           << r.candidates << " candidates: " << r.candidate_source << ")";
+  } else {
+    robust << "robust best (lowest worst J of " << r.candidates << " candidates, "
+           << r.candidate_source << "): J " << text(r.robust_J) << ", worst J "
+           << text(r.robust_worst_J) << " (the best's worst J: " << text(r.best_worst_J)
+           << "); gains";
+    for (size_t i = 0; i < report.gains.size(); ++i)
+      robust << " " << report.gains[i].gain.name << " "
+             << text(r.robust_gains[static_cast<Eigen::Index>(i)]);
+  }
+  lines.push_back(printed.str());
+  lines.push_back(worst.str());
+  lines.push_back(robust.str());
+  // gains.md repeats result.json's flags; the terminal writes them anew from
+  // the same figures, to its 6 digits.
+  if (markdown) {
+    for (const std::string& f : r.flags) lines.push_back("warning: " + f);
+  } else if (std::isfinite(report.result.best_cost)) {
+    auto value = [](double v) { return std::isfinite(v) ? v : std::nan(""); };
+    std::vector<double> levels, worst_J;
+    for (const jobs::PerturbationLevel& p : r.perturbations) {
+      levels.push_back(p.relative);
+      worst_J.push_back(value(p.worst_J));
+    }
+    for (const std::string& f :
+         jobs::FragilityFlags(report.result.best_cost, value(r.J_printed), levels, worst_J, text))
+      lines.push_back("warning: " + f);
+  }
+  return lines;
+}
+
 }  // namespace
 
 Table TuneHistoryTable(const jobs::TuneReport& r) {
@@ -73,7 +130,7 @@ std::string GainsMarkdown(const jobs::TuneReport& r, const nlohmann::ordered_jso
     md << "\nConstraint " << c.name << ": value " << FormatDouble(c.value) << ", limit "
        << FormatDouble(c.limit) << ", margin " << FormatDouble(c.margin) << ".\n";
   if (r.flat_first_generation) md << "\n" << FlatFirstGenerationWarning() << "\n";
-  md << jobs::TuneReportMarkdown(json);
+  for (const std::string& l : ReportLines(r, true)) md << "\n" << l << "\n";
   return md.str();
 }
 
@@ -132,7 +189,7 @@ void PrintTuneSummary(const jobs::TuneReport& r, std::ostream& os) {
        << (c.requirement && !(c.margin >= 0.0) ? " (NOT MET)" : "") << "\n";
   }
   if (r.flat_first_generation) os << "  " << FlatFirstGenerationWarning() << "\n";
-  jobs::PrintTuneReport(jobs::TuneResultJson(r), os);
+  for (const std::string& l : ReportLines(r, false)) os << "  " << l << "\n";
 }
 
 }  // namespace quadtune::cli

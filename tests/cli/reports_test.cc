@@ -48,8 +48,8 @@ TEST(AtBound, MeasuresOnTheSearchScaleWithinOnePerCentOfTheBox) {
   EXPECT_EQ(jobs::AtBound(linear, 0.099), "lower");
   EXPECT_EQ(jobs::AtBound(linear, 0.101), "");
   EXPECT_EQ(jobs::AtBound(linear, 9.901), "upper");
-  const auto j = jobs::AtBoundJson({log_gain, linear}, Eigen::Vector2d(0.0500079, 5.0));
-  EXPECT_EQ(j.dump(), R"({"Gamma1":"lower","kp_z":null})");
+  EXPECT_EQ(jobs::AtBound(log_gain, 0.0500079), "lower");
+  EXPECT_EQ(jobs::AtBound(linear, 5.0), "");
 }
 
 TEST(Robustness, RoundsAsPrintedAndPerturbsDeterministically) {
