@@ -1,5 +1,7 @@
 #include "quadtune/config/run_config.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <sstream>
@@ -100,10 +102,77 @@ void ReadSimulation(ConfigMap m, SimulationOptions* o, const WorkloadLimits& lim
              [o] { o->Validate(); });
 }
 
+// vehicle.layout (with vehicle.arm_length) or vehicle.rotors place the
+// rotors. The reader (ReadVehicle) reads only the explicit list: before
+// anything reads the tree, a layout is replaced by the list it places, hub
+// positions written as FormatDouble writes them (which reads back to the
+// same double). So config.resolved.yaml holds the list whatever form the
+// config used, and it loads back to the same bits.
+void ExpandRotorLayout(ConfigValue* root, const Location& at) {
+  if (root->kind == ConfigValue::Kind::kNull) root->kind = ConfigValue::Kind::kMap;
+  if (root->kind != ConfigValue::Kind::kMap) return;  // the reader refuses it
+  ConfigValue* vehicle = root->Find("vehicle");
+  if (vehicle == nullptr) {
+    ConfigValue empty;
+    empty.kind = ConfigValue::Kind::kMap;
+    empty.location = empty.key_location = at;
+    root->map.emplace_back("vehicle", std::move(empty));
+    vehicle = &root->map.back().second;
+  }
+  if (vehicle->kind == ConfigValue::Kind::kNull) vehicle->kind = ConfigValue::Kind::kMap;
+  if (vehicle->kind != ConfigValue::Kind::kMap) return;  // the reader refuses it
+  // A view that writes nowhere: its reads refuse a bad layout or arm length
+  // at the key, as the reader would.
+  ConfigMap probe(vehicle, "vehicle", ResolvedTree(), at);
+  if (probe.Has("rotors")) {
+    for (const char* key : {"layout", "arm_length"})
+      if (probe.Has(key))
+        probe.Fail(key,
+                   "places the rotors, and so does vehicle.rotors: give layout and arm_length, "
+                   "or rotors");
+    return;
+  }
+  const std::string layout = probe.Choice("layout", "plus", {"plus", "x"});
+  VehicleParams placed;
+  placed.layout = layout == "plus" ? RotorLayout::kPlus : RotorLayout::kX;
+  placed.arm_length = probe.Number("arm_length", placed.arm_length, Range::Positive());
+  Location loc = vehicle->location;
+  for (const char* key : {"arm_length", "layout"})
+    if (const ConfigValue* v = vehicle->Find(key)) loc = v->location;
+  auto scalar = [&loc](const std::string& text) {
+    ConfigValue v;
+    v.kind = ConfigValue::Kind::kScalar;
+    v.scalar = text;
+    v.location = v.key_location = loc;
+    return v;
+  };
+  ConfigValue list;
+  list.kind = ConfigValue::Kind::kSequence;
+  list.location = list.key_location = loc;
+  const std::array<RotorPosition, 4> positions = placed.RotorPositions();
+  for (int i = 0; i < 4; ++i) {
+    ConfigValue rotor;
+    rotor.kind = ConfigValue::Kind::kMap;
+    rotor.location = rotor.key_location = loc;
+    ConfigValue position;
+    position.kind = ConfigValue::Kind::kSequence;
+    position.location = position.key_location = loc;
+    for (double c : positions[i]) position.sequence.push_back(scalar(FormatDouble(c)));
+    rotor.map.emplace_back("position", std::move(position));
+    rotor.map.emplace_back("spin", scalar(placed.spin[i] > 0 ? "1" : "-1"));
+    list.sequence.push_back(std::move(rotor));
+  }
+  std::erase_if(vehicle->map, [](const ConfigEntry& e) {
+    return e.first == "layout" || e.first == "arm_length" || e.first == "rotors";
+  });
+  vehicle->map.emplace_back("rotors", std::move(list));
+}
+
 RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
                         const std::vector<std::string>& extra_sections) {
   RunConfig rc;
   rc.source = source;
+  ExpandRotorLayout(&tree, Location{source, 1, 1});
   ConfigMap root(&tree, "", rc.resolved, Location{source, 1, 1});
   // The limits bound what the sections below may ask for, so they are read
   // first; the resolved form gets them at the end (root.Map below).
@@ -241,7 +310,6 @@ VehicleParams ReadVehicle(ConfigMap m, const VehicleParams& d) {
       {"Iyy", &VehicleParams::Iyy},
       {"Izz", &VehicleParams::Izz},
       {"Jr", &VehicleParams::Jr},
-      {"arm_length", &VehicleParams::arm_length},
       {"thrust_coeff", &VehicleParams::thrust_coeff},
       {"drag_coeff", &VehicleParams::drag_coeff},
       {"w_min", &VehicleParams::w_min},
@@ -253,6 +321,29 @@ VehicleParams ReadVehicle(ConfigMap m, const VehicleParams& d) {
     keys.push_back({key, &m, key});
     p.*field = m.Number(key, d.*field);
   }
+  // The rotors, as an explicit list (ExpandRotorLayout has put a layout's
+  // list here): each a hub position and a spin direction.
+  std::vector<ConfigMap> rotors = m.MapList("rotors");
+  if (rotors.size() != 4)
+    m.Fail("rotors", "must list 4 rotors (got " + std::to_string(rotors.size()) +
+                         "; docs/extending.md says what more would take)");
+  p.layout = RotorLayout::kExplicit;
+  p.arm_length = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    ConfigMap& r = rotors[i];
+    if (!r.Has("position")) r.Fail("position", "is required: the hub's [x, y, z] in m");
+    const std::vector<double> pos = r.Numbers("position", {}, 3);
+    p.rotor_positions[i] = {pos[0], pos[1], pos[2]};
+    p.spin[i] = r.RequiredNumber("spin");
+    if (p.spin[i] != 1.0 && p.spin[i] != -1.0)
+      r.Fail("spin", "must be +1 or -1 (the sense of rotation about body z)");
+    r.Finish();
+    // The largest lever, for what reads arm_length (a scale, not a place).
+    p.arm_length = std::max(p.arm_length, std::hypot(pos[0], pos[1]));
+  }
+  if (!(p.arm_length > 0.0)) p.arm_length = d.arm_length;  // refused below: all on the z axis
+  keys.push_back({"rotor_positions", &m, "rotors"});
+  keys.push_back({"spin", &m, "rotors"});
   ValidateAt(m, keys, [&p] { p.Validate(); });
   m.Finish();
   return p;

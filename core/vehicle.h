@@ -6,6 +6,18 @@
 
 namespace quadtune {
 
+// Where the rotors sit (docs/model.md section 3). kPlus and kX place four
+// rotors at arm_length from the centre of mass; kExplicit takes
+// VehicleParams::rotor_positions.
+//   kPlus: rotor 1 on +x, 2 on -y, 3 on -x, 4 on +y (the thesis's).
+//   kX:    the '+' frame turned 45 deg about +z: rotor 1 front-left
+//          (+x, +y), 2 front-right (+x, -y), 3 back-right, 4 back-left, each
+//          at arm_length / sqrt(2) from both axes.
+enum class RotorLayout { kPlus, kX, kExplicit };
+
+// A hub position in body coordinates (x forward, y left, z up), m.
+using RotorPosition = std::array<double, 3>;
+
 struct VehicleParams {
   double g = 9.81;                // gravity, m/s^2 (the thesis prints "9.8°": a typo for 9.81)
   double mass = 0.650;            // kg
@@ -27,6 +39,16 @@ struct VehicleParams {
   // keeps the thesis's yaw row u4 = d(-w1^2 + w2^2 - w3^2 + w4^2), and then
   // Omega_r = sum s_i w_i = w1 - w2 + w3 - w4.
   std::array<double, 4> spin = {+1.0, -1.0, +1.0, -1.0};
+  RotorLayout layout = RotorLayout::kPlus;
+  // The hub positions for layout kExplicit (ignored otherwise): the mixer
+  // must make thrust and the three torques independently, and the thrust
+  // centre must be the centre of mass (sum of x and of y zero), so that
+  // hover is four equal speeds.
+  std::array<RotorPosition, 4> rotor_positions{};
+
+  // The hub positions in force: the layout's at arm_length, or
+  // rotor_positions.
+  std::array<RotorPosition, 4> RotorPositions() const;
 
   // Hover rotor speed sqrt(m g / (4 b)), rad/s.
   double HoverRotorSpeed() const;

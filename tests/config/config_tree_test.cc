@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "quadtune/config/run_config.h"
+#include "quadtune/core/rotors.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::config {
@@ -245,6 +246,73 @@ TEST(RunConfig, AStrayTokenOutsideAFlowCollectionIsASyntaxErrorNotAHang) {
   EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: 0.5\n...\n,\n", "t.yaml"),
                        "^t\\.yaml:4:1: YAML syntax error: unexpected ','");
   EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"vehicle.mass=,"}), "YAML syntax error");
+}
+
+// The rotor geometry: a layout's resolved form is the explicit list it
+// places, which loads back to the same text and the same hub positions.
+TEST(RunConfig, RotorLayoutResolvesToTheExplicitListAndLoadsBack) {
+  for (const char* text : {"name: r\n", "vehicle:\n  layout: x\n  arm_length: 0.046\n",
+                           "vehicle:\n  layout: plus\n"}) {
+    const RunConfig rc = ParseRunConfig(text, "t.yaml");
+    const std::string resolved = EmitYaml(rc.resolved);
+    EXPECT_NE(resolved.find("rotors:"), std::string::npos) << resolved;
+    EXPECT_EQ(resolved.find("layout"), std::string::npos) << resolved;
+    EXPECT_EQ(resolved.find("arm_length"), std::string::npos) << resolved;
+    const RunConfig again = ParseRunConfig(resolved, "config.resolved.yaml");
+    EXPECT_EQ(EmitYaml(again.resolved), resolved);
+    EXPECT_EQ(again.scenario.model.RotorPositions(), rc.scenario.model.RotorPositions());
+    EXPECT_EQ(again.scenario.plant.spin, rc.scenario.plant.spin);
+  }
+  const RunConfig x = ParseRunConfig("vehicle:\n  layout: x\n  arm_length: 0.046\n", "t.yaml");
+  const double a = 0.046 * M_SQRT1_2;
+  const std::array<RotorPosition, 4> hubs = x.scenario.plant.RotorPositions();
+  EXPECT_EQ(hubs[0], (RotorPosition{a, a, 0.0}));
+  EXPECT_EQ(hubs[1], (RotorPosition{a, -a, 0.0}));
+  EXPECT_EQ(hubs[2], (RotorPosition{-a, -a, 0.0}));
+  EXPECT_EQ(hubs[3], (RotorPosition{-a, a, 0.0}));
+  // The default is the thesis's '+' frame, with its closed forms.
+  const RunConfig plus = ParseRunConfig("name: r\n", "t.yaml");
+  EXPECT_TRUE(RotorModel(plus.scenario.plant).is_plus());
+  EXPECT_EQ(plus.scenario.plant.RotorPositions()[1], (RotorPosition{0.0, -0.23, 0.0}));
+}
+
+TEST(RunConfig, ExplicitRotorsAreReadAndABadGeometryIsRefusedAtItsKey) {
+  const RunConfig rc = ParseRunConfig(
+      "vehicle:\n  rotors:\n"
+      "    - {position: [0.12, 0.2, 0.02], spin: 1}\n"
+      "    - {position: [0.12, -0.2, 0.02], spin: -1}\n"
+      "    - {position: [-0.12, -0.2, 0.02], spin: 1}\n"
+      "    - {position: [-0.12, 0.2, 0.02], spin: -1}\n",
+      "t.yaml");
+  EXPECT_EQ(rc.scenario.plant.RotorPositions()[3], (RotorPosition{-0.12, 0.2, 0.02}));
+  EXPECT_FALSE(RotorModel(rc.scenario.plant).is_plus());
+  // Spins that tie yaw to pitch: no independent torques.
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  rotors:\n"
+                                      "    - {position: [0.1, 0.1, 0], spin: 1}\n"
+                                      "    - {position: [0.1, -0.1, 0], spin: 1}\n"
+                                      "    - {position: [-0.1, -0.1, 0], spin: -1}\n"
+                                      "    - {position: [-0.1, 0.1, 0], spin: -1}\n",
+                                      "t.yaml"),
+                       "^t\\.yaml:3:5: vehicle\\.rotors.*cannot produce independent thrust");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  rotors:\n"
+                                      "    - {position: [0.1, 0.1, 0], spin: 1}\n"
+                                      "    - {position: [0.1, -0.1, 0], spin: -1}\n"
+                                      "    - {position: [-0.1, -0.1, 0], spin: 2}\n"
+                                      "    - {position: [-0.1, 0.1, 0], spin: -1}\n",
+                                      "t.yaml"),
+                       "vehicle\\.rotors\\[2\\]\\.spin = 2: must be \\+1 or -1");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  rotors:\n"
+                                      "    - {position: [0.1, 0.1, 0], spin: 1}\n",
+                                      "t.yaml"),
+                       "vehicle\\.rotors.*must list 4 rotors \\(got 1");
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("vehicle:\n  layout: x\n  rotors: [{position: [0, 0, 0], spin: 1}]\n",
+                     "t.yaml"),
+      "^t\\.yaml:2:11: vehicle\\.layout = x: places the rotors, and so does vehicle\\.rotors");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  layout: y\n", "t.yaml"),
+                       "^t\\.yaml:2:11: vehicle\\.layout = y");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  arm_length: -1\n", "t.yaml"),
+                       "^t\\.yaml:2:15: vehicle\\.arm_length = -1: must be > 0");
 }
 
 // The resolved form writes only the keys that apply (config_tree.h), so

@@ -110,6 +110,28 @@ TEST(Lanes, RoacLanesEqualTheScalarPathOnTheDesignModelWithNoiseAndDelay) {
                                 {{1.5, 1.2}, {3.0, 2.0}, {0.5, 0.8}, {20.0, 0.2}, {5.0, 5.0}}));
 }
 
+// The 'x' and explicit frames go through the mixer's matrix form, not the
+// '+' closed forms: every lane still equals the scalar path, with a motor
+// lag and rotors at their limits.
+TEST(Lanes, XAndExplicitFramesGiveTheScalarPathsBitsOnEveryLane) {
+  for (const char* geometry :
+       {"vehicle.layout=x",
+        "vehicle.rotors=[{position: [0.12, 0.2, 0.02], spin: 1}, {position: [0.12, -0.2, 0.02], "
+        "spin: -1}, {position: [-0.12, -0.2, 0.02], spin: 1}, {position: [-0.12, 0.2, 0.02], "
+        "spin: -1}]"}) {
+    const config::RunConfig rc =
+        Config("roac_setpoint.yaml",
+               {"simulation.horizon=1.0", geometry, "vehicle.motor_time_constant=0.02",
+                "simulation.envelope.max_tilt_deg=30"});
+    ExpectLanesMatchScalar(rc.scenario, Spread(rc.controller, {"Lambda", "Gamma1", "K_D"},
+                                               {{1.5, 1.3, 1.2},
+                                                {20.0, 20.0, 0.2},
+                                                {4.0, 2.0, 1.5},
+                                                {0.2, 0.05, 20.0},
+                                                {8.0, 4.8, 1.8}}));
+  }
+}
+
 TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) {
   const config::RunConfig rigid = Config("gac_tune.yaml", {"simulation.horizon=2.0"});
   const std::vector<std::vector<double>> gains = {{0.4, 0.296, 1.0}, {5.0, 0.05, 0.01},
