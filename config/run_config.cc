@@ -225,6 +225,15 @@ RunConfig ReadRunConfig(ConfigValue tree, const std::string& source,
               "must be > disturbance.start_time (" + FormatDouble(s.disturbance.start_time) + ")");
   for (int i = 0; i < 4; ++i)
     s.disturbance.channels[i] = ReadSignal(dist, "d" + std::to_string(i + 1), 1.0);
+  const Vec3<double> wind = ReadVec3(dist, "wind", {});
+  s.disturbance.wind = {wind.x, wind.y, wind.z};
+  // Wind acts only through drag, and drag only in the full plant: a setting
+  // that would change nothing is refused rather than ignored.
+  if ((wind.x != 0.0 || wind.y != 0.0 || wind.z != 0.0) && !s.plant.aero.Enabled())
+    dist.Fail("wind", "acts only through the vehicle's drag, and vehicle.aero is off (all zero)");
+  if (s.plant.aero.Enabled() && s.plant_model != PlantModel::kFull)
+    vehicle.Fail("aero", "is drag on the full 6-DOF plant; plant.model = " + model +
+                             " has no translation to drag (use plant.model: full)");
   dist.Finish();
 
   ConfigMap ic = root.Map("initial");
@@ -344,6 +353,17 @@ VehicleParams ReadVehicle(ConfigMap m, const VehicleParams& d) {
   if (!(p.arm_length > 0.0)) p.arm_length = d.arm_length;  // refused below: all on the z axis
   keys.push_back({"rotor_positions", &m, "rotors"});
   keys.push_back({"spin", &m, "rotors"});
+  // Drag, off (zero) by default (core/aerodynamics.h).
+  ConfigMap aero = m.Map("aero");
+  const std::vector<double> body =
+      aero.Numbers("body_drag", {d.aero.body_drag[0], d.aero.body_drag[1], d.aero.body_drag[2]}, 3);
+  p.aero.body_drag = {body[0], body[1], body[2]};
+  p.aero.rotor_drag = aero.Number("rotor_drag", d.aero.rotor_drag);
+  p.aero.induced_drag = aero.Number("induced_drag", d.aero.induced_drag);
+  aero.Finish();
+  keys.push_back({"aero.body_drag", &aero, "body_drag"});
+  keys.push_back({"aero.rotor_drag", &aero, "rotor_drag"});
+  keys.push_back({"aero.induced_drag", &aero, "induced_drag"});
   ValidateAt(m, keys, [&p] { p.Validate(); });
   m.Finish();
   return p;

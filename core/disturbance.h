@@ -23,6 +23,10 @@ struct Disturbance {
   // Active on [start_time, end_time); the thesis applies its disturbance for 7.5 s.
   double start_time = 0.0;
   double end_time = std::numeric_limits<double>::infinity();
+  // A constant wind, world frame, m/s, for the whole run (not only the
+  // window above). It acts only through the vehicle's drag
+  // (VehicleParams::aero): the airspeed is v_a = R^T (v - wind).
+  std::array<double, 3> wind = {0.0, 0.0, 0.0};
 
   // The four values at time t (zero outside the window).
   std::array<double, 4> Evaluate(double t) const;

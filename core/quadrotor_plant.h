@@ -5,14 +5,16 @@
 //
 // State (22 values): p (3), v (3), R (9, row-major), Omega (3), w (4).
 //   p' = v
-//   m v' = R e3 u1 - m g e3 + m [0 0 d1]               (2.22)
+//   m v' = R e3 u1 - m g e3 + m [0 0 d1] [+ R F_aero]   (2.22)
 //   R' = R Hat(Omega)                                  (1.23)
-//   J Omega' = -Omega x J Omega + tau + tau_gyro + J [d2 d3 d4]   (2.10)
+//   J Omega' = -Omega x J Omega + tau + tau_gyro + J [d2 d3 d4] [+ M_aero]  (2.10)
 //   tau_gyro = -Omega x (Jr Omega_r e3) - Jr Omega_r' e3          (2.20)
 //   w' = (sqrt(w2_applied) - w) / tau_m   (motor lag; w' = 0 for an ideal motor)
 // With an ideal motor the thrust and torques are the mixer of the applied
 // (clipped) squared speeds of this very evaluation, and Omega_r comes from
-// them; with a lag they come from the motor state w.
+// them; with a lag they come from the motor state w. F_aero and M_aero are
+// the drag of core/aerodynamics.h (vehicle.aero), off by default: then the
+// equations, and their floating-point operations, are as without it.
 //
 // The object is immutable; every method is const and templated on the scalar
 // so that one plant serves every thread and every SIMD lane.
@@ -20,6 +22,7 @@
 
 #include <array>
 
+#include "quadtune/core/aerodynamics.h"
 #include "quadtune/core/disturbance.h"
 #include "quadtune/core/measurement.h"
 #include "quadtune/core/parameter_schedule.h"
@@ -107,9 +110,26 @@ class QuadrotorPlant : public RotorPlantBase {
     const T jr = T(params().Jr);
     const Vec3<T> gyroscopic{-jr * omega_r * omega.y, jr * omega_r * omega.x,
                              -jr * rotor.omega_r_dot};
-    RotationalDynamics(omega, inertia, mass, Vec3<T>{u[1], u[2], u[3]}, &gyroscopic,
+    Vec3<T> torque{u[1], u[2], u[3]};
+    if (aero_.enabled()) {
+      // The drag of core/aerodynamics.h: its body force, rotated to the
+      // world, on the translation; its moment with the rotor torques.
+      std::array<T, 4> w;
+      for (int i = 0; i < 4; ++i)
+        w[i] = has_motor_lag() ? x[kRotors + i] : Sqrt(actuation.w2_applied[i]);
+      const Vec3<T> v{x[kVelocity], x[kVelocity + 1], x[kVelocity + 2]};
+      const AeroWrench<T> drag = aero_.Wrench(r, v, disturbance().wind, omega, w);
+      for (int i = 0; i < 3; ++i)
+        xdot[kVelocity + i] +=
+            (r[3 * i] * drag.force.x + r[3 * i + 1] * drag.force.y + r[3 * i + 2] * drag.force.z) *
+            (1.0 / mass.mass);
+      torque += drag.moment;
+    }
+    RotationalDynamics(omega, inertia, mass, torque, &gyroscopic,
                        DisturbanceTorque(disturbance().kind, inertia, d), xdot + kBodyRates);
   }
+
+  const AeroModel& aero() const { return aero_; }
 
   // Keeps R on SO(3) after an integration step.
   template <typename T>
@@ -155,6 +175,9 @@ class QuadrotorPlant : public RotorPlantBase {
   void Actuate(const Wrench<T>& command, Actuation<T>* out) const {
     drive().Actuate(command, out);
   }
+
+ private:
+  AeroModel aero_;
 };
 
 }  // namespace quadtune

@@ -61,6 +61,10 @@ void VehicleParams::Validate() const {
               "must be +1 or -1");
   if (spin[0] + spin[1] + spin[2] + spin[3] != 0.0)
     CheckFail(kStruct, "spin", "", "two rotors must spin each way");
+  for (int k = 0; k < 3; ++k)
+    CheckNonNegative(kStruct, Indexed("aero.body_drag", k), aero.body_drag[k]);
+  CheckNonNegative(kStruct, "aero.rotor_drag", aero.rotor_drag);
+  CheckNonNegative(kStruct, "aero.induced_drag", aero.induced_drag);
   if (layout != RotorLayout::kExplicit) return;
   for (int i = 0; i < 4; ++i)
     for (int k = 0; k < 3; ++k)

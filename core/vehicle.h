@@ -18,6 +18,24 @@ enum class RotorLayout { kPlus, kX, kExplicit };
 // A hub position in body coordinates (x forward, y left, z up), m.
 using RotorPosition = std::array<double, 3>;
 
+// Aerodynamic drag (docs/model.md section 4.1, core/aerodynamics.h), off
+// (all zero) by default: the thesis's plant has none.
+struct AeroParams {
+  // Parasitic drag D = -|v_a| diag(c) v_a at the centre of mass,
+  // N/(m/s)^2 along body x, y, z.
+  std::array<double, 3> body_drag = {0.0, 0.0, 0.0};
+  // Rotor drag H_i = -w_i diag(k_d, k_d, k_z) v_i at each hub: k_d
+  // (in-plane, the H-force) and k_z (along the rotor axis, induced inflow),
+  // N/(rad/s * m/s) = kg/rad.
+  double rotor_drag = 0.0;
+  double induced_drag = 0.0;
+
+  bool Enabled() const {
+    return body_drag[0] != 0.0 || body_drag[1] != 0.0 || body_drag[2] != 0.0 || rotor_drag != 0.0 ||
+           induced_drag != 0.0;
+  }
+};
+
 struct VehicleParams {
   double g = 9.81;                // gravity, m/s^2 (the thesis prints "9.8°": a typo for 9.81)
   double mass = 0.650;            // kg
@@ -45,6 +63,7 @@ struct VehicleParams {
   // centre must be the centre of mass (sum of x and of y zero), so that
   // hover is four equal speeds.
   std::array<RotorPosition, 4> rotor_positions{};
+  AeroParams aero;
 
   // The hub positions in force: the layout's at arm_length, or
   // rotor_positions.

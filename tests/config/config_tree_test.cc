@@ -315,6 +315,28 @@ TEST(RunConfig, ExplicitRotorsAreReadAndABadGeometryIsRefusedAtItsKey) {
                        "^t\\.yaml:2:15: vehicle\\.arm_length = -1: must be > 0");
 }
 
+TEST(RunConfig, DragIsReadOffByDefaultAndWindWithoutDragIsRefused) {
+  const RunConfig off = ParseRunConfig("name: r\n", "t.yaml");
+  EXPECT_FALSE(off.scenario.plant.aero.Enabled());
+  const RunConfig on = ParseRunConfig(
+      "vehicle:\n  aero: {body_drag: [0.01, 0.02, 0.03], rotor_drag: 1e-4, induced_drag: 2e-4}\n"
+      "disturbance:\n  wind: [1, 2, 0]\n",
+      "t.yaml");
+  EXPECT_EQ(on.scenario.plant.aero.body_drag, (std::array<double, 3>{0.01, 0.02, 0.03}));
+  EXPECT_EQ(on.scenario.plant.aero.induced_drag, 2e-4);
+  EXPECT_EQ(on.scenario.disturbance.wind, (std::array<double, 3>{1.0, 2.0, 0.0}));
+  const RunConfig again = ParseRunConfig(EmitYaml(on.resolved), "config.resolved.yaml");
+  EXPECT_EQ(EmitYaml(again.resolved), EmitYaml(on.resolved));
+  EXPECT_EQ(again.scenario.plant.aero.rotor_drag, 1e-4);
+  EXPECT_THROW_MESSAGE(ParseRunConfig("disturbance:\n  wind: [1, 0, 0]\n", "t.yaml"),
+                       "^t\\.yaml:2:9: disturbance\\.wind.*acts only through the vehicle's drag");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  aero: {rotor_drag: -1}\n", "t.yaml"),
+                       "vehicle\\.aero\\.rotor_drag = -1: must be >= 0");
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("vehicle:\n  aero: {rotor_drag: 1e-4}\nplant:\n  model: design\n", "t.yaml"),
+      "vehicle\\.aero.*is drag on the full 6-DOF plant");
+}
+
 // The resolved form writes only the keys that apply (config_tree.h), so
 // that it loads back: one case per key whose use depends on another.
 struct ConditionalKey {

@@ -111,18 +111,23 @@ TEST(Lanes, RoacLanesEqualTheScalarPathOnTheDesignModelWithNoiseAndDelay) {
 }
 
 // The 'x' and explicit frames go through the mixer's matrix form, not the
-// '+' closed forms: every lane still equals the scalar path, with a motor
-// lag and rotors at their limits.
-TEST(Lanes, XAndExplicitFramesGiveTheScalarPathsBitsOnEveryLane) {
-  for (const char* geometry :
-       {"vehicle.layout=x",
-        "vehicle.rotors=[{position: [0.12, 0.2, 0.02], spin: 1}, {position: [0.12, -0.2, 0.02], "
-        "spin: -1}, {position: [-0.12, -0.2, 0.02], spin: 1}, {position: [-0.12, 0.2, 0.02], "
-        "spin: -1}]"}) {
-    const config::RunConfig rc =
-        Config("roac_setpoint.yaml",
-               {"simulation.horizon=1.0", geometry, "vehicle.motor_time_constant=0.02",
-                "simulation.envelope.max_tilt_deg=30"});
+// '+' closed forms, and drag adds its own terms: every lane still equals the
+// scalar path, with a motor lag and rotors at their limits.
+TEST(Lanes, XAndExplicitFramesAndDragGiveTheScalarPathsBitsOnEveryLane) {
+  const std::vector<std::vector<std::string>> cases = {
+      {"vehicle.layout=x"},
+      {"vehicle.rotors=[{position: [0.12, 0.2, 0.02], spin: 1}, {position: [0.12, -0.2, 0.02], "
+       "spin: -1}, {position: [-0.12, -0.2, 0.02], spin: 1}, {position: [-0.12, 0.2, 0.02], "
+       "spin: -1}]"},
+      // Drag and wind: the lanes' square roots and products as the scalar's.
+      {"vehicle.layout=x",
+       "vehicle.aero={body_drag: [0.02, 0.02, 0.04], rotor_drag: 1.2e-4, induced_drag: 2.3e-4}",
+       "disturbance.wind=[2, -1, 0]"}};
+  for (std::vector<std::string> overrides : cases) {
+    for (const char* o : {"simulation.horizon=1.0", "vehicle.motor_time_constant=0.02",
+                          "simulation.envelope.max_tilt_deg=30"})
+      overrides.push_back(o);
+    const config::RunConfig rc = Config("roac_setpoint.yaml", overrides);
     ExpectLanesMatchScalar(rc.scenario, Spread(rc.controller, {"Lambda", "Gamma1", "K_D"},
                                                {{1.5, 1.3, 1.2},
                                                 {20.0, 20.0, 0.2},

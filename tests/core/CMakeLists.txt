@@ -1,7 +1,7 @@
 # Core suites link quadtune::core only. Closed-loop runs built from the
 # shipped configs are tests/config (config_runs_tests).
 quadtune_add_test(core_tests
-  SOURCES check_test.cc so3_test.cc rotors_test.cc plant_test.cc simulator_test.cc settling_test.cc cost_test.cc linearize_test.cc
+  SOURCES check_test.cc so3_test.cc rotors_test.cc aerodynamics_test.cc plant_test.cc simulator_test.cc settling_test.cc cost_test.cc linearize_test.cc
           math_kernels_test.cc signal_table_test.cc
   LIBS quadtune::core)
 quadtune_add_test(gac_tests
