@@ -5,21 +5,20 @@
 # Table 4.2's weights a = b = c = 1 trade relative improvements here as on
 # the thesis's 0.65 kg vehicle.
 #
-# Vehicle: the published system identification of the Crazyflie 2.0 (J.
-# Foerster, "System Identification of the Crazyflie 2.0 Nano Quadrocopter",
-# bachelor's thesis, ETH Zurich, 2015):
-# - mass 0.027 kg; Ixx 1.395e-5, Iyy 1.436e-5, Izz 2.173e-5 kg m^2;
-#   arm 0.046 m from centre to motor;
-# - thrust coefficient 3.16e-10 N/rpm^2 = 2.88e-8 N/(rad/s)^2 and drag
-#   coefficient 7.94e-12 N m/rpm^2 = 7.24e-10 N m/(rad/s)^2 (1 rpm =
-#   2 pi / 60 rad/s);
-# - rotor speeds up to about 2500 rad/s: w in [0, 2500] rad/s. Hover at the
-#   nominal mass needs sqrt(m g / 4 b) = 1516 rad/s, at the true mass (1.25 x
-#   nominal, below) 1695 rad/s: the rotors hold hover with 47 % of thrust
-#   in hand;
-# - rotor inertia Jr = 0: the gyroscopic term Jr Omega_r phi' is negligible
-#   for rotors of this size (their inertia is orders of magnitude below the
-#   body's ~1.4e-5 kg m^2), so it is left out rather than guessed.
+# Vehicle: the Crazyflie 2.x preset (vehicles/crazyflie_2x.yaml, which names
+# the source of each number: Foerster's 2015 identification for mass,
+# inertia, arm and rotor coefficients), flown here as that preset differs in
+# three ways, each overridden below:
+# - a '+' frame (layout: plus) where the real vehicle is an 'x';
+# - ideal motors (motor_time_constant: 0) where the preset has the measured
+#   72 ms lag;
+# - no drag (aero all zero) where the preset has RotorPy's rotor drag.
+# This keeps the vehicle that this config's and configs/nano_tune.yaml's
+# published numbers were computed on (nano_tune, seed 1: J 0.3617), so they
+# stay reproducible; configs/crazyflie_tune.yaml tunes the real 'x' vehicle
+# with its lag and drag. With the preset's numbers, hover at the nominal mass
+# needs sqrt(m g / 4 b) = 1516 rad/s, at the true mass (1.25 x nominal,
+# below) 1695 rad/s, within w_max = 2500 rad/s: 47 % of thrust in hand.
 #
 # Gains: Table 4.2's best solution, rescaled to keep its closed-loop time
 # constants: Lambda (1/s) is vehicle-independent and kept; K_D and Gamma1
@@ -29,18 +28,12 @@
 # 2.173e-5 / 1.3e-2 for phi, theta, psi). One scalar K_D for all four
 # channels, as configs/roac_setpoint.yaml tunes it, cannot be right here:
 # the z channel needs ~0.05 and the attitude channels ~0.002.
+extends: ../vehicles/crazyflie_2x.yaml
 name: nano_setpoint
 vehicle:
-  mass: 0.027          # kg
-  Ixx: 1.395e-5        # kg m^2
-  Iyy: 1.436e-5        # kg m^2
-  Izz: 2.173e-5        # kg m^2
-  Jr: 0.0              # kg m^2: negligible (above)
-  arm_length: 0.046    # m, centre to motor
-  thrust_coeff: 2.88e-8   # N/(rad/s)^2
-  drag_coeff: 7.24e-10    # N m/(rad/s)^2
-  w_min: 0.0           # rad/s
-  w_max: 2500.0        # rad/s
+  layout: plus                # the preset: x (above)
+  motor_time_constant: 0.0    # the preset: 0.072 s (above)
+  aero: {body_drag: [0.0, 0.0, 0.0], rotor_drag: 0.0, induced_drag: 0.0}  # the preset: rotor drag
 plant:
   model: full
   mass_factor: 1.25

@@ -337,6 +337,52 @@ TEST(RunConfig, DragIsReadOffByDefaultAndWindWithoutDragIsRefused) {
       "vehicle\\.aero.*is drag on the full 6-DOF plant");
 }
 
+// The presets under vehicles/: each is a config on its own (every key a
+// vehicle has), used by a config in one line (extends:) with any key still
+// overridable.
+TEST(VehiclePresets, EachLoadsAndIsUsedInOneLineWithEveryKeyOverridable) {
+  const std::string dir = std::string(QUADTUNE_SOURCE_DIR) + "/vehicles/";
+  for (const char* name : {"thesis.yaml", "crazyflie_2x.yaml", "asctec_hummingbird.yaml"})
+    EXPECT_NO_THROW(LoadRunConfig(dir + name, {})) << name;
+  // The thesis preset is the default vehicle, bit for bit.
+  EXPECT_EQ(EmitYaml(LoadRunConfig(dir + "thesis.yaml", {}).resolved),
+            EmitYaml(ParseRunConfig("", dir + "thesis.yaml").resolved));
+  TempDir tmp;
+  const std::string path = tmp.Write("cf.yaml", "extends: " + dir +
+                                                    "crazyflie_2x.yaml\n"
+                                                    "vehicle:\n  mass: 0.031\n");
+  const RunConfig cf = LoadRunConfig(path, {"vehicle.motor_time_constant=0.03"});
+  EXPECT_EQ(cf.scenario.model.mass, 0.031);                  // the config's
+  EXPECT_EQ(cf.scenario.model.Izz, 2.173e-5);                // the preset's
+  EXPECT_EQ(cf.scenario.model.motor_time_constant, 0.03);    // --set's
+  EXPECT_EQ(cf.scenario.model.aero.rotor_drag, 1.02506e-6);  // the preset's
+  const double a = 0.046 * M_SQRT1_2;
+  EXPECT_EQ(cf.scenario.model.RotorPositions()[0], (RotorPosition{a, a, 0.0}));
+  EXPECT_EQ(LoadRunConfig(dir + "crazyflie_2x.yaml", {}).scenario.model.motor_time_constant, 0.072);
+}
+
+// configs/nano_setpoint.yaml takes the Crazyflie preset and overrides the
+// frame, the motor and the drag back to the vehicle its published numbers
+// were computed on: the '+' frame with the numbers it wrote out before.
+TEST(VehiclePresets, NanoSetpointIsTheCrazyflieAsAPlusFrameWithIdealMotorsAndNoDrag) {
+  const RunConfig rc =
+      LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/nano_setpoint.yaml", {});
+  const VehicleParams& v = rc.scenario.model;
+  EXPECT_EQ(v.mass, 0.027);
+  EXPECT_EQ(v.Ixx, 1.395e-5);
+  EXPECT_EQ(v.Iyy, 1.436e-5);
+  EXPECT_EQ(v.Izz, 2.173e-5);
+  EXPECT_EQ(v.Jr, 0.0);
+  EXPECT_EQ(v.thrust_coeff, 2.88e-8);
+  EXPECT_EQ(v.drag_coeff, 7.24e-10);
+  EXPECT_EQ(v.w_min, 0.0);
+  EXPECT_EQ(v.w_max, 2500.0);
+  EXPECT_EQ(v.motor_time_constant, 0.0);
+  EXPECT_FALSE(v.aero.Enabled());
+  EXPECT_TRUE(RotorModel(v).is_plus());
+  EXPECT_EQ(v.RotorPositions()[0], (RotorPosition{0.046, 0.0, 0.0}));
+}
+
 // The resolved form writes only the keys that apply (config_tree.h), so
 // that it loads back: one case per key whose use depends on another.
 struct ConditionalKey {
