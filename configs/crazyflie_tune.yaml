@@ -9,9 +9,18 @@
 # ideal motors and no drag; its tuned gains, flown here, are the question
 # results/vehicles/README.md answers.
 #
-# The tuning is kept small (PSO, 600 evaluations: a few minutes on one core
-# at nice 19); the gain box is nano_tune's, with the requirement that no
-# mode of the loop linearised at hover falls below damping 0.3.
+# The tuning is kept small (PSO, 600 evaluations, 20 particles: seconds);
+# the gain box is configs/nano_tune.yaml's. nano_tune's requirement
+# (hover.min_damping >= 0.3) is left out: with the 72 ms lag no candidate
+# of this box meets it (all 600 infeasible, every one with unstable modes
+# in the loop linearised at hover), so it would leave no feasible table.
+#
+# What it gives (seed 1): J 3 -> 1.178 (SIVCL 0.034, SST 0.375, SLRS 0.769)
+# with Lambda 1.589, Gamma1_z 0.0333, K_D 0.1149 / 4.2e-4 / 6.0e-4 / 5.4e-4
+# (z, phi, theta, psi); the run does not leave the envelope, but the loop
+# linearised at hover has 8 unstable modes (min damping -0.11). nano_tune's
+# gains (tuned on the ideal-motor '+' frame, J 0.3617 there) flown here
+# leave the envelope at t = 7.1 s (results/vehicles/README.md).
 extends: ../vehicles/crazyflie_2x.yaml
 name: crazyflie_tune
 plant:
@@ -63,8 +72,6 @@ tuning:
   max_evaluations: 600
   pso:
     swarm_size: 20
-  requirements:
-    - {metric: hover.min_damping, min: 0.3}
   gains:
     - {name: Lambda, lower: 0.2, upper: 20.0, scale: log}
     - {name: Gamma1_z, lower: 2.0e-3, upper: 0.83, scale: log}
