@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "quadtune/config/run_config.h"
+#include "quadtune/core/rotors.h"
 #include "tests/testing/matchers.h"
 
 namespace quadtune::config {
@@ -245,6 +246,141 @@ TEST(RunConfig, AStrayTokenOutsideAFlowCollectionIsASyntaxErrorNotAHang) {
   EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  mass: 0.5\n...\n,\n", "t.yaml"),
                        "^t\\.yaml:4:1: YAML syntax error: unexpected ','");
   EXPECT_THROW_MESSAGE(ParseRunConfig("", "t.yaml", {"vehicle.mass=,"}), "YAML syntax error");
+}
+
+// The rotor geometry: a layout's resolved form is the explicit list it
+// places, which loads back to the same text and the same hub positions.
+TEST(RunConfig, RotorLayoutResolvesToTheExplicitListAndLoadsBack) {
+  for (const char* text : {"name: r\n", "vehicle:\n  layout: x\n  arm_length: 0.046\n",
+                           "vehicle:\n  layout: plus\n"}) {
+    const RunConfig rc = ParseRunConfig(text, "t.yaml");
+    const std::string resolved = EmitYaml(rc.resolved);
+    EXPECT_NE(resolved.find("rotors:"), std::string::npos) << resolved;
+    EXPECT_EQ(resolved.find("layout"), std::string::npos) << resolved;
+    EXPECT_EQ(resolved.find("arm_length"), std::string::npos) << resolved;
+    const RunConfig again = ParseRunConfig(resolved, "config.resolved.yaml");
+    EXPECT_EQ(EmitYaml(again.resolved), resolved);
+    EXPECT_EQ(again.scenario.model.RotorPositions(), rc.scenario.model.RotorPositions());
+    EXPECT_EQ(again.scenario.plant.spin, rc.scenario.plant.spin);
+  }
+  const RunConfig x = ParseRunConfig("vehicle:\n  layout: x\n  arm_length: 0.046\n", "t.yaml");
+  const double a = 0.046 * M_SQRT1_2;
+  const std::array<RotorPosition, 4> hubs = x.scenario.plant.RotorPositions();
+  EXPECT_EQ(hubs[0], (RotorPosition{a, a, 0.0}));
+  EXPECT_EQ(hubs[1], (RotorPosition{a, -a, 0.0}));
+  EXPECT_EQ(hubs[2], (RotorPosition{-a, -a, 0.0}));
+  EXPECT_EQ(hubs[3], (RotorPosition{-a, a, 0.0}));
+  // The default is the thesis's '+' frame, with its closed forms.
+  const RunConfig plus = ParseRunConfig("name: r\n", "t.yaml");
+  EXPECT_TRUE(RotorModel(plus.scenario.plant).is_plus());
+  EXPECT_EQ(plus.scenario.plant.RotorPositions()[1], (RotorPosition{0.0, -0.23, 0.0}));
+}
+
+TEST(RunConfig, ExplicitRotorsAreReadAndABadGeometryIsRefusedAtItsKey) {
+  const RunConfig rc = ParseRunConfig(
+      "vehicle:\n  rotors:\n"
+      "    - {position: [0.12, 0.2, 0.02], spin: 1}\n"
+      "    - {position: [0.12, -0.2, 0.02], spin: -1}\n"
+      "    - {position: [-0.12, -0.2, 0.02], spin: 1}\n"
+      "    - {position: [-0.12, 0.2, 0.02], spin: -1}\n",
+      "t.yaml");
+  EXPECT_EQ(rc.scenario.plant.RotorPositions()[3], (RotorPosition{-0.12, 0.2, 0.02}));
+  EXPECT_FALSE(RotorModel(rc.scenario.plant).is_plus());
+  // Spins that tie yaw to pitch: no independent torques.
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  rotors:\n"
+                                      "    - {position: [0.1, 0.1, 0], spin: 1}\n"
+                                      "    - {position: [0.1, -0.1, 0], spin: 1}\n"
+                                      "    - {position: [-0.1, -0.1, 0], spin: -1}\n"
+                                      "    - {position: [-0.1, 0.1, 0], spin: -1}\n",
+                                      "t.yaml"),
+                       "^t\\.yaml:3:5: vehicle\\.rotors.*cannot produce independent thrust");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  rotors:\n"
+                                      "    - {position: [0.1, 0.1, 0], spin: 1}\n"
+                                      "    - {position: [0.1, -0.1, 0], spin: -1}\n"
+                                      "    - {position: [-0.1, -0.1, 0], spin: 2}\n"
+                                      "    - {position: [-0.1, 0.1, 0], spin: -1}\n",
+                                      "t.yaml"),
+                       "vehicle\\.rotors\\[2\\]\\.spin = 2: must be \\+1 or -1");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  rotors:\n"
+                                      "    - {position: [0.1, 0.1, 0], spin: 1}\n",
+                                      "t.yaml"),
+                       "vehicle\\.rotors.*must list 4 rotors \\(got 1");
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("vehicle:\n  layout: x\n  rotors: [{position: [0, 0, 0], spin: 1}]\n",
+                     "t.yaml"),
+      "^t\\.yaml:2:11: vehicle\\.layout = x: places the rotors, and so does vehicle\\.rotors");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  layout: y\n", "t.yaml"),
+                       "^t\\.yaml:2:11: vehicle\\.layout = y");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  arm_length: -1\n", "t.yaml"),
+                       "^t\\.yaml:2:15: vehicle\\.arm_length = -1: must be > 0");
+}
+
+TEST(RunConfig, DragIsReadOffByDefaultAndWindWithoutDragIsRefused) {
+  const RunConfig off = ParseRunConfig("name: r\n", "t.yaml");
+  EXPECT_FALSE(off.scenario.plant.aero.Enabled());
+  const RunConfig on = ParseRunConfig(
+      "vehicle:\n  aero: {body_drag: [0.01, 0.02, 0.03], rotor_drag: 1e-4, induced_drag: 2e-4}\n"
+      "disturbance:\n  wind: [1, 2, 0]\n",
+      "t.yaml");
+  EXPECT_EQ(on.scenario.plant.aero.body_drag, (std::array<double, 3>{0.01, 0.02, 0.03}));
+  EXPECT_EQ(on.scenario.plant.aero.induced_drag, 2e-4);
+  EXPECT_EQ(on.scenario.disturbance.wind, (std::array<double, 3>{1.0, 2.0, 0.0}));
+  const RunConfig again = ParseRunConfig(EmitYaml(on.resolved), "config.resolved.yaml");
+  EXPECT_EQ(EmitYaml(again.resolved), EmitYaml(on.resolved));
+  EXPECT_EQ(again.scenario.plant.aero.rotor_drag, 1e-4);
+  EXPECT_THROW_MESSAGE(ParseRunConfig("disturbance:\n  wind: [1, 0, 0]\n", "t.yaml"),
+                       "^t\\.yaml:2:9: disturbance\\.wind.*acts only through the vehicle's drag");
+  EXPECT_THROW_MESSAGE(ParseRunConfig("vehicle:\n  aero: {rotor_drag: -1}\n", "t.yaml"),
+                       "vehicle\\.aero\\.rotor_drag = -1: must be >= 0");
+  EXPECT_THROW_MESSAGE(
+      ParseRunConfig("vehicle:\n  aero: {rotor_drag: 1e-4}\nplant:\n  model: design\n", "t.yaml"),
+      "vehicle\\.aero.*is drag on the full 6-DOF plant");
+}
+
+// The presets under vehicles/: each is a config on its own (every key a
+// vehicle has), used by a config in one line (extends:) with any key still
+// overridable.
+TEST(VehiclePresets, EachLoadsAndIsUsedInOneLineWithEveryKeyOverridable) {
+  const std::string dir = std::string(QUADTUNE_SOURCE_DIR) + "/vehicles/";
+  for (const char* name : {"thesis.yaml", "crazyflie_2x.yaml", "asctec_hummingbird.yaml"})
+    EXPECT_NO_THROW(LoadRunConfig(dir + name, {})) << name;
+  // The thesis preset is the default vehicle, bit for bit.
+  EXPECT_EQ(EmitYaml(LoadRunConfig(dir + "thesis.yaml", {}).resolved),
+            EmitYaml(ParseRunConfig("", dir + "thesis.yaml").resolved));
+  TempDir tmp;
+  const std::string path = tmp.Write("cf.yaml", "extends: " + dir +
+                                                    "crazyflie_2x.yaml\n"
+                                                    "vehicle:\n  mass: 0.031\n");
+  const RunConfig cf = LoadRunConfig(path, {"vehicle.motor_time_constant=0.03"});
+  EXPECT_EQ(cf.scenario.model.mass, 0.031);                  // the config's
+  EXPECT_EQ(cf.scenario.model.Izz, 2.173e-5);                // the preset's
+  EXPECT_EQ(cf.scenario.model.motor_time_constant, 0.03);    // --set's
+  EXPECT_EQ(cf.scenario.model.aero.rotor_drag, 1.02506e-6);  // the preset's
+  const double a = 0.046 * M_SQRT1_2;
+  EXPECT_EQ(cf.scenario.model.RotorPositions()[0], (RotorPosition{a, a, 0.0}));
+  EXPECT_EQ(LoadRunConfig(dir + "crazyflie_2x.yaml", {}).scenario.model.motor_time_constant, 0.072);
+}
+
+// configs/nano_setpoint.yaml takes the Crazyflie preset and overrides the
+// frame, the motor and the drag back to the vehicle its published numbers
+// were computed on: the '+' frame with the numbers it wrote out before.
+TEST(VehiclePresets, NanoSetpointIsTheCrazyflieAsAPlusFrameWithIdealMotorsAndNoDrag) {
+  const RunConfig rc =
+      LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/nano_setpoint.yaml", {});
+  const VehicleParams& v = rc.scenario.model;
+  EXPECT_EQ(v.mass, 0.027);
+  EXPECT_EQ(v.Ixx, 1.395e-5);
+  EXPECT_EQ(v.Iyy, 1.436e-5);
+  EXPECT_EQ(v.Izz, 2.173e-5);
+  EXPECT_EQ(v.Jr, 0.0);
+  EXPECT_EQ(v.thrust_coeff, 2.88e-8);
+  EXPECT_EQ(v.drag_coeff, 7.24e-10);
+  EXPECT_EQ(v.w_min, 0.0);
+  EXPECT_EQ(v.w_max, 2500.0);
+  EXPECT_EQ(v.motor_time_constant, 0.0);
+  EXPECT_FALSE(v.aero.Enabled());
+  EXPECT_TRUE(RotorModel(v).is_plus());
+  EXPECT_EQ(v.RotorPositions()[0], (RotorPosition{0.046, 0.0, 0.0}));
 }
 
 // The resolved form writes only the keys that apply (config_tree.h), so
