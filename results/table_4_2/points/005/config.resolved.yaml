@@ -7,12 +7,24 @@ vehicle:
   Iyy: 0.0075
   Izz: 0.013
   Jr: 6e-05
-  arm_length: 0.23
   thrust_coeff: 3.13e-05
   drag_coeff: 7.5e-07
   w_min: 0
   w_max: 400
   motor_time_constant: 0
+  rotors:
+    - position: [0.23, 0, 0]
+      spin: 1
+    - position: [0, -0.23, 0]
+      spin: -1
+    - position: [-0.23, 0, 0]
+      spin: 1
+    - position: [0, 0.23, 0]
+      spin: -1
+  aero:
+    body_drag: [0, 0, 0]
+    rotor_drag: 0
+    induced_drag: 0
 plant:
   model: full
   mass_factor: 1.25
@@ -55,6 +67,7 @@ disturbance:
       - amplitude: 0.05
         frequency: 1
         phase: 0
+  wind: [0, 0, 0]
 initial:
   position: [0, 0, 0]
   velocity: [0, 0, 0]
