@@ -6,9 +6,9 @@
 # it; it knows no flags and no terminal. Work spread over processes enters
 # as the Ranks interface (ranks.h), so MPI stays in the CLI.
 add_library(quadtune_jobs
-  batch_problem.cc checkpoint.cc controller_metrics.cc digest.cc evaluate.cc metrics_json.cc
-  numbers.cc ranks.cc robustness.cc simulate.cc tune.cc tune_result.cc tuning_setup.cc version.cc
-  work_queue.cc
+  batch_problem.cc checkpoint.cc compare.cc controller_metrics.cc digest.cc evaluate.cc
+  metrics_json.cc numbers.cc ranks.cc robustness.cc simulate.cc sweep.cc tune.cc tune_result.cc
+  tuning_progress.cc tuning_setup.cc version.cc work_queue.cc
 )
 add_library(quadtune::jobs ALIAS quadtune_jobs)
 # Includes name the project first ("quadtune/jobs/...h"), here (the link

@@ -19,6 +19,7 @@
 #include "cli/mpi/context.h"
 #include "quadtune/config/run_config.h"
 #include "quadtune/jobs/checkpoint.h"
+#include "quadtune/jobs/tuning_progress.h"
 #include "quadtune/jobs/tuning_setup.h"
 
 namespace quadtune::cli {
@@ -33,21 +34,8 @@ jobs::TuneOptions TuneOptionsFor(const TuneArgs& args) {
   return o;
 }
 
-void CheckTuning(const config::RunConfig& rc, const TuneArgs& args) {
-  const jobs::TuneOptions options = TuneOptionsFor(args);
-  jobs::ValidateTuning(jobs::TuningSetup(rc, options.setup), options);
-}
-
 jobs::TuneReport RunTuningCommand(const config::RunConfig& rc, const TuneArgs& args) {
-  jobs::TuneOptions options = TuneOptionsFor(args);
-  const jobs::TuningSetup setup(rc, options.setup);
-  Progress progress(args.quiet, setup.options().max_evaluations, "tune");
-  options.on_progress = [&progress](int64_t evaluations, double best) {
-    progress.Update(evaluations, best);
-  };
-  jobs::TuneReport report = jobs::RunTuning(setup, options);
-  progress.Finish();
-  return report;
+  return jobs::RunTuningWithProgress(rc, TuneOptionsFor(args), TuningProgressLine(args.quiet));
 }
 
 std::vector<std::string> TuneOverrides(const TuneArgs& args) {

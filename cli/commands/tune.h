@@ -50,10 +50,9 @@ int RunTune(const TuneArgs& args);
 // args.interrupt). The caller adds checkpoints and progress.
 jobs::TuneOptions TuneOptionsFor(const TuneArgs& args);
 
-// For sweep and compare, which tune many configs with one set of flags:
-// every check of a tuning of `rc` before anything runs (CheckTuning), and
-// the tuning with its progress line unless args.quiet (RunTuningCommand).
-void CheckTuning(const config::RunConfig& rc, const TuneArgs& args);
+// The tuning of `rc` with the flags' options (TuneOptionsFor) and its
+// progress line unless args.quiet, without a folder: for tests that tune
+// in-process.
 jobs::TuneReport RunTuningCommand(const config::RunConfig& rc, const TuneArgs& args);
 
 // The config the flags ask for: the config file (or the resolved config of

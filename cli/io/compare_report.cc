@@ -11,7 +11,7 @@
 namespace quadtune::cli {
 namespace {
 
-std::string OptimizerMarkdown(const OptimizerComparisonReport& r) {
+std::string OptimizerMarkdown(const jobs::OptimizerComparisonReport& r) {
   std::ostringstream md;
   md << "# Optimiser comparison: " << r.source << "\n\n"
      << "Budget " << r.budget << " evaluations per run, " << r.seeds << " seeds, " << r.cost_kind
@@ -30,7 +30,7 @@ std::string OptimizerMarkdown(const OptimizerComparisonReport& r) {
                                      {"min margin"},
                                      {"runs at a bound"}});
   bool any_at_bound = false;
-  for (const OptimizerSummary& s : r.summaries) {
+  for (const jobs::OptimizerSummary& s : r.summaries) {
     std::string bounds = std::to_string(s.runs_at_bound) + "/" + std::to_string(s.runs);
     for (size_t b = 0; b < s.bound_gains.size(); ++b)
       bounds += (b ? ", " : " (") + s.bound_gains[b];
@@ -110,7 +110,7 @@ std::vector<Table::Column> ControllerColumns() {
           {"gains"}};
 }
 
-std::string ControllerMarkdown(const ControllerComparisonReport& r) {
+std::string ControllerMarkdown(const jobs::ControllerComparisonReport& r) {
   const config::SettlingBand& band = r.settling;
   const bool tune = r.tune.present;
   std::ostringstream md;
@@ -136,23 +136,23 @@ std::string ControllerMarkdown(const ControllerComparisonReport& r) {
     md << ", " << r.tune.cost_kind
        << " cost\n\nMedian [min, max] over the seeds; gains of the seed with the lowest J.\n\n";
     Table tuned(ControllerColumns());
-    for (const TunedController& c : r.tuned) {
-      auto col = [&c](double ControllerMeasurement::*f) {
+    for (const jobs::TunedController& c : r.tuned) {
+      auto col = [&c](double jobs::ControllerMeasurement::*f) {
         std::vector<double> v;
-        for (const TunedControllerRun& run : c.runs) v.push_back(run.measured.*f);
+        for (const jobs::TunedControllerRun& run : c.runs) v.push_back(run.measured.*f);
         return v;
       };
-      const TunedControllerRun& best = c.runs[c.best_run];
+      const jobs::TunedControllerRun& best = c.runs[c.best_run];
       for (const auto& ab : best.at_bound) any_at_bound = any_at_bound || !ab.second.empty();
-      tuned.AddRow({c.name, Spread(col(&ControllerMeasurement::att_settle), 3),
-                    Spread(col(&ControllerMeasurement::att_over), 3),
-                    Spread(col(&ControllerMeasurement::alt_settle), 3),
-                    Spread(col(&ControllerMeasurement::alt_over), 3),
-                    Spread(col(&ControllerMeasurement::J), 5),
-                    Spread(col(&ControllerMeasurement::SIVCL), 4),
-                    Spread(col(&ControllerMeasurement::SST), 4),
-                    Spread(col(&ControllerMeasurement::SLRS), 4),
-                    Spread(col(&ControllerMeasurement::run_ms), 3),
+      tuned.AddRow({c.name, Spread(col(&jobs::ControllerMeasurement::att_settle), 3),
+                    Spread(col(&jobs::ControllerMeasurement::att_over), 3),
+                    Spread(col(&jobs::ControllerMeasurement::alt_settle), 3),
+                    Spread(col(&jobs::ControllerMeasurement::alt_over), 3),
+                    Spread(col(&jobs::ControllerMeasurement::J), 5),
+                    Spread(col(&jobs::ControllerMeasurement::SIVCL), 4),
+                    Spread(col(&jobs::ControllerMeasurement::SST), 4),
+                    Spread(col(&jobs::ControllerMeasurement::SLRS), 4),
+                    Spread(col(&jobs::ControllerMeasurement::run_ms), 3),
                     GainsText(best.gains, best.at_bound, true)});
     }
     md << tuned.Markdown();
@@ -162,8 +162,8 @@ std::string ControllerMarkdown(const ControllerComparisonReport& r) {
           "the cost, chose it.\n";
   md << (tune ? "\n## Published gains (each config's own)\n\n" : "");
   Table published(ControllerColumns());
-  for (const PublishedController& c : r.published) {
-    const ControllerMeasurement& x = c.measured;
+  for (const jobs::PublishedController& c : r.published) {
+    const jobs::ControllerMeasurement& x = c.measured;
     published.AddRow({c.name, Table::Number(x.att_settle), Table::Number(x.att_over),
                       Table::Number(x.alt_settle), Table::Number(x.alt_over), Table::Number(x.J),
                       Table::Number(x.SIVCL), Table::Number(x.SST), Table::Number(x.SLRS),
@@ -174,7 +174,8 @@ std::string ControllerMarkdown(const ControllerComparisonReport& r) {
 }
 
 std::vector<Table::Cell> MeasurementCells(const std::string& block, const std::string& name,
-                                          const std::string& seed, const ControllerMeasurement& x,
+                                          const std::string& seed,
+                                          const jobs::ControllerMeasurement& x,
                                           const std::string& gains, const std::string& at_bound) {
   return {block,
           name,
@@ -201,12 +202,12 @@ const std::string& CompareFiles::markdown() const {
   throw std::logic_error("CompareFiles: no Markdown file");
 }
 
-Table OptimizerSummaryTable(const OptimizerComparisonReport& r) {
+Table OptimizerSummaryTable(const jobs::OptimizerComparisonReport& r) {
   Table t(std::vector<std::string>{"optimizer", "runs", "median_J", "min_J", "max_J",
                                    "median_ci_low", "median_ci_high", "reached_target",
                                    "median_evals_to_target", "median_wall_time_s",
                                    "min_constraint_margin", "runs_at_bound"});
-  for (const OptimizerSummary& s : r.summaries)
+  for (const jobs::OptimizerSummary& s : r.summaries)
     t.AddRow({s.optimizer, Table::Count(s.runs), Table::Number(s.median_J), Table::Number(s.min_J),
               Table::Number(s.max_J), Table::Number(s.ci_low), Table::Number(s.ci_high),
               Table::Count(s.reached_target), Table::Number(s.median_evals_to_target),
@@ -215,7 +216,7 @@ Table OptimizerSummaryTable(const OptimizerComparisonReport& r) {
   return t;
 }
 
-Table OptimizerProfileTable(const OptimizerComparisonReport& r, bool convergence) {
+Table OptimizerProfileTable(const jobs::OptimizerComparisonReport& r, bool convergence) {
   std::vector<std::string> columns = {"evaluations"};
   columns.insert(columns.end(), r.optimizers.begin(), r.optimizers.end());
   Table t(columns);
@@ -233,23 +234,23 @@ Table OptimizerProfileTable(const OptimizerComparisonReport& r, bool convergence
   return t;
 }
 
-Table ControllersTable(const ControllerComparisonReport& r) {
+Table ControllersTable(const jobs::ControllerComparisonReport& r) {
   Table t(std::vector<std::string>{"block", "controller", "seed", "attitude_settling_time_s",
                                    "altitude_settling_time_s", "attitude_overshoot_pct",
                                    "altitude_overshoot_pct", "J", "SIVCL", "SST", "SLRS",
                                    "diverged", "run_time_ms", "gains", "at_bound"});
-  for (const TunedController& c : r.tuned)
-    for (const TunedControllerRun& run : c.runs)
+  for (const jobs::TunedController& c : r.tuned)
+    for (const jobs::TunedControllerRun& run : c.runs)
       t.AddRow(MeasurementCells("tuned", c.name, std::to_string(run.seed), run.measured,
                                 GainsText(run.gains, run.at_bound, false),
                                 BoundText(run.at_bound)));
-  for (const PublishedController& c : r.published)
+  for (const jobs::PublishedController& c : r.published)
     t.AddRow(
         MeasurementCells("published", c.name, "", c.measured, GainsText(c.gains, {}, false), ""));
   return t;
 }
 
-Table OverlayTable(const std::vector<std::string>& names, const ControllerOverlay& o) {
+Table OverlayTable(const std::vector<std::string>& names, const jobs::ControllerOverlay& o) {
   std::vector<std::string> columns = {"t"};
   for (const std::string& n : names) {
     columns.push_back(n + "_z");
@@ -270,16 +271,16 @@ Table OverlayTable(const std::vector<std::string>& names, const ControllerOverla
   return t;
 }
 
-CompareFiles RenderCompareReport(const CompareReport& report) {
+CompareFiles RenderCompareReport(const jobs::CompareReport& report) {
   CompareFiles f;
-  if (const auto* r = std::get_if<OptimizerComparisonReport>(&report)) {
+  if (const auto* r = std::get_if<jobs::OptimizerComparisonReport>(&report)) {
     f.files = {{"compare.csv", OptimizerSummaryTable(*r).Csv()},
                {"compare.md", OptimizerMarkdown(*r)},
                {"data_profile.csv", OptimizerProfileTable(*r, false).Csv()},
                {"convergence.csv", OptimizerProfileTable(*r, true).Csv()}};
     return f;
   }
-  const auto& r = std::get<ControllerComparisonReport>(report);
+  const auto& r = std::get<jobs::ControllerComparisonReport>(report);
   f.files = {{"controllers.csv", ControllersTable(r).Csv()},
              {"controllers.md", ControllerMarkdown(r)},
              {"overlay_published.csv", OverlayTable(r.names, r.published_overlay).Csv()}};
@@ -292,11 +293,11 @@ void WriteCompareFiles(const std::filesystem::path& dir, const CompareFiles& f) 
   for (const auto& [name, content] : f.files) WriteFileAtomic(dir / name, content);
 }
 
-void PrintCompareSummary(const CompareReport& report, std::ostream& os) {
-  if (const auto* r = std::get_if<OptimizerComparisonReport>(&report))
+void PrintCompareSummary(const jobs::CompareReport& report, std::ostream& os) {
+  if (const auto* r = std::get_if<jobs::OptimizerComparisonReport>(&report))
     os << OptimizerMarkdown(*r);
   else
-    os << ControllerMarkdown(std::get<ControllerComparisonReport>(report));
+    os << ControllerMarkdown(std::get<jobs::ControllerComparisonReport>(report));
 }
 
 }  // namespace quadtune::cli

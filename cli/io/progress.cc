@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 namespace quadtune::cli {
 
@@ -41,6 +43,17 @@ void Progress::Update(int64_t done, double best) {
 
 void Progress::Finish() {
   if (!quiet_ && tty_ && printed_) std::fprintf(stderr, "\n");
+}
+
+jobs::TuningProgress TuningProgressLine(bool quiet) {
+  auto line = std::make_shared<std::optional<Progress>>();
+  jobs::TuningProgress p;
+  p.begin = [line, quiet](const jobs::TuningSetup& setup) {
+    line->emplace(quiet, setup.options().max_evaluations, "tune");
+  };
+  p.update = [line](int64_t evaluations, double best) { (*line)->Update(evaluations, best); };
+  p.end = [line] { (*line)->Finish(); };
+  return p;
 }
 
 }  // namespace quadtune::cli

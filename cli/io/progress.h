@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "quadtune/jobs/tuning_progress.h"
+
 namespace quadtune::cli {
 
 class Progress {
@@ -22,5 +24,11 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
   bool printed_ = false;
 };
+
+// A Progress per tuning of a job that runs many (sweep, compare), labelled
+// "tune" as tune's own, unless `quiet`: made when a tuning begins (its
+// budget is the total), finished when it ends. The callbacks share one
+// line, for the one tuning a caller runs at a time.
+jobs::TuningProgress TuningProgressLine(bool quiet);
 
 }  // namespace quadtune::cli

@@ -11,20 +11,20 @@ namespace quadtune::cli {
 namespace {
 
 // The side of the box `gain` presses on ("lower", "upper"), or "".
-std::string AtBound(const SweepPointReport& p, const std::string& gain) {
+std::string AtBound(const jobs::SweepPointReport& p, const std::string& gain) {
   if (!p.at_bound) return "";
   for (const auto& [name, side] : *p.at_bound)
     if (name == gain) return side;
   return "";
 }
 
-const double* Gain(const SweepPointReport& p, const std::string& gain) {
+const double* Gain(const jobs::SweepPointReport& p, const std::string& gain) {
   for (const auto& g : p.gains)
     if (g.first == gain) return &g.second;
   return nullptr;
 }
 
-std::vector<std::string> PointColumns(const SweepReport& r, bool markdown) {
+std::vector<std::string> PointColumns(const jobs::SweepReport& r, bool markdown) {
   std::vector<std::string> columns = {"point"};
   for (const std::string& a : r.axis_labels) columns.push_back(a);
   for (const char* c : {"optimizer", "seed"})
@@ -42,8 +42,8 @@ std::vector<std::string> PointColumns(const SweepReport& r, bool markdown) {
 // A point's cell in the CSV (every digit) or the Markdown (6 significant
 // digits, a gain at a bound marked). No value (no feasible point, a
 // diverged run): Missing, as compare writes it.
-Table::Cell PointCell(const SweepReport& r, const SweepPointReport& p, const std::string& col,
-                      bool markdown) {
+Table::Cell PointCell(const jobs::SweepReport& r, const jobs::SweepPointReport& p,
+                      const std::string& col, bool markdown) {
   if (col == "at_bound") {
     std::string out;
     for (const auto& g : r.gains)
@@ -77,14 +77,14 @@ Table::Cell PointCell(const SweepReport& r, const SweepPointReport& p, const std
   return x;
 }
 
-bool AnyMarkedGain(const SweepReport& r) {
-  for (const SweepPointReport& p : r.points)
+bool AnyMarkedGain(const jobs::SweepReport& r) {
+  for (const jobs::SweepPointReport& p : r.points)
     for (const auto& [name, value] : p.gains)
       if (std::isfinite(value) && !AtBound(p, name).empty()) return true;
   return false;
 }
 
-nlohmann::ordered_json PointJson(const SweepPointReport& p) {
+nlohmann::ordered_json PointJson(const jobs::SweepPointReport& p) {
   nlohmann::ordered_json row;
   row["point"] = p.point;
   row["axes"] = p.axes;
@@ -111,10 +111,10 @@ nlohmann::ordered_json PointJson(const SweepPointReport& p) {
 
 }  // namespace
 
-Table SweepPointsTable(const SweepReport& r, bool markdown) {
+Table SweepPointsTable(const jobs::SweepReport& r, bool markdown) {
   const std::vector<std::string> columns = PointColumns(r, markdown);
   Table t(columns);
-  for (const SweepPointReport& p : r.points) {
+  for (const jobs::SweepPointReport& p : r.points) {
     std::vector<Table::Cell> row;
     for (const std::string& c : columns) row.push_back(PointCell(r, p, c, markdown));
     t.AddRow(std::move(row));
@@ -122,11 +122,11 @@ Table SweepPointsTable(const SweepReport& r, bool markdown) {
   return t;
 }
 
-Table SweepAggregatesTable(const SweepReport& r) {
+Table SweepAggregatesTable(const jobs::SweepReport& r) {
   std::vector<std::string> columns = {"group", "runs", "J"};
   columns.insert(columns.end(), r.gains.begin(), r.gains.end());
   Table t(columns);
-  for (const SweepAggregate& g : r.aggregates) {
+  for (const jobs::SweepAggregate& g : r.aggregates) {
     std::vector<Table::Cell> row = {g.group, Table::Count(static_cast<int64_t>(g.runs))};
     for (const auto& [name, st] : g.quantities) {
       if (!st) {  // no run of the group has one: n/a keeps the columns aligned
@@ -141,7 +141,7 @@ Table SweepAggregatesTable(const SweepReport& r) {
   return t;
 }
 
-SweepFiles RenderSweepReport(const SweepReport& r) {
+SweepFiles RenderSweepReport(const jobs::SweepReport& r) {
   SweepFiles f;
   f.csv = SweepPointsTable(r, false).Csv();
   std::ostringstream md;
@@ -153,9 +153,9 @@ SweepFiles RenderSweepReport(const SweepReport& r) {
      << SweepAggregatesTable(r).Markdown();
   f.md = md.str();
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const SweepPointReport& p : r.points) rows.push_back(PointJson(p));
+  for (const jobs::SweepPointReport& p : r.points) rows.push_back(PointJson(p));
   nlohmann::ordered_json aggregates = nlohmann::ordered_json::array();
-  for (const SweepAggregate& g : r.aggregates) {
+  for (const jobs::SweepAggregate& g : r.aggregates) {
     nlohmann::ordered_json a;
     a["group"] = g.group;
     a["runs"] = g.runs;
@@ -177,6 +177,8 @@ void WriteSweepFiles(const std::filesystem::path& dir, const SweepFiles& f) {
   WriteFileAtomic(dir / "table.json", f.json.dump(2) + "\n");
 }
 
-void PrintSweepSummary(const SweepReport& r, std::ostream& os) { os << RenderSweepReport(r).md; }
+void PrintSweepSummary(const jobs::SweepReport& r, std::ostream& os) {
+  os << RenderSweepReport(r).md;
+}
 
 }  // namespace quadtune::cli

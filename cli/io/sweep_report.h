@@ -1,6 +1,6 @@
 // How a sweep's report is written: table.csv, table.md and table.json and
-// the terminal summary, all functions of the typed SweepReport
-// (commands/sweep.h). The CSV and the JSON keep full precision; the Markdown
+// the terminal summary, all functions of the typed jobs::SweepReport
+// (jobs/sweep.h). The CSV and the JSON keep full precision; the Markdown
 // (which is also the terminal summary) writes kSummaryDigits significant
 // digits.
 #pragma once
@@ -10,8 +10,8 @@
 #include <ostream>
 #include <string>
 
-#include "cli/commands/sweep.h"
 #include "cli/io/table.h"
+#include "quadtune/jobs/sweep.h"
 
 namespace quadtune::cli {
 
@@ -27,16 +27,16 @@ struct SweepFiles {
 // status. With `markdown` false (table.csv) an at_bound column after the
 // gains names the gains at a bound ("Gamma1=lower;K_D=upper"); with it true
 // (table.md) such a gain is marked "\*" instead. No value: Missing.
-Table SweepPointsTable(const SweepReport& report, bool markdown);
+Table SweepPointsTable(const jobs::SweepReport& report, bool markdown);
 // group, runs, then J and each gain as "median [min, max] +- std".
-Table SweepAggregatesTable(const SweepReport& report);
+Table SweepAggregatesTable(const jobs::SweepReport& report);
 
-SweepFiles RenderSweepReport(const SweepReport& report);
+SweepFiles RenderSweepReport(const jobs::SweepReport& report);
 
 // Writes table.csv, table.md and table.json into `dir`, each atomically.
 void WriteSweepFiles(const std::filesystem::path& dir, const SweepFiles& files);
 
 // What sweep prints when it finishes: table.md.
-void PrintSweepSummary(const SweepReport& report, std::ostream& os);
+void PrintSweepSummary(const jobs::SweepReport& report, std::ostream& os);
 
 }  // namespace quadtune::cli

@@ -9,6 +9,7 @@
 
 #include "cli/commands/compare.h"
 #include "cli/commands/simulate.h"
+#include "quadtune/jobs/compare.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
@@ -186,8 +187,8 @@ TEST(CompareCommand, FairComparisonTunesEveryControllerOnTheSameSeedsAndBudget) 
 TEST(BootstrapMedianInterval, CoversTheSampleMedianAndShrinksWithMoreData) {
   std::vector<double> small = {1, 2, 3, 4, 5}, large;
   for (int i = 0; i < 200; ++i) large.push_back(1 + 4.0 * i / 199.0);
-  const auto [lo_s, hi_s] = BootstrapMedianInterval(small, 2000, 0.95, 1);
-  const auto [lo_l, hi_l] = BootstrapMedianInterval(large, 2000, 0.95, 1);
+  const auto [lo_s, hi_s] = jobs::BootstrapMedianInterval(small, 2000, 0.95, 1);
+  const auto [lo_l, hi_l] = jobs::BootstrapMedianInterval(large, 2000, 0.95, 1);
   EXPECT_LE(lo_s, 3.0);
   EXPECT_GE(hi_s, 3.0);
   EXPECT_LE(lo_l, 3.0);

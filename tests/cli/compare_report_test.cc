@@ -11,7 +11,7 @@
 namespace quadtune::cli {
 namespace {
 
-std::map<std::string, std::string> Files(const CompareReport& r) {
+std::map<std::string, std::string> Files(const jobs::CompareReport& r) {
   std::map<std::string, std::string> out;
   for (const auto& f : RenderCompareReport(r).files) out[f.first] = f.second;
   return out;
@@ -19,8 +19,8 @@ std::map<std::string, std::string> Files(const CompareReport& r) {
 
 // pso reached the target once and pressed on a bound; random found no
 // feasible point but has a constraint margin.
-OptimizerComparisonReport Optimizers() {
-  OptimizerComparisonReport r;
+jobs::OptimizerComparisonReport Optimizers() {
+  jobs::OptimizerComparisonReport r;
   r.source = "c.yaml";
   r.budget = 20;
   r.seeds = 2;
@@ -29,7 +29,7 @@ OptimizerComparisonReport Optimizers() {
   r.best_J = 2.0;
   r.target_J = 2.02;
   r.optimizers = {"pso", "random"};
-  OptimizerSummary pso;
+  jobs::OptimizerSummary pso;
   pso.optimizer = "pso";
   pso.runs = 2;
   pso.median_J = 2.5, pso.ci_low = 2.0, pso.ci_high = 3.0, pso.min_J = 2.0, pso.max_J = 3.0;
@@ -38,7 +38,7 @@ OptimizerComparisonReport Optimizers() {
   pso.median_wall_time_s = 0.123456;
   pso.runs_at_bound = 1;
   pso.bound_gains = {"K=upper"};
-  OptimizerSummary random;
+  jobs::OptimizerSummary random;
   random.optimizer = "random";
   random.runs = 2;
   random.median_wall_time_s = 0.5;
@@ -78,10 +78,10 @@ TEST(CompareReport, OptimizerFiles) {
   EXPECT_EQ(summary.str(), md);
 }
 
-ControllerMeasurement Measured(double att_settle, double att_over, double alt_settle,
-                               double alt_over, double J, double SIVCL, double SST, double SLRS,
-                               double run_ms) {
-  ControllerMeasurement m;
+jobs::ControllerMeasurement Measured(double att_settle, double att_over, double alt_settle,
+                                     double alt_over, double J, double SIVCL, double SST,
+                                     double SLRS, double run_ms) {
+  jobs::ControllerMeasurement m;
   m.att_settle = att_settle, m.att_over = att_over, m.alt_settle = alt_settle;
   m.alt_over = alt_over, m.J = J, m.SIVCL = SIVCL, m.SST = SST, m.SLRS = SLRS, m.run_ms = run_ms;
   return m;
@@ -89,14 +89,14 @@ ControllerMeasurement Measured(double att_settle, double att_over, double alt_se
 
 // One controller tuned with two seeds (the first the best, with kp at its
 // upper bound; the second's altitude never settles), and its config's gains.
-ControllerComparisonReport Controllers() {
-  ControllerComparisonReport r;
+jobs::ControllerComparisonReport Controllers() {
+  jobs::ControllerComparisonReport r;
   r.source = "cc.yaml";
   r.repetitions = 3;
   r.tune.present = true;
   r.tune.seeds = {1, 2};
   r.tune.max_evaluations = 20;
-  TunedControllerRun a, b;
+  jobs::TunedControllerRun a, b;
   a.seed = 1;
   a.measured = Measured(1.25, 2.5, NAN, 0.0, 10.5, 1.0, 2.0, 3.0, 0.5);
   a.best_J = 10.5;
@@ -107,18 +107,18 @@ ControllerComparisonReport Controllers() {
   b.best_J = 12.0;
   b.gains = {{"kp", 1.5}, {"kd", 0.25}};
   b.at_bound = {{"kp", ""}, {"kd", ""}};
-  TunedController pd;
+  jobs::TunedController pd;
   pd.name = "PD";
   pd.runs = {a, b};
   pd.best_run = 0;
   r.tuned = {pd};
-  PublishedController published;
+  jobs::PublishedController published;
   published.name = "PD";
   published.measured = Measured(NAN, 3.0, 1.5, 0.5, 20.0, 2.0, 3.0, 4.0, 0.5);
   published.gains = {{"kp", 1.0}, {"kd", 0.125}};
   r.published = {published};
   r.names = {"PD"};
-  ControllerOverlay tuned;
+  jobs::ControllerOverlay tuned;
   tuned.t = {0.0, 0.5};
   tuned.z = {{1.0, 1.25}};
   tuned.attitude_error_deg = {{0.5}};  // ended a row early
@@ -171,7 +171,7 @@ TEST(CompareReport, ControllerFiles) {
 }
 
 TEST(CompareReport, ControllersWithoutTuningWriteOnlyThePublishedTable) {
-  ControllerComparisonReport r = Controllers();
+  jobs::ControllerComparisonReport r = Controllers();
   r.tune.present = false;
   r.tuned.clear();
   r.tuned_overlay.reset();

@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "cli/commands/simulate.h"
-#include "cli/commands/sweep.h"
 #include "cli/commands/tune.h"
 #include "cli/io/output.h"
 #include "cli/io/sweep_report.h"
 #include "quadtune/jobs/numbers.h"
 #include "quadtune/jobs/robustness.h"
+#include "quadtune/jobs/sweep.h"
 #include "tests/testing/capture.h"
 #include "tests/testing/files.h"
 
@@ -234,7 +234,7 @@ TEST(SweepTables, MarkGainsAtABound) {
   axis.label = "seed";
   s.axes.push_back(axis);
   auto row = [](int point, double gamma, const std::string& gamma_side) {
-    SweepPointReport r;
+    jobs::SweepPointReport r;
     r.point = point;
     r.axes = {std::to_string(point + 1)};
     r.optimizer = "pso";
@@ -248,7 +248,7 @@ TEST(SweepTables, MarkGainsAtABound) {
     return r;
   };
   const SweepFiles t =
-      RenderSweepReport(MakeSweepReport(s, {row(0, 0.0500079, "lower"), row(1, 1.5, "")}));
+      RenderSweepReport(jobs::MakeSweepReport(s, {row(0, 0.0500079, "lower"), row(1, 1.5, "")}));
   EXPECT_NE(t.md.find("| 0.0500079\\* |"), std::string::npos) << t.md;
   EXPECT_NE(t.md.find("| 1.5 |"), std::string::npos) << t.md;
   EXPECT_NE(t.md.find("\\* at a bound of its box"), std::string::npos) << t.md;

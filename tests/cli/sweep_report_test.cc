@@ -12,7 +12,7 @@ namespace {
 
 // Two seeds of one weight: the first with a gain at a bound, the second with
 // no feasible point (no J, no G).
-SweepReport Sample() {
+jobs::SweepReport Sample() {
   config::SweepSpec s;
   s.source = "s.yaml";
   s.base = "b.yaml";
@@ -20,7 +20,7 @@ SweepReport Sample() {
   weight.key = "cost.weights.sivcl", weight.label = "w";
   seed.key = "tuning.seed", seed.label = "seed";
   s.axes = {weight, seed};
-  SweepPointReport p0;
+  jobs::SweepPointReport p0;
   p0.point = 0;
   p0.axes = {"1", "1"};
   p0.optimizer = "pso";
@@ -31,7 +31,7 @@ SweepReport Sample() {
   p0.evaluations = 10;
   p0.wall_time_s = 0.5;
   p0.status = "max_evaluations";
-  SweepPointReport p1 = p0;
+  jobs::SweepPointReport p1 = p0;
   p1.point = 1;
   p1.axes = {"1", "2"};
   p1.seed = 2;
@@ -39,15 +39,15 @@ SweepReport Sample() {
   p1.at_bound = std::vector<std::pair<std::string, std::string>>{{"K", ""}, {"G", ""}};
   p1.J = p1.SIVCL = p1.SST = p1.SLRS = NAN;
   p1.wall_time_s = 0.25;
-  return MakeSweepReport(s, {p0, p1});
+  return jobs::MakeSweepReport(s, {p0, p1});
 }
 
 TEST(SweepReport, AggregatesOverTheSeedAxisPerOtherAxisValueAndOptimizer) {
-  const SweepReport r = Sample();
+  const jobs::SweepReport r = Sample();
   EXPECT_EQ(r.gains, (std::vector<std::string>{"K", "G"}));
   EXPECT_EQ(r.num_points, 0u);  // the hand-built axes have no values
   ASSERT_EQ(r.aggregates.size(), 1u);
-  const SweepAggregate& g = r.aggregates[0];
+  const jobs::SweepAggregate& g = r.aggregates[0];
   EXPECT_EQ(g.group, "1 / pso");
   EXPECT_EQ(g.runs, 2u);
   ASSERT_EQ(g.quantities.size(), 3u);
@@ -65,7 +65,7 @@ TEST(SweepReport, CsvHasEveryDigitAnAtBoundColumnAndEmptyMissingCells) {
 }
 
 TEST(SweepReport, MarkdownMarksGainsAtABoundAndAggregatesOverSeeds) {
-  const SweepReport r = Sample();
+  const jobs::SweepReport r = Sample();
   const std::string md =
       "# Sweep s.yaml\n\n"
       "| point | w | seed | optimizer | K | G | J | SIVCL | SST | SLRS | evaluations | "
@@ -116,7 +116,7 @@ TEST(SweepReport, APointReadsBackFromItsResultJson) {
     "status": "max_evaluations",
     "best": {"gains": {"K": 2.0, "G": null}, "J": null, "SIVCL": 1.5, "SST": null,
              "SLRS": null, "at_bound": {"K": "upper", "G": null}}})");
-  const SweepPointReport p = SweepPointFromResult(s, 1, result);
+  const jobs::SweepPointReport p = jobs::SweepPointFromResult(s, 1, result);
   EXPECT_EQ(p.point, 1);
   EXPECT_EQ(p.axes, std::vector<std::string>{"7"});
   EXPECT_EQ(p.optimizer, "pso");
