@@ -44,16 +44,6 @@ std::vector<std::string> TuningOverrides(std::vector<std::string> o, const std::
   return o;
 }
 
-// Every tuning's options: the comparison's share of TuneOptions.
-TuneOptions RunTuneOptions(const CompareOptions& options) {
-  TuneOptions o;
-  o.setup.lanes = options.lanes;
-  o.setup.lanes_label = options.lanes_label;
-  o.early_stop = options.early_stop;
-  o.interrupt = options.interrupt;
-  return o;
-}
-
 // The checks of a tuning of `rc` before anything runs or is written.
 void CheckTuning(const config::RunConfig& rc, const TuneOptions& options) {
   ValidateTuning(TuningSetup(rc, options.setup), options);
@@ -98,7 +88,7 @@ OptimizerComparisonReport CompareOptimizers(const config::OptimizerComparison& s
   const std::vector<std::string>& set = compare.set;
 
   // Every run's config, loaded and checked before anything runs or is written.
-  const TuneOptions tune_options = RunTuneOptions(options);
+  const TuneOptions tune_options = options.EachTuning();
   std::vector<config::RunConfig> configs;
   std::vector<fs::path> run_folders;
   std::vector<std::string> run_names;
@@ -330,7 +320,7 @@ ControllerComparisonReport CompareControllers(config::ControllerComparison spec,
 
   // Every tuning's config, loaded and checked before anything runs or is
   // written, so that a refusal leaves nothing behind.
-  const TuneOptions tune_options = RunTuneOptions(options);
+  const TuneOptions tune_options = options.EachTuning();
   std::vector<std::vector<config::RunConfig>> tune_configs(entries.size());
   std::vector<fs::path> run_folders;
   std::vector<std::string> run_names;

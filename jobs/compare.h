@@ -139,22 +139,10 @@ struct ControllerComparisonReport {
 
 using CompareReport = std::variant<OptimizerComparisonReport, ControllerComparisonReport>;
 
-struct CompareOptions {
-  // tuning.threads of every tuning; unset: the config's.
-  std::optional<int> threads;
-  // SIMD lanes per batch of simulations (unset: the widest the build
-  // supports), named `lanes_label` in messages. Results do not depend on it.
-  std::optional<int> lanes;
-  std::string lanes_label = "lanes";
-  // PSO's exact early stopping (TuneOptions::early_stop); results are the
-  // same either way.
-  bool early_stop = true;
-  // True stops the comparison as an interrupt: the running tuning stops
-  // (status "interrupted"), no further one starts, and the report holds
-  // what was done.
-  std::function<bool()> interrupt;
-  // Each tuning's progress.
-  TuningProgress progress;
+// threads, lanes, early stopping, the interrupt (the running tuning stops,
+// status "interrupted", no further one starts, and the report holds what
+// was done) and each tuning's progress: ManyTuningsOptions.
+struct CompareOptions : ManyTuningsOptions {
   // Optional: a tuning starts, of the optimiser (or the controller) `name`
   // with `seed`.
   std::function<void(const std::string& name, double seed)> on_run_started;

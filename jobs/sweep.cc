@@ -28,16 +28,6 @@ double GainOf(const SweepPointReport& p, const std::string& gain) {
   return NAN;
 }
 
-// Every point's tuning options: the sweep's share of TuneOptions.
-TuneOptions PointTuneOptions(const SweepOptions& options) {
-  TuneOptions o;
-  o.setup.lanes = options.lanes;
-  o.setup.lanes_label = options.lanes_label;
-  o.early_stop = options.early_stop;
-  o.interrupt = options.interrupt;
-  return o;
-}
-
 }  // namespace
 
 SweepPointReport SweepPointFromResult(const config::SweepSpec& sweep, size_t index,
@@ -122,7 +112,7 @@ SweepReport MakeSweepReport(const config::SweepSpec& s, std::vector<SweepPointRe
 }
 
 void CheckSweep(const config::SweepSpec& sweep, const SweepOptions& options) {
-  const TuneOptions tune = PointTuneOptions(options);
+  const TuneOptions tune = options.EachTuning();
   for (size_t i = 0; i < sweep.NumPoints(); ++i) {
     try {
       ValidateTuning(TuningSetup(config::LoadSweepPoint(sweep, i, options.threads), tune.setup),
@@ -147,7 +137,7 @@ SweepReport RunSweepPoints(const config::SweepSpec& sweep, const SweepOptions& o
     if (results[i].is_null()) unfinished.push_back(i);
   }
   bool interrupted = false;
-  const TuneOptions tune = PointTuneOptions(options);
+  const TuneOptions tune = options.EachTuning();
   WorkQueueCallbacks queue;
   // A point's result travels as bytes: its result.json (the report's
   // record), the caller's files and whether the tuning was interrupted.

@@ -80,26 +80,15 @@ struct SweepReport {
 // the point to rank 0, which writes them.
 using SweepPointFiles = std::vector<std::pair<std::string, std::string>>;
 
-struct SweepOptions {
-  // tuning.threads of every point (config::LoadSweepPoint); unset: the
-  // config's.
-  std::optional<int> threads;
-  // SIMD lanes per batch of simulations (unset: the widest the build
-  // supports), named `lanes_label` in messages. Results do not depend on it.
-  std::optional<int> lanes;
-  std::string lanes_label = "lanes";
-  // PSO's exact early stopping (TuneOptions::early_stop); results are the
-  // same either way.
-  bool early_stop = true;
+// threads (of every point, config::LoadSweepPoint), lanes, early stopping,
+// the interrupt (the running tunings stop, status "interrupted", and no
+// further point is handed out) and each tuning's progress, on the rank that
+// runs it: ManyTuningsOptions.
+struct SweepOptions : ManyTuningsOptions {
   // Rank 0: result.json of the points an earlier run of the sweep finished,
   // by point index; null (or past the end) where there is none. A point
   // whose status is "interrupted" runs again.
   std::vector<nlohmann::ordered_json> finished;
-  // True stops the sweep as an interrupt: the running tunings stop
-  // (status "interrupted") and no further point is handed out.
-  std::function<bool()> interrupt;
-  // Each tuning's progress, on the rank that runs it.
-  TuningProgress progress;
   // Rank 0, optional: point `index` is handed to rank `rank` (with one
   // rank, it runs next).
   std::function<void(size_t index, int rank)> on_point_started;

@@ -12,4 +12,13 @@ TuneReport RunTuningWithProgress(const config::RunConfig& rc, TuneOptions option
   return report;
 }
 
+TuneOptions ManyTuningsOptions::EachTuning() const {
+  TuneOptions o;
+  o.setup.lanes = lanes;
+  o.setup.lanes_label = lanes_label;
+  o.early_stop = early_stop;
+  o.interrupt = interrupt;
+  return o;
+}
+
 }  // namespace quadtune::jobs

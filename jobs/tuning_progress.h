@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 
 #include "quadtune/config/run_config.h"
 #include "quadtune/jobs/tune.h"
@@ -22,6 +24,26 @@ struct TuningProgress {
   std::function<void(int64_t evaluations, double best_cost)> update;
   // When the tuning has returned (not when it threw).
   std::function<void()> end;
+};
+
+// What a job that runs many tunings (sweep, compare) gives each of them.
+struct ManyTuningsOptions {
+  // tuning.threads of every tuning; unset: each config's own.
+  std::optional<int> threads;
+  // SIMD lanes per batch of simulations (unset: the widest the build
+  // supports), named `lanes_label` in messages. Results do not depend on it.
+  std::optional<int> lanes;
+  std::string lanes_label = "lanes";
+  // PSO's exact early stopping (TuneOptions::early_stop); results are the
+  // same either way.
+  bool early_stop = true;
+  // True stops the job as an interrupt (each job says what it keeps).
+  std::function<bool()> interrupt;
+  // Each tuning's progress.
+  TuningProgress progress;
+
+  // One tuning's TuneOptions: lanes, early stopping and the interrupt.
+  TuneOptions EachTuning() const;
 };
 
 // The tuning of `rc` (a setup built from it and options.setup) with

@@ -116,9 +116,9 @@ TEST(Aerodynamics, TheWrenchAtOneAirspeedIsTheSumOfItsTerms) {
   // A yaw rate r alone: hub i sees Omega x r_i, in-plane, and the H-forces
   // make a moment against the rate: -4 w k_d r (a^2 + a^2).
   const double rate = 2.0;
-  const AeroWrench<double> spin = aero.Wrench(level.m.data(), Vec3<double>{0.0, 0.0, 0.0},
-                                              {0.0, 0.0, 0.0}, Vec3<double>{0.0, 0.0, rate},
-                                              std::array<double, 4>{w, w, w, w});
+  const AeroWrench<double> spin =
+      aero.Wrench(level.m.data(), Vec3<double>{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0},
+                  Vec3<double>{0.0, 0.0, rate}, std::array<double, 4>{w, w, w, w});
   EXPECT_NEAR(spin.moment.z, -4.0 * w * p.aero.rotor_drag * rate * 2.0 * a * a, 1e-15);
   // Wind is relative air: at rest in wind W is moving at -W in still air.
   const Mat3<double> tilted = RotationFromEuler(0.2, -0.3, 0.7);
@@ -140,8 +140,8 @@ TEST(Aerodynamics, TheWrenchAtOneAirspeedIsTheSumOfItsTerms) {
 TEST(Aerodynamics, DragPowerIsNeverPositive) {
   VehicleParams p = Dragged();
   p.layout = RotorLayout::kExplicit;
-  p.rotor_positions = {{{0.12, 0.2, 0.02}, {0.12, -0.2, 0.02}, {-0.12, -0.2, 0.02},
-                        {-0.12, 0.2, 0.02}}};
+  p.rotor_positions = {
+      {{0.12, 0.2, 0.02}, {0.12, -0.2, 0.02}, {-0.12, -0.2, 0.02}, {-0.12, 0.2, 0.02}}};
   const AeroModel aero(p);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0), speed(0.0, 800.0);
