@@ -92,7 +92,7 @@ TuneReport RunTuning(const TuningSetup& setup, const TuneOptions& args, const Ra
   out.result = optim::Minimize(recorder, options);
   out.best_natural = search.transform().ToNatural(out.result.best_x);
   out.initial_natural = x0;
-  out.interrupted = interrupted || (args.interrupt && args.interrupt());
+  out.interrupted = interrupted;  // latched by the callback, which polled last
   out.scenario_name = rc.scenario.name;
   out.cost_kind = rc.cost.kind;
   out.cost_references = rc.auto_references;

@@ -16,8 +16,8 @@ TuningSetup::TuningSetup(const config::RunConfig& rc, TuningSetupOptions setup) 
   if (!rc_.tuning.present || rc_.tuning.gains.empty())
     throw config::ConfigError(src + ": no tuning: section with gains to tune");
   options_ = rc_.tuning.optimizer;
-  options_.threads = optim::ResolveThreadCount(options_.threads, rc_.limits.max_threads);
   try {
+    options_.threads = optim::ResolveThreadCount(options_.threads, rc_.limits.max_threads);
     // The budget rules that depend on the dimension (a swarm larger than
     // the budget, Ipopt's starts * (2 n + 1), NLopt's starts), before any
     // simulation.

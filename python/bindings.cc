@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -256,6 +257,16 @@ class SignalPoll {
     pending_ = true;
     return true;
   }
+  // With the GIL held, inside a catch of py::error_already_set: keeps the
+  // exception (a KeyboardInterrupt raised in Python code the run called,
+  // such as its progress line) to raise once the run has stopped; the next
+  // poll says stop.
+  void Keep(py::error_already_set& e) {
+    if (pending_) return;
+    e.restore();
+    PyErr_Fetch(&type_, &value_, &traceback_);
+    pending_ = true;
+  }
   // With the GIL held: raises what the poll caught, if anything.
   void RaiseIfPending() {
     if (!pending_) return;
@@ -289,21 +300,32 @@ py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
   auto poll = std::make_shared<SignalPoll>();
   options.interrupt = [poll] { return (*poll)(); };
   jobs::TuneReport report;
+  std::exception_ptr failure;
   {
     py::gil_scoped_release release;
-    const jobs::TuningSetup setup(rc, options.setup);
-    // The progress line is Python's (quadtune._ProgressLine, on sys.stderr),
-    // called with the GIL, as the signal poll is.
-    if (!progress.is_none()) {
-      const int64_t total = setup.options().max_evaluations;
-      options.on_progress = [&progress, total](int64_t evaluations, double best) {
-        py::gil_scoped_acquire acquire;
-        progress(evaluations, best, total);
-      };
+    try {
+      const jobs::TuningSetup setup(rc, options.setup);
+      // The progress line is Python's (quadtune._ProgressLine, on
+      // sys.stderr), called with the GIL, as the signal poll is. Ctrl-C can
+      // land inside it: the poll keeps it, and the run stops at the batch.
+      if (!progress.is_none()) {
+        const int64_t total = setup.options().max_evaluations;
+        options.on_progress = [&progress, poll, total](int64_t evaluations, double best) {
+          py::gil_scoped_acquire acquire;
+          try {
+            progress(evaluations, best, total);
+          } catch (py::error_already_set& e) {
+            poll->Keep(e);
+          }
+        };
+      }
+      report = jobs::RunTuning(setup, options);
+    } catch (...) {
+      failure = std::current_exception();
     }
-    report = jobs::RunTuning(setup, options);
   }
-  if (!progress.is_none()) progress.attr("finish")();
+  if (!progress.is_none()) progress.attr("finish")();  // the line ends, however the run did
+  if (failure) std::rethrow_exception(failure);
   poll->RaiseIfPending();
   py::dict out;
   out["result"] = JsonToPython(jobs::TuneResultJson(report));

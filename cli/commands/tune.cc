@@ -92,6 +92,7 @@ int RunTune(const TuneArgs& args) {
     rc = config::LoadRunConfig(args.config, overrides);
   }
   // Built once: every refusal before the folder exists, then the run.
+  options.checkpoint_every = args.checkpoint_every;
   const jobs::TuningSetup setup(rc, options.setup);
   jobs::ValidateTuning(setup, options);
   if (args.resume.empty() && mpi.root()) {
@@ -111,7 +112,6 @@ int RunTune(const TuneArgs& args) {
     }
   }
   InstallInterruptHandlers();
-  options.checkpoint_every = args.checkpoint_every;
   if (args.checkpoint_every > 0)
     options.write_checkpoint = [path = dir / "checkpoint.json"](const std::string& text) {
       WriteFileAtomic(path, text);

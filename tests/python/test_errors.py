@@ -103,6 +103,30 @@ def test_ctrl_c_during_tune_raises_keyboard_interrupt():
     assert quadtune.tune(cfg, max_evaluations=16, progress=False).evaluations == 16
 
 
+def test_ctrl_c_inside_the_progress_line_stops_the_run_and_ends_the_line(monkeypatch):
+    # The progress line is Python code the run calls with the GIL: a Ctrl-C
+    # that lands there is kept, the run stops at the batch, the line is
+    # ended, and KeyboardInterrupt is raised (not lost in the optimiser).
+    seen = {"calls": 0, "finished": False}
+
+    class Line:
+        def __call__(self, done, best, total):
+            seen["calls"] += 1
+            if seen["calls"] == 2:
+                raise KeyboardInterrupt
+
+        def finish(self):
+            seen["finished"] = True
+
+    monkeypatch.setattr(quadtune, "_ProgressLine", Line)
+    cfg = quadtune.load_config(ROOT / "configs/roac_setpoint.yaml",
+                               {"simulation.horizon": 1.0, "tuning.pso.swarm_size": 8,
+                                "tuning.pso.stall_iterations": 0})
+    with pytest.raises(KeyboardInterrupt):
+        quadtune.tune(cfg, max_evaluations=10**7, threads=1)
+    assert seen["calls"] == 2 and seen["finished"]
+
+
 def test_ctrl_c_during_minimize_raises_keyboard_interrupt():
     import time
 
