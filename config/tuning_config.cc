@@ -174,6 +174,25 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     m.Ignore("requirements");
   }
 
+  ConfigMap rb = m.Map("robust");
+  GainTolerance& robust = t.robust;
+  robust.gain_tolerance = rb.Number("gain_tolerance", 0.0);
+  const std::string members = rb.Choice("members", "auto", {"auto", "corners", "samples"});
+  robust.members = members == "corners"   ? GainTolerance::Members::kCorners
+                   : members == "samples" ? GainTolerance::Members::kSamples
+                                          : GainTolerance::Members::kAuto;
+  robust.samples = static_cast<int>(rb.Integer("samples", robust.samples, 1, kIntMax));
+  robust.sample = rb.Choice("sample", "sign", {"sign", "uniform"}) == "uniform"
+                      ? GainTolerance::Sample::kUniform
+                      : GainTolerance::Sample::kSign;
+  robust.seed = static_cast<uint64_t>(rb.Integer("seed", 1, 0));
+  rb.Finish();
+  ValidateAt(rb, SameNames(rb),
+             [&robust, &t] { robust.Validate(static_cast<int>(t.gains.size())); });
+  // Off, the resolved form leaves the section out, as it was before the
+  // section existed.
+  if (!robust.active()) m.Drop("robust");
+
   ConfigMap p = m.Map("pso");
   optim::PsoOptions& pso = o.pso;
   // Two particles at least, so that they have someone to learn from.

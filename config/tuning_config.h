@@ -15,6 +15,9 @@
 //     requirements:             # constraints on the tuned loop (none by default):
 //       - {metric: hover.min_damping, min: 0.3}   # a metrics.json key or hover.*;
 //       - {metric: overshoot_pct.z, max: 5}       # exactly one of min, max
+//     robust: {gain_tolerance, members, samples, sample, seed}
+//                               # gain tolerance in the objective (off by
+//                               #   default; problems/gain_tolerance.h)
 //     pso: {swarm_size, velocity_rule, inertia_start, inertia_end, cognitive, social,
 //           topology, ring_neighbours, max_velocity_fraction, boundary,
 //           initialization, stall_iterations, stall_relative_tolerance}
@@ -29,6 +32,7 @@
 
 #include "quadtune/config/config_tree.h"
 #include "quadtune/optim/minimize.h"
+#include "quadtune/problems/gain_tolerance.h"
 #include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune::config {
@@ -66,6 +70,7 @@ struct TuningConfig {
   std::string cost_kind = "auto";     // as written
   std::vector<TunedGain> gains;
   std::vector<Requirement> requirements;  // in the config's order
+  GainTolerance robust;                   // tuning.robust (off: gain_tolerance 0)
   bool present = false;                   // the config has a tuning: section
 };
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <span>
 #include <variant>
 
@@ -51,9 +52,85 @@ EvaluateModeReport Summarise(const AggregatedCost& a, double cvar_level) {
   return s;
 }
 
+std::string Describe(const Distribution& d, double scale, const std::string& unit) {
+  const auto n = [&](double v) { return FormatDouble(v * scale); };
+  switch (d.kind) {
+    case Distribution::Kind::kFixed: return "fixed " + n(d.a) + unit;
+    case Distribution::Kind::kUniform: return "uniform [" + n(d.a) + ", " + n(d.b) + "]" + unit;
+    case Distribution::Kind::kNormal:
+      return "normal (mean " + n(d.a) + ", std " + n(d.b) + ")" + unit;
+  }
+  return "?";
+}
+
+// The sampled quantities (not the fixed ones that change nothing), in the
+// config's names.
+std::vector<std::pair<std::string, std::string>> DescribeSampling(const ScenarioSampling& s) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const double deg = 180.0 / M_PI;
+  const auto add = [&](const std::string& name, const Distribution& d, double neutral, double scale,
+                       const std::string& unit) {
+    if (d.kind == Distribution::Kind::kFixed && d.a == neutral) return;
+    out.emplace_back(name, Describe(d, scale, unit));
+  };
+  add("mass_factor", s.mass_factor, 1.0, 1.0, "");
+  add("inertia_factor", s.inertia_factor, 1.0, 1.0, "");
+  add("disturbance_amplitude", s.disturbance_amplitude, 1.0, 1.0, "");
+  add("disturbance_phase_deg", s.disturbance_phase, 0.0, deg, " deg");
+  add("initial_euler_offset_deg", s.initial_euler_offset, 0.0, deg, " deg, each axis");
+  if (!s.noise.IsIdentity()) out.emplace_back("noise", "the config's scenarios.noise");
+  return out;
+}
+
+// What the sampled factors multiply: the scenario's own plant (its
+// plant.mass_factor and inertia_factor already applied), not the nominal
+// vehicle the controller models.
+std::string DescribePlant(const Scenario& s) {
+  return "the scenario's plant, not the nominal vehicle: mass " + FormatDouble(s.plant.mass) +
+         " kg (" + FormatDouble(s.plant.mass / s.model.mass) + " x vehicle.mass), Ixx " +
+         FormatDouble(s.plant.Ixx) + " kg m^2 (" + FormatDouble(s.plant.Ixx / s.model.Ixx) +
+         " x vehicle.Ixx)";
+}
+
+// samples copies of `base` with each named gain times (1 + u), u uniform
+// in [-tolerance, tolerance], drawn in (sample, gain) order from a stream
+// of its own (the scenarios' seed, mixed, so that the scenarios drawn are
+// the same with and without the gain error).
+std::vector<ControllerSpec> PerturbedSpecs(const ControllerSpec& base,
+                                           const std::vector<std::string>& names, double tolerance,
+                                           uint64_t seed, int samples) {
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
+  std::vector<ControllerSpec> specs;
+  for (int k = 0; k < samples; ++k) {
+    ControllerSpec spec = base;
+    for (const std::string& name : names) {
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
+      SetGain(&spec, name, GetGain(base, name) * (1.0 + tolerance * (2.0 * u - 1.0)));
+    }
+    specs.push_back(std::move(spec));
+  }
+  return specs;
+}
+
+// specs[k] on scenarios[k], one run each, as members of one record (shares
+// unset: the summary reads the members).
+AggregatedCost EvaluatePairs(std::vector<Scenario> scenarios,
+                             const std::vector<ControllerSpec>& specs, const CostOptions& cost,
+                             optim::ThreadPool* pool) {
+  AggregatedCost a;
+  a.members.resize(scenarios.size());
+  optim::ParallelFor(pool, static_cast<int64_t>(scenarios.size()), [&](int64_t k) {
+    const CostEvaluator one({scenarios[static_cast<size_t>(k)]}, cost, AggregationOptions{});
+    a.members[static_cast<size_t>(k)] = one.Evaluate(specs[static_cast<size_t>(k)]).members[0];
+  });
+  for (const CostBreakdown& m : a.members) a.any_diverged = a.any_diverged || m.diverged;
+  return a;
+}
+
 }  // namespace
 
-void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::string& label) {
+void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::string& label,
+                    std::vector<std::string>* names) {
   const std::string where = label + " '" + path + "'";
   std::error_code ec;
   if (fs::is_directory(path, ec))
@@ -95,6 +172,7 @@ void ApplyGainsFile(const std::string& path, ControllerSpec* spec, const std::st
     } catch (const std::invalid_argument& e) {
       throw config::ConfigError(where + ": best.gains." + name + ": " + e.what());
     }
+    if (names != nullptr) names->push_back(name);
     // The controller's own rules on its gains (kp_z > 0, ...), here where
     // the file and the key are known: the simulation would refuse the same
     // gain later, naming neither. The config's gains passed them, so a
@@ -122,6 +200,9 @@ void ValidateEvaluateOptions(const EvaluateOptions& args) {
                               ": must be >= 1");
   if (!(args.cvar_level >= 0.0 && args.cvar_level < 1.0))
     throw config::ConfigError(args.names.cvar_level + ": must be in [0, 1)");
+  if (!(args.gain_tolerance >= 0.0 && args.gain_tolerance < 0.5))
+    throw config::ConfigError(args.names.gain_tolerance + " " + FormatDouble(args.gain_tolerance) +
+                              ": must be in [0, 0.5) (a relative error of each gain)");
   // A negative count before the config is read; the cap, which a config may
   // raise, in ValidateEvaluate.
   if (args.threads && *args.threads < 0)
@@ -139,6 +220,10 @@ void ValidateEvaluate(const config::RunConfig& rc, const EvaluateOptions& args) 
   if (!args.gains.empty()) {
     ControllerSpec spec = rc.controller;
     ApplyGainsFile(args.gains, &spec, args.names.gains);
+  } else if (args.gain_tolerance > 0.0 && rc.tuning.gains.empty()) {
+    throw config::ConfigError(args.names.gain_tolerance + " " + FormatDouble(args.gain_tolerance) +
+                              ": no gains to perturb: give a tune result.json (" +
+                              args.names.gains + ") or a config with tuning.gains");
   }
   // evaluate's second mode runs the sampled-data controller at
   // simulation.control.rate_hz whatever the config's own mode, so the
@@ -181,6 +266,17 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateOptio
                                      5.0 * M_PI / 180.0};
     out.default_distributions = true;
   }
+  out.held_out = DescribeSampling(sampling);
+  out.factors_multiply = DescribePlant(rc.scenario);
+  out.gain_tolerance = args.gain_tolerance;
+  std::vector<std::string> gain_names;
+  if (!args.gains.empty()) {
+    ControllerSpec unused = rc_in.controller;
+    ApplyGainsFile(args.gains, &unused, args.names.gains, &gain_names);
+  } else {
+    for (const TunedGain& g : rc.tuning.gains) gain_names.push_back(g.name);
+  }
+  if (args.gain_tolerance > 0.0) out.perturbed_gains = gain_names;
   // Unset: every hardware thread, as --threads 0 and tuning.threads: 0 mean.
   optim::ThreadPool pool(
       config::ResolveThreads(ThreadsLabel(args), args.threads.value_or(0), rc.limits));
@@ -194,10 +290,17 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateOptio
   for (const bool sampled : {false, true}) {
     Scenario nominal = rc.scenario;
     if (sampled) nominal.simulation.control_mode = ControlMode::kSampled;
-    const CostEvaluator evaluator = CostEvaluator::FromSampling(nominal, sampling, rc.cost, mean);
     AggregatedCost a;
-    evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
-                       std::span<AggregatedCost>(&a, 1), &pool);
+    if (args.gain_tolerance == 0.0) {
+      const CostEvaluator evaluator = CostEvaluator::FromSampling(nominal, sampling, rc.cost, mean);
+      evaluator.Evaluate(std::span<const ControllerSpec>(&rc.controller, 1),
+                         std::span<AggregatedCost>(&a, 1), &pool);
+    } else {
+      a = EvaluatePairs(SampleScenarios(nominal, sampling),
+                        PerturbedSpecs(rc.controller, gain_names, args.gain_tolerance,
+                                       sampling.seed, args.samples),
+                        rc.cost, &pool);
+    }
     EvaluateModeReport m = Summarise(a, args.cvar_level);
     m.mode = sampled ? "sampled" : "continuous";
     m.control_rate_hz = nominal.simulation.control_rate_hz;
@@ -214,6 +317,12 @@ nlohmann::ordered_json EvaluateJson(const EvaluateReport& report) {
   j["seed"] = report.seed;
   j["cost_kind"] = ToString(report.cost_kind);
   j["default_distributions"] = report.default_distributions;
+  nlohmann::ordered_json held_out = nlohmann::ordered_json::object();
+  for (const auto& [name, distribution] : report.held_out) held_out[name] = distribution;
+  held_out["factors_multiply"] = report.factors_multiply;
+  j["held_out"] = held_out;
+  j["gain_tolerance"] = report.gain_tolerance;
+  if (report.gain_tolerance > 0.0) j["perturbed_gains"] = report.perturbed_gains;
   j["cvar_level"] = report.cvar_level;
   for (const EvaluateModeReport& m : report.modes) {
     nlohmann::ordered_json mode = {{"mean_J", m.mean_J},

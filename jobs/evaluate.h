@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quadtune/config/run_config.h"
@@ -20,12 +21,17 @@ struct EvaluateOptions {
   int samples = 20;              // held-out scenarios
   std::optional<uint64_t> seed;  // default: the config's scenarios.seed + 1000003 (held out)
   double cvar_level = 0.8;
+  // Relative gain error of every held-out sample: sample k flies the gains
+  // g_i (1 + u_ki), u_ki uniform in [-T, T], drawn from the held-out seed
+  // (0: the gains as given). The gains perturbed are the gains file's
+  // best.gains, or the config's tuning.gains when no file is given.
+  double gain_tolerance = 0.0;
   std::optional<int> threads;  // unset or 0: every hardware thread (capped by limits.max_threads)
   // How each option is named in messages ("--samples" for the CLI's flag,
   // "evaluate(samples=)" for Python's argument).
   struct Names {
     std::string samples = "samples", cvar_level = "cvar_level", threads = "threads",
-                gains = "gains";
+                gains = "gains", gain_tolerance = "gain_tolerance";
   };
   Names names;
 };
@@ -49,14 +55,22 @@ struct EvaluateReport {
   uint64_t seed = 0;
   CostKind cost_kind = CostKind::kThesis;
   bool default_distributions = false;
+  // The held-out set in words: each sampled quantity and its distribution
+  // ("mass_factor", "uniform [0.8, 1.2]"), then what the factors multiply.
+  std::vector<std::pair<std::string, std::string>> held_out;
+  std::string factors_multiply;  // "the scenario's plant: mass 0.8125 kg, ..."
+  double gain_tolerance = 0.0;
+  std::vector<std::string> perturbed_gains;  // the gains gain_tolerance perturbs
   double cvar_level = 0.8;
   std::vector<EvaluateModeReport> modes;  // continuous, then sampled
 };
 
 // Sets the best.gains of a tune result.json at `path` on `spec`. Throws
 // ConfigError "LABEL 'PATH': FIELD ..." naming the missing or mistyped field.
+// `names`, when given, receives the gain names set, in the file's order.
 void ApplyGainsFile(const std::string& path, ControllerSpec* spec,
-                    const std::string& label = "--gains");
+                    const std::string& label = "--gains",
+                    std::vector<std::string>* names = nullptr);
 
 // The checks of `options` that need no config (samples, cvar_level, a
 // negative thread count), made before one is read. Throws ConfigError.
@@ -72,7 +86,9 @@ void ValidateEvaluate(const config::RunConfig& rc, const EvaluateOptions& option
 // initial angles +- U(5 deg); the output says so. Validates first.
 EvaluateReport EvaluateGains(const config::RunConfig& rc, const EvaluateOptions& options);
 // evaluate.json: config, gains_from, samples, seed, cost_kind,
-// default_distributions, cvar_level, then per mode {mean_J, worst_J, cvar_J,
+// default_distributions, held_out ({quantity: distribution, ...,
+// factors_multiply}), gain_tolerance (with perturbed_gains when > 0),
+// cvar_level, then per mode {mean_J, worst_J, cvar_J,
 // diverged} (the sampled mode adds control_rate_hz).
 nlohmann::ordered_json EvaluateJson(const EvaluateReport& report);
 

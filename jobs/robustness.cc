@@ -216,7 +216,7 @@ Robustness MeasureRobustness(const TuningProblem& problem, const Eigen::VectorXd
       s.worst = std::max(s.worst, w);
     }
   }
-  // The robust best: the lowest worst J; ties go to the better nominal rank.
+  // The flattest candidate: the lowest worst J; ties go to the better nominal rank.
   size_t robust = 0;
   for (size_t c = 1; c < scored.size(); ++c)
     if (scored[c].worst < scored[robust].worst) robust = c;

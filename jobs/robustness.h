@@ -17,7 +17,10 @@
 //   - the same worst J for up to kMaxCandidates candidate optima (PSO: the
 //     swarm's final personal bests; other optimisers: the best distinct
 //     feasible points they evaluated), re-ranked by their worst J over both
-//     levels: the robust best is the candidate with the lowest worst J.
+//     levels: the flattest candidate is the one with the lowest worst J.
+//     It re-ranks where the run ended (after a long PSO run, one basin), so
+//     it is not a robust optimum: a tuning with a gain tolerance in its
+//     objective (problems/gain_tolerance.h, tuning.robust) is.
 #pragma once
 
 #include <Eigen/Core>
@@ -105,7 +108,8 @@ struct Robustness {
   double best_worst_J = NAN;                     // the best's worst J over every level
   size_t candidates = 0;                         // candidate optima ranked (the best included)
   std::string candidate_source;                  // where they came from, in words
-  // The robust best: the candidate with the lowest worst J over both levels.
+  // The flattest candidate: the lowest worst J over both levels
+  // (result.json "flattest_candidate").
   Eigen::VectorXd robust_gains;
   double robust_J = NAN, robust_worst_J = NAN;
   size_t robust_rank = 0;  // its rank among the candidates (0: the best)

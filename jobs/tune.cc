@@ -101,6 +101,10 @@ TuneReport RunTuning(const TuningSetup& setup, const TuneOptions& args, const Ra
   out.instruction_set = InstructionSetName();
   out.scenarios = evaluator.scenarios().size();
   out.aggregation = rc.aggregation.rule;
+  out.gain_tolerance = problem.gain_tolerance().gain_tolerance;
+  out.gain_members = problem.gain_offsets().size();
+  if (out.gain_members > 1 && std::isfinite(out.result.best_cost))
+    out.J_own_gains = evaluator.Evaluate(problem.SpecFor(out.best_natural)).J;
   out.initial_feasible =
       optim::TotalViolation(problem.EvaluateConstraints(x0)) <= options.constraint_tolerance;
   const std::vector<GainConstraintValue> details = problem.ConstraintDetails(out.best_natural);

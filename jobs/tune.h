@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -54,7 +55,7 @@ struct TuneOptions {
 };
 
 // One tuned gain's line of the report: its definition (name, box, scale),
-// its value at the start, the best, and the robust best (robustness.h), and
+// its value at the start, the best, and the flattest candidate (robustness.h), and
 // whether the best presses on a bound ("lower", "upper" or "").
 struct TunedGainReport {
   TunedGain gain;
@@ -87,6 +88,12 @@ struct TuneReport {
   std::string instruction_set;
   size_t scenarios = 1;
   Aggregation aggregation = Aggregation::kMean;
+  // tuning.robust: the relative gain tolerance (0: off), the gain sets each
+  // candidate was scored on (its own first), and the best's aggregate over
+  // the scenario set at its own gains alone (NaN when off or infeasible).
+  double gain_tolerance = 0.0;
+  size_t gain_members = 1;
+  double J_own_gains = NAN;
   int64_t diverged_candidates = 0;  // on every rank
   // The best of the first generation (the first history entry: PSO's first
   // swarm, random search's first batch, NLopt's start) costs the finished-

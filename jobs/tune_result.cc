@@ -55,12 +55,12 @@ nlohmann::ordered_json RobustnessJson(const Robustness& r, const TuneReport& rep
     at_bound[gains[i].name] =
         side.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(side);
   }
-  j["robust_best"] = {{"gains", NamedGains(gains, r.robust_gains)},
-                      {"J", r.robust_J},
-                      {"worst_J", r.robust_worst_J},
-                      {"rank", r.robust_rank},
-                      {"same_as_best", r.robust_rank == 0},
-                      {"at_bound", at_bound}};
+  j["flattest_candidate"] = {{"gains", NamedGains(gains, r.robust_gains)},
+                             {"J", r.robust_J},
+                             {"worst_J", r.robust_worst_J},
+                             {"rank", r.robust_rank},
+                             {"same_as_best", r.robust_rank == 0},
+                             {"at_bound", at_bound}};
   j["evaluations"] = r.evaluations;
   j["wall_time_s"] = r.wall_time_s;
   j["flags"] = r.flags;
@@ -133,6 +133,12 @@ nlohmann::ordered_json TuneResultJson(const TuneReport& r) {
       {"eigenvalues", eig}};
   j["scenarios"] = r.scenarios;
   j["aggregation"] = ToString(r.aggregation);
+  // Only a tuning with a gain tolerance has the key, so that every other
+  // result.json keeps its form.
+  if (r.gain_members > 1)
+    j["gain_tolerance"] = {{"relative", r.gain_tolerance},
+                           {"gain_sets", r.gain_members},
+                           {"J_own_gains", JsonNumber(r.J_own_gains)}};
   j["diverged_candidates"] = r.diverged_candidates;
   j["flat_first_generation"] = r.flat_first_generation;
   j["instruction_set"] = r.instruction_set;

@@ -49,7 +49,7 @@ TuningSetup::TuningSetup(const config::RunConfig& rc, TuningSetupOptions setup) 
     if (const auto* roac = std::get_if<RoacSpec>(&rc_.controller))
       for (const Scenario& s : evaluator_->scenarios()) CheckRoacBoundsContainTruth(s, *roac);
     problem_ = std::make_unique<TuningProblem>(*evaluator_, rc_.controller, rc_.tuning.gains,
-                                               rc_.tuning.requirements);
+                                               rc_.tuning.requirements, rc_.tuning.robust);
     const optim::Problem& searched = setup.wrap ? setup.wrap(*problem_) : *problem_;
     search_ = std::make_unique<optim::TransformedProblem>(searched, problem_->SearchScales());
     start_ = problem_->InitialPoint();

@@ -1,7 +1,7 @@
 # quadtune::problems: scenarios + controllers + gain layouts + bounds +
 # constraints, as things an optimiser can minimise.
 add_library(quadtune_problems
-  controller_metrics.cc cost_evaluator.cc gac_gains.cc gains.cc pd_so3.cc roac_gains.cc
+  controller_metrics.cc cost_evaluator.cc gac_gains.cc gain_tolerance.cc gains.cc pd_so3.cc roac_gains.cc
   run_metrics.cc simulate_gac.cc simulate_roac.cc simulate_scenario.cc step_statistics.cc
   requirement.cc tuning_problem.cc
 )

@@ -62,13 +62,18 @@ double Aggregate(const std::vector<double>& costs, const AggregationOptions& agg
 // stale read only makes a bound weaker, never wrong.
 class StopState {
  public:
-  StopState(std::span<const double> thresholds, size_t n_scen, const CostOptions& cost,
-            const AggregationOptions& aggregation)
+  // Spec i is member i % group_size of candidate i / group_size; a
+  // candidate's thresholds, bounds and stop flag cover all its members'
+  // scenarios, (member, scenario) in that order.
+  StopState(std::span<const double> thresholds, size_t n_scen, size_t group_size,
+            const CostOptions& cost, const AggregationOptions& aggregation)
       : thresholds_(thresholds),
         n_scen_(n_scen),
+        group_(group_size),
+        n_members_(n_scen * group_size),
         cost_(cost),
         aggregation_(aggregation),
-        bounds_(thresholds.size() * n_scen),
+        bounds_(thresholds.size() * n_members_),
         stopped_(thresholds.size()) {
     for (auto& b : bounds_) b.store(0.0, std::memory_order_relaxed);  // every J >= 0
     for (auto& f : stopped_) f.store(false, std::memory_order_relaxed);
@@ -76,30 +81,33 @@ class StopState {
     // not depend on the cost; with share 1 (every rule but a weighted sum
     // with another weight) that is b itself, so b >= threshold is exactly
     // Update's test and the simulator may skip the lanes below it.
-    single_unit_share_ = n_scen == 1 && AggregationShares({0.0}, aggregation)[0] == 1.0;
+    single_unit_share_ = n_members_ == 1 && AggregationShares({0.0}, aggregation)[0] == 1.0;
   }
 
-  bool HasThreshold(size_t spec) const { return thresholds_[spec] < kNoThreshold; }
-  bool Stopped(size_t spec) const { return stopped_[spec].load(std::memory_order_relaxed); }
+  bool HasThreshold(size_t spec) const { return thresholds_[spec / group_] < kNoThreshold; }
+  bool Stopped(size_t spec) const {
+    return stopped_[spec / group_].load(std::memory_order_relaxed);
+  }
 
-  // Records scenario s's bound `b` for `spec`; true when the spec is proven
-  // to cost >= its threshold.
+  // Records scenario s's bound `b` for `spec`; true when the spec's
+  // candidate is proven to cost >= its threshold.
   bool Update(size_t spec, size_t s, double b) {
     if (Stopped(spec)) return true;
-    bounds_[spec * n_scen_ + s].store(b, std::memory_order_relaxed);
-    std::vector<double> costs(n_scen_);
-    for (size_t k = 0; k < n_scen_; ++k)
-      costs[k] = bounds_[spec * n_scen_ + k].load(std::memory_order_relaxed);
+    const size_t c = spec / group_;
+    bounds_[c * n_members_ + (spec % group_) * n_scen_ + s].store(b, std::memory_order_relaxed);
+    std::vector<double> costs(n_members_);
+    for (size_t k = 0; k < n_members_; ++k)
+      costs[k] = bounds_[c * n_members_ + k].load(std::memory_order_relaxed);
     double bound = Aggregate(costs, aggregation_);
-    if (n_scen_ > 1) {
+    if (n_members_ > 1) {
       // Max and CVaR pick their worst members from the bounds, not from the
       // final costs, and sum them in set order: exact arithmetic orders the
       // two sums, rounding might not by a few ulps. This margin, far above
       // n * 2^-53, keeps the bound below the aggregate in floating point.
       bound -= 1e-12 * bound;
     }
-    if (bound >= thresholds_[spec]) {
-      stopped_[spec].store(true, std::memory_order_relaxed);
+    if (bound >= thresholds_[c]) {
+      stopped_[c].store(true, std::memory_order_relaxed);
       return true;
     }
     return false;
@@ -108,14 +116,15 @@ class StopState {
   // A bound below this cannot make Update return true (EarlyStopRule::cutoff).
   double Cutoff(size_t spec) const {
     if (!HasThreshold(spec)) return kNoThreshold;
-    return single_unit_share_ ? thresholds_[spec] : -std::numeric_limits<double>::infinity();
+    return single_unit_share_ ? thresholds_[spec / group_]
+                              : -std::numeric_limits<double>::infinity();
   }
 
   static constexpr double kNoThreshold = std::numeric_limits<double>::infinity();
 
  private:
   std::span<const double> thresholds_;
-  size_t n_scen_;
+  size_t n_scen_, group_, n_members_;
   const CostOptions& cost_;
   const AggregationOptions& aggregation_;
   std::vector<std::atomic<double>> bounds_;
@@ -167,21 +176,41 @@ std::vector<LanePack> CutIntoLanePacks(std::span<const ControllerSpec> specs, in
   return packs;
 }
 
+AggregationOptions CrossedAggregation(const AggregationOptions& aggregation, size_t num_scenarios,
+                                      size_t group_size) {
+  AggregationOptions crossed = aggregation;
+  if (group_size == 1 || aggregation.rule != Aggregation::kWeightedSum) return crossed;
+  crossed.weights.clear();
+  for (size_t g = 0; g < group_size; ++g)
+    for (size_t s = 0; s < num_scenarios; ++s)
+      crossed.weights.push_back((aggregation.weights.empty() ? 1.0 : aggregation.weights[s]) /
+                                static_cast<double>(group_size));
+  return crossed;
+}
+
 void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<AggregatedCost> out,
                              optim::ThreadPool* pool, std::span<const double> thresholds,
                              bool error_integrals) const {
-  if (specs.size() != out.size())
+  EvaluateGroups(specs, 1, out, pool, thresholds, error_integrals);
+}
+
+void CostEvaluator::EvaluateGroups(std::span<const ControllerSpec> specs, size_t group_size,
+                                   std::span<AggregatedCost> out, optim::ThreadPool* pool,
+                                   std::span<const double> thresholds, bool error_integrals) const {
+  if (group_size == 0 || specs.size() != out.size() * group_size)
     throw std::invalid_argument("CostEvaluator::Evaluate: size mismatch");
-  if (!thresholds.empty() && thresholds.size() != specs.size())
+  if (!thresholds.empty() && thresholds.size() != out.size())
     throw std::invalid_argument("CostEvaluator::Evaluate: thresholds size mismatch");
   const size_t n_scen = scenarios_.size();
+  const size_t n_members = n_scen * group_size;
+  const AggregationOptions aggregation = CrossedAggregation(aggregation_, n_scen, group_size);
   std::vector<CostBreakdown> pair_costs(specs.size() * n_scen);
   const std::vector<LanePack> packs = CutIntoLanePacks(specs, lanes_);
   bool early_stop = false;
   for (double t : thresholds) early_stop = early_stop || t < StopState::kNoThreshold;
   std::optional<StopState> stop;
   if (early_stop) {
-    stop.emplace(thresholds, n_scen, cost_, aggregation_);
+    stop.emplace(thresholds, n_scen, group_size, cost_, aggregation);
   }
   AtomicCounts& counts = *counts_;
   // One work item per (pack, scenario); each writes its own slots.
@@ -245,21 +274,23 @@ void CostEvaluator::Evaluate(std::span<const ControllerSpec> specs, std::span<Ag
     }
     counts.pack_steps.fetch_add(longest * lanes_, std::memory_order_relaxed);
   });
-  for (size_t i = 0; i < specs.size(); ++i) {
+  // pair_costs holds spec-major (spec, scenario) pairs, so candidate i's
+  // members are its n_members consecutive slots, (member, scenario) order.
+  for (size_t i = 0; i < out.size(); ++i) {
     AggregatedCost& a = out[i];
     a = AggregatedCost{};
-    if (stop && stop->Stopped(i)) {
+    if (stop && stop->Stopped(i * group_size)) {
       a.stopped = true;
       continue;
     }
-    a.members.assign(pair_costs.begin() + i * n_scen, pair_costs.begin() + (i + 1) * n_scen);
+    a.members.assign(pair_costs.begin() + i * n_members, pair_costs.begin() + (i + 1) * n_members);
     std::vector<double> costs;
     for (const CostBreakdown& c : a.members) {
       costs.push_back(c.J);
       a.any_diverged = a.any_diverged || c.diverged;
     }
-    a.shares = AggregationShares(costs, aggregation_);
-    for (size_t s = 0; s < n_scen; ++s) {
+    a.shares = AggregationShares(costs, aggregation);
+    for (size_t s = 0; s < n_members; ++s) {
       const double w = a.shares[s];
       a.J += w * a.members[s].J;
       a.SIVCL += w * a.members[s].SIVCL;

@@ -41,8 +41,9 @@ namespace quadtune {
 struct AggregatedCost {
   double J = 0.0, SIVCL = 0.0, SST = 0.0, SLRS = 0.0;
   bool any_diverged = false;
-  std::vector<CostBreakdown> members;  // one per scenario, in set order
-  std::vector<double> shares;          // each member's share in the aggregate
+  // One per scenario, in set order (EvaluateGroups: per (member, scenario)).
+  std::vector<CostBreakdown> members;
+  std::vector<double> shares;  // each member's share in the aggregate
   // J >= the spec's threshold (Evaluate with thresholds): every other field
   // is then left at its default (the run may have been cut short).
   bool stopped = false;
@@ -94,6 +95,18 @@ class CostEvaluator {
                 optim::ThreadPool* pool, std::span<const double> thresholds = {},
                 bool error_integrals = true) const;
   AggregatedCost Evaluate(const ControllerSpec& spec) const;
+  // Candidates of `group_size` members each: out[i] aggregates specs
+  // [i g, (i + 1) g) over the scenario set as one crossed set of g x N
+  // (member, scenario) runs, under CrossedAggregation (problems/
+  // gain_tolerance.h: one candidate's gains and their perturbed copies).
+  // thresholds are one per candidate, and early stopping is exact on the
+  // bound of the crossed aggregate. The members' runs are packed on the
+  // lanes across members and candidates alike. out[i].members and .shares
+  // are in (member, scenario) order, member 0's scenarios first. Evaluate
+  // is EvaluateGroups with group_size 1.
+  void EvaluateGroups(std::span<const ControllerSpec> specs, size_t group_size,
+                      std::span<AggregatedCost> out, optim::ThreadPool* pool,
+                      std::span<const double> thresholds = {}, bool error_integrals = true) const;
 
   // Work done by Evaluate so far (all threads); ResetCounts zeroes it.
   SimulationCounts counts() const;
@@ -112,6 +125,14 @@ class CostEvaluator {
   // not part of its value.
   std::shared_ptr<AtomicCounts> counts_ = std::make_shared<AtomicCounts>();
 };
+
+// The aggregation over `group_size` members crossed with `num_scenarios`
+// scenarios, (member, scenario) order: mean, max and CVaR over all of
+// them; a weighted sum gives each (member, scenario) its scenario's weight
+// divided by group_size (the weighted sum of the members' means). Group
+// size 1 returns `aggregation` as it is.
+AggregationOptions CrossedAggregation(const AggregationOptions& aggregation, size_t num_scenarios,
+                                      size_t group_size);
 
 // --- The batched simulation behind Evaluate (one file per controller) -----
 

@@ -8,12 +8,16 @@
 namespace quadtune {
 
 TuningProblem::TuningProblem(const CostEvaluator& evaluator, ControllerSpec base,
-                             std::vector<TunedGain> gains, std::vector<Requirement> requirements)
+                             std::vector<TunedGain> gains, std::vector<Requirement> requirements,
+                             GainTolerance gain_tolerance)
     : evaluator_(evaluator),
       base_(std::move(base)),
       gains_(std::move(gains)),
-      requirements_(std::move(requirements)) {
+      requirements_(std::move(requirements)),
+      gain_tolerance_(gain_tolerance) {
   if (gains_.empty()) throw std::invalid_argument("TuningProblem: no gains to tune");
+  gain_tolerance_.Validate(Dimension());
+  gain_offsets_ = gain_tolerance_.RelativeOffsets(Dimension());
   for (size_t i = 0; i < gains_.size(); ++i) {
     const TunedGain& g = gains_[i];
     const std::string where = "TuningProblem gain '" + g.name + "'";
@@ -71,6 +75,18 @@ ControllerSpec TuningProblem::SpecFor(const Eigen::VectorXd& x) const {
   ControllerSpec spec = base_;
   for (int i = 0; i < Dimension(); ++i) SetGain(&spec, gains_[i].name, x[i]);
   return spec;
+}
+
+std::vector<ControllerSpec> TuningProblem::MemberSpecs(const Eigen::VectorXd& x) const {
+  std::vector<ControllerSpec> specs;
+  specs.reserve(gain_offsets_.size());
+  for (const Eigen::VectorXd& offset : gain_offsets_) {
+    // Member 0 is x itself, bit for bit (x (1 + 0) == x).
+    ControllerSpec spec = base_;
+    for (int i = 0; i < Dimension(); ++i) SetGain(&spec, gains_[i].name, x[i] * (1.0 + offset[i]));
+    specs.push_back(std::move(spec));
+  }
+  return specs;
 }
 
 std::vector<GainConstraintValue> TuningProblem::ConstraintDetails(const Eigen::VectorXd& x) const {
@@ -204,25 +220,27 @@ void TuningProblem::EvaluateBatch(std::span<const Eigen::VectorXd> xs,
       e.status = optim::EvaluationStatus::kSkippedInfeasible;
       continue;
     }
-    specs.push_back(SpecFor(xs[i]));
+    for (ControllerSpec& member : MemberSpecs(xs[i])) specs.push_back(std::move(member));
     simulated.push_back(i);
     if (!options.thresholds.empty()) thresholds.push_back(options.thresholds[i]);
   }
-  std::vector<AggregatedCost> costs(specs.size());
+  const size_t group = gain_offsets_.size();
+  std::vector<AggregatedCost> costs(simulated.size());
   // The optimiser reads J and its terms, and the requirements their own
   // metrics: the output-error integrals only where a requirement names them.
-  evaluator_.Evaluate(specs, costs, options.pool, thresholds, ReadsErrorIntegrals());
+  evaluator_.EvaluateGroups(specs, group, costs, options.pool, thresholds, ReadsErrorIntegrals());
   if (NeedsRun()) {
     // A stopped candidate (early stopping) has no run to read: it cannot
     // beat the feasible personal best that stopped it, whatever its
-    // requirements, so they stay unmeasured.
+    // requirements, so they stay unmeasured. Requirements read the
+    // candidate's own gains: member 0, whose scenarios come first.
     const auto measure = [&](int64_t k) {
-      if (!costs[k].stopped) MeasureAfterRun(specs[k], costs[k], &values[simulated[k]]);
+      if (!costs[k].stopped) MeasureAfterRun(specs[k * group], costs[k], &values[simulated[k]]);
     };
     if (options.pool != nullptr)
-      options.pool->ParallelFor(static_cast<int64_t>(specs.size()), measure);
+      options.pool->ParallelFor(static_cast<int64_t>(simulated.size()), measure);
     else
-      for (size_t k = 0; k < specs.size(); ++k) measure(static_cast<int64_t>(k));
+      for (size_t k = 0; k < simulated.size(); ++k) measure(static_cast<int64_t>(k));
     for (size_t k = 0; k < simulated.size(); ++k)
       for (size_t r = 0; r < requirements_.size(); ++r)
         if (requirements_[r].source != Requirement::Source::kHover && !costs[k].stopped)

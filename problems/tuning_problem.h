@@ -12,6 +12,11 @@
 // in its violation (it is infeasible whatever they are, so it is never the
 // answer).
 //
+// With a gain tolerance (problems/gain_tolerance.h), a candidate's cost is
+// the aggregate over its gains and their perturbed copies crossed with the
+// scenario set (CostEvaluator::EvaluateGroups); constraints and
+// requirements are measured at the candidate's own gains.
+//
 // Parameters are in the gains' own units; wrap the problem in an
 // optim::TransformedProblem to search some of them on a log scale.
 #pragma once
@@ -25,6 +30,7 @@
 #include "quadtune/optim/transform.h"
 #include "quadtune/problems/controller_spec.h"
 #include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/gain_tolerance.h"
 #include "quadtune/problems/gains.h"
 #include "quadtune/problems/requirement.h"
 
@@ -44,9 +50,10 @@ class TuningProblem : public optim::Problem {
   // bounds, a log-scale gain with lower <= 0, or a requirement on a
   // non-finite limit, on a metric that is not a requirement
   // (NotARequirementBecause) or on hover.* where a scenario's loop is not
-  // the one linearised (HoverModelMismatch).
+  // the one linearised (HoverModelMismatch); CheckError for an invalid
+  // gain tolerance.
   TuningProblem(const CostEvaluator& evaluator, ControllerSpec base, std::vector<TunedGain> gains,
-                std::vector<Requirement> requirements = {});
+                std::vector<Requirement> requirements = {}, GainTolerance gain_tolerance = {});
 
   int Dimension() const override { return static_cast<int>(gains_.size()); }
   Eigen::VectorXd LowerBounds() const override;
@@ -63,6 +70,12 @@ class TuningProblem : public optim::Problem {
 
   // The controller spec for a parameter vector (natural units).
   ControllerSpec SpecFor(const Eigen::VectorXd& x) const;
+  // The specs a candidate's cost is aggregated over: its own gains first,
+  // then each gain-tolerance member's (one spec without a tolerance).
+  std::vector<ControllerSpec> MemberSpecs(const Eigen::VectorXd& x) const;
+  const GainTolerance& gain_tolerance() const { return gain_tolerance_; }
+  // GainTolerance::RelativeOffsets for this problem's gains.
+  const std::vector<Eigen::VectorXd>& gain_offsets() const { return gain_offsets_; }
   // Gain constraint values with their limits, for reports.
   std::vector<GainConstraintValue> ConstraintDetails(const Eigen::VectorXd& x) const;
   // Each requirement's value at x (the worst over the scenario set; nullopt
@@ -101,6 +114,8 @@ class TuningProblem : public optim::Problem {
 
   std::vector<GainConstraint> constraints_;
   std::vector<Requirement> requirements_;
+  GainTolerance gain_tolerance_;
+  std::vector<Eigen::VectorXd> gain_offsets_;
   mutable std::atomic<int64_t> diverged_{0};
 };
 

@@ -19,8 +19,9 @@ jobs::EvaluateOptions EvaluateOptionsFor(const EvaluateArgs& args) {
   o.samples = args.samples;
   o.seed = args.seed;
   o.cvar_level = args.cvar_level;
+  o.gain_tolerance = args.gain_tolerance;
   o.threads = args.threads;
-  o.names = {"--samples", "--cvar-level", "--threads", "--gains"};
+  o.names = {"--samples", "--cvar-level", "--threads", "--gains", "--gain-tolerance"};
   return o;
 }
 

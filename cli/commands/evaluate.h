@@ -17,6 +17,7 @@ struct EvaluateArgs {
   int samples = 20;
   std::optional<uint64_t> seed;  // default: the config's scenarios.seed + 1000003 (held out)
   double cvar_level = 0.8;
+  double gain_tolerance = 0.0;
   std::string out;
   std::vector<std::string> overrides;
   std::optional<int> threads;

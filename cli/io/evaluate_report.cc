@@ -5,6 +5,7 @@
 #include "cli/io/output.h"
 #include "quadtune/core/format.h"
 #include "quadtune/jobs/numbers.h"
+#include "quadtune/jobs/robustness.h"
 
 namespace quadtune::cli {
 
@@ -29,6 +30,16 @@ void PrintEvaluateSummary(const jobs::EvaluateReport& report, std::ostream& os) 
      << (report.gains_from.empty() ? std::string("the config's gains") : report.gains_from)
      << " on " << report.samples << " held-out scenarios (seed " << report.seed
      << (report.default_distributions ? ", default distributions" : "") << ")\n";
+  // What the held-out set is, so that a reader can tell which plants the
+  // numbers speak for.
+  for (const auto& [name, distribution] : report.held_out)
+    os << "  held out: " << name << " " << distribution << "\n";
+  os << "  the factors multiply " << report.factors_multiply << "\n";
+  if (report.gain_tolerance > 0.0) {
+    os << "  gain error: each sample flies";
+    for (const std::string& g : report.perturbed_gains) os << " " << g;
+    os << " times (1 + u), u uniform in +-" << jobs::Percent(report.gain_tolerance) << " %\n";
+  }
   for (const jobs::EvaluateModeReport& m : report.modes) {
     os << "  " << m.mode << ": mean J " << jobs::Significant(m.mean_J) << ", worst "
        << jobs::Significant(m.worst_J) << ", CVaR(" << report.cvar_level << ") "

@@ -53,10 +53,11 @@ std::vector<std::string> ReportLines(const jobs::TuneReport& report, bool markdo
   worst << " (" << r.directions << ")";
   std::ostringstream robust;
   if (r.robust_rank == 0) {
-    robust << "robust best: the best itself (lowest worst J, " << text(r.robust_worst_J) << ", of "
-           << r.candidates << " candidates: " << r.candidate_source << ")";
+    robust << "flattest final candidate: the best itself (lowest worst J, "
+           << text(r.robust_worst_J) << ", of " << r.candidates
+           << " candidates: " << r.candidate_source << ")";
   } else {
-    robust << "robust best (lowest worst J of " << r.candidates << " candidates, "
+    robust << "flattest final candidate (lowest worst J of " << r.candidates << " candidates, "
            << r.candidate_source << "): J " << text(r.robust_J) << ", worst J "
            << text(r.robust_worst_J) << " (the best's worst J: " << text(r.best_worst_J)
            << "); gains";
@@ -82,6 +83,14 @@ std::vector<std::string> ReportLines(const jobs::TuneReport& report, bool markdo
          jobs::FragilityFlags(report.result.best_cost, value(r.J_printed), levels, worst_J, text))
       lines.push_back("warning: " + f);
   }
+  // A fragile nominal optimum: name the workflow that tunes it away, not
+  // only the full-precision gains.
+  if (!markdown && r.fragile() && report.gain_members == 1)
+    lines.push_back(
+        "hint: for gains that hold, tune against gain error and a plant spread: "
+        "tuning.robust: {gain_tolerance: 0.01} with a scenarios: set, as "
+        "configs/roac_setpoint_robust.yaml does (quadtune tune configs/roac_setpoint_robust.yaml; "
+        "README, \"Gains that hold\")");
   return lines;
 }
 
@@ -96,7 +105,7 @@ Table TuneHistoryTable(const jobs::TuneReport& r) {
 
 Table TunedGainsTable(const jobs::TuneReport& r) {
   Table t(std::vector<std::string>{"gain", "value", "initial", "lower", "upper", "scale",
-                                   "at_bound", "robust_value"});
+                                   "at_bound", "flattest_candidate_value"});
   for (const jobs::TunedGainReport& g : r.gains)
     t.AddRow({g.gain.name, g.best, g.initial, g.gain.lower, g.gain.upper,
               std::string(g.gain.log_scale ? "log" : "linear"), g.at_bound, g.robust});
@@ -169,8 +178,13 @@ void PrintTuneSummary(const jobs::TuneReport& r, std::ostream& os) {
      << (r.initial_feasible ? " (start) -> " : " (start, infeasible) -> ")
      << CostText(r.result.best_cost, d) << " (SIVCL " << CostText(jobs::TuneComponent(r, 0), d)
      << ", SST " << CostText(jobs::TuneComponent(r, 1), d) << ", SLRS "
-     << CostText(jobs::TuneComponent(r, 2), d) << ")\n\n";
-  os << "  gain            tuned         start\n";
+     << CostText(jobs::TuneComponent(r, 2), d) << ")\n";
+  if (r.gain_members > 1)
+    os << "  J is the " << ToString(r.aggregation) << " over " << r.scenarios << " scenarios x "
+       << r.gain_members << " gain sets (the gains, and moved by +-"
+       << jobs::Percent(r.gain_tolerance)
+       << " %); at the gains alone: " << CostText(r.J_own_gains, d) << "\n";
+  os << "\n  gain            tuned         start\n";
   for (const jobs::TunedGainReport& g : r.gains)
     os << "  " << std::left << std::setw(14) << g.gain.name << "  " << std::setw(12)
        << jobs::Significant(g.best, d) << "  " << jobs::Significant(g.initial, d) << std::right

@@ -275,9 +275,15 @@ class _ProgressLine:
             _sys.stderr.write("\n")
 
 
-def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=None):
+def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=None,
+             gain_tolerance=0.0):
     """Robustness of gains on held-out sampled scenarios, as
     ``quadtune evaluate`` does; returns evaluate.json as a dict.
+
+    ``gain_tolerance`` T > 0: each held-out sample also flies its gains
+    times (1 + u), u uniform in [-T, T], seeded (``--gain-tolerance``). The
+    sampled mass and inertia factors multiply the scenario's own plant
+    (``held_out.factors_multiply`` says which), not the nominal vehicle.
 
     ``gains``: ``None`` (the config's own), a dict of gains by name, a
     ``TuningResult``, or the path of a tune result.json. ``seed`` defaults
@@ -293,7 +299,7 @@ def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=
         gains_file = _os.fspath(gains)
     return _quadtune.evaluate(native, gains_file, _whole("samples", samples, _INT32),
                               _whole("seed", seed, _SEED), float(cvar_level),
-                              _whole("threads", threads, _INT32))
+                              float(gain_tolerance), _whole("threads", threads, _INT32))
 
 
 class CostFunction:

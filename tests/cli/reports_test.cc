@@ -129,14 +129,15 @@ TEST(Robustness, TheReportedJAreThoseSimulateGivesAtThoseGains) {
     const double worst = SimulatedJ(p["worst_gains"], dir / "sim_worst");
     EXPECT_EQ(worst, p["worst_J"].get<double>());
   }
-  // The robust best is a candidate whose worst J is no worse than the best's.
-  EXPECT_LE(rb["robust_best"]["worst_J"].get<double>(),
+  // The flattest candidate is one whose worst J is no worse than the best's.
+  EXPECT_LE(rb["flattest_candidate"]["worst_J"].get<double>(),
             rb["nominal_best"]["worst_J"].get<double>());
-  EXPECT_EQ(SimulatedJ(rb["robust_best"]["gains"], dir / "sim_robust"),
-            rb["robust_best"]["J"].get<double>());
+  EXPECT_EQ(SimulatedJ(rb["flattest_candidate"]["gains"], dir / "sim_robust"),
+            rb["flattest_candidate"]["J"].get<double>());
   // gains.csv carries both gain sets.
   const std::string csv = ReadFile(dir / "tune" / "gains.csv");
-  EXPECT_EQ(csv.rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\n", 0), 0u)
+  EXPECT_EQ(
+      csv.rfind("gain,value,initial,lower,upper,scale,at_bound,flattest_candidate_value\n", 0), 0u)
       << csv;
   // The summary prints the J of the gains as shown (to the summary's 6
   // significant digits; result.json has it in full), and flags fragility

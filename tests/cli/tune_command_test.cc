@@ -85,9 +85,11 @@ TEST(TuneCommand, WritesItsFilesAndRejectsUnknownGains) {
   ASSERT_EQ(RunTune(args), 0);
   for (const char* f : {"result.json", "history.csv", "gains.csv", "config.resolved.yaml"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
-  EXPECT_EQ(ReadFile(dir / "gains.csv")
-                .rfind("gain,value,initial,lower,upper,scale,at_bound,robust_value\nkp_z,", 0),
-            0u);
+  EXPECT_EQ(
+      ReadFile(dir / "gains.csv")
+          .rfind("gain,value,initial,lower,upper,scale,at_bound,flattest_candidate_value\nkp_z,",
+                 0),
+      0u);
   fs::remove_all(dir);
   EXPECT_THROW_MESSAGE(
       ShortTuning({"tuning.gains=[{name: kp_zz, lower: 1, upper: 2}]"}),

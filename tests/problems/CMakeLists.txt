@@ -12,6 +12,12 @@ quadtune_add_test(early_stop_tests
   SOURCES early_stop_test.cc
   LIBS quadtune::problems quadtune::config quadtune::optim)
 
+# Gain tolerance in the objective: members, aggregation by hand,
+# bit-identity over threads and lanes, exact early stopping.
+quadtune_add_test(gain_tolerance_tests
+  SOURCES gain_tolerance_test.cc
+  LIBS quadtune::problems quadtune::config quadtune::optim)
+
 # Scenario signal tables: the same bits with and without them, on the
 # shipped configs' runs and lanes and on a PSO tuning.
 quadtune_add_test(signal_table_tests
