@@ -54,7 +54,7 @@ controller:
     observer:
       enabled: true
       model: nominal
-      poles: [-10.0, -15.0]
+      poles: [-2.0, -3.0]
 cost:
   kind: thesis
   weights: {sivcl: 1.0, sst: 1.0, slrs: 1.0}   # Table 4.2's first row: a = b = c = 1
@@ -70,12 +70,14 @@ tuning:
   seed: 1
   threads: 0
   max_evaluations: 600
+  requirements:
+    - {metric: hover.min_damping, min: 0.3}
   pso:
     swarm_size: 20
   gains:
     - {name: Lambda, lower: 0.2, upper: 20.0, scale: log}
-    - {name: Gamma1_z, lower: 2.0e-3, upper: 0.83, scale: log}
+    - {name: Gamma1_z, lower: 2.0e-4, upper: 0.83, scale: log}
     - {name: K_D_z, lower: 8.3e-3, upper: 0.83, scale: log}
-    - {name: K_D_phi, lower: 3.7e-4, upper: 3.7e-2, scale: log}
-    - {name: K_D_theta, lower: 3.8e-4, upper: 3.8e-2, scale: log}
-    - {name: K_D_psi, lower: 3.3e-4, upper: 3.3e-2, scale: log}
+    - {name: K_D_phi, lower: 3.7e-6, upper: 3.7e-2, scale: log}
+    - {name: K_D_theta, lower: 3.8e-6, upper: 3.8e-2, scale: log}
+    - {name: K_D_psi, lower: 3.3e-6, upper: 3.3e-2, scale: log}

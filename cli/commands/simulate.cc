@@ -1,6 +1,7 @@
 #include "cli/commands/simulate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <thread>
 
@@ -13,6 +14,7 @@
 #include "quadtune/jobs/version.h"
 #include "quadtune/optim/parallel_for.h"
 #include "quadtune/problems/cost_evaluator.h"
+#include "quadtune/problems/requirement.h"
 #include "quadtune/problems/simulate_scenario.h"
 
 namespace quadtune::cli {
@@ -43,6 +45,15 @@ void PrintSimulationSummary(const jobs::SimulationReport& report, std::ostream& 
   }
 }
 
+void PrintHoverModes(const ModalSummary& modes, const std::string& mismatch, std::ostream& os) {
+  os << "  closed loop at hover: slowest mode " << jobs::Significant(modes.slowest.real())
+     << " (damping " << jobs::Significant(modes.slowest_damping) << "), min damping "
+     << jobs::Significant(HoverMetrics(modes).Number("hover.min_damping").value_or(NAN)) << ", "
+     << modes.unstable_modes << " unstable modes";
+  if (!mismatch.empty()) os << " (not this run's loop: " << mismatch << ")";
+  os << "\n";
+}
+
 int RunSimulate(const SimulateArgs& args) {
   const config::RunConfig rc = config::LoadRunConfig(args.config, args.overrides);
   // --out is checked before the work and made after it, so that neither an
@@ -59,6 +70,8 @@ int RunSimulate(const SimulateArgs& args) {
   std::filesystem::remove(dir / "metrics.json");
   WriteSimulationFiles(dir, report);
   PrintSimulationSummary(report, std::cout);
+  PrintHoverModes(HoverModes(rc.scenario, rc.controller), HoverModelMismatch(rc.scenario),
+                  std::cout);
   std::cout << "results in " << dir.string() << "/\n";
   return 0;
 }

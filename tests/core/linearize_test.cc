@@ -42,5 +42,48 @@ TEST(Linearize, BaselineAtHoverHasThePolesOfItsFourSecondOrderLoops) {
   EXPECT_EQ(modes.marginal_modes, 4 + 6 + 4);
 }
 
+// A first-order motor lag w' = (sqrt(w2_cmd) - w) / tau on each rotor is,
+// linearised at hover, a first-order lag on the rotor's squared speed
+// (d(w^2) = 2 w0 dw), so on the thrust and on every torque: each loop of the
+// baseline controller becomes tau s^3 + s^2 + kd s + kp = 0. With kd = 5,
+// kp = 400 and tau = 0.072 s, the 72 ms of a Crazyflie's motors, Routh's
+// test (kd < tau kp) makes the attitude loops unstable: the linearisation
+// must find those roots, motor states included, not the lag-free ones.
+TEST(Linearize, MotorLagAddsAFirstOrderLagToEveryLoop) {
+  VehicleParams p;
+  p.Jr = 0.0;  // no gyroscopic torque: yaw alone would see Jr Omega_r'
+  p.motor_time_constant = 0.072;
+  const QuadrotorPlant plant(p, {}, {});
+  BaselineGains g;
+  g.kp_attitude = {400.0, 400.0, 400.0};
+  g.kd_attitude = {5.0, 5.0, 5.0};
+  const BaselineController<double> controller(p, g);
+  std::array<Signal, 4> refs;
+  refs[0] = Signal::Constant(1.0);
+  InitialCondition hover;
+  hover.position = {0.0, 0.0, 1.0};
+  const ModalSummary modes = SummarizeModes(LinearizeClosedLoop(plant, controller, refs, hover));
+  // The roots of tau s^3 + s^2 + kd s + kp, from the companion matrix.
+  auto cubic_roots = [&](double kd, double kp) {
+    Eigen::Matrix3d c;
+    c << -1.0 / p.motor_time_constant, -kd / p.motor_time_constant, -kp / p.motor_time_constant,
+        1.0, 0.0, 0.0, 0.0, 1.0, 0.0;
+    return Eigen::EigenSolver<Eigen::Matrix3d>(c, false).eigenvalues();
+  };
+  int unstable_attitude_roots = 0;
+  for (const auto& [kd, kp] : {std::pair{g.kd_z, g.kp_z}, std::pair{5.0, 400.0}}) {
+    const Eigen::Vector3cd roots = cubic_roots(kd, kp);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(Nearest(modes, roots[i]) - roots[i]), 1e-5 * std::abs(roots[i]))
+          << "kd " << kd << ", kp " << kp << ": root " << roots[i];
+      if (kp == 400.0 && roots[i].real() > 0.0) ++unstable_attitude_roots;
+    }
+  }
+  EXPECT_EQ(unstable_attitude_roots, 2);  // a complex pair
+  // That pair in roll, pitch and yaw, and nothing else: the altitude loop
+  // (kd_z = 3.6 > tau kp_z = 0.29) stays stable.
+  EXPECT_EQ(modes.unstable_modes, 3 * unstable_attitude_roots);
+}
+
 }  // namespace
 }  // namespace quadtune
