@@ -20,12 +20,17 @@
 # core/gac_lyapunov_bound.h, the default domain), and the requirement
 # hover.min_damping >= 0.3 on the loop linearised at R_d, as
 # configs/crazyflie_tune.yaml's; cost normalised at the start gains
-# (cost.references: auto, J(start) = 3). GAC's cost regulates its attitude
+# (cost.references: auto). J(start) = 2: SIVCL is 0 at the start, so it
+# takes the fixed m g x 1 s unit. GAC's cost regulates its attitude
 # error angle only (configs/gac_setpoint.yaml), so its J ranks GAC tunings
 # and is not comparable with ROAC's. Small: PSO, 600 evaluations, 20
 # particles (seconds on one thread).
 #
-# What it gives (seed 1): results/vehicles/README.md.
+# What it gives (seed 1): J 2 -> 1.168 (SIVCL 0, SST 0.186, SLRS 0.982)
+# with k_R 6.37e-4, k_Omega 2.80e-4, c 3.39, k_Delta 5.33e-4; lyapunov_c
+# margin 0.25, hover damping 0.309, no unstable modes. Gains tuned with an
+# ideal motor diverge within 0.53 s flown with the lag
+# (results/vehicles/README.md).
 extends: ../vehicles/crazyflie_2x.yaml
 name: crazyflie_gac_tune
 plant:

@@ -9,18 +9,29 @@
 # ideal motors and no drag; its tuned gains, flown here, are the question
 # results/vehicles/README.md answers.
 #
-# The tuning is kept small (PSO, 600 evaluations, 20 particles: seconds);
-# the gain box is configs/nano_tune.yaml's. nano_tune's requirement
-# (hover.min_damping >= 0.3) is left out: with the 72 ms lag no candidate
-# of this box meets it (all 600 infeasible, every one with unstable modes
-# in the loop linearised at hover), so it would leave no feasible table.
+# Two settings differ from configs/nano_tune.yaml, both for the 72 ms lag
+# (results/vehicles/README.md has the measurements):
+# - The NDO's poles are -2 and -3 rad/s, not the thesis's -10 and -15. The
+#   observer models the plant with the commanded wrench, so it reads the
+#   motor lag as a disturbance and cancels it. At -10/-15, about the
+#   motor's 1/tau_m = 13.9 rad/s, that loop is unstable: 8 unstable modes
+#   at hover, a 16.5 rad/s altitude limit cycle bounded by rotor
+#   saturation, and no gain of the box met hover.min_damping >= 0.3.
+# - The attitude K_D and Gamma1_z boxes reach 100 x and 10 x lower: the
+#   slow attitude loop the lagging motor can follow lies there.
+# With those, nano_tune's requirement hover.min_damping >= 0.3 is back.
+# The tuning is kept small: PSO, 600 evaluations, 20 particles, about 1 s
+# on one thread.
 #
-# What it gives (seed 1): J 3 -> 1.178 (SIVCL 0.034, SST 0.375, SLRS 0.769)
-# with Lambda 1.589, Gamma1_z 0.0333, K_D 0.1149 / 4.2e-4 / 6.0e-4 / 5.4e-4
-# (z, phi, theta, psi); the run does not leave the envelope, but the loop
-# linearised at hover has 8 unstable modes (min damping -0.11). nano_tune's
-# gains (tuned on the ideal-motor '+' frame, J 0.3617 there) flown here
-# leave the envelope at t = 7.1 s (results/vehicles/README.md).
+# What it gives (seed 1): J 3 -> 0.1644 (SIVCL 0, SST 0.125, SLRS 0.039)
+# with Lambda 5.052, Gamma1_z 3.87e-4, K_D 0.0672 / 1.44e-5 / 5.74e-5 /
+# 4.99e-5 (z, phi, theta, psi). The loop linearised at hover has min
+# damping 0.341 and no unstable modes, and a 30 s flight ends in hover.
+# The cost references at the start gains are SIVCL 0.141 N s, SST 41.3 s
+# and SLRS 3.00 N s. Tuned with an ideal motor instead (same references),
+# the gains give J 0.113 there and 0.315 flown with the lag, with hover
+# damping 0.034. nano_tune's gains, flown here with its NDO, leave the
+# envelope at t = 7.1 s (results/vehicles/README.md).
 extends: ../vehicles/crazyflie_2x.yaml
 name: crazyflie_tune
 plant:

@@ -18,7 +18,9 @@
 # the 5 ms motor (1/tau_m = 200 rad/s) is far faster.
 # Small: PSO, 600 evaluations, 20 particles (seconds on one thread).
 #
-# What it gives (seed 1): results/vehicles/README.md.
+# What it gives (seed 1): J 3 -> 0.2182 with Lambda 7.51, Gamma1_z 0.0418,
+# K_D 1.79 / 0.287 / 0.199 / 0.172 (z, phi, theta, psi); hover damping
+# 0.637, no unstable modes (results/vehicles/README.md).
 extends: ../vehicles/asctec_hummingbird.yaml
 name: hummingbird_tune
 plant:

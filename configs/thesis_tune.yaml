@@ -18,7 +18,9 @@
 # configs/roac_setpoint.yaml's box, the attitude Gamma1 at Table 4.2's value.
 # Small: PSO, 600 evaluations, 20 particles (seconds on one thread).
 #
-# What it gives (seed 1): results/vehicles/README.md.
+# What it gives (seed 1): J 3 -> 0.3991 with Lambda 2.245, Gamma1_z 0.220,
+# K_D 3.07 / 1.45 / 0.424 / 0.243 (z, phi, theta, psi); hover damping
+# 0.413, no unstable modes (results/vehicles/README.md).
 extends: ../vehicles/thesis.yaml
 name: thesis_tune
 plant:
