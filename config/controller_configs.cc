@@ -11,13 +11,22 @@
 namespace quadtune::config {
 namespace {
 
-// GAC regulates R itself: its one output is the attitude error.
-std::vector<std::string> AttitudeErrorOutputNames() { return {"attitude_error"}; }
+std::vector<std::string> AltitudeAttitudeOutputs(const ControllerSpec&) {
+  return AltitudeAttitudeOutputNames();
+}
+
+// GAC regulates R itself: its output is the attitude error, and z after it
+// where its altitude loop is regulated (core/gac_controller.h).
+std::vector<std::string> GacOutputNames(const ControllerSpec& spec) {
+  if (std::get<GacSpec>(spec).settings.altitude.regulate_z) return {"attitude_error", "z"};
+  return {"attitude_error"};
+}
 
 // The row for Spec: the registry's name for it, its section reader and its
 // output names.
 template <class Spec, Spec (*kRead)(ConfigMap, const Scenario&),
-          std::vector<std::string> (*kOutputNames)() = AltitudeAttitudeOutputNames>
+          std::vector<std::string> (*kOutputNames)(const ControllerSpec&) =
+              AltitudeAttitudeOutputs>
 constexpr ControllerReader ReaderFor() {
   return {internal::ControllerEntry<Spec>::kName,
           [](ConfigMap section, const Scenario& scenario) -> ControllerSpec {
@@ -29,7 +38,7 @@ constexpr ControllerReader ReaderFor() {
 constexpr ControllerReader kControllerReaders[] = {
     ReaderFor<BaselineSpec, ReadBaselineSpec>(),
     ReaderFor<RoacSpec, ReadRoacSpec>(),
-    ReaderFor<GacSpec, ReadGacSpec, AttitudeErrorOutputNames>(),
+    ReaderFor<GacSpec, ReadGacSpec, GacOutputNames>(),
     ReaderFor<PdSo3Spec, ReadPdSo3Spec>(),
 };
 // A spec added to the variant without a row here fails to compile.
@@ -46,7 +55,7 @@ std::vector<std::string> ControllerOutputNames(const ControllerSpec& spec) {
   for (const ControllerReader& reader : kControllerReaders)
     if (type == reader.type) row = &reader;
   QUADTUNE_DEMAND(row != nullptr, "every ControllerSpec alternative has a ControllerReader");
-  return row->output_names();
+  return row->output_names(spec);
 }
 
 }  // namespace quadtune::config

@@ -33,7 +33,7 @@ struct ControllerReader {
   // Reads the section (controller.<type>) into its ControllerSpec alternative.
   ControllerSpec (*read)(ConfigMap section, const Scenario& scenario);
   // The regulated output names the controller reports (for settling bands).
-  std::vector<std::string> (*output_names)();
+  std::vector<std::string> (*output_names)(const ControllerSpec& spec);
 };
 
 // Every controller type, in the order the error message lists them; the

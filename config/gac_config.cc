@@ -12,7 +12,9 @@
 //            (beta_i = cos(theta_i + margin_i)) | beta: one per cone in
 //            (-1, cos theta_i), include_positivity_limit: bool}
 //   torque_limit: N m, number or 3 numbers (rigid_body only; absent: unlimited)
-//   altitude: {kp_z, kd_z, tilt_guard} (full plant only)
+//   altitude: {kp_z, kd_z (> 0), ki_z (>= 0; 0 = no integral state),
+//              integral_limit (m/s^2, > 0), tilt_guard (0, 1], regulate_z: bool}
+//             (full plant only)
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -190,13 +192,20 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   }
 
   ConfigMap alt = map.Map("altitude");
-  if (rigid && (alt.Has("kp_z") || alt.Has("kd_z") || alt.Has("tilt_guard")))
+  const std::initializer_list<const char*> altitude_keys = {
+      "kp_z", "kd_z", "ki_z", "integral_limit", "tilt_guard", "regulate_z"};
+  if (rigid && std::any_of(altitude_keys.begin(), altitude_keys.end(),
+                           [&alt](const char* k) { return alt.Has(k); }))
     map.Fail("altitude", "applies to plant.model = full only (the rigid body has no thrust)");
-  GacAltitudeGains& a = spec.settings.altitude;
-  a.kp_z = alt.Number("kp_z", a.kp_z);
-  a.kd_z = alt.Number("kd_z", a.kd_z);
+  GacAltitudeLoop& a = spec.settings.altitude;
+  g.kp_z = alt.Number("kp_z", g.kp_z);
+  g.kd_z = alt.Number("kd_z", g.kd_z);
+  g.ki_z = alt.Number("ki_z", g.ki_z);
+  a.integral_limit = alt.Number("integral_limit", a.integral_limit);
   a.tilt_guard = alt.Number("tilt_guard", a.tilt_guard);
-  keys = Concat({keys, FieldKeys(&alt, {"kp_z", "kd_z", "tilt_guard"})});
+  a.regulate_z = alt.Bool("regulate_z", a.regulate_z);
+  keys = Concat(
+      {keys, FieldKeys(&alt, {"kp_z", "kd_z", "ki_z", "integral_limit", "tilt_guard"})});
   alt.Finish();
   // The rigid body has no altitude loop: its resolved form leaves the section
   // out, or it would be refused by the rule above (config_tree.h).

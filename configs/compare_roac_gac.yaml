@@ -7,6 +7,9 @@
 # [min, max] over the seeds; a second block gives both controllers at their
 # published gains (the configs' own). overlay.csv holds z and the attitude
 # error angle of both at the best seed's tuned gains (Fig. 4.18's kind).
+# GAC tunes its altitude loop (kp_z, kd_z and an integral gain ki_z, z
+# regulated) with its attitude gains, as ROAC tunes both
+# (gac_setpoint_altitude_tune.yaml).
 #   quadtune compare configs/compare_roac_gac.yaml --out results/table_4_4 --force
 #   quadtune plot results/table_4_4
 compare:
@@ -20,4 +23,4 @@ compare:
     cost_kind: thesis
   controllers:
     - {name: ROAC, config: roac_setpoint.yaml}
-    - {name: GAC, config: gac_setpoint_tune.yaml}
+    - {name: GAC, config: gac_setpoint_altitude_tune.yaml}

@@ -1,6 +1,8 @@
 // GAC's tunable gains by name, and its Lyapunov constraint.
 //
 //   k_R, k_Omega, c, k_Delta   the gains of (3.94)-(3.95)
+//   kp_z, kd_z, ki_z           the altitude loop's (full plant only; ki_z > 0
+//                              switches its integral state on)
 //   c_fraction                 c = c_fraction * c_max(k_R, k_Omega), in (0, 1):
 //                              the bound as a box (no constraint needed)
 // The constraint `lyapunov_c` is c - c_max(k_R, k_Omega) <= 0 with the
@@ -32,7 +34,9 @@ GainConstraintValue LyapunovConstraint(const ControllerSpec& spec, const Vehicle
 
 }  // namespace
 
-std::vector<std::string> GacGainNames() { return {"k_R", "k_Omega", "c", "k_Delta", "c_fraction"}; }
+std::vector<std::string> GacGainNames() {
+  return {"k_R", "k_Omega", "c", "k_Delta", "c_fraction", "kp_z", "kd_z", "ki_z"};
+}
 
 void SetGacGain(GacSpec* spec, const std::string& name, double value) {
   if (name == "k_R")
@@ -45,6 +49,12 @@ void SetGacGain(GacSpec* spec, const std::string& name, double value) {
     spec->gains.k_Delta = value;
   else if (name == "c_fraction")
     spec->c_fraction = value;
+  else if (name == "kp_z")
+    spec->gains.kp_z = value;
+  else if (name == "kd_z")
+    spec->gains.kd_z = value;
+  else if (name == "ki_z")
+    spec->gains.ki_z = value;
   else
     Unknown(name);
 }
@@ -55,6 +65,9 @@ double GetGacGain(const GacSpec& spec, const std::string& name) {
   if (name == "c") return spec.gains.c;
   if (name == "k_Delta") return spec.gains.k_Delta;
   if (name == "c_fraction") return spec.c_fraction.value_or(0.5);
+  if (name == "kp_z") return spec.gains.kp_z;
+  if (name == "kd_z") return spec.gains.kd_z;
+  if (name == "ki_z") return spec.gains.ki_z;
   Unknown(name);
 }
 

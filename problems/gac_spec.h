@@ -16,8 +16,8 @@
 namespace quadtune {
 
 struct GacSpec {
-  GacGains<double> gains;  // k_R, k_Omega, c, k_Delta
-  GacSettings settings;    // geometry, W, Delta_bar(0), altitude loop
+  GacGains<double> gains;  // k_R, k_Omega, c, k_Delta, kp_z, kd_z, ki_z
+  GacSettings settings;    // geometry, W, Delta_bar(0), altitude loop's settings
   // The domain D of the Lyapunov bound (3.84): psi_bar and beta_i. Only
   // reports and the tuner's constraint use it; the control law does not.
   GacDomain domain;

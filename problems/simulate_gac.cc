@@ -14,6 +14,23 @@
 namespace quadtune {
 namespace {
 
+// Calls f.template operator()<kIntegral, kRegulates>() with the form of
+// GacController that `spec` needs inside the full plant: the altitude
+// integral state only where ki_z > 0 (so that ki_z = 0 leaves the joint state
+// and every result as they are without it), z as an output only where
+// asked for.
+template <class F>
+decltype(auto) DispatchGacForm(const GacSpec& spec, F&& f) {
+  const bool integral = spec.gains.ki_z > 0.0;
+  const bool regulates = spec.settings.altitude.regulate_z;
+  if (integral) {
+    if (regulates) return f.template operator()<true, true>();
+    return f.template operator()<true, false>();
+  }
+  if (regulates) return f.template operator()<false, true>();
+  return f.template operator()<false, false>();
+}
+
 template <int W>
 std::vector<SimulationResult> GacLanes(const Scenario& scenario,
                                        std::span<const GacSpec* const> specs,
@@ -32,9 +49,12 @@ std::vector<SimulationResult> GacLanes(const Scenario& scenario,
   gains.k_Omega = PackFrom<T>(n, [&](int l) { return resolved[l].k_Omega; });
   gains.c = PackFrom<T>(n, [&](int l) { return resolved[l].c; });
   gains.k_Delta = PackFrom<T>(n, [&](int l) { return resolved[l].k_Delta; });
+  gains.kp_z = PackFrom<T>(n, [&](int l) { return resolved[l].kp_z; });
+  gains.kd_z = PackFrom<T>(n, [&](int l) { return resolved[l].kd_z; });
+  gains.ki_z = PackFrom<T>(n, [&](int l) { return resolved[l].ki_z; });
   GacSettings settings = specs[0]->settings;
-  auto run = [&](const auto& plant) {
-    const GacController<T> controller(scenario.model, gains, settings);
+  auto run = [&]<bool kIntegral, bool kRegulates>(const auto& plant) {
+    const GacController<T, kIntegral, kRegulates> controller(scenario.model, gains, settings);
     const auto r = SimulateLanes(plant, controller, scenario.references, scenario.initial, options,
                                  scenario.measurement, scenario.signal_table.get());
     return std::vector<SimulationResult>(r.begin(), r.begin() + n);
@@ -42,11 +62,16 @@ std::vector<SimulationResult> GacLanes(const Scenario& scenario,
   switch (scenario.plant_model) {
     case PlantModel::kRigidBody:
       settings.thrust_from_altitude_loop = false;
-      return run(RigidBodyPlant(scenario.plant, scenario.schedule, scenario.disturbance,
-                                specs[0]->rigid_body));
-    case PlantModel::kFull:
+      return run.template operator()<false, false>(RigidBodyPlant(
+          scenario.plant, scenario.schedule, scenario.disturbance, specs[0]->rigid_body));
+    case PlantModel::kFull: {
       settings.thrust_from_altitude_loop = true;
-      return run(QuadrotorPlant(scenario.plant, scenario.schedule, scenario.disturbance));
+      const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
+      // The lanes of a batch share the controller's form (GacSpecsShareLanes).
+      return DispatchGacForm(*specs[0], [&]<bool kIntegral, bool kRegulates>() {
+        return run.template operator()<kIntegral, kRegulates>(plant);
+      });
+    }
     case PlantModel::kDesign: break;
   }
   return {SimulateGac(scenario, *specs[0], options)};  // throws the scalar path's message
@@ -71,9 +96,13 @@ bool GacSpecsShareLanes(const GacSpec& a, const GacSpec& b) {
   for (int i = 0; i < ga.num_cones; ++i)
     if (!(SameVec(ga.cones[i].v, gb.cones[i].v) && ga.cones[i].theta == gb.cones[i].theta))
       return false;
+  // The altitude gains go lane by lane, but the controller's form (with or
+  // without the integral state, z regulated or not) is one per batch.
   return sa.W.m == sb.W.m && SameVec(sa.initial_estimate, sb.initial_estimate) &&
-         sa.altitude.kp_z == sb.altitude.kp_z && sa.altitude.kd_z == sb.altitude.kd_z &&
          sa.altitude.tilt_guard == sb.altitude.tilt_guard &&
+         sa.altitude.integral_limit == sb.altitude.integral_limit &&
+         sa.altitude.regulate_z == sb.altitude.regulate_z &&
+         (a.gains.ki_z > 0.0) == (b.gains.ki_z > 0.0) &&
          SameVec(a.rigid_body.torque_limit, b.rigid_body.torque_limit);
 }
 
@@ -113,8 +142,11 @@ auto WithGacLoop(const Scenario& scenario, const GacSpec& spec, F&& f) {
     case PlantModel::kFull: {
       settings.thrust_from_altitude_loop = true;
       const QuadrotorPlant plant(scenario.plant, scenario.schedule, scenario.disturbance);
-      const GacController<double> controller(scenario.model, gains, settings);
-      return f(plant, controller);
+      return DispatchGacForm(spec, [&]<bool kIntegral, bool kRegulates>() {
+        const GacController<double, kIntegral, kRegulates> controller(scenario.model, gains,
+                                                                      settings);
+        return f(plant, controller);
+      });
     }
     case PlantModel::kDesign: break;
   }

@@ -413,7 +413,7 @@ TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
   }
   if (const auto* gac = std::get_if<GacSpec>(&rc.controller)) {
     const GacSpec& back = std::get<GacSpec>(again.controller);
-    EXPECT_EQ(back.settings.altitude.kp_z, gac->settings.altitude.kp_z);
+    EXPECT_EQ(back.gains.kp_z, gac->gains.kp_z);
     EXPECT_EQ(back.gains.k_R, gac->gains.k_R);
   }
   EXPECT_EQ(again.tuning.optimizer.optimizer, rc.tuning.optimizer.optimizer);

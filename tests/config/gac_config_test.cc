@@ -5,7 +5,9 @@
 #include <cmath>
 #include <string>
 #include <variant>
+#include <vector>
 
+#include "quadtune/config/controller_configs.h"
 #include "quadtune/config/run_config.h"
 #include "quadtune/core/so3.h"
 #include "tests/testing/matchers.h"
@@ -65,6 +67,46 @@ TEST(GacConfig, ReadsTheDesiredAttitudeInEachForm) {
   }
   EXPECT_THROW_MESSAGE(Parse("    desired_attitude: {matrix: [1, 0, 0, 0, 1, 0, 0, 0, 2]}\n"),
                        "must be a rotation matrix");
+}
+
+TEST(GacConfig, ReadsTheAltitudeLoopAndPlacesItsRefusalsAtTheirKeys) {
+  const config::RunConfig rc = Parse(
+      "    altitude: {kp_z: 5, kd_z: 4, ki_z: 1.5, integral_limit: 2, tilt_guard: 0.3, "
+      "regulate_z: true}\n",
+      "full");
+  const GacSpec& spec = std::get<GacSpec>(rc.controller);
+  EXPECT_EQ(spec.gains.kp_z, 5.0);
+  EXPECT_EQ(spec.gains.kd_z, 4.0);
+  EXPECT_EQ(spec.gains.ki_z, 1.5);
+  EXPECT_EQ(spec.settings.altitude.integral_limit, 2.0);
+  EXPECT_EQ(spec.settings.altitude.tilt_guard, 0.3);
+  EXPECT_TRUE(spec.settings.altitude.regulate_z);
+  // z regulated: a second output, with a position's settling floor.
+  EXPECT_EQ(config::ControllerOutputNames(rc.controller),
+            (std::vector<std::string>{"attitude_error", "z"}));
+  ASSERT_EQ(rc.scenario.simulation.settling_bands.size(), 2u);
+  EXPECT_EQ(rc.scenario.simulation.settling_bands[1].absolute_floor, 0.01);
+  // Defaults: no integral action, 5 m/s^2 of clamp, attitude_error alone.
+  const GacSpec plain = std::get<GacSpec>(Parse("    k_R: 0.4\n", "full").controller);
+  EXPECT_EQ(plain.gains.ki_z, 0.0);
+  EXPECT_EQ(plain.settings.altitude.integral_limit, 5.0);
+  EXPECT_FALSE(plain.settings.altitude.regulate_z);
+  EXPECT_EQ(config::ControllerOutputNames(Parse("    k_R: 0.4\n", "full").controller),
+            (std::vector<std::string>{"attitude_error"}));
+
+  EXPECT_THROW_MESSAGE(Parse("    altitude:\n      ki_z: -1\n", "full"),
+                       "^test.yaml:10:13: controller.gac.altitude.ki_z = -1: must be >= 0$");
+  EXPECT_THROW_MESSAGE(Parse("    altitude:\n      kd_z: 0\n", "full"),
+                       "^test.yaml:10:13: controller.gac.altitude.kd_z = 0: must be > 0$");
+  EXPECT_THROW_MESSAGE(
+      Parse("    altitude:\n      integral_limit: -2\n", "full"),
+      "^test.yaml:10:23: controller.gac.altitude.integral_limit = -2: must be > 0$");
+  EXPECT_THROW_MESSAGE(Parse("    altitude:\n      regulate_z: 3\n", "full"),
+                       "controller.gac.altitude.regulate_z");
+  // The rigid body has no thrust: none of the loop's keys applies there.
+  for (const char* key : {"ki_z: 1", "integral_limit: 1", "regulate_z: true"})
+    EXPECT_THROW_MESSAGE(Parse(std::string("    altitude: {") + key + "}\n"),
+                         "controller.gac.altitude.*applies to plant.model = full only");
 }
 
 }  // namespace

@@ -4,12 +4,18 @@
 // Lyapunov function on the bare rigid body is tests/core/gac_closed_loop_test.cc.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "quadtune/config/controller_configs.h"
+#include "quadtune/core/cost.h"
+#include "quadtune/core/linearize.h"
 #include "quadtune/config/run_config.h"
 #include "quadtune/problems/controller_metrics.h"
 #include "quadtune/problems/simulate_scenario.h"
@@ -222,6 +228,159 @@ TEST(GacThesisCase, RunsInsideTheFullPlantWithoutEnteringACone) {
   std::cout << "  thesis (full plant): min margin "
             << metrics.Number("min_constraint_margin_deg").value_or(NAN) << " deg, final_Psi "
             << metrics.Number("final_Psi").value_or(NAN) << "\n";
+}
+
+// ---------------------------------------------------------------------------
+// The altitude loop inside the full plant (core/gac_controller.h):
+//   u1 = m (g + z_d'' + kp_z e + kd_z e' + xi) / max(R_33, tilt_guard),  xi' = ki_z e,
+// e = z_d - z, m the model's (nominal) mass. On a plant of mass f m, level and
+// unsaturated, z'' = (g + kp_z e + kd_z e' + xi) / f - g exactly.
+
+// gac_setpoint.yaml without its disturbance, started level (R = R_d = I, so
+// the attitude loop makes no torque and R_33 stays 1).
+config::RunConfig AltitudeCase(std::vector<std::string> overrides) {
+  for (const char* d : {"d1", "d2", "d3", "d4"})
+    overrides.push_back(std::string("disturbance.") + d + "=0");
+  overrides.push_back("initial.euler_deg=[0, 0, 0]");
+  return config::LoadRunConfig(Config("gac_setpoint.yaml"), overrides);
+}
+
+SimulationResult RunEveryStep(const config::RunConfig& rc) {
+  SimulationOptions o = rc.scenario.simulation;
+  o.record_every = 1;
+  return SimulateScenario(rc.scenario, rc.controller, o);
+}
+
+double FinalColumn(const SimulationResult& r, const std::string& name) {
+  return Column(r.trajectory, r.trajectory.rows.back(), name);
+}
+
+TEST(GacAltitudeLoop, OnTheHeavierPlantThePdSettlesAtTheAnalyticOffsetAndTheIntegralRemovesIt) {
+  // f = 1.25 (plant.mass_factor). Without the integral the equilibrium is
+  // g + kp_z e = f g: e = (f - 1) g / kp_z = 0.613 m at kp_z = 4.
+  const double f = 1.25;
+  {
+    const config::RunConfig rc = AltitudeCase({"simulation.horizon=20"});
+    const SimulationResult r = RunEveryStep(rc);
+    ASSERT_FALSE(r.diverged) << r.divergence_reason;
+    const double g = rc.scenario.model.g, kp = std::get<GacSpec>(rc.controller).gains.kp_z;
+    EXPECT_NEAR(FinalColumn(r, "z"), 1.0 - (f - 1.0) * g / kp, 1e-9);
+    EXPECT_EQ(r.trajectory.Column("altitude_integral"), -1);  // no integral state at ki_z = 0
+  }
+  // With ki_z > 0 the steady error is zero and xi holds (f - 1) g.
+  const config::RunConfig rc =
+      AltitudeCase({"simulation.horizon=40", "controller.gac.altitude.ki_z=2"});
+  const SimulationResult r = RunEveryStep(rc);
+  ASSERT_FALSE(r.diverged) << r.divergence_reason;
+  EXPECT_NEAR(FinalColumn(r, "z"), 1.0, 1e-6);
+  EXPECT_NEAR(FinalColumn(r, "altitude_integral"), (f - 1.0) * rc.scenario.model.g, 1e-5);
+}
+
+TEST(GacAltitudeLoop, TheStepResponseIsTheThirdOrderClosedFormAndItsModesTheCubicsRoots) {
+  // The nominal plant (f = 1): e''' + kd e'' + kp e' + ki e = 0 with e(0) = 1,
+  // e'(0) = 0, e''(0) = -kp (z'' = kp e at t = 0), so e(t) = sum_i c_i exp(r_i t)
+  // over the roots r_i of s^3 + kd s^2 + kp s + ki, with V c = [1, 0, -kp]
+  // (V the Vandermonde matrix of the roots).
+  const double kp = 4.0, kd = 3.6, ki = 2.5;
+  const config::RunConfig rc =
+      AltitudeCase({"plant.mass_factor=1", "plant.inertia_factor=1", "simulation.horizon=8",
+                    "controller.gac.altitude.ki_z=2.5"});
+  const GacSpec& spec = std::get<GacSpec>(rc.controller);
+  ASSERT_EQ(spec.gains.kp_z, kp);
+  ASSERT_EQ(spec.gains.kd_z, kd);
+  Eigen::Matrix3d companion;
+  companion << -kd, -kp, -ki, 1, 0, 0, 0, 1, 0;
+  const Eigen::Vector3cd roots = companion.eigenvalues();
+  Eigen::Matrix3cd v;
+  for (int i = 0; i < 3; ++i) {
+    v(0, i) = 1.0;
+    v(1, i) = roots[i];
+    v(2, i) = roots[i] * roots[i];
+  }
+  const Eigen::Vector3cd c = v.fullPivLu().solve(Eigen::Vector3cd(1.0, 0.0, -kp));
+  const SimulationResult r = RunEveryStep(rc);
+  ASSERT_FALSE(r.diverged) << r.divergence_reason;
+  const Trajectory& tr = r.trajectory;
+  double worst = 0.0, worst_pd = 0.0;
+  const double w = std::sqrt(kp - kd * kd / 4.0);
+  for (const auto& row : tr.rows) {
+    const double t = row.at(0), z = Column(tr, row, "z");
+    std::complex<double> e = 0.0;
+    for (int i = 0; i < 3; ++i) e += c[i] * std::exp(roots[i] * t);
+    worst = std::max(worst, std::abs(z - (1.0 - e.real())));
+    // The PD's own closed form (ki = 0), for scale.
+    const double e_pd = std::exp(-kd / 2 * t) * (std::cos(w * t) + kd / 2 / w * std::sin(w * t));
+    worst_pd = std::max(worst_pd, std::abs(z - (1.0 - e_pd)));
+  }
+  EXPECT_LT(worst, 1e-9);    // RK4 at 1 ms on poles of order 1/s
+  EXPECT_GT(worst_pd, 0.1);  // the integral changes the response by far more
+  // The closed loop linearised at hover has the cubic's roots among its modes.
+  const ModalSummary modes = SummarizeModes(LinearizeAtHover(rc.scenario, rc.controller));
+  for (int i = 0; i < 3; ++i) {
+    double nearest = INFINITY;
+    for (const auto& l : modes.eigenvalues) nearest = std::min(nearest, std::abs(l - roots[i]));
+    EXPECT_LT(nearest, 1e-6) << "root " << roots[i];
+  }
+}
+
+TEST(GacAltitudeLoop, AntiWindupHoldsTheIntegralAtItsLimitAndLeavesTheAnalyticOffset) {
+  // integral_limit 1 m/s^2 < (f - 1) g = 2.45 m/s^2: xi saturates at 1 and
+  // the PD makes up the rest, e = ((f - 1) g - 1) / kp_z.
+  const double f = 1.25, limit = 1.0;
+  const config::RunConfig rc =
+      AltitudeCase({"simulation.horizon=30", "controller.gac.altitude.ki_z=4",
+                    "controller.gac.altitude.integral_limit=1"});
+  const SimulationResult r = RunEveryStep(rc);
+  ASSERT_FALSE(r.diverged) << r.divergence_reason;
+  double largest = 0.0;
+  for (const auto& row : r.trajectory.rows)
+    largest = std::max(largest, std::abs(Column(r.trajectory, row, "altitude_integral")));
+  EXPECT_EQ(largest, limit);  // reached, never passed (checked at every step)
+  EXPECT_EQ(FinalColumn(r, "altitude_integral"), limit);
+  const double g = rc.scenario.model.g, kp = std::get<GacSpec>(rc.controller).gains.kp_z;
+  EXPECT_NEAR(FinalColumn(r, "z"), 1.0 - ((f - 1.0) * g - limit) / kp, 1e-9);
+}
+
+TEST(GacAltitudeLoop, RegulatingZAddsItsSettlingTimeToTheCostAndChangesNothingElse) {
+  const config::RunConfig integral =
+      config::LoadRunConfig(Config("gac_setpoint.yaml"), {"controller.gac.altitude.ki_z=2"});
+  const config::RunConfig regulated = config::LoadRunConfig(
+      Config("gac_setpoint.yaml"),
+      {"controller.gac.altitude.ki_z=2", "controller.gac.altitude.regulate_z=true"});
+  const SimulationResult a =
+      SimulateScenario(integral.scenario, integral.controller, integral.scenario.simulation);
+  const SimulationResult b =
+      SimulateScenario(regulated.scenario, regulated.controller, regulated.scenario.simulation);
+  EXPECT_EQ(a.output_names, (std::vector<std::string>{"attitude_error"}));
+  EXPECT_EQ(b.output_names, (std::vector<std::string>{"attitude_error", "z"}));
+  const CostBreakdown ca = EvaluateCost(a, integral.cost), cb = EvaluateCost(b, regulated.cost);
+  ASSERT_EQ(cb.settling_time_s.size(), 2u);
+  EXPECT_EQ(ca.SIVCL, cb.SIVCL);  // the same flight
+  EXPECT_EQ(ca.SLRS, cb.SLRS);
+  EXPECT_EQ(ca.settling_time_s[0], cb.settling_time_s[0]);
+  EXPECT_EQ(cb.SST, ca.SST + cb.settling_time_s[1]);
+  EXPECT_GT(cb.settling_time_s[1], 0.0);
+}
+
+// ki_z = 0 (the default) leaves GAC's numbers as they were before the
+// altitude integral existed: J of gac_setpoint_tune.yaml at the published
+// gains and at the first tuned GAC seed of results/table_4_4, as that table
+// recorded them (its controllers.csv before the integral existed).
+TEST(GacAltitudeLoop, WithoutTheIntegralTheTable44NumbersKeepTheirBits) {
+  struct Case {
+    std::vector<std::string> gains;
+    double J;
+  };
+  const Case cases[] = {
+      {{}, 13.14181353691761},
+      {{"controller.gac.k_R=1.9733343559948964", "controller.gac.k_Omega=0.24563462112840678",
+        "controller.gac.c=0.0360320867866723", "controller.gac.k_Delta=0.050215827395676364"},
+       9.520329955398983},
+  };
+  for (const Case& k : cases) {
+    const config::RunConfig rc = config::LoadRunConfig(Config("gac_setpoint_tune.yaml"), k.gains);
+    EXPECT_EQ(EvaluateCost(RunEveryStep(rc), rc.cost).J, k.J);
+  }
 }
 
 // The GAC section's reader rules are tests/config/gac_config_test.cc.

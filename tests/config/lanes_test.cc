@@ -149,6 +149,31 @@ TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) 
   ExpectLanesMatchScalar(full.scenario, Spread(full.controller, {"k_R", "k_Omega", "c"}, gains));
 }
 
+// The altitude loop's gains go lane by lane; with ki_z > 0 the integral state
+// is integrated and clamped in every lane as on the scalar path, with z
+// regulated or not.
+TEST(Lanes, GacAltitudeIntegralLanesEqualTheScalarPathBitForBit) {
+  const std::vector<std::vector<double>> gains = {
+      {0.4, 4.0, 3.6, 2.0},  {1.5, 9.0, 5.0, 8.0},  {0.8, 1.0, 1.5, 0.3},
+      {2.0, 25.0, 8.0, 40.0}, {0.4, 0.5, 0.4, 20.0}, {0.05, 40.0, 0.2, 60.0}};
+  const std::vector<std::string> names = {"k_R", "kp_z", "kd_z", "ki_z"};
+  for (const char* regulate : {"false", "true"}) {
+    const config::RunConfig rc =
+        Config("gac_setpoint.yaml", {"simulation.horizon=3.0", "controller.gac.altitude.ki_z=1",
+                                     "controller.gac.altitude.integral_limit=2",
+                                     std::string("controller.gac.altitude.regulate_z=") + regulate});
+    const std::vector<ControllerSpec> specs = Spread(rc.controller, names, gains);
+    ExpectLanesMatchScalar(rc.scenario, specs);
+    // The integral state is there: the joint state has one more value than at ki_z = 0.
+    SimulationOptions o = rc.scenario.simulation;
+    o.record_every = 0;
+    ControllerSpec off = specs[0];
+    SetGain(&off, "ki_z", 0.0);
+    EXPECT_EQ(SimulateScenario(rc.scenario, specs[0], o).final_state.size(),
+              SimulateScenario(rc.scenario, off, o).final_state.size() + 1);
+  }
+}
+
 // A run that records computes the Euler angles for its trajectory; GAC's
 // tuning runs skip them (GAC never reads them). Neither may change a number.
 TEST(Lanes, RecordingATrajectoryChangesNoResultForGacOrRoac) {

@@ -255,6 +255,8 @@ TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
   const std::vector<const char*> names =
       kLight ? std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml"}
              : std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml",
+                                        // GAC with z regulated: two outputs' settling terms.
+                                        "gac_setpoint_altitude_tune.yaml",
                                         "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
                                         // Normalised terms (cost.references: auto): the
                                         // bound's divisions are not by 1 there.
@@ -462,6 +464,7 @@ TEST_P(EarlyStopIdentity, PsoAndRandomSearchEndBitIdenticalWithStoppingOnAndOff)
 
 INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
                          ::testing::Values("roac_setpoint.yaml", "gac_setpoint_tune.yaml",
+                                           "gac_setpoint_altitude_tune.yaml",
                                            "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
                                            "nano_tune.yaml"));
 

@@ -1,4 +1,4 @@
-# The GAC altitude loop needs a positive stiffness (GacAltitudeGains::Validate).
+# The GAC altitude loop needs a positive stiffness (GacGains::Validate).
 # expect: ^{FILE}:7:13: controller\.gac\.altitude\.kp_z = 0: must be > 0$
 controller:
   type: gac
