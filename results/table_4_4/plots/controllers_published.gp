@@ -1,6 +1,6 @@
 set terminal pngcairo noenhanced size 1000,800 font 'Sans,10'
 set termoption noenhanced
-set output 'results/table_4_4/plots/.controllers_published.tmp.png'
+set output 'plots/.controllers_published.27048.tmp.png'
 set datafile separator ','
 set grid
 set key outside right
@@ -8,7 +8,7 @@ set format y '%g'
 set multiplot layout 2,1 title 'Controllers at their published gains'
 set xlabel 't (s)'
 set ylabel 'z (m)'
-plot 'results/table_4_4/overlay_published.csv' using 1:2 with lines lw 2 title 'ROAC', 'results/table_4_4/overlay_published.csv' using 1:4 with lines lw 2 title 'GAC'
+plot 'overlay_published.csv' skip 1 using 1:2 with lines lw 2 title 'ROAC', 'overlay_published.csv' skip 1 using 1:4 with lines lw 2 title 'GAC'
 set ylabel 'attitude error (deg)'
-plot 'results/table_4_4/overlay_published.csv' using 1:3 with lines lw 2 title 'ROAC', 'results/table_4_4/overlay_published.csv' using 1:5 with lines lw 2 title 'GAC'
+plot 'overlay_published.csv' skip 1 using 1:3 with lines lw 2 title 'ROAC', 'overlay_published.csv' skip 1 using 1:5 with lines lw 2 title 'GAC'
 unset multiplot
