@@ -25,8 +25,7 @@ std::vector<std::string> GacOutputNames(const ControllerSpec& spec) {
 // The row for Spec: the registry's name for it, its section reader and its
 // output names.
 template <class Spec, Spec (*kRead)(ConfigMap, const Scenario&),
-          std::vector<std::string> (*kOutputNames)(const ControllerSpec&) =
-              AltitudeAttitudeOutputs>
+          std::vector<std::string> (*kOutputNames)(const ControllerSpec&) = AltitudeAttitudeOutputs>
 constexpr ControllerReader ReaderFor() {
   return {internal::ControllerEntry<Spec>::kName,
           [](ConfigMap section, const Scenario& scenario) -> ControllerSpec {

@@ -204,8 +204,7 @@ GacSpec ReadGacSpec(ConfigMap map, const Scenario& scenario) {
   a.integral_limit = alt.Number("integral_limit", a.integral_limit);
   a.tilt_guard = alt.Number("tilt_guard", a.tilt_guard);
   a.regulate_z = alt.Bool("regulate_z", a.regulate_z);
-  keys = Concat(
-      {keys, FieldKeys(&alt, {"kp_z", "kd_z", "ki_z", "integral_limit", "tilt_guard"})});
+  keys = Concat({keys, FieldKeys(&alt, {"kp_z", "kd_z", "ki_z", "integral_limit", "tilt_guard"})});
   alt.Finish();
   // The rigid body has no altitude loop: its resolved form leaves the section
   // out, or it would be refused by the rule above (config_tree.h).

@@ -4,6 +4,7 @@
 // Lyapunov function on the bare rigid body is tests/core/gac_closed_loop_test.cc.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -11,12 +12,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "quadtune/config/controller_configs.h"
+#include "quadtune/config/run_config.h"
 #include "quadtune/core/cost.h"
 #include "quadtune/core/linearize.h"
-#include "quadtune/config/run_config.h"
 #include "quadtune/problems/controller_metrics.h"
 #include "quadtune/problems/simulate_scenario.h"
 #include "tests/testing/matchers.h"

@@ -153,15 +153,15 @@ TEST(Lanes, GacLanesEqualTheScalarPathWithConesOnTheRigidBodyAndInTheFullPlant) 
 // is integrated and clamped in every lane as on the scalar path, with z
 // regulated or not.
 TEST(Lanes, GacAltitudeIntegralLanesEqualTheScalarPathBitForBit) {
-  const std::vector<std::vector<double>> gains = {
-      {0.4, 4.0, 3.6, 2.0},  {1.5, 9.0, 5.0, 8.0},  {0.8, 1.0, 1.5, 0.3},
-      {2.0, 25.0, 8.0, 40.0}, {0.4, 0.5, 0.4, 20.0}, {0.05, 40.0, 0.2, 60.0}};
+  const std::vector<std::vector<double>> gains = {{0.4, 4.0, 3.6, 2.0},  {1.5, 9.0, 5.0, 8.0},
+                                                  {0.8, 1.0, 1.5, 0.3},  {2.0, 25.0, 8.0, 40.0},
+                                                  {0.4, 0.5, 0.4, 20.0}, {0.05, 40.0, 0.2, 60.0}};
   const std::vector<std::string> names = {"k_R", "kp_z", "kd_z", "ki_z"};
   for (const char* regulate : {"false", "true"}) {
-    const config::RunConfig rc =
-        Config("gac_setpoint.yaml", {"simulation.horizon=3.0", "controller.gac.altitude.ki_z=1",
-                                     "controller.gac.altitude.integral_limit=2",
-                                     std::string("controller.gac.altitude.regulate_z=") + regulate});
+    const config::RunConfig rc = Config(
+        "gac_setpoint.yaml", {"simulation.horizon=3.0", "controller.gac.altitude.ki_z=1",
+                              "controller.gac.altitude.integral_limit=2",
+                              std::string("controller.gac.altitude.regulate_z=") + regulate});
     const std::vector<ControllerSpec> specs = Spread(rc.controller, names, gains);
     ExpectLanesMatchScalar(rc.scenario, specs);
     // The integral state is there: the joint state has one more value than at ki_z = 0.

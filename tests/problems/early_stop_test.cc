@@ -256,8 +256,8 @@ TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
       kLight ? std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml"}
              : std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml",
                                         // GAC with z regulated: two outputs' settling terms.
-                                        "gac_setpoint_altitude_tune.yaml",
-                                        "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
+                                        "gac_setpoint_altitude_tune.yaml", "baseline_tune.yaml",
+                                        "pd_so3_setpoint_tune.yaml",
                                         // Normalised terms (cost.references: auto): the
                                         // bound's divisions are not by 1 there.
                                         "nano_tune.yaml"};
@@ -464,9 +464,8 @@ TEST_P(EarlyStopIdentity, PsoAndRandomSearchEndBitIdenticalWithStoppingOnAndOff)
 
 INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
                          ::testing::Values("roac_setpoint.yaml", "gac_setpoint_tune.yaml",
-                                           "gac_setpoint_altitude_tune.yaml",
-                                           "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
-                                           "nano_tune.yaml"));
+                                           "gac_setpoint_altitude_tune.yaml", "baseline_tune.yaml",
+                                           "pd_so3_setpoint_tune.yaml", "nano_tune.yaml"));
 
 TEST(EarlyStopIdentity, HoldsOnScenarioSetsUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");

@@ -232,9 +232,13 @@ TEST(GacGains, EachNameSetsItsOwnField) {
   EXPECT_EQ(got.gains.c, 3.5);
   EXPECT_EQ(got.gains.k_Delta, 4.5);
   EXPECT_FALSE(got.c_fraction.has_value());
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-           {"k_R", 1.5}, {"k_Omega", 2.5}, {"c", 3.5}, {"k_Delta", 4.5}, {"kp_z", 5.5},
-           {"kd_z", 6.5}, {"ki_z", 7.5}})
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{{"k_R", 1.5},
+                                                                               {"k_Omega", 2.5},
+                                                                               {"c", 3.5},
+                                                                               {"k_Delta", 4.5},
+                                                                               {"kp_z", 5.5},
+                                                                               {"kd_z", 6.5},
+                                                                               {"ki_z", 7.5}})
     EXPECT_EQ(GetGain(spec, name), value) << name;
   // c_fraction is the reparameterisation's own field, not gains.c.
   SetGain(&spec, "c_fraction", 0.25);
@@ -247,13 +251,14 @@ TEST(GacGains, EachNameSetsItsOwnField) {
 
 TEST(GacGains, NamesAreTheDocumentedListAndOthersAreRefused) {
   const ControllerSpec spec = BoundedGac();
-  EXPECT_THAT(GainNames(spec), ElementsAre("k_R", "k_Omega", "c", "k_Delta", "c_fraction", "kp_z",
-                                           "kd_z", "ki_z"));
+  EXPECT_THAT(GainNames(spec),
+              ElementsAre("k_R", "k_Omega", "c", "k_Delta", "c_fraction", "kp_z", "kd_z", "ki_z"));
   ControllerSpec copy = spec;
-  EXPECT_THAT([&] { SetGain(&copy, "k_r", 1.0); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(
-                  "unknown gac gain 'k_r'; known gains: k_R, k_Omega, c, k_Delta, c_fraction, kp_z, "
-                  "kd_z, ki_z")));
+  EXPECT_THAT(
+      [&] { SetGain(&copy, "k_r", 1.0); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr(
+          "unknown gac gain 'k_r'; known gains: k_R, k_Omega, c, k_Delta, c_fraction, kp_z, "
+          "kd_z, ki_z")));
   EXPECT_THAT([&] { GetGain(spec, "Lambda"); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("unknown gac gain 'Lambda'")));
 }
