@@ -264,6 +264,11 @@ TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
   for (const char* name : names) {
     config::RunConfig rc = Load(name);
     rc.scenario.simulation.horizon = std::min(rc.scenario.simulation.horizon, 4.0);
+    // Its own ki_z is 0 (no integral state), its box's > 0: from a base with
+    // the integral on, every spread candidate (the wild one too) has it, and
+    // they share one batch.
+    if (std::string(name) == "gac_setpoint_altitude_tune.yaml")
+      SetGain(&rc.controller, "ki_z", 1.0);
     int settled = 0;
     CheckBoundsNeverExceedJ(rc, rc.cost, std::string(name) == "roac_setpoint.yaml", &settled);
     // nano_tune's J is normalised: its end-of-run equality is the check
