@@ -255,13 +255,20 @@ TEST(EarlyStopBound, NeverExceedsTheFinalCostOnTheShippedTuningConfigs) {
   const std::vector<const char*> names =
       kLight ? std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml"}
              : std::vector<const char*>{"roac_setpoint.yaml", "gac_setpoint_tune.yaml",
-                                        "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
+                                        // GAC with z regulated: two outputs' settling terms.
+                                        "gac_setpoint_altitude_tune.yaml", "baseline_tune.yaml",
+                                        "pd_so3_setpoint_tune.yaml",
                                         // Normalised terms (cost.references: auto): the
                                         // bound's divisions are not by 1 there.
                                         "nano_tune.yaml"};
   for (const char* name : names) {
     config::RunConfig rc = Load(name);
     rc.scenario.simulation.horizon = std::min(rc.scenario.simulation.horizon, 4.0);
+    // Its own ki_z is 0 (no integral state), its box's > 0: from a base with
+    // the integral on, every spread candidate (the wild one too) has it, and
+    // they share one batch.
+    if (std::string(name) == "gac_setpoint_altitude_tune.yaml")
+      SetGain(&rc.controller, "ki_z", 1.0);
     int settled = 0;
     CheckBoundsNeverExceedJ(rc, rc.cost, std::string(name) == "roac_setpoint.yaml", &settled);
     // nano_tune's J is normalised: its end-of-run equality is the check
@@ -462,8 +469,8 @@ TEST_P(EarlyStopIdentity, PsoAndRandomSearchEndBitIdenticalWithStoppingOnAndOff)
 
 INSTANTIATE_TEST_SUITE_P(ShippedConfigs, EarlyStopIdentity,
                          ::testing::Values("roac_setpoint.yaml", "gac_setpoint_tune.yaml",
-                                           "baseline_tune.yaml", "pd_so3_setpoint_tune.yaml",
-                                           "nano_tune.yaml"));
+                                           "gac_setpoint_altitude_tune.yaml", "baseline_tune.yaml",
+                                           "pd_so3_setpoint_tune.yaml", "nano_tune.yaml"));
 
 TEST(EarlyStopIdentity, HoldsOnScenarioSetsUnderEveryAggregation) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
