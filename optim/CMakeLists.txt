@@ -1,10 +1,10 @@
 # quadtune::optim: the generic optimiser layer (Problem interface, batch
-# evaluation on a thread pool, parameter transforms, PSO, random search and
+# evaluation on a thread pool, parameter transforms, PSO, CMA-ES, random search and
 # the NLopt and Ipopt adapters behind one Minimize). Knows nothing about
 # quadrotors. NLopt and Ipopt are linked PRIVATE: only nlopt_minimizer.cc and
 # ipopt_minimizer.cc include their headers.
 add_library(quadtune_optim
-  benchmark_functions.cc ipopt_minimizer.cc minimize.cc nlopt_minimizer.cc parallel_for.cc
+  benchmark_functions.cc cmaes.cc ipopt_minimizer.cc minimize.cc nlopt_minimizer.cc parallel_for.cc
   problem.cc pso.cc random_search.cc result.cc run_tracker.cc transform.cc
 )
 add_library(quadtune::optim ALIAS quadtune_optim)

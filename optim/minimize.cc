@@ -13,14 +13,14 @@ bool IsNlopt(const std::string& name) { return name.rfind(kNloptPrefix, 0) == 0;
 
 std::string JoinNames() {
   std::ostringstream os;
-  os << "pso, random, ipopt, nlopt:<ALG> with ALG one of";
+  os << "pso, cmaes, random, ipopt, nlopt:<ALG> with ALG one of";
   for (const std::string& a : NloptAlgorithmNames()) os << " " << a;
   return os.str();
 }
 }  // namespace
 
 std::vector<std::string> OptimizerNames() {
-  std::vector<std::string> names = {"pso", "random", "ipopt"};
+  std::vector<std::string> names = {"pso", "cmaes", "random", "ipopt"};
   for (const std::string& a : NloptAlgorithmNames()) names.push_back(kNloptPrefix + a);
   return names;
 }
@@ -40,6 +40,18 @@ void OptimizerOptions::Validate(int dimension) const {
                 "larger than max_evaluations = " + std::to_string(max_evaluations) +
                     " (the first generation alone would exceed the budget); lower swarm_size or "
                     "raise max_evaluations");
+    }
+  } else if (optimizer == "cmaes") {
+    cmaes.Validate();
+    const int lambda = cmaes.PopulationFor(dimension);
+    if (max_evaluations < lambda) {
+      CheckFail("CmaesOptions", "population", CheckValueText(lambda),
+                "larger than max_evaluations = " + std::to_string(max_evaluations) +
+                    " (the first generation alone would exceed the budget; " +
+                    (cmaes.population == 0 ? "the default for " + std::to_string(dimension) +
+                                                 " parameters is 4 + floor(3 ln n)); "
+                                           : std::string("); ")) +
+                    "lower population or raise max_evaluations");
     }
   } else if (optimizer == "random") {
     random.Validate();
@@ -69,6 +81,9 @@ Result Minimize(const Problem& problem, const OptimizerOptions& options) {
   options.Validate(problem.Dimension());
   const RunOptions& run = options;
   if (options.optimizer == "pso") return MinimizePso(problem, run, options.pso, options.optimizer);
+  if (options.optimizer == "cmaes") {
+    return MinimizeCmaes(problem, run, options.cmaes, options.optimizer);
+  }
   if (options.optimizer == "random") {
     return MinimizeRandomSearch(problem, run, options.random, options.optimizer);
   }

@@ -2,6 +2,7 @@
 // optimiser chosen by name.
 //
 //   "pso"          particle swarm (optim/pso.h)
+//   "cmaes"        CMA-ES, optionally with IPOP restarts (optim/cmaes.h)
 //   "random"       uniform random search, the baseline (optim/random_search.h)
 //   "nlopt:<ALG>"  any derivative-free NLopt algorithm (optim/nlopt_minimizer.h)
 //   "ipopt"        Ipopt with finite-difference gradients (optim/ipopt_minimizer.h)
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtune/optim/cmaes.h"
 #include "quadtune/optim/ipopt_minimizer.h"
 #include "quadtune/optim/nlopt_minimizer.h"
 #include "quadtune/optim/problem.h"
@@ -26,6 +28,7 @@ struct OptimizerOptions : RunOptions {
   // Which optimiser; see the list at the top of this file.
   std::string optimizer = "pso";
   PsoOptions pso;
+  CmaesOptions cmaes;
   RandomSearchOptions random;
   // nlopt.algorithm is overwritten from the "nlopt:<ALG>" name.
   NloptOptions nlopt;
@@ -34,7 +37,8 @@ struct OptimizerOptions : RunOptions {
   // Throws std::invalid_argument naming the first invalid field; an unknown
   // optimizer name lists the valid ones. Budget rules are checked too, so
   // that a run never starts that could not do what was asked: PSO's
-  // swarm_size <= max_evaluations, NLopt's starts <= max_evaluations and
+  // swarm_size <= max_evaluations, CMA-ES's first population (which
+  // depends on n) <= max_evaluations, NLopt's starts <= max_evaluations and
   // Ipopt's starts * (2 n + 1) <= max_evaluations. Validate() assumes the
   // smallest problem (n = 1); Validate(n) checks for the problem's dimension.
   void Validate() const;

@@ -3,6 +3,7 @@ quadtune_add_test(quadtune_optim_test
   SOURCES
     benchmark_functions_test.cc
     budget_test.cc
+    cmaes_test.cc
     ipopt_minimizer_test.cc
     minimize_test.cc
     nlopt_minimizer_test.cc

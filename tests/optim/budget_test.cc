@@ -54,7 +54,7 @@ struct Case {
 };
 
 std::vector<Case> EveryOptimizer() {
-  std::vector<Case> cases = {{"pso"}, {"random"}, {"ipopt", 1}, {"ipopt", 3}};
+  std::vector<Case> cases = {{"pso"}, {"cmaes"}, {"random"}, {"ipopt", 1}, {"ipopt", 3}};
   for (const std::string& name : OptimizerNames()) {
     if (name.rfind("nlopt:", 0) != 0) continue;
     cases.push_back({name, 1});
