@@ -25,6 +25,10 @@ if(Pagmo_FOUND)
   # bench/harness.h: the reference tuning of `quadtune bench`.
   target_link_libraries(pagmo_bench PRIVATE quadtune::bench_harness Pagmo::pagmo)
   target_compile_definitions(pagmo_bench PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # quadtune's CMA-ES beside pagmo's cmaes on test functions
+  # (scripts/cmaes_peer.py, results/cmaes_peer/).
+  add_executable(cmaes_peer cmaes_peer.cc)
+  target_link_libraries(cmaes_peer PRIVATE quadtune::optim Pagmo::pagmo)
 else()
   message(STATUS "pagmo2 not found: no pagmo comparison (bench reports pagmo_ratio: null)")
 endif()

@@ -83,7 +83,7 @@ CLI::Validator OptimizerName() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         if (const std::string named = Named("an optimizer name", false)(text); !named.empty())
-          return named + "; the optimizers are pso, random, ipopt and nlopt:<ALG>";
+          return named + "; the optimizers are pso, cmaes, random, ipopt and nlopt:<ALG>";
         const std::vector<std::string> names = quadtune::optim::OptimizerNames();
         if (std::find(names.begin(), names.end(), text) != names.end()) return "";
         std::string algorithms;
@@ -93,7 +93,7 @@ CLI::Validator OptimizerName() {
           return "'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one of " + algorithms;
         // Worded as the config's own refusal of the key the flag sets.
         std::string rule = "tuning.optimizer = " + text +
-                           ": must be one of: pso, random, ipopt, nlopt:<ALG> with ALG one of " +
+                           ": must be one of: pso, cmaes, random, ipopt, nlopt:<ALG> with ALG one of " +
                            algorithms;
         const std::string best = quadtune::config::ClosestMatch(text, names);
         return best.empty() ? rule : rule + " (did you mean '" + best + "'?)";
@@ -190,7 +190,7 @@ int Main(int argc, char** argv) {
                   "Continue the interrupted run in DIR (needs its checkpoint.json)")
       ->check(Named("a folder"));
   tun->add_option("--optimizer", tune.optimizer,
-                  "pso | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)")
+                  "pso | cmaes | random | ipopt | nlopt:<ALG> (overrides tuning.optimizer)")
       ->check(OptimizerName());
   // tuning.seed's range (a config reads it as a signed 64-bit integer).
   tun->add_option("--seed", tune.seed, "Seed of the run (overrides tuning.seed)")

@@ -225,6 +225,25 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   // The resolved form holds only the chosen optimiser's section (config_tree.h).
   if (o.optimizer != "pso") m.Drop("pso");
 
+  ConfigMap c = m.Map("cmaes");
+  optim::CmaesOptions& cmaes = o.cmaes;
+  // 0: the default 4 + floor(3 ln n); else two at least (mu = lambda / 2).
+  const long population = c.Integer("population", cmaes.population, 0);
+  if (population > limits.max_swarm_size)
+    c.Fail("population", RaiseLimitHint("max_swarm_size", limits.max_swarm_size));
+  cmaes.population = static_cast<int>(population);
+  cmaes.initial_sigma = c.Number("initial_sigma", cmaes.initial_sigma);
+  cmaes.active = c.Bool("active", cmaes.active);
+  cmaes.restarts = static_cast<int>(c.Integer("restarts", cmaes.restarts, 0, kIntMax));
+  cmaes.tol_fun = c.Number("tol_fun", cmaes.tol_fun);
+  cmaes.tol_x = c.Number("tol_x", cmaes.tol_x);
+  cmaes.max_condition = c.Number("max_condition", cmaes.max_condition);
+  c.Finish();
+  // The ranges above are CmaesOptions::Validate's.
+  if (m.Has("cmaes") || o.optimizer == "cmaes")
+    ValidateAt(c, SameNames(c), [&cmaes] { cmaes.Validate(); });
+  if (o.optimizer != "cmaes") m.Drop("cmaes");
+
   ConfigMap n = m.Map("nlopt");
   o.nlopt.local_algorithm = n.String("local_algorithm", o.nlopt.local_algorithm);
   o.nlopt.starts = static_cast<int>(n.Integer("starts", o.nlopt.starts, 1, kIntMax));
@@ -292,6 +311,7 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
     if (e.struct_name() == "IpoptOptions") FailAtKey(e, SameNames(ip), ip);
     if (e.struct_name() == "NloptOptions") FailAtKey(e, SameNames(n), n);
     if (e.struct_name() == "PsoOptions") FailAtKey(e, SameNames(p), p);
+    if (e.struct_name() == "CmaesOptions") FailAtKey(e, SameNames(c), c);
     FailAtKey(e, run_keys, m);
   }
   return t;

@@ -18,6 +18,8 @@
 //     pso: {swarm_size, velocity_rule, inertia_start, inertia_end, cognitive, social,
 //           topology, ring_neighbours, max_velocity_fraction, boundary,
 //           initialization, stall_iterations, stall_relative_tolerance}
+//     cmaes: {population, initial_sigma, active, restarts, tol_fun, tol_x,
+//             max_condition}
 //     nlopt: {local_algorithm, starts, x_relative_tolerance, f_relative_tolerance,
 //             initial_step_fraction, population}
 //     ipopt: {starts, finite_difference_relative_step, tolerance, options: {name: value}}
@@ -38,7 +40,7 @@ namespace quadtune::config {
 // hours or gigabytes; a config that really needs more raises the limit:
 //
 //   limits:
-//     max_swarm_size: 10000                 # tuning.pso.swarm_size
+//     max_swarm_size: 10000                 # tuning.pso.swarm_size, tuning.cmaes.population
 //     max_steps_per_simulation: 10000000    # simulation.horizon / time_step
 //     max_recorded_rows: 1000000            # steps / simulation.record_every
 //     max_threads: 1024                     # tuning.threads, every command's --threads

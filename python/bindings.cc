@@ -597,7 +597,8 @@ py::dict Minimize(py::function fun, const std::vector<double>& lower,
   options.seed = seed;
   options.max_evaluations = max_evaluations;
   options.threads = 1;  // Python evaluates one call at a time
-  if (swarm_size) options.pso.swarm_size = *swarm_size;
+  // The population of either population method: PSO's swarm, CMA-ES's lambda.
+  if (swarm_size) options.pso.swarm_size = options.cmaes.population = *swarm_size;
   if (x0) options.initial_points = {ToEigen(*x0)};
   options.callback = [](const optim::Progress&) {
     py::gil_scoped_acquire acquire;

@@ -369,8 +369,10 @@ def minimize(fun, bounds, optimizer="pso", seed=0, max_evaluations=2000, batched
     string, an array of the wrong shape) raises ``TypeError`` or
     ``ValueError`` saying what came back and what was expected. A non-finite
     cost counts as diverged. ``seed`` fixes the run: the same seed, the same result.
-    ``optimizer``: any of ``optimizer_names()`` (``"pso"``,
+    ``optimizer``: any of ``optimizer_names()`` (``"pso"``, ``"cmaes"``,
     ``"random"``, ``"nlopt:LN_NELDERMEAD"``, ``"ipopt"``, ...).
+    ``swarm_size``: the population of ``"pso"`` (particles) and of
+    ``"cmaes"`` (lambda; default ``4 + floor(3 ln d)``).
     """
     b = _np.asarray(bounds, dtype=float)
     if b.ndim != 2 or b.shape[1] != 2:

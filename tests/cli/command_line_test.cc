@@ -129,7 +129,7 @@ TEST(CommandLineValues, AnOptimizerIsCheckedByNameAndNloptWithoutAnAlgorithmSays
                      "--optimizer: 'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one "
                      "of GN_DIRECT"},
                     {Join({"tune", kTune, "--optimizer", "psoo"}, kShort),
-                     "--optimizer: tuning.optimizer = psoo: must be one of: pso, random, ipopt, "
+                     "--optimizer: tuning.optimizer = psoo: must be one of: pso, cmaes, random, ipopt, "
                      "nlopt:<ALG> with ALG one of GN_DIRECT"},
                     {Join({"tune", kTune, "--optimizer", "psoo"}, kShort), "(did you mean 'pso'?)"},
                     // YAML would read what follows '#' as a comment, and run pso.

@@ -139,7 +139,7 @@ TEST_P(EveryConstrainedOptimizer, MeetsAHoverDampingRequirement) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Requirements, EveryConstrainedOptimizer,
-                         ::testing::Values("pso", "random", "nlopt:LN_COBYLA", "nlopt:GN_ISRES",
+                         ::testing::Values("pso", "cmaes", "random", "nlopt:LN_COBYLA", "nlopt:GN_ISRES",
                                            "nlopt:LN_BOBYQA", "ipopt"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name;

@@ -164,7 +164,7 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
 INSTANTIATE_TEST_SUITE_P(
     ShippedConfigs, EveryOptimizer,
     ::testing::Combine(::testing::Values("roac_setpoint.yaml", "gac_tune.yaml"),
-                       ::testing::Values("pso", "random", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA",
+                       ::testing::Values("pso", "cmaes", "random", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA",
                                          "nlopt:LN_SBPLX", "nlopt:GN_DIRECT_L", "nlopt:GN_ISRES",
                                          "ipopt")),
     [](const auto& info) {

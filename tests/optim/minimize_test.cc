@@ -82,7 +82,7 @@ TEST_P(EveryOptimizer, RejectsAnUnsetSeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, EveryOptimizer,
-                         ::testing::Values("pso", "random", "ipopt", "nlopt:LN_COBYLA",
+                         ::testing::Values("pso", "cmaes", "random", "ipopt", "nlopt:LN_COBYLA",
                                            "nlopt:LN_BOBYQA", "nlopt:LN_SBPLX",
                                            "nlopt:LN_NELDERMEAD", "nlopt:GN_DIRECT_L",
                                            "nlopt:GN_CRS2_LM", "nlopt:GN_ISRES", "nlopt:GN_ESCH",
@@ -98,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(Optimizers, EveryOptimizer,
 TEST(Minimize, RejectsAnUnknownOptimizerNamingItAndListingTheValidOnes) {
   const BenchmarkProblem sphere(BenchmarkFunction::kSphere, 2);
   EXPECT_THROW_MESSAGE(Minimize(sphere, Options("psoo", 1, 100)),
-                       "Invalid OptimizerOptions::optimizer = 'psoo': must be one of pso, "
+                       "Invalid OptimizerOptions::optimizer = 'psoo': must be one of pso, cmaes, "
                        "random, ipopt, nlopt:<ALG> .*LN_COBYLA");
   EXPECT_THROW_MESSAGE(Minimize(sphere, Options("nlopt:LN_FOO", 1, 100)),
                        "NloptOptions::algorithm = 'LN_FOO'");
@@ -106,7 +106,8 @@ TEST(Minimize, RejectsAnUnknownOptimizerNamingItAndListingTheValidOnes) {
 
 TEST(Minimize, ListsEveryOptimizerName) {
   const std::vector<std::string> names = OptimizerNames();
-  for (const char* expected : {"pso", "random", "ipopt", "nlopt:LN_COBYLA", "nlopt:G_MLSL_LDS"}) {
+  for (const char* expected :
+       {"pso", "cmaes", "random", "ipopt", "nlopt:LN_COBYLA", "nlopt:G_MLSL_LDS"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
 }

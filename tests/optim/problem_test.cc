@@ -116,7 +116,7 @@ class CountingBox : public Problem {
 };
 
 TEST(ValidateProblem, RefusesBoundsOfPlusMinus1e308BeforeAnyEvaluation) {
-  for (const std::string optimizer : {"pso", "random"}) {
+  for (const std::string optimizer : {"pso", "cmaes", "random"}) {
     const CountingBox box(-1e308, 1e308);
     OptimizerOptions options;
     options.optimizer = optimizer;

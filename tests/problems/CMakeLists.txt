@@ -17,3 +17,8 @@ quadtune_add_test(early_stop_tests
 quadtune_add_test(signal_table_tests
   SOURCES signal_table_tuning_test.cc
   LIBS quadtune::problems quadtune::config quadtune::optim)
+
+# CMA-ES on a shipped tuning: bit-identical at any thread count and lane width.
+quadtune_add_test(cmaes_tuning_tests
+  SOURCES cmaes_tuning_test.cc
+  LIBS quadtune::problems quadtune::config quadtune::optim)

@@ -69,7 +69,7 @@ def test_an_optimizer_name_is_a_name_not_yaml_and_an_empty_one_is_refused():
     cfg = quadtune.load_config(ROAC, SHORT)
     for name in ["", "nlopt:", "pso # random"]:
         with pytest.raises(quadtune.ConfigError,
-                           match=r"tuning.optimizer = .*must be one of: pso, random, ipopt"):
+                           match=r"tuning.optimizer = .*must be one of: pso, cmaes, random, ipopt"):
             quadtune.tune(cfg, optimizer=name, max_evaluations=8, progress=False)
         with pytest.raises(quadtune.ConfigError, match=r"tuning.optimizer = .*must be one of"):
             quadtune.CostFunction(cfg, optimizer=name)

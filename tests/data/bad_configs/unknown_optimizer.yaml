@@ -1,5 +1,5 @@
 # A misspelt optimiser name.
-# expect: ^{FILE}:5:14: tuning\.optimizer = pos: must be one of: pso, random, ipopt, nlopt:
+# expect: ^{FILE}:5:14: tuning\.optimizer = pos: must be one of: pso, cmaes, random, ipopt, nlopt:
 # expect: \(did you mean 'pso'\?\)$
 tuning:
   optimizer: pos
