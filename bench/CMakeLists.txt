@@ -27,8 +27,12 @@ if(Pagmo_FOUND)
   target_compile_definitions(pagmo_bench PRIVATE QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # quadtune's CMA-ES beside pagmo's cmaes on test functions
   # (scripts/cmaes_peer.py, results/cmaes_peer/).
-  add_executable(cmaes_peer cmaes_peer.cc)
+  add_executable(cmaes_peer cmaes_peer.cc cmaes_peer_pagmo.cc)
+  target_include_directories(cmaes_peer PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(cmaes_peer PRIVATE quadtune::optim Pagmo::pagmo)
+  # pagmo's Eigen members must be allocated as the library frees them
+  # (cmaes_peer_pagmo.cc): that file is built for generic x86-64.
+  set_source_files_properties(cmaes_peer_pagmo.cc PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 else()
   message(STATUS "pagmo2 not found: no pagmo comparison (bench reports pagmo_ratio: null)")
 endif()

@@ -8,8 +8,10 @@
 // prints one JSON object: for every function and dimension, its shift and
 // rotation (so that other implementations can rebuild it), f at a few check
 // points, and the final best f of SEEDS runs (seeds 1..SEEDS) of
-//   quadtune:        optim::MinimizeCmaes, classic weights (active = false);
+//   quadtune:        optim::MinimizeCmaes, classic weights (active = false),
+//                    boundary: reflect (the default);
 //   quadtune_active: the same with the tutorial's negative weights;
+//   quadtune_resample, quadtune_active_resample: both with boundary: resample;
 //   pagmo:           pagmo::cmaes (classic weights, force_bounds).
 // Equal settings: lambda = 4 + floor(3 ln n), sigma0 = 0.3 of the box width,
 // the first mean at the box centre, the same budget of evaluations, the box
@@ -20,17 +22,13 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <iostream>
-#include <pagmo/algorithm.hpp>
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench/cmaes_peer_pagmo.h"
 #include "quadtune/optim/benchmark_functions.h"
 #include "quadtune/optim/cmaes.h"
 
@@ -45,7 +43,7 @@ constexpr double kBox = 5.0;
 struct TestFunction {
   std::string name;
   int n = 0;
-  Eigen::VectorXd shift;   // the optimum (all f_min = 0)
+  Eigen::VectorXd shift;     // the optimum (all f_min = 0)
   Eigen::MatrixXd rotation;  // identity when not rotated
   int64_t budget = 0;
   // f of z = R (x - shift)
@@ -87,7 +85,7 @@ std::vector<TestFunction> Functions() {
 
 int Lambda(int n) { return CmaesOptions{}.PopulationFor(n); }
 
-double RunQuadtune(const TestFunction& f, uint64_t seed, bool active) {
+double RunQuadtune(const TestFunction& f, uint64_t seed, bool active, bool resample) {
   const FunctionProblem problem(Eigen::VectorXd::Constant(f.n, -kBox),
                                 Eigen::VectorXd::Constant(f.n, kBox), f);
   RunOptions run;
@@ -95,42 +93,20 @@ double RunQuadtune(const TestFunction& f, uint64_t seed, bool active) {
   run.max_evaluations = f.budget;
   CmaesOptions o;
   o.active = active;
+  o.boundary = resample ? CmaesOptions::Boundary::kResample : CmaesOptions::Boundary::kReflect;
   o.initial_sigma = 0.3;
   o.tol_fun = o.tol_x = 0.0;
   o.max_condition = INFINITY;
   return quadtune::optim::MinimizeCmaes(problem, run, o).best_cost;
 }
 
-const TestFunction* g_function = nullptr;
-
-struct Udp {
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    return {(*g_function)(
-        Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())))};
-  }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    return {pagmo::vector_double(g_function->n, -kBox), pagmo::vector_double(g_function->n, kBox)};
-  }
-};
+double Call(const double* x, int n, void* context) {
+  return (*static_cast<const TestFunction*>(context))(Eigen::Map<const Eigen::VectorXd>(x, n));
+}
 
 double RunPagmo(const TestFunction& f, uint64_t seed) {
-  g_function = &f;
-  const int lambda = Lambda(f.n);
-  pagmo::problem problem{Udp{}};
-  pagmo::population pop(problem, 0u, static_cast<unsigned>(seed));
-  for (int i = 0; i < lambda; ++i) pop.push_back(pagmo::vector_double(f.n, 0.0));
-  const unsigned generations = static_cast<unsigned>(f.budget / lambda - 1);
-  // gen, cc, cs, c1, cmu (-1: the defaults), sigma0 (of the box width),
-  // ftol = xtol = 0 (off), memory off, force_bounds on, seed.
-  pagmo::algorithm algo{pagmo::cmaes(generations, -1, -1, -1, -1, 0.3, 0.0, 0.0, false, true,
-                                     static_cast<unsigned>(seed))};
-  pop = algo.evolve(pop);
-  // The same budget as quadtune's, counted by pagmo itself.
-  if (static_cast<int64_t>(pop.get_problem().get_fevals()) != generations * lambda + lambda) {
-    std::cerr << "pagmo evaluated " << pop.get_problem().get_fevals() << " points\n";
-    std::exit(1);
-  }
-  return pop.champion_f()[0];
+  const PeerObjective objective{f.n, kBox, Call, const_cast<TestFunction*>(&f)};
+  return PagmoCmaesBest(objective, Lambda(f.n), 0.3, f.budget, static_cast<unsigned>(seed));
 }
 
 void PrintVector(const Eigen::VectorXd& v) {
@@ -180,14 +156,18 @@ int main(int argc, char** argv) {
     }
     std::printf("],\n");
     PrintRuns("check_values", check_values);
-    std::vector<double> ours, ours_active, pagmo;
+    std::vector<double> ours, ours_active, ours_resample, ours_active_resample, pagmo;
     for (int s = 1; s <= seeds; ++s) {
-      ours.push_back(RunQuadtune(f, s, false));
-      ours_active.push_back(RunQuadtune(f, s, true));
+      ours.push_back(RunQuadtune(f, s, false, false));
+      ours_active.push_back(RunQuadtune(f, s, true, false));
+      ours_resample.push_back(RunQuadtune(f, s, false, true));
+      ours_active_resample.push_back(RunQuadtune(f, s, true, true));
       pagmo.push_back(RunPagmo(f, s));
     }
     PrintRuns("quadtune", ours);
     PrintRuns("quadtune_active", ours_active);
+    PrintRuns("quadtune_resample", ours_resample);
+    PrintRuns("quadtune_active_resample", ours_active_resample);
     PrintRuns("pagmo", pagmo, true);
     std::printf("    }%s\n", k + 1 < functions.size() ? "," : "");
   }

@@ -92,9 +92,10 @@ CLI::Validator OptimizerName() {
         if (text == "nlopt:")
           return "'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one of " + algorithms;
         // Worded as the config's own refusal of the key the flag sets.
-        std::string rule = "tuning.optimizer = " + text +
-                           ": must be one of: pso, cmaes, random, ipopt, nlopt:<ALG> with ALG one of " +
-                           algorithms;
+        std::string rule =
+            "tuning.optimizer = " + text +
+            ": must be one of: pso, cmaes, random, ipopt, nlopt:<ALG> with ALG one of " +
+            algorithms;
         const std::string best = quadtune::config::ClosestMatch(text, names);
         return best.empty() ? rule : rule + " (did you mean '" + best + "'?)";
       },

@@ -234,6 +234,9 @@ TuningConfig ReadTuning(ConfigMap m, const ControllerSpec& spec, const WorkloadL
   cmaes.population = static_cast<int>(population);
   cmaes.initial_sigma = c.Number("initial_sigma", cmaes.initial_sigma);
   cmaes.active = c.Bool("active", cmaes.active);
+  cmaes.boundary = c.Choice("boundary", "reflect", {"reflect", "resample"}) == "reflect"
+                       ? optim::CmaesOptions::Boundary::kReflect
+                       : optim::CmaesOptions::Boundary::kResample;
   cmaes.restarts = static_cast<int>(c.Integer("restarts", cmaes.restarts, 0, kIntMax));
   cmaes.tol_fun = c.Number("tol_fun", cmaes.tol_fun);
   cmaes.tol_x = c.Number("tol_x", cmaes.tol_x);

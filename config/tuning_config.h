@@ -18,8 +18,8 @@
 //     pso: {swarm_size, velocity_rule, inertia_start, inertia_end, cognitive, social,
 //           topology, ring_neighbours, max_velocity_fraction, boundary,
 //           initialization, stall_iterations, stall_relative_tolerance}
-//     cmaes: {population, initial_sigma, active, restarts, tol_fun, tol_x,
-//             max_condition}
+//     cmaes: {population, initial_sigma, active, boundary, restarts, tol_fun,
+//             tol_x, max_condition}
 //     nlopt: {local_algorithm, starts, x_relative_tolerance, f_relative_tolerance,
 //             initial_step_fraction, population}
 //     ipopt: {starts, finite_difference_relative_step, tolerance, options: {name: value}}

@@ -21,6 +21,9 @@ namespace quadtune::optim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Boundary::kResample: redraws of a sample outside the box before it is
+// clipped (the `cmaes` Python library's default, n_max_resampling).
+constexpr int kMaxResamples = 100;
 
 // Standard normal draws by Box-Muller from the run's engine, both values of
 // each pair used in turn, so the sequence is a function of the seed alone.
@@ -92,7 +95,9 @@ struct Parameters {
       }
     }
     weight_sum = weights.sum();
-    const double interval = lambda / ((c_1 + c_mu) * nd * 10.0);
+    // Generations between decompositions (the tutorial's 1 / (10 n (c_1 +
+    // c_mu)), at least 1).
+    const double interval = 1.0 / ((c_1 + c_mu) * nd * 10.0);
     eigen_interval = std::max(1, static_cast<int>(std::floor(interval)));
   }
 };
@@ -198,6 +203,7 @@ Result MinimizeCmaes(const Problem& problem, const RunOptions& run, const CmaesO
     return u;
   };
 
+  const bool resample = options.boundary == CmaesOptions::Boundary::kResample;
   ThreadPool pool(run.threads);
   EvaluateOptions evaluate_options;
   evaluate_options.skip_cost_when_infeasible = problem.NumConstraints() > 0;
@@ -233,10 +239,22 @@ Result MinimizeCmaes(const Problem& problem, const RunOptions& run, const CmaesO
     x.assign(L, Eigen::VectorXd(n));
     for (int k = 0; k < L; ++k) {
       for (int d = 0; d < n; ++d) z[k][d] = normal.Next();
-      // The update learns from y_k, the sample as drawn; only the point
-      // evaluated is reflected into the box (see the header).
       y[k] = s.B * s.D.cwiseProduct(z[k]);
       u[k] = s.mean + s.sigma * y[k];
+      if (resample) {
+        // Redraw until inside, then clip; the update learns from the
+        // point evaluated (see the header).
+        auto inside = [&] { return (u[k].array() >= 0.0).all() && (u[k].array() <= 1.0).all(); };
+        for (int t = 0; t < kMaxResamples && !inside(); ++t) {
+          for (int d = 0; d < n; ++d) z[k][d] = normal.Next();
+          y[k] = s.B * s.D.cwiseProduct(z[k]);
+          u[k] = s.mean + s.sigma * y[k];
+        }
+        u[k] = u[k].cwiseMax(0.0).cwiseMin(1.0);
+        y[k] = (u[k] - s.mean) / s.sigma;
+      }
+      // Reflect: the update learns from y_k, the sample as drawn; only the
+      // point evaluated is mirrored into the box (see the header).
       for (int d = 0; d < n; ++d)
         x[k][d] = std::clamp(lower[d] + Reflect(u[k][d]) * width[d], lower[d], upper[d]);
     }

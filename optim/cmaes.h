@@ -18,7 +18,8 @@
 // One generation, with lambda = population (default 4 + floor(3 ln n)),
 // mu = floor(lambda / 2) and z_k ~ N(0, I) drawn in a fixed order:
 //
-//   y_k = B D z_k,  u_k = m + sigma y_k,  x_k = Reflect(u_k) (in the box)
+//   y_k = B D z_k,  u_k = m + sigma y_k,  x_k = u_k brought into the box
+//                                          (Bounds below)
 //   all lambda x_k evaluated in ONE Problem::EvaluateBatch call
 //   ranked best first (see Ranking below): y_{1:lambda}, ..., y_{lambda:lambda}
 //   y_w = sum_{i<=mu} w_i y_{i:lambda},  m <- m + sigma y_w
@@ -39,24 +40,35 @@
 // (mu/mu_w, lambda) strategy, w'_i = w_i); with `active` they are the
 // tutorial's negative weights (scaled by min(1 + c_1 / c_mu, 1 + 2 mu_eff^- /
 // (mu_eff + 2), (1 - c_1 - c_mu) / (n c_mu)) over their sum) and w'_i = w_i n
-// / |C^{-1/2} y_i|^2 for them. B and D (C = B D^2 B^T) are recomputed when
-// lambda / ((c_1 + c_mu) n 10) generations have passed since the last time,
-// the tutorial's lazy update, which keeps the cost O(n^2) a sample.
+// / |C^{-1/2} y_i|^2 for them. B and D (C = B D^2 B^T) are recomputed every
+// max(1, floor(1 / (10 n (c_1 + c_mu)))) generations, the tutorial's lazy
+// update, which keeps the cost O(n^2) a sample for large n.
 //
-// Bounds: every coordinate of u_k outside [0, 1] is mirrored back into it
-// (periodic reflection, so any overshoot lands inside) and the reflected
-// point x_k is evaluated; the update uses the sample y_k as drawn. The
+// Bounds, two methods (`boundary`):
+//
+// kReflect (default): every coordinate of u_k outside [0, 1] is mirrored
+// back into it (periodic reflection, so any overshoot lands inside) and the
+// mirrored point is evaluated; the update uses the sample y_k as drawn. The
 // strategy is then plain CMA-ES on f(Reflect(u)), a function on all of R^n
-// whose minima are exactly the mirror images of f's minima in the box (an
+// whose minima are exactly the mirror images of f's minima in the box: an
 // optimum on or beyond a bound becomes the tip of a V, which CMA-ES
-// converges on), and its step-size and covariance adaptation see unbiased
-// Gaussian steps. Updating with the repaired points instead was tried and
-// fails at bounds: the repaired steps all point inwards, the path p_s
-// grows, sigma inflates while C shrinks to compensate, and the coordinates
-// at a bound end up sampled almost uniformly (measured: seeds that stall
-// 0.02 short of a bound after 4000 evaluations in 4-D). A penalised
-// original would need a penalty weight tuned per problem. The mean may
-// lie outside the box; no point outside it is ever evaluated.
+// converges on, and step size and covariance see unbiased Gaussian steps.
+// The mean may leave the box (no point outside it is ever evaluated). Its
+// weakness: where the mean crosses a face, the mirrored landscape has a
+// crease (a sharp ridge for a rotated, ill-conditioned f), which slows the
+// strategy (results/cmaes_peer/: rotated ellipsoids with sigma0 = 0.3).
+//
+// kResample: a sample outside the box is redrawn up to 100 times, then
+// clipped, and the update uses the evaluated point, y_k = (u_k - m) /
+// sigma (the `cmaes` Python library's method; pagmo2 clips). The mean stays
+// in the box, and on optima inside it this is faster on rotated functions;
+// but with an optimum on or beyond a bound the repaired steps all point
+// inwards, the path p_s grows, sigma inflates while C shrinks, and the run
+// stalls short of the bound (measured: 0.02 to 0.4 of the box after 4000
+// evaluations in 4-D, where kReflect gets within 1e-6).
+//
+// (Updating with the unrepaired sample and a penalised cost instead would
+// need a penalty weight tuned per problem.)
 //
 // Ranking: Deb's rules, as PSO uses them (DebBetter in optim/run_tracker.h):
 // feasible points (total violation <= constraint_tolerance) first, by cost
@@ -117,6 +129,12 @@ struct CmaesOptions {
   // tutorial's 2016 default). Off: the classic (mu/mu_w, lambda) strategy,
   // which learns only from the selected points.
   bool active = false;
+  enum class Boundary {
+    kReflect,   // mirror into the box, update with the drawn sample
+    kResample,  // redraw (then clip), update with the evaluated point
+  };
+  // How samples outside the box are handled (see the file comment).
+  Boundary boundary = Boundary::kReflect;
   // IPOP restarts after a stop criterion fires, each with twice the
   // previous population; 0: one run.
   int restarts = 0;

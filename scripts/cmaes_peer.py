@@ -135,35 +135,36 @@ def main():
         "evaluations, no stop criteria (the budget ends every run); the final best f over "
         f"seeds 1..{args.seeds} (f_min = 0). Shifted optimum (uniform in [-3, 3]^n, fixed), "
         "rotations from the QR of a fixed Gaussian matrix (bench/cmaes_peer.cc). Bounds: "
-        "quadtune reflects into the box (update with the drawn sample), pagmo clips "
-        "(force_bounds), the `cmaes` library resamples then clips. pagmo spends its first "
+        "quadtune either reflects into the box and updates with the drawn sample "
+        "(`boundary: reflect`, the default) or resamples up to 100 times, clips and updates "
+        "with the evaluated point (`boundary: resample`); pagmo clips (force_bounds) and "
+        "updates with the clipped point; the `cmaes` library resamples then clips. pagmo spends its first "
         "lambda evaluations on the centre (its mean starts at its population's best).",
         "",
         "Cells: median [25th, 75th percentile]. Sign test: seed-paired, two-sided, ties "
-        "dropped; W/L = runs where quadtune ended lower / higher.",
-        "",
-        f"Classic weights: quadtune (`active: false`, the default) against pagmo2 "
-        f"{'2.18'} `cmaes`.",
-        "",
-        "| function | n | budget | quadtune | pagmo2 | W/L | p | verdict |",
-        "|---|---|---|---|---|---|---|---|",
+        "dropped; W/L = runs where quadtune ended lower / higher than the peer. Medians "
+        "near 1e-30 are rounding noise at f_min = 0, whatever the verdict says.",
     ]
-    for r in rows:
-        w, l, p = sign_test(r["quadtune"], r["pagmo"])
-        lines.append(f"| {r['name']} | {r['n']} | {r['budget']} | {cell(r['quadtune'])} | "
-                     f"{cell(r['pagmo'])} | {w}/{l} | {p:.2g} | {verdict(w, l, p)} |")
-    lines += [
-        "",
-        f"Active weights: quadtune (`active: true`) against `cmaes` {cmaes.__version__} "
-        "(CyberAgent's library, the tutorial's negative weights).",
-        "",
-        "| function | n | budget | quadtune active | cmaes library | W/L | p | verdict |",
-        "|---|---|---|---|---|---|---|---|",
+    tables = [
+        ("Classic weights: quadtune (`active: false`, the default) against pagmo2 2.18 `cmaes` "
+         "(classic weights, clipping).", "pagmo2", "pagmo",
+         [("reflect", "quadtune"), ("resample", "quadtune_resample")]),
+        (f"Active weights: quadtune (`active: true`) against the `cmaes` library "
+         f"{cmaes.__version__} (CyberAgent's; the tutorial's negative weights, resampling).",
+         "cmaes lib", "cmaes_library",
+         [("reflect", "quadtune_active"), ("resample", "quadtune_active_resample")]),
     ]
-    for r in rows:
-        w, l, p = sign_test(r["quadtune_active"], r["cmaes_library"])
-        lines.append(f"| {r['name']} | {r['n']} | {r['budget']} | {cell(r['quadtune_active'])} | "
-                     f"{cell(r['cmaes_library'])} | {w}/{l} | {p:.2g} | {verdict(w, l, p)} |")
+    for title, peer_name, peer_key, variants in tables:
+        lines += ["", title, "",
+                  f"| function | n | budget | {peer_name} | quadtune, boundary: reflect | W/L | p | "
+                  f"verdict | quadtune, boundary: resample | W/L | p | verdict |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            row = f"| {r['name']} | {r['n']} | {r['budget']} | {cell(r[peer_key])} |"
+            for _, key in variants:
+                w, l, p = sign_test(r[key], r[peer_key])
+                row += f" {cell(r[key])} | {w}/{l} | {p:.2g} | {verdict(w, l, p)} |"
+            lines.append(row)
     lines += [
         "",
         "Machine load (`uptime`) before and after:",

@@ -338,8 +338,9 @@ TEST(QuadtuneCommandLine, AnUnknownOptimizerExitsWithStatusTwoListsTheValidOnesA
   const fs::path out = Scratch("unknown_optimizer");
   const Outcome o = RunQuadtune("tune " + kTune + " --optimizer psoo --quiet --out " + Quoted(out));
   EXPECT_EQ(o.status, 2);
-  EXPECT_NE(o.err.find("tuning.optimizer = psoo: must be one of: pso, cmaes, random, ipopt, nlopt:"),
-            std::string::npos)
+  EXPECT_NE(
+      o.err.find("tuning.optimizer = psoo: must be one of: pso, cmaes, random, ipopt, nlopt:"),
+      std::string::npos)
       << o.err;
   EXPECT_FALSE(fs::exists(out));
   fs::remove_all(out);

@@ -123,21 +123,22 @@ TEST(CommandLineValues, AnEmptyPathOrNameIsRefusedNotTakenForTheDefault) {
 }
 
 TEST(CommandLineValues, AnOptimizerIsCheckedByNameAndNloptWithoutAnAlgorithmSaysWhatIsExpected) {
-  ExpectRefused("optimizer",
-                {
-                    {Join({"tune", kTune, "--optimizer", "nlopt:"}, kShort),
-                     "--optimizer: 'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one "
-                     "of GN_DIRECT"},
-                    {Join({"tune", kTune, "--optimizer", "psoo"}, kShort),
-                     "--optimizer: tuning.optimizer = psoo: must be one of: pso, cmaes, random, ipopt, "
-                     "nlopt:<ALG> with ALG one of GN_DIRECT"},
-                    {Join({"tune", kTune, "--optimizer", "psoo"}, kShort), "(did you mean 'pso'?)"},
-                    // YAML would read what follows '#' as a comment, and run pso.
-                    {Join({"tune", kTune, "--optimizer", "pso # random"}, kShort),
-                     "--optimizer: tuning.optimizer = pso # random: must be one of"},
-                    {Join({"tune", kTune, "--optimizer", "nlopt:LD_MMA"}, kShort),
-                     "tuning.optimizer = nlopt:LD_MMA: must be one of"},
-                });
+  ExpectRefused(
+      "optimizer",
+      {
+          {Join({"tune", kTune, "--optimizer", "nlopt:"}, kShort),
+           "--optimizer: 'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one "
+           "of GN_DIRECT"},
+          {Join({"tune", kTune, "--optimizer", "psoo"}, kShort),
+           "--optimizer: tuning.optimizer = psoo: must be one of: pso, cmaes, random, ipopt, "
+           "nlopt:<ALG> with ALG one of GN_DIRECT"},
+          {Join({"tune", kTune, "--optimizer", "psoo"}, kShort), "(did you mean 'pso'?)"},
+          // YAML would read what follows '#' as a comment, and run pso.
+          {Join({"tune", kTune, "--optimizer", "pso # random"}, kShort),
+           "--optimizer: tuning.optimizer = pso # random: must be one of"},
+          {Join({"tune", kTune, "--optimizer", "nlopt:LD_MMA"}, kShort),
+           "tuning.optimizer = nlopt:LD_MMA: must be one of"},
+      });
 }
 
 TEST(CommandLineValues, ACountTooLargeForItsTypeIsRefusedWithItsRange) {

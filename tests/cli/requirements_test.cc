@@ -139,8 +139,8 @@ TEST_P(EveryConstrainedOptimizer, MeetsAHoverDampingRequirement) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Requirements, EveryConstrainedOptimizer,
-                         ::testing::Values("pso", "cmaes", "random", "nlopt:LN_COBYLA", "nlopt:GN_ISRES",
-                                           "nlopt:LN_BOBYQA", "ipopt"),
+                         ::testing::Values("pso", "cmaes", "random", "nlopt:LN_COBYLA",
+                                           "nlopt:GN_ISRES", "nlopt:LN_BOBYQA", "ipopt"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name;
                            for (char ch : info.param)

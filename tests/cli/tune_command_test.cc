@@ -164,9 +164,9 @@ TEST_P(EveryOptimizer, TunesTheShippedConfigsWithinItsBudget) {
 INSTANTIATE_TEST_SUITE_P(
     ShippedConfigs, EveryOptimizer,
     ::testing::Combine(::testing::Values("roac_setpoint.yaml", "gac_tune.yaml"),
-                       ::testing::Values("pso", "cmaes", "random", "nlopt:LN_COBYLA", "nlopt:LN_BOBYQA",
-                                         "nlopt:LN_SBPLX", "nlopt:GN_DIRECT_L", "nlopt:GN_ISRES",
-                                         "ipopt")),
+                       ::testing::Values("pso", "cmaes", "random", "nlopt:LN_COBYLA",
+                                         "nlopt:LN_BOBYQA", "nlopt:LN_SBPLX", "nlopt:GN_DIRECT_L",
+                                         "nlopt:GN_ISRES", "ipopt")),
     [](const auto& info) {
       std::string name = std::get<0>(info.param).substr(0, 4) + "_" + std::get<1>(info.param);
       for (char& c : name)

@@ -419,6 +419,17 @@ TEST_P(ResolvedForm, LoadsBackToTheSameTextAndTheSameController) {
   EXPECT_EQ(again.tuning.optimizer.optimizer, rc.tuning.optimizer.optimizer);
   if (rc.tuning.optimizer.optimizer == "pso")
     EXPECT_EQ(again.tuning.optimizer.pso.swarm_size, rc.tuning.optimizer.pso.swarm_size);
+  if (rc.tuning.optimizer.optimizer == "cmaes") {
+    const optim::CmaesOptions& a = again.tuning.optimizer.cmaes;
+    const optim::CmaesOptions& b = rc.tuning.optimizer.cmaes;
+    EXPECT_EQ(a.population, b.population);
+    EXPECT_EQ(a.restarts, b.restarts);
+    EXPECT_EQ(a.initial_sigma, b.initial_sigma);
+    EXPECT_EQ(a.active, b.active);
+    EXPECT_EQ(a.tol_fun, b.tol_fun);
+    EXPECT_EQ(a.tol_x, b.tol_x);
+    EXPECT_EQ(a.max_condition, b.max_condition);
+  }
 }
 
 const char kTuneKp[] = "tuning:\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n";
@@ -457,7 +468,11 @@ INSTANTIATE_TEST_SUITE_P(
             "nlopt",
             "tuning:\n  optimizer: nlopt:LN_COBYLA\n  gains: [{name: kp_z, lower: 1, upper: 50}]\n",
             "ipopt:"},
-        ConditionalKey{"pso", kTuneKp, "nlopt:"}),
+        ConditionalKey{"pso", kTuneKp, "cmaes:"},
+        ConditionalKey{"cmaes_with_a_pso_section",
+                       "tuning:\n  optimizer: cmaes\n  gains: [{name: kp_z, lower: 1, upper: "
+                       "50}]\n  pso: {swarm_size: 9}\n  cmaes: {population: 12, restarts: 2}\n",
+                       "pso:"}),
     [](const ::testing::TestParamInfo<ConditionalKey>& info) {
       return std::string(info.param.name);
     });

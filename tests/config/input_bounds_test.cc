@@ -214,6 +214,19 @@ TEST(WorkloadLimits, ARaisedLimitAdmitsWhatTheDefaultRefuses) {
                                     "limits.max_swarm_size=20000"})
                 .tuning.optimizer.pso.swarm_size,
             20000);
+  EXPECT_NE(ParseError(tune, {"tuning.optimizer=cmaes", "tuning.cmaes.population=20000"})
+                .find("limits.max_swarm_size = 10000"),
+            std::string::npos);
+  const optim::CmaesOptions cmaes =
+      config::ParseRunConfig(
+          tune, "t.yaml",
+          {"tuning.optimizer=cmaes", "tuning.cmaes.population=12", "tuning.cmaes.restarts=3",
+           "tuning.cmaes.active=true", "tuning.cmaes.initial_sigma=0.2"})
+          .tuning.optimizer.cmaes;
+  EXPECT_EQ(cmaes.population, 12);
+  EXPECT_EQ(cmaes.restarts, 3);
+  EXPECT_TRUE(cmaes.active);
+  EXPECT_EQ(cmaes.initial_sigma, 0.2);
   EXPECT_EQ(
       config::ParseRunConfig(tune, "t.yaml", {"tuning.threads=2000", "limits.max_threads=2048"})
           .tuning.optimizer.threads,

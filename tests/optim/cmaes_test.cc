@@ -202,6 +202,27 @@ TEST(Cmaes, EndsAtTheBoundWhenTheOptimumIsOutsideOrOnTheBoxAndNeverEvaluatesOuts
   EXPECT_EQ(outside.load(), 0);
 }
 
+TEST(Cmaes, ResamplingKeepsEveryPointInTheBoxAndLearnsARotatedEllipsoid) {
+  const int n = 4;
+  const Eigen::MatrixXd r = Rotation(n, 5);
+  const Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(n, -1.5, 2.0);
+  std::atomic<int> outside{0};
+  const Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -5.0);
+  const Eigen::VectorXd upper = Eigen::VectorXd::Constant(n, 5.0);
+  const FunctionProblem problem(lower, upper, [&](const Eigen::VectorXd& x) {
+    if ((x.array() < lower.array()).any() || (x.array() > upper.array()).any()) ++outside;
+    return RotatedEllipsoid(r, s, x);
+  });
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    CmaesOptions o;
+    o.boundary = CmaesOptions::Boundary::kResample;
+    o.initial_sigma = 1.0;  // a whole box: many first samples are redrawn
+    const Result result = MinimizeCmaes(problem, Budget(seed, 4000), o);
+    EXPECT_LT(result.best_cost, 1e-10) << "seed " << seed << ": " << result.message;
+  }
+  EXPECT_EQ(outside.load(), 0);
+}
+
 TEST(Cmaes, TolFunRestartsAtTheHandWorkedGenerationsAndDoublesThePopulation) {
   // A constant cost: every generation's costs have range 0, so TolFun fires
   // as soon as its window of 10 + ceil(30 n / lambda) generations is full.

@@ -39,8 +39,8 @@ optim::Result Tune(const config::RunConfig& rc, int lanes, int threads) {
 }
 
 TEST(CmaesTuning, SameSeedGivesBitIdenticalResultsAtAnyThreadCountAndLaneWidth) {
-  config::RunConfig rc = config::LoadRunConfig(
-      std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml", {});
+  config::RunConfig rc =
+      config::LoadRunConfig(std::string(QUADTUNE_SOURCE_DIR) + "/configs/roac_setpoint.yaml", {});
   rc.scenario.simulation.horizon = 3.0;
   const optim::Result reference = Tune(rc, 1, 1);
   ASSERT_EQ(reference.evaluations, 60);
