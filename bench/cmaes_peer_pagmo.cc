@@ -30,8 +30,8 @@ struct Udp {
 
 }  // namespace
 
-double PagmoCmaesBest(const PeerObjective& objective, int lambda, double sigma0,
-                      long long budget, unsigned seed) {
+double PagmoCmaesBest(const PeerObjective& objective, int lambda, double sigma0, long long budget,
+                      unsigned seed) {
   g_objective = &objective;
   pagmo::problem problem{Udp{}};
   // The first mean is the best of the population: lambda copies of the
@@ -45,7 +45,8 @@ double PagmoCmaesBest(const PeerObjective& objective, int lambda, double sigma0,
       pagmo::cmaes(generations, -1, -1, -1, -1, sigma0, 0.0, 0.0, false, true, seed)};
   pop = algo.evolve(pop);
   // The same budget as quadtune's, counted by pagmo itself.
-  const unsigned long long expected = (generations + 1ull) * static_cast<unsigned long long>(lambda);
+  const unsigned long long expected =
+      (generations + 1ull) * static_cast<unsigned long long>(lambda);
   if (pop.get_problem().get_fevals() != expected) {
     std::cerr << "pagmo evaluated " << pop.get_problem().get_fevals() << " points, not " << expected
               << "\n";

@@ -12,5 +12,5 @@ struct PeerObjective {
 // The best f of one pagmo::cmaes run: lambda points a generation, sigma0 of
 // the box width, the first mean at the box centre, `budget` evaluations in
 // all (the first lambda at the centre), clipping at the bounds.
-double PagmoCmaesBest(const PeerObjective& objective, int lambda, double sigma0,
-                      long long budget, unsigned seed);
+double PagmoCmaesBest(const PeerObjective& objective, int lambda, double sigma0, long long budget,
+                      unsigned seed);

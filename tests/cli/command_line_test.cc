@@ -118,6 +118,7 @@ TEST(CommandLineValues, AnEmptyPathOrNameIsRefusedNotTakenForTheDefault) {
           {{"check", kHover, "--set", ""}, "--set: expected key.path=value, got an empty value"},
           {Join({"tune", kTune, "--optimizer", ""}, kShort),
            "--optimizer: expected an optimizer name, got an empty value; the optimizers are pso, "
+           "cmaes, "
            "random, ipopt and nlopt:<ALG>"},
       });
 }
