@@ -118,26 +118,28 @@ TEST(CommandLineValues, AnEmptyPathOrNameIsRefusedNotTakenForTheDefault) {
           {{"check", kHover, "--set", ""}, "--set: expected key.path=value, got an empty value"},
           {Join({"tune", kTune, "--optimizer", ""}, kShort),
            "--optimizer: expected an optimizer name, got an empty value; the optimizers are pso, "
+           "cmaes, "
            "random, ipopt and nlopt:<ALG>"},
       });
 }
 
 TEST(CommandLineValues, AnOptimizerIsCheckedByNameAndNloptWithoutAnAlgorithmSaysWhatIsExpected) {
-  ExpectRefused("optimizer",
-                {
-                    {Join({"tune", kTune, "--optimizer", "nlopt:"}, kShort),
-                     "--optimizer: 'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one "
-                     "of GN_DIRECT"},
-                    {Join({"tune", kTune, "--optimizer", "psoo"}, kShort),
-                     "--optimizer: tuning.optimizer = psoo: must be one of: pso, random, ipopt, "
-                     "nlopt:<ALG> with ALG one of GN_DIRECT"},
-                    {Join({"tune", kTune, "--optimizer", "psoo"}, kShort), "(did you mean 'pso'?)"},
-                    // YAML would read what follows '#' as a comment, and run pso.
-                    {Join({"tune", kTune, "--optimizer", "pso # random"}, kShort),
-                     "--optimizer: tuning.optimizer = pso # random: must be one of"},
-                    {Join({"tune", kTune, "--optimizer", "nlopt:LD_MMA"}, kShort),
-                     "tuning.optimizer = nlopt:LD_MMA: must be one of"},
-                });
+  ExpectRefused(
+      "optimizer",
+      {
+          {Join({"tune", kTune, "--optimizer", "nlopt:"}, kShort),
+           "--optimizer: 'nlopt:' names no algorithm: expected nlopt:<ALG> with ALG one "
+           "of GN_DIRECT"},
+          {Join({"tune", kTune, "--optimizer", "psoo"}, kShort),
+           "--optimizer: tuning.optimizer = psoo: must be one of: pso, cmaes, random, ipopt, "
+           "nlopt:<ALG> with ALG one of GN_DIRECT"},
+          {Join({"tune", kTune, "--optimizer", "psoo"}, kShort), "(did you mean 'pso'?)"},
+          // YAML would read what follows '#' as a comment, and run pso.
+          {Join({"tune", kTune, "--optimizer", "pso # random"}, kShort),
+           "--optimizer: tuning.optimizer = pso # random: must be one of"},
+          {Join({"tune", kTune, "--optimizer", "nlopt:LD_MMA"}, kShort),
+           "tuning.optimizer = nlopt:LD_MMA: must be one of"},
+      });
 }
 
 TEST(CommandLineValues, ACountTooLargeForItsTypeIsRefusedWithItsRange) {
