@@ -22,6 +22,7 @@
 #include "quadtune/problems/gains.h"
 #include "quadtune/problems/simulate_scenario.h"
 #include "quadtune/problems/tuning_problem.h"
+#include "tests/testing/counting_problem.h"
 #include "tests/testing/sanitizers.h"
 
 namespace quadtune {
@@ -397,17 +398,7 @@ TEST(EarlyStopRecord, StoppedHasNoCostAndTheThresholdAtAnyThreadCountAndLaneWidt
 
 // --- Identity of the optimisers' results ---------------------------------
 
-// Counts the stopped evaluations that pass through.
-class CountingProblem : public optim::ForwardingProblem {
- public:
-  using ForwardingProblem::ForwardingProblem;
-  void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<optim::Evaluation> out,
-                     const optim::EvaluateOptions& options) const override {
-    inner_.EvaluateBatch(xs, out, options);
-    for (const optim::Evaluation& e : out) stopped += e.status == optim::EvaluationStatus::kStopped;
-  }
-  mutable int stopped = 0;
-};
+using quadtune::testing::CountingProblem;
 
 struct Run {
   optim::Result result;

@@ -21,6 +21,7 @@
 #include "quadtune/problems/gains.h"
 #include "quadtune/problems/simulate_scenario.h"
 #include "quadtune/problems/tuning_problem.h"
+#include "tests/testing/counting_problem.h"
 
 namespace quadtune {
 namespace {
@@ -234,17 +235,7 @@ TEST(GainToleranceObjective, IsBitIdenticalAtAnyThreadCountAndLaneWidthAndStopsE
   }
 }
 
-// Counts the stopped evaluations that pass through.
-class CountingProblem : public optim::ForwardingProblem {
- public:
-  using ForwardingProblem::ForwardingProblem;
-  void EvaluateBatch(std::span<const Eigen::VectorXd> xs, std::span<optim::Evaluation> out,
-                     const optim::EvaluateOptions& options) const override {
-    inner_.EvaluateBatch(xs, out, options);
-    for (const optim::Evaluation& e : out) stopped += e.status == optim::EvaluationStatus::kStopped;
-  }
-  mutable int stopped = 0;
-};
+using quadtune::testing::CountingProblem;
 
 TEST(GainToleranceObjective, APsoTuningEndsWithTheSameBitsWithEarlyStoppingOnAndOff) {
   config::RunConfig rc = Load("roac_setpoint.yaml");
