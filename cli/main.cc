@@ -255,8 +255,8 @@ int Main(int argc, char** argv) {
       ->check(WholeNumber<uint64_t>("seed"));
   evl->add_option("--cvar-level", evaluate.cvar_level, "CVaR level (default 0.8: the worst 20 %)");
   evl->add_option("--gain-tolerance", evaluate.gain_tolerance,
-                  "Relative gain error of each held-out sample: the gains times (1 + u), u "
-                  "uniform in [-T, T], seeded (default 0: the gains as given)");
+                  "Relative gain error of each held-out sample: it flies the gains times "
+                  "(1 + u), u uniform in [-T, T], seeded (default 0: the gains as given)");
   AddOutputOptions(evl, &evaluate.out, &evaluate.force);
   AddOverrides(evl, &evaluate.overrides);
   evl->add_option("--threads", evaluate.threads, "Threads; 0 = every hardware thread (the default)")

@@ -220,7 +220,7 @@ void ValidateEvaluate(const config::RunConfig& rc, const EvaluateOptions& args) 
   if (!args.gains.empty()) {
     ControllerSpec spec = rc.controller;
     ApplyGainsFile(args.gains, &spec, args.names.gains);
-  } else if (args.gain_tolerance > 0.0 && rc.tuning.gains.empty()) {
+  } else if (args.gain_tolerance > 0.0 && rc.tuning.gains.empty() && args.perturbed_gains.empty()) {
     throw config::ConfigError(args.names.gain_tolerance + " " + FormatDouble(args.gain_tolerance) +
                               ": no gains to perturb: give a tune result.json (" +
                               args.names.gains + ") or a config with tuning.gains");
@@ -269,13 +269,17 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateOptio
   out.held_out = DescribeSampling(sampling);
   out.factors_multiply = DescribePlant(rc.scenario);
   out.gain_tolerance = args.gain_tolerance;
-  std::vector<std::string> gain_names;
-  if (!args.gains.empty()) {
+  std::vector<std::string> gain_names = args.perturbed_gains;
+  if (!gain_names.empty()) {
+    for (const std::string& name : gain_names) GetGain(rc.controller, name);  // a known name
+  } else if (!args.gains.empty()) {
     ControllerSpec unused = rc_in.controller;
     ApplyGainsFile(args.gains, &unused, args.names.gains, &gain_names);
   } else {
     for (const TunedGain& g : rc.tuning.gains) gain_names.push_back(g.name);
   }
+  std::sort(gain_names.begin(), gain_names.end());
+  gain_names.erase(std::unique(gain_names.begin(), gain_names.end()), gain_names.end());
   if (args.gain_tolerance > 0.0) out.perturbed_gains = gain_names;
   // Unset: every hardware thread, as --threads 0 and tuning.threads: 0 mean.
   optim::ThreadPool pool(

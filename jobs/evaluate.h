@@ -22,10 +22,14 @@ struct EvaluateOptions {
   std::optional<uint64_t> seed;  // default: the config's scenarios.seed + 1000003 (held out)
   double cvar_level = 0.8;
   // Relative gain error of every held-out sample: sample k flies the gains
-  // g_i (1 + u_ki), u_ki uniform in [-T, T], drawn from the held-out seed
-  // (0: the gains as given). The gains perturbed are the gains file's
-  // best.gains, or the config's tuning.gains when no file is given.
+  // g_i (1 + u_ki) instead of g_i, u_ki uniform in [-T, T], drawn from the
+  // held-out seed (0: the gains as given). The gains perturbed are
+  // `perturbed_gains` when given (Python's gains dict), else the gains
+  // file's best.gains, else the config's tuning.gains; the draws go by gain
+  // name in sorted order, so the same gains draw the same errors however
+  // they were named.
   double gain_tolerance = 0.0;
+  std::vector<std::string> perturbed_gains;
   std::optional<int> threads;  // unset or 0: every hardware thread (capped by limits.max_threads)
   // How each option is named in messages ("--samples" for the CLI's flag,
   // "evaluate(samples=)" for Python's argument).

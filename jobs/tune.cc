@@ -83,7 +83,17 @@ TuneReport RunTuning(const TuningSetup& setup, const TuneOptions& args, const Ra
   options.early_stop = args.early_stop && options.optimizer == "pso";
 
   TuneReport out;
-  out.initial_cost = evaluator.Evaluate(problem.SpecFor(x0)).J;
+  // The start on the objective tuned: with a gain tolerance, the crossed
+  // aggregate over the start's gain sets, as every J after it.
+  if (problem.gain_offsets().size() == 1) {
+    out.initial_cost = evaluator.Evaluate(problem.SpecFor(x0)).J;
+  } else {
+    const std::vector<ControllerSpec> members = problem.MemberSpecs(x0);
+    AggregatedCost start;
+    evaluator.EvaluateGroups(members, members.size(), std::span<AggregatedCost>(&start, 1),
+                             nullptr);
+    out.initial_cost = start.J;
+  }
   // The recorder keeps every evaluated point for the robustness check (its
   // candidate optima); it changes nothing the optimiser sees.
   RecordingProblem recorder(distributed);

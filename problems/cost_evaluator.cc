@@ -74,9 +74,18 @@ class StopState {
         cost_(cost),
         aggregation_(aggregation),
         bounds_(thresholds.size() * n_members_),
-        stopped_(thresholds.size()) {
+        stopped_(thresholds.size()),
+        updates_(thresholds.size()) {
     for (auto& b : bounds_) b.store(0.0, std::memory_order_relaxed);  // every J >= 0
     for (auto& f : stopped_) f.store(false, std::memory_order_relaxed);
+    for (auto& u : updates_) u.store(0, std::memory_order_relaxed);
+    // A crossed set of many members: the aggregate of the bounds (a sort
+    // for max and CVaR) on every check of every run would cost more than
+    // the runs. Beyond 16 members a candidate's running bounds are
+    // aggregated on every stride-th check only (finished runs always);
+    // that only delays a stop, and whether a candidate is stopped never
+    // depends on when it was caught (Evaluate's final test).
+    stride_ = std::max<size_t>(1, n_members_ / 16);
     // One scenario: Update's aggregate is 0 + share * b, and the share does
     // not depend on the cost; with share 1 (every rule but a weighted sum
     // with another weight) that is b itself, so b >= threshold is exactly
@@ -89,12 +98,15 @@ class StopState {
     return stopped_[spec / group_].load(std::memory_order_relaxed);
   }
 
-  // Records scenario s's bound `b` for `spec`; true when the spec's
-  // candidate is proven to cost >= its threshold.
-  bool Update(size_t spec, size_t s, double b) {
+  // Records scenario s's bound `b` for `spec` (`exact`: a finished run's
+  // cost); true when the spec's candidate is proven to cost >= its
+  // threshold.
+  bool Update(size_t spec, size_t s, double b, bool exact = false) {
     if (Stopped(spec)) return true;
     const size_t c = spec / group_;
     bounds_[c * n_members_ + (spec % group_) * n_scen_ + s].store(b, std::memory_order_relaxed);
+    if (!exact && stride_ > 1 && updates_[c].fetch_add(1, std::memory_order_relaxed) % stride_ != 0)
+      return false;
     std::vector<double> costs(n_members_);
     for (size_t k = 0; k < n_members_; ++k)
       costs[k] = bounds_[c * n_members_ + k].load(std::memory_order_relaxed);
@@ -102,9 +114,11 @@ class StopState {
     if (n_members_ > 1) {
       // Max and CVaR pick their worst members from the bounds, not from the
       // final costs, and sum them in set order: exact arithmetic orders the
-      // two sums, rounding might not by a few ulps. This margin, far above
-      // n * 2^-53, keeps the bound below the aggregate in floating point.
-      bound -= 1e-12 * bound;
+      // two sums, rounding might not by a few ulps. This margin, above the
+      // n 2^-53 relative error of either sum of n terms (and 1e-12 for every
+      // set up to 4500 members, as before), keeps the bound below the
+      // aggregate in floating point.
+      bound -= std::max(1e-12, 4.0 * static_cast<double>(n_members_ + 1) * 0x1p-53) * bound;
     }
     if (bound >= thresholds_[c]) {
       stopped_[c].store(true, std::memory_order_relaxed);
@@ -129,6 +143,8 @@ class StopState {
   const AggregationOptions& aggregation_;
   std::vector<std::atomic<double>> bounds_;
   std::vector<std::atomic<bool>> stopped_;
+  std::vector<std::atomic<uint32_t>> updates_;
+  size_t stride_ = 1;
   bool single_unit_share_ = false;
 };
 
@@ -233,7 +249,7 @@ void CostEvaluator::EvaluateGroups(std::span<const ControllerSpec> specs, size_t
     }
     // The exact cost of a finished run is its scenario's best bound.
     auto finished = [&](size_t i, const CostBreakdown& c) {
-      if (stop && stop->HasThreshold(i)) stop->Update(i, s, c.J);
+      if (stop && stop->HasThreshold(i)) stop->Update(i, s, c.J, /*exact=*/true);
     };
     if (n == 1 || options.integrator != IntegratorKind::kRk4) {
       for (size_t i = pack.begin; i < pack.end; ++i) {

@@ -17,15 +17,16 @@
 // Member 0 is always the candidate's own gains (s = 0). Corners are the 2^d
 // sign vectors of the d tuned gains (d <= 4), corner k having s_i = +1
 // where bit i of k is set and -1 elsewhere; auto takes the corners for
-// d <= 4 and `samples` sign vectors otherwise. Only the tuned gains are
-// perturbed: they are the numbers the tuning prints.
+// d <= 4 and `samples` sign vectors otherwise. Sampled vectors are drawn
+// independently (with replacement: for few gains two samples may be the
+// same corner, which then weighs twice, as in any Monte Carlo set). Only
+// the tuned gains are perturbed: they are the numbers the tuning prints.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace quadtune {
 

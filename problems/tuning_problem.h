@@ -97,7 +97,8 @@ class TuningProblem : public optim::Problem {
   // what optim::TransformedProblem takes. The one place the flag becomes a
   // scale.
   std::vector<optim::Scale> SearchScales() const;
-  // Simulated candidates whose run diverged in some scenario (all threads).
+  // Simulated candidates whose run diverged in some scenario (all threads;
+  // with a gain tolerance, in some scenario at some gain set).
   int64_t diverged_candidates() const { return diverged_.load(); }
 
  private:

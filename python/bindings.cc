@@ -345,13 +345,14 @@ py::dict Tune(const Config& c, const std::optional<std::string>& optimizer,
 
 py::object Evaluate(const Config& c, const std::optional<std::string>& gains_file, int samples,
                     std::optional<uint64_t> seed, double cvar_level, double gain_tolerance,
-                    std::optional<int> threads) {
+                    const std::vector<std::string>& perturbed_gains, std::optional<int> threads) {
   jobs::EvaluateOptions options;
   options.gains = gains_file.value_or("");
   options.samples = samples;
   options.seed = seed;
   options.cvar_level = cvar_level;
   options.gain_tolerance = gain_tolerance;
+  options.perturbed_gains = perturbed_gains;
   options.threads = threads;
   options.names = {"evaluate(samples=)", "evaluate(cvar_level=)", "evaluate(threads=)",
                    "evaluate(gains=)", "evaluate(gain_tolerance=)"};
@@ -707,7 +708,8 @@ PYBIND11_MODULE(_quadtune, m) {
   m.def("tune", &Tune, py::arg("config"), py::arg("optimizer"), py::arg("seed"),
         py::arg("max_evaluations"), py::arg("threads"), py::arg("lanes"), py::arg("progress"));
   m.def("evaluate", &Evaluate, py::arg("config"), py::arg("gains_file"), py::arg("samples"),
-        py::arg("seed"), py::arg("cvar_level"), py::arg("gain_tolerance"), py::arg("threads"));
+        py::arg("seed"), py::arg("cvar_level"), py::arg("gain_tolerance"),
+        py::arg("perturbed_gains"), py::arg("threads"));
   m.def("minimize", &Minimize, py::arg("fun"), py::arg("lower"), py::arg("upper"),
         py::arg("optimizer"), py::arg("seed"), py::arg("max_evaluations"), py::arg("batched"),
         py::arg("x0"), py::arg("swarm_size"), py::arg("names"));

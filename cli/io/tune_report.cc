@@ -87,9 +87,9 @@ std::vector<std::string> ReportLines(const jobs::TuneReport& report, bool markdo
   // only the full-precision gains.
   if (!markdown && r.fragile() && report.gain_members == 1)
     lines.push_back(
-        "hint: for gains that hold, tune against gain error and a plant spread: "
-        "tuning.robust: {gain_tolerance: 0.01} with a scenarios: set, as "
-        "configs/roac_setpoint_robust.yaml does (quadtune tune configs/roac_setpoint_robust.yaml; "
+        "hint: for gains that hold, tune against gain error and a plant spread: add "
+        "tuning.robust: {gain_tolerance: 0.01} and a scenarios: set to this config "
+        "(configs/roac_setpoint_robust.yaml and configs/crazyflie_robust_tune.yaml do; "
         "README, \"Gains that hold\")");
   return lines;
 }

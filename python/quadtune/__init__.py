@@ -280,8 +280,10 @@ def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=
     """Robustness of gains on held-out sampled scenarios, as
     ``quadtune evaluate`` does; returns evaluate.json as a dict.
 
-    ``gain_tolerance`` T > 0: each held-out sample also flies its gains
-    times (1 + u), u uniform in [-T, T], seeded (``--gain-tolerance``). The
+    ``gain_tolerance`` T > 0: each held-out sample flies the gains times
+    (1 + u) instead, u uniform in [-T, T], seeded (``--gain-tolerance``): the
+    gains of the dict, the result or the file, else the config's tuning
+    gains. The
     sampled mass and inertia factors multiply the scenario's own plant
     (``held_out.factors_multiply`` says which), not the nominal vehicle.
 
@@ -291,15 +293,18 @@ def evaluate(config, gains=None, samples=20, seed=None, cvar_level=0.8, threads=
     """
     native = _native(config)
     gains_file = None
+    perturbed = []
     if isinstance(gains, TuningResult):
         gains = gains.gains
     if isinstance(gains, dict):
         native = native.with_gains([(k, float(v)) for k, v in gains.items()])
+        perturbed = [str(k) for k in gains]
     elif gains is not None:
         gains_file = _os.fspath(gains)
     return _quadtune.evaluate(native, gains_file, _whole("samples", samples, _INT32),
                               _whole("seed", seed, _SEED), float(cvar_level),
-                              float(gain_tolerance), _whole("threads", threads, _INT32))
+                              float(gain_tolerance), perturbed,
+                              _whole("threads", threads, _INT32))
 
 
 class CostFunction:

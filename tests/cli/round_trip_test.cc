@@ -149,6 +149,12 @@ TuneArgs ShortTune(const fs::path& config, const fs::path& out) {
   for (const char* o : {"tuning.pso.swarm_size=3", "tuning.max_evaluations=15",
                         "tuning.pso.stall_iterations=0", "tuning.threads=1"})
     args.overrides.push_back(o);
+  // A robust tuning keeps its gain tolerance and its scenario set, at two
+  // members each, so that the resume covers them at a twentieth of the runs.
+  if (config::LoadRunConfig(config.string(), {}).tuning.robust.active())
+    for (const char* o :
+         {"tuning.robust.members=samples", "tuning.robust.samples=1", "scenarios.samples=1"})
+      args.overrides.push_back(o);
   args.checkpoint_every = 1;
   args.quiet = true;
   return args;

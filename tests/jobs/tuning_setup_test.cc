@@ -89,5 +89,24 @@ TEST(TuningSetup, RunTuningFromTheConfigAndFromASetupAgreeBitForBit) {
   EXPECT_LE(a.result.best_cost, a.initial_cost);  // the start is in the first swarm
 }
 
+// With a gain tolerance every J the report prints is on the objective that
+// was tuned (the crossed aggregate): the start, the best and its history;
+// J_own_gains is the best on the scenario set alone.
+TEST(TuningSetup, ARobustTuningReportsItsStartAndItsBestOnTheObjectiveTuned) {
+  const TuningSetup setup(Roac({"tuning.max_evaluations=8", "tuning.pso.swarm_size=4",
+                                "tuning.threads=1", "tuning.robust.gain_tolerance=0.05"}));
+  ASSERT_EQ(setup.problem().gain_offsets().size(), 9u);
+  const TuneReport r = RunTuning(setup);
+  const TuningProblem& problem = setup.problem();
+  const CostEvaluator& evaluator = setup.evaluator();
+  EXPECT_EQ(r.gain_members, 9u);
+  EXPECT_DOUBLE_EQ(r.gain_tolerance, 0.05);
+  EXPECT_EQ(r.initial_cost, problem.Evaluate(setup.start()).cost);
+  EXPECT_NE(r.initial_cost, evaluator.Evaluate(problem.SpecFor(setup.start())).J);
+  EXPECT_EQ(r.result.best_cost, problem.Evaluate(r.best_natural).cost);
+  EXPECT_EQ(r.J_own_gains, evaluator.Evaluate(problem.SpecFor(r.best_natural)).J);
+  EXPECT_LE(r.result.best_cost, r.initial_cost);  // the start is in the first swarm
+}
+
 }  // namespace
 }  // namespace quadtune::jobs
