@@ -115,3 +115,20 @@ def test_evaluate_gives_the_clis_evaluate_json(cli):
                             samples=3)
     strip = lambda d: {k: v for k, v in d.items() if "wall" not in k}
     assert strip(got) == strip(expected)
+
+
+def test_evaluate_with_gain_error_gives_the_clis_and_a_dict_names_its_gains(cli, tmp_path):
+    config = "configs/roac_setpoint.yaml"
+    gains = {"Lambda": 2.5, "Gamma1": 0.3, "K_D": 1.7}
+    result = tmp_path / "result.json"
+    result.write_text(json.dumps({"best": {"gains": gains}}))
+    out = cli("evaluate", ROOT / config, "--set", "simulation.horizon=1.0", "--samples", "3",
+              "--gains", result, "--gain-tolerance", "0.05")
+    expected = json.loads((out / "evaluate.json").read_text())
+    native = quadtune.load_config(ROOT / config, {"simulation.horizon": 1.0})
+    from_dict = quadtune.evaluate(native, gains=gains, samples=3, gain_tolerance=0.05)
+    assert from_dict["perturbed_gains"] == expected["perturbed_gains"] == ["Gamma1", "K_D", "Lambda"]
+    for mode in ("continuous", "sampled"):
+        assert from_dict[mode] == expected[mode]
+    exact = quadtune.evaluate(native, gains=gains, samples=3)
+    assert exact["continuous"]["mean_J"] != from_dict["continuous"]["mean_J"]
