@@ -115,8 +115,8 @@ class StopState {
       // Max and CVaR pick their worst members from the bounds, not from the
       // final costs, and sum them in set order: exact arithmetic orders the
       // two sums, rounding might not by a few ulps. This margin, above the
-      // n 2^-53 relative error of either sum of n terms (and 1e-12 for every
-      // set up to 4500 members, as before), keeps the bound below the
+      // n 2^-53 relative error of either sum of n terms (and 1e-12, as before,
+      // for every set up to about 2250 members), keeps the bound below the
       // aggregate in floating point.
       bound -= std::max(1e-12, 4.0 * static_cast<double>(n_members_ + 1) * 0x1p-53) * bound;
     }
