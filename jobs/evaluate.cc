@@ -19,6 +19,7 @@
 #include "quadtune/core/format.h"
 #include "quadtune/core/simulation_options.h"
 #include "quadtune/optim/parallel_for.h"
+#include "quadtune/optim/random.h"
 #include "quadtune/problems/cost_evaluator.h"
 #include "quadtune/problems/gains.h"
 
@@ -104,7 +105,7 @@ std::vector<ControllerSpec> PerturbedSpecs(const ControllerSpec& base,
   for (int k = 0; k < samples; ++k) {
     ControllerSpec spec = base;
     for (const std::string& name : names) {
-      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
+      const double u = optim::Uniform01(rng);
       SetGain(&spec, name, GetGain(base, name) * (1.0 + tolerance * (2.0 * u - 1.0)));
     }
     specs.push_back(std::move(spec));
@@ -250,7 +251,9 @@ void ValidateEvaluate(const config::RunConfig& rc, const EvaluateOptions& args) 
 EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateOptions& args) {
   ValidateEvaluate(rc_in, args);
   config::RunConfig rc = rc_in;
-  if (!args.gains.empty()) ApplyGainsFile(args.gains, &rc.controller, args.names.gains);
+  std::vector<std::string> file_gains;  // the gains file's names, for the gain error
+  if (!args.gains.empty())
+    ApplyGainsFile(args.gains, &rc.controller, args.names.gains, &file_gains);
   ScenarioSampling sampling = rc.sampling;
   sampling.samples = args.samples;
   // Held out: a seed the tuning did not use.
@@ -273,8 +276,7 @@ EvaluateReport EvaluateGains(const config::RunConfig& rc_in, const EvaluateOptio
   if (!gain_names.empty()) {
     for (const std::string& name : gain_names) GetGain(rc.controller, name);  // a known name
   } else if (!args.gains.empty()) {
-    ControllerSpec unused = rc_in.controller;
-    ApplyGainsFile(args.gains, &unused, args.names.gains, &gain_names);
+    gain_names = file_gains;
   } else {
     for (const TunedGain& g : rc.tuning.gains) gain_names.push_back(g.name);
   }

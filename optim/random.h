@@ -1,6 +1,8 @@
 // Portable draws from the run's std::mt19937_64. The standard distributions
 // may differ between library implementations; these are written out so a
-// seed means the same numbers everywhere. Internal to optim/.
+// seed means the same numbers everywhere. The optimisers draw from them,
+// and so do the gain-tolerance members (problems/) and evaluate's gain
+// error (jobs/).
 #pragma once
 
 #include <Eigen/Core>

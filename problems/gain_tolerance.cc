@@ -3,14 +3,11 @@
 #include <random>
 
 #include "quadtune/core/check.h"
+#include "quadtune/optim/random.h"
 
 namespace quadtune {
 
 namespace {
-
-// 53 random bits on [0, 1), written out (not std::uniform_real_distribution)
-// so that a seed draws the same members with every standard library.
-double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 bool UsesCorners(const GainTolerance& t, int dimension) {
   switch (t.members) {
@@ -66,7 +63,7 @@ std::vector<Eigen::VectorXd> GainTolerance::RelativeOffsets(int dimension) const
     Eigen::VectorXd o(dimension);
     for (int i = 0; i < dimension; ++i) {
       o[i] = sample == Sample::kSign ? ((rng() >> 63) ? gain_tolerance : -gain_tolerance)
-                                     : gain_tolerance * (2.0 * Uniform01(rng) - 1.0);
+                                     : gain_tolerance * (2.0 * optim::Uniform01(rng) - 1.0);
     }
     offsets.push_back(o);
   }
